@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+project(fictel VERSION 0.1.0 DESCRIPTION "Fractal Impedance Control teleoperation stack" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FICTEL_WERROR "Treat compiler warnings as errors" ON)
+option(FICTEL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FICTEL_BUILD_BENCH "Build the Google Benchmark suite" ON)
+
+include(cmake/FictelModule.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(benchmark REQUIRED)
+# ALGLIB is only a test and benchmark oracle for the QP solver, never a dependency of libfictel.
+find_package(ALGLIB QUIET)
+if(ALGLIB_FOUND)
+  add_library(fictel_alglib INTERFACE)
+  target_include_directories(fictel_alglib SYSTEM INTERFACE ${ALGLIB_INCLUDE_DIRS})
+  target_link_libraries(fictel_alglib INTERFACE ${ALGLIB_LIB})
+endif()
+
+# Paths baked into the library so the CLI and tests find models and configs from any working dir.
+set(FICTEL_SOURCE_DIR_DEFINE "FICTEL_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+
+# Every block of the paper's Fig. 1 is one module (one folder). Modules are OBJECT libraries so
+# their dependencies are enforced (math/qp/replica/master/link see Eigen only); libfictel bundles
+# them all. A module folder without CMakeLists.txt is simply not built yet.
+set(FICTEL_MODULES math config robot qp replica master link sim scenarios)
+foreach(mod IN LISTS FICTEL_MODULES)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/src/${mod}/CMakeLists.txt)
+    add_subdirectory(src/${mod})
+  endif()
+endforeach()
+
+add_library(fictel STATIC)
+set_target_properties(fictel PROPERTIES OUTPUT_NAME fictel LINKER_LANGUAGE CXX)
+foreach(mod IN LISTS FICTEL_MODULES)
+  if(TARGET fictel_${mod})
+    target_link_libraries(fictel PUBLIC fictel_${mod})
+  endif()
+endforeach()
+target_link_libraries(fictel PUBLIC fictel_headers)
+
+if(FICTEL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(apps/fictel)
+
+if(FICTEL_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+  foreach(mod IN LISTS FICTEL_MODULES ITEMS apps integration)
+    if(EXISTS ${CMAKE_SOURCE_DIR}/tests/${mod}/CMakeLists.txt)
+      add_subdirectory(tests/${mod})
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,8 @@
+file(GLOB FICTEL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(fictel_cli ${FICTEL_APP_SOURCES})
+set_target_properties(fictel_cli PROPERTIES OUTPUT_NAME fictel RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(fictel_cli PRIVATE fictel CLI11::CLI11 fictel_warnings)
+if(FICTEL_BUILD_BENCH)
+  target_link_libraries(fictel_cli PRIVATE fictel_benchmarks)
+  target_compile_definitions(fictel_cli PRIVATE FICTEL_WITH_BENCH=1)
+endif()

@@ -1,0 +1,37 @@
+# Helpers shared by every module, test and benchmark.
+
+add_library(fictel_headers INTERFACE)
+target_include_directories(fictel_headers INTERFACE ${CMAKE_SOURCE_DIR}/include)
+target_compile_definitions(fictel_headers INTERFACE "FICTEL_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+
+add_library(fictel_warnings INTERFACE)
+target_compile_options(fictel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wcast-align -Wunused -Woverloaded-virtual
+                       -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough)
+if(FICTEL_WERROR)
+  target_compile_options(fictel_warnings INTERFACE -Werror)
+endif()
+
+# fictel_add_module(<name> SOURCES ... [DEPS ...])
+# Declares the OBJECT library fictel_<name>. DEPS are other targets (Eigen3::Eigen, mujoco::mujoco,
+# fictel_math, ...). Keep math/qp/replica/master/link free of MuJoCo.
+function(fictel_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(fictel_${name} OBJECT ${ARG_SOURCES})
+  target_link_libraries(fictel_${name} PUBLIC fictel_headers ${ARG_DEPS} PRIVATE fictel_warnings)
+  set_target_properties(fictel_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# fictel_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...])
+# One GoogleTest executable linked against libfictel; each TEST() becomes a CTest test.
+function(fictel_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE fictel ${ARG_LIBS} GTest::gtest GTest::gtest_main
+                        fictel_warnings)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+endfunction()

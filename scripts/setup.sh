@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Takes a fresh Debian bookworm machine to a working fictel build: installs every dependency from
+# Debian packages, then configures and builds. Idempotent: a second run only rebuilds what changed.
+#   scripts/setup.sh            install + build (Release) into ./build
+#   BUILD_DIR=... scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config clang-format
+  libeigen3-dev libmujoco-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
+  nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev gnuplot-nox
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+BUILD_DIR=${BUILD_DIR:-build}
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFICTEL_WERROR=ON
+cmake --build "$BUILD_DIR" --parallel "$(nproc)"
+echo "setup: build ready in $BUILD_DIR (binary: $BUILD_DIR/fictel)"
