@@ -1,0 +1,62 @@
+// A configuration tree loaded from YAML files, with dotted-key access that names the field in every
+// error, and `--set key=value` overrides that may only change keys that already exist.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include <fictel/math/types.h>
+
+namespace fictel::config {
+
+/// Thrown while loading or reading a configuration; the message names the offending key.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Config {
+ public:
+  Config() = default;
+
+  /// Loads a YAML file; `source` names it in errors.
+  static Config loadFile(const std::string& path);
+  /// Parses YAML text (for tests and embedded defaults).
+  static Config parse(const std::string& yaml_text, const std::string& source = "<text>");
+
+  /// Adds the top-level sections of `other`; a section present in both is an error.
+  void merge(const Config& other);
+
+  /// Overrides an existing scalar or sequence value from text, keeping its type: a number stays a
+  /// finite number, a boolean a boolean, a sequence a sequence of the same length.
+  void set(const std::string& key, const std::string& value_text);
+  /// Parses "key=value" and calls set().
+  void setAssignment(const std::string& assignment);
+
+  bool has(const std::string& key) const;
+  double number(const std::string& key) const;                         ///< finite number
+  double positive(const std::string& key) const;                       ///< finite and > 0
+  double nonNegative(const std::string& key) const;                    ///< finite and ≥ 0
+  double inRange(const std::string& key, double lo, double hi) const;  ///< finite, lo ≤ v ≤ hi
+  int integer(const std::string& key) const;
+  bool flag(const std::string& key) const;
+  std::string text(const std::string& key) const;
+  Vec3 vec3(const std::string& key) const;
+  JointVec joints(const std::string& key) const;  ///< exactly 7 finite numbers
+  std::vector<double> numbers(const std::string& key) const;
+
+  /// Every leaf key ("a.b.c"), sorted, for listing and for tests.
+  std::vector<std::string> leafKeys() const;
+  /// The whole tree as YAML text (written next to every run for reproducibility).
+  std::string dump() const;
+
+ private:
+  YAML::Node lookup(const std::string& key) const;  // throws ConfigError("missing ...")
+  YAML::Node root_{YAML::NodeType::Map};
+  std::string source_ = "<empty>";
+};
+
+}  // namespace fictel::config

@@ -1,0 +1,90 @@
+// The interaction controller (IC) of one arm: a superimposition of passive terms,
+//   τ = Jᵀ·h_NLPD(x_d ⊖ x)  +  w_load·τ_load  +  w_post·Nᵀτ_posture  +  w_dyn·(C(q,q̇)q̇)
+// then saturated and rate-limited. The NLPD (FIC spring + damping) is always on; every other term
+// can be switched online and is ramped in or out so that switching never makes τ jump.
+#pragma once
+
+#include <string>
+
+#include <fictel/math/se3.h>
+#include <fictel/replica/load_compensation.h>
+#include <fictel/replica/nlpd.h>
+#include <fictel/replica/postural_pd.h>
+#include <fictel/replica/term_switch.h>
+#include <fictel/replica/torque_shaper.h>
+#include <fictel/robot/arm_model.h>
+
+namespace fictel::replica {
+
+struct InteractionParams {
+  NlpdParams nlpd;
+  LoadParams load;
+  PosturalParams posture;
+  TorqueShaperParams shaper;
+  double switch_ramp_s = 0.5;          ///< [s] time for a term to switch fully on or off
+  double dt = 1e-3;                    ///< [s] control period
+  std::string control_site = "ee";     ///< frame the Cartesian controller acts on
+  std::string flange_site = "flange";  ///< frame the payload is declared in
+  /// Empty when valid; otherwise a message naming the first bad field.
+  std::string validate(const std::string& prefix = "interaction") const;
+};
+
+/// The online switches of the IC, carried by every command from the master.
+struct InteractionSwitches {
+  bool load_compensation = true;
+  bool postural = true;
+  bool dynamics_compensation = true;
+};
+
+struct InteractionInput {
+  math::Pose x_d;                     ///< desired pose of the control site, world
+  Vec6 twist_d = Vec6::Zero();        ///< desired twist [m/s, rad/s], world
+  JointVec q_ref = JointVec::Zero();  ///< postural reference [rad] (from MA, or the start pose)
+  Vec6 wrench_extra = Vec6::Zero();   ///< further task wrench at the control site (e.g. bimanual)
+  InteractionSwitches switches;
+};
+
+struct InteractionOutput {
+  JointVec tau = JointVec::Zero();  ///< the command to send [Nm] (excluding arm gravity)
+  JointVec tau_nlpd = JointVec::Zero(), tau_load = JointVec::Zero();
+  JointVec tau_posture = JointVec::Zero(), tau_dynamics = JointVec::Zero();
+  Vec6 wrench_nlpd = Vec6::Zero();  ///< NLPD wrench at the control site [N, Nm]
+  Vec6 pose_error = Vec6::Zero();   ///< x_d ⊖ x [m, rad]
+  math::Pose x;                     ///< measured pose of the control site
+  Vec6 twist = Vec6::Zero();        ///< measured twist of the control site
+  double w_load = 0.0, w_posture = 0.0, w_dynamics = 0.0;  ///< current term weights
+  TorqueShaperStatus shaper;
+  bool input_rejected = false;  ///< non-finite input: the previous target was kept
+};
+
+class InteractionController {
+ public:
+  /// Validates the parameters and resolves the sites in `model`; throws std::invalid_argument.
+  void configure(const InteractionParams& params, const robot::ArmModel& model);
+  /// Starts from the measured state: target = current pose, τ = 0 (no jump at activation).
+  /// `model` must have been updated at `state`.
+  void reset(const robot::ArmState& state, const robot::ArmModel& model,
+             const InteractionSwitches& switches);
+  /// One 1 kHz cycle. `model` must have been updated at `state`. No allocation, no throw.
+  void update(const robot::ArmState& state, const robot::ArmModel& model,
+              const InteractionInput& input, InteractionOutput& out);
+
+  const InteractionParams& params() const { return params_; }
+  int controlSite() const { return control_site_; }
+  const Nlpd& nlpd() const { return nlpd_; }
+
+ private:
+  InteractionParams params_;
+  int control_site_ = -1;
+  int flange_site_ = -1;
+  Nlpd nlpd_;
+  TorqueShaper shaper_;
+  TermSwitch load_, posture_, dynamics_;
+  math::Pose last_x_d_;
+  Vec6 last_twist_d_ = Vec6::Zero();
+  JointVec last_q_ref_ = JointVec::Zero();
+  Jacobian jac_ = Jacobian::Zero();
+  Jacobian jac_flange_ = Jacobian::Zero();
+};
+
+}  // namespace fictel::replica

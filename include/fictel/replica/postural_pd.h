@@ -1,0 +1,23 @@
+// Postural joint-space PD acting only in the null space of the Cartesian task, so it shapes the
+// arm's redundant (elbow) motion without disturbing the end-effector.
+#pragma once
+
+#include <string>
+
+#include <fictel/math/types.h>
+
+namespace fictel::replica {
+
+struct PosturalParams {
+  JointVec stiffness = JointVec::Constant(10.0);  ///< [Nm/rad]
+  JointVec damping = JointVec::Constant(1.0);     ///< [Nms/rad]
+  double singular_damping = 1e-3;  ///< regularises (J M⁻¹ Jᵀ)⁻¹ near singularities
+  std::string validate(const std::string& prefix) const;
+};
+
+/// τ = Nᵀ·(K(q_ref − q) − D q̇) with the dynamically consistent projector
+/// Nᵀ = I − Jᵀ J̄ᵀ, J̄ = M⁻¹Jᵀ(J M⁻¹ Jᵀ)⁻¹. Allocation-free.
+JointVec posturalTorque(const PosturalParams& params, const JointVec& q, const JointVec& qd,
+                        const JointVec& q_ref, const Jacobian& jac, const JointMat& mass);
+
+}  // namespace fictel::replica

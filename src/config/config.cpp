@@ -1,0 +1,253 @@
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fictel/config/config.h>
+
+namespace fictel::config {
+namespace {
+
+std::vector<std::string> splitKey(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (part.empty()) throw ConfigError("config key '" + key + "' has an empty component");
+    parts.push_back(part);
+  }
+  if (parts.empty()) throw ConfigError("empty config key");
+  return parts;
+}
+
+bool isBoolText(const std::string& s) {
+  return s == "true" || s == "false" || s == "True" || s == "False" || s == "on" || s == "off" ||
+         s == "yes" || s == "no";
+}
+
+bool parsesAsNumber(const YAML::Node& n, double& out) {
+  if (!n.IsScalar()) return false;
+  const std::string& s = n.Scalar();
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end != nullptr && *end == '\0';
+}
+
+void collectLeaves(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      collectLeaves(kv.second, prefix.empty() ? k : prefix + "." + k, out);
+    }
+  } else {
+    out.push_back(prefix);
+  }
+}
+
+}  // namespace
+
+Config Config::loadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("cannot open config file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse(ss.str(), path);
+}
+
+Config Config::parse(const std::string& yaml_text, const std::string& source) {
+  Config c;
+  c.source_ = source;
+  try {
+    c.root_ = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": YAML error: " + e.what());
+  }
+  if (c.root_.IsNull()) c.root_ = YAML::Node(YAML::NodeType::Map);
+  if (!c.root_.IsMap()) throw ConfigError(source + ": the top level must be a map of sections");
+  return c;
+}
+
+void Config::merge(const Config& other) {
+  for (const auto& kv : other.root_) {
+    const std::string k = kv.first.as<std::string>();
+    if (root_[k]) {
+      throw ConfigError("config section '" + k + "' is defined in both " + source_ + " and " +
+                        other.source_);
+    }
+    root_[k] = YAML::Clone(kv.second);
+  }
+  source_ += " + " + other.source_;
+}
+
+YAML::Node Config::lookup(const std::string& key) const {
+  // yaml-cpp's Node::operator= writes through to the tree; walk with reset() and const nodes.
+  YAML::Node walk;
+  walk.reset(root_);
+  std::string path;
+  for (const std::string& part : splitKey(key)) {
+    path += (path.empty() ? "" : ".") + part;
+    const YAML::Node& cur = walk;
+    if (!cur.IsMap() || !cur[part]) {
+      throw ConfigError("missing config field '" + path + "'" +
+                        (path == key ? "" : " (needed for '" + key + "')"));
+    }
+    walk.reset(cur[part]);
+  }
+  return walk;
+}
+
+bool Config::has(const std::string& key) const {
+  try {
+    lookup(key);
+    return true;
+  } catch (const ConfigError&) {
+    return false;
+  }
+}
+
+double Config::number(const std::string& key) const {
+  const YAML::Node n = lookup(key);
+  double v = 0.0;
+  if (!parsesAsNumber(n, v)) throw ConfigError("config field '" + key + "' must be a number");
+  if (!std::isfinite(v)) throw ConfigError("config field '" + key + "' must be finite");
+  return v;
+}
+
+double Config::positive(const std::string& key) const {
+  const double v = number(key);
+  if (!(v > 0.0)) {
+    throw ConfigError("config field '" + key + "' must be > 0 (got " + std::to_string(v) + ")");
+  }
+  return v;
+}
+
+double Config::nonNegative(const std::string& key) const {
+  const double v = number(key);
+  if (v < 0.0) {
+    throw ConfigError("config field '" + key + "' must be >= 0 (got " + std::to_string(v) + ")");
+  }
+  return v;
+}
+
+double Config::inRange(const std::string& key, double lo, double hi) const {
+  const double v = number(key);
+  if (v < lo || v > hi) {
+    throw ConfigError("config field '" + key + "' must be in [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "] (got " + std::to_string(v) + ")");
+  }
+  return v;
+}
+
+int Config::integer(const std::string& key) const {
+  const double v = number(key);
+  if (v != std::floor(v) || std::abs(v) > 2e9) {
+    throw ConfigError("config field '" + key + "' must be an integer");
+  }
+  return static_cast<int>(v);
+}
+
+bool Config::flag(const std::string& key) const {
+  const YAML::Node n = lookup(key);
+  if (!n.IsScalar() || !isBoolText(n.Scalar())) {
+    throw ConfigError("config field '" + key + "' must be true or false");
+  }
+  return n.as<bool>();
+}
+
+std::string Config::text(const std::string& key) const {
+  const YAML::Node n = lookup(key);
+  if (!n.IsScalar()) throw ConfigError("config field '" + key + "' must be a string");
+  return n.Scalar();
+}
+
+std::vector<double> Config::numbers(const std::string& key) const {
+  const YAML::Node n = lookup(key);
+  if (!n.IsSequence()) throw ConfigError("config field '" + key + "' must be a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double v = 0.0;
+    if (!parsesAsNumber(n[i], v) || !std::isfinite(v)) {
+      throw ConfigError("config field '" + key + "[" + std::to_string(i) +
+                        "]' must be a finite number");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+Vec3 Config::vec3(const std::string& key) const {
+  const auto v = numbers(key);
+  if (v.size() != 3) throw ConfigError("config field '" + key + "' must have 3 numbers");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+JointVec Config::joints(const std::string& key) const {
+  const auto v = numbers(key);
+  if (v.size() != kArmDof) throw ConfigError("config field '" + key + "' must have 7 numbers");
+  JointVec q;
+  for (int i = 0; i < kArmDof; ++i) q[i] = v[static_cast<std::size_t>(i)];
+  return q;
+}
+
+void Config::set(const std::string& key, const std::string& value_text) {
+  const auto parts = splitKey(key);
+  YAML::Node walk;
+  walk.reset(root_);
+  for (const std::string& part : parts) {
+    const YAML::Node& cur = walk;
+    if (!cur.IsMap() || !cur[part]) throw ConfigError("unknown config key '" + key + "'");
+    if (&part != &parts.back()) walk.reset(cur[part]);
+  }
+  YAML::Node old = walk[parts.back()];
+  if (old.IsMap()) {
+    throw ConfigError("config key '" + key + "' is a section; set one of its fields instead");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("bad value for config key '" + key + "': " + e.what());
+  }
+  double d = 0.0;
+  if (old.IsScalar() && parsesAsNumber(old, d)) {
+    if (!parsesAsNumber(value, d) || !std::isfinite(d)) {
+      throw ConfigError("config key '" + key + "' needs a finite number, got '" + value_text + "'");
+    }
+  } else if (old.IsScalar() && isBoolText(old.Scalar())) {
+    if (!value.IsScalar() || !isBoolText(value.Scalar())) {
+      throw ConfigError("config key '" + key + "' needs true or false, got '" + value_text + "'");
+    }
+  } else if (old.IsSequence()) {
+    if (!value.IsSequence() || value.size() != old.size()) {
+      throw ConfigError("config key '" + key + "' needs a list of " + std::to_string(old.size()) +
+                        " values, got '" + value_text + "'");
+    }
+  } else if (!value.IsScalar()) {
+    throw ConfigError("config key '" + key + "' needs a single value, got '" + value_text + "'");
+  }
+  walk[parts.back()] = value;
+}
+
+void Config::setAssignment(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("override '" + assignment + "' must have the form key=value");
+  }
+  set(assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+std::vector<std::string> Config::leafKeys() const {
+  std::vector<std::string> out;
+  collectLeaves(root_, "", out);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string Config::dump() const {
+  YAML::Emitter em;
+  em << root_;
+  return std::string(em.c_str()) + "\n";
+}
+
+}  // namespace fictel::config

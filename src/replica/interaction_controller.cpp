@@ -1,0 +1,103 @@
+#include <cmath>
+#include <stdexcept>
+
+#include <fictel/replica/interaction_controller.h>
+
+namespace fictel::replica {
+
+std::string InteractionParams::validate(const std::string& prefix) const {
+  if (auto e = nlpd.validate(prefix + ".nlpd"); !e.empty()) return e;
+  if (auto e = load.validate(prefix + ".load_compensation"); !e.empty()) return e;
+  if (auto e = posture.validate(prefix + ".postural"); !e.empty()) return e;
+  if (auto e = shaper.validate(prefix + ".torque"); !e.empty()) return e;
+  if (!std::isfinite(switch_ramp_s) || switch_ramp_s < 0.0) {
+    return prefix + ".switch_ramp_s must be finite and >= 0";
+  }
+  if (!std::isfinite(dt) || dt <= 0.0) return prefix + ".dt must be finite and > 0";
+  if (control_site.empty()) return prefix + ".control_site must name a site";
+  if (flange_site.empty()) return prefix + ".flange_site must name a site";
+  return {};
+}
+
+void InteractionController::configure(const InteractionParams& params,
+                                      const robot::ArmModel& model) {
+  if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
+  control_site_ = model.siteId(params.control_site);
+  if (control_site_ < 0) {
+    throw std::invalid_argument("interaction.control_site: the model has no site '" +
+                                params.control_site + "'");
+  }
+  flange_site_ = model.siteId(params.flange_site);
+  if (flange_site_ < 0) {
+    throw std::invalid_argument("interaction.flange_site: the model has no site '" +
+                                params.flange_site + "'");
+  }
+  params_ = params;
+  nlpd_.configure(params.nlpd);
+  shaper_.configure(params.shaper);
+  for (TermSwitch* s : {&load_, &posture_, &dynamics_})
+    s->configure(params.switch_ramp_s, params.dt);
+}
+
+void InteractionController::reset(const robot::ArmState& state, const robot::ArmModel& model,
+                                  const InteractionSwitches& switches) {
+  nlpd_.reset();
+  shaper_.reset(JointVec::Zero());
+  last_x_d_ = model.sitePose(control_site_);
+  last_twist_d_.setZero();
+  last_q_ref_ = state.q.allFinite() ? state.q : JointVec::Zero();
+  // Terms that start on are ramped in from zero like any other switch: τ starts at 0.
+  load_.reset(false);
+  posture_.reset(false);
+  dynamics_.reset(false);
+  load_.request(switches.load_compensation);
+  posture_.request(switches.postural);
+  dynamics_.request(switches.dynamics_compensation);
+}
+
+void InteractionController::update(const robot::ArmState& state, const robot::ArmModel& model,
+                                   const InteractionInput& input, InteractionOutput& out) {
+  // A non-finite target is never tracked: keep the last valid one (the arm holds).
+  out.input_rejected = !(math::isFinite(input.x_d) && input.twist_d.allFinite() &&
+                         input.q_ref.allFinite() && input.wrench_extra.allFinite());
+  if (!out.input_rejected) {
+    last_x_d_ = input.x_d;
+    last_twist_d_ = input.twist_d;
+    last_q_ref_ = input.q_ref;
+  }
+  load_.request(input.switches.load_compensation);
+  posture_.request(input.switches.postural);
+  dynamics_.request(input.switches.dynamics_compensation);
+
+  model.siteJacobian(control_site_, jac_);
+  out.x = model.sitePose(control_site_);
+  out.twist = jac_ * state.qd;
+  out.pose_error = math::poseError(last_x_d_, out.x);
+  const Vec6 error_rate = last_twist_d_ - out.twist;
+  out.wrench_nlpd = nlpd_.update(out.pose_error, error_rate, out.twist);
+  Vec6 wrench = out.wrench_nlpd;
+  if (!out.input_rejected) wrench += input.wrench_extra;
+  out.tau_nlpd = jac_.transpose() * wrench;
+
+  out.w_load = load_.update();
+  out.w_posture = posture_.update();
+  out.w_dynamics = dynamics_.update();
+  if (out.w_load > 0.0) {
+    model.siteJacobian(flange_site_, jac_flange_);
+    out.tau_load =
+        out.w_load * loadCompensationTorque(params_.load, model, flange_site_, jac_flange_);
+  } else {
+    out.tau_load.setZero();
+  }
+  out.tau_posture =
+      out.w_posture > 0.0
+          ? JointVec(out.w_posture * posturalTorque(params_.posture, state.q, state.qd, last_q_ref_,
+                                                    jac_, model.massMatrix()))
+          : JointVec::Zero();
+  out.tau_dynamics = out.w_dynamics * (model.bias() - model.gravity());
+
+  const JointVec tau_desired = out.tau_nlpd + out.tau_load + out.tau_posture + out.tau_dynamics;
+  out.tau = shaper_.update(tau_desired, out.shaper);
+}
+
+}  // namespace fictel::replica

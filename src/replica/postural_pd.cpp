@@ -1,0 +1,37 @@
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include <fictel/replica/postural_pd.h>
+
+namespace fictel::replica {
+
+std::string PosturalParams::validate(const std::string& prefix) const {
+  for (int i = 0; i < kArmDof; ++i) {
+    if (!std::isfinite(stiffness[i]) || stiffness[i] < 0.0) {
+      return prefix + ".stiffness[" + std::to_string(i) + "] must be finite and >= 0";
+    }
+    if (!std::isfinite(damping[i]) || damping[i] < 0.0) {
+      return prefix + ".damping[" + std::to_string(i) + "] must be finite and >= 0";
+    }
+  }
+  if (!std::isfinite(singular_damping) || singular_damping < 0.0) {
+    return prefix + ".singular_damping must be finite and >= 0";
+  }
+  return {};
+}
+
+JointVec posturalTorque(const PosturalParams& params, const JointVec& q, const JointVec& qd,
+                        const JointVec& q_ref, const Jacobian& jac, const JointMat& mass) {
+  const JointVec tau0 = params.stiffness.cwiseProduct(q_ref - q) - params.damping.cwiseProduct(qd);
+  const Eigen::LLT<JointMat> mllt(mass);
+  const Eigen::Matrix<double, kArmDof, 6> minv_jt = mllt.solve(jac.transpose());
+  Mat6 lambda_inv = jac * minv_jt;
+  lambda_inv.diagonal().array() += params.singular_damping;
+  const Eigen::LDLT<Mat6> lldt(lambda_inv);
+  // J̄ᵀ τ0 = (J M⁻¹ Jᵀ)⁻¹ J M⁻¹ τ0
+  const Vec6 task_part = lldt.solve(minv_jt.transpose() * tau0);
+  return tau0 - jac.transpose() * task_part;
+}
+
+}  // namespace fictel::replica

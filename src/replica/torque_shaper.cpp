@@ -1,0 +1,56 @@
+#include <cmath>
+#include <stdexcept>
+
+#include <fictel/replica/torque_shaper.h>
+
+namespace fictel::replica {
+
+std::string TorqueShaperParams::validate(const std::string& prefix) const {
+  for (int i = 0; i < kArmDof; ++i) {
+    if (!std::isfinite(tau_max[i]) || tau_max[i] <= 0.0) {
+      return prefix + ".tau_max[" + std::to_string(i) + "] must be finite and > 0";
+    }
+  }
+  if (!std::isfinite(tau_rate_max) || tau_rate_max <= 0.0) {
+    return prefix + ".tau_rate_max must be finite and > 0";
+  }
+  if (!std::isfinite(dt) || dt <= 0.0) return prefix + ".dt must be finite and > 0";
+  return {};
+}
+
+void TorqueShaper::configure(const TorqueShaperParams& params) {
+  if (auto err = params.validate("torque_shaper"); !err.empty()) throw std::invalid_argument(err);
+  params_ = params;
+  max_step_ = params.tau_rate_max * params.dt;
+  tau_.setZero();
+}
+
+void TorqueShaper::reset(const JointVec& tau_start) {
+  tau_ = tau_start.allFinite() ? tau_start.cwiseMax(-params_.tau_max).cwiseMin(params_.tau_max)
+                               : JointVec::Zero();
+}
+
+const JointVec& TorqueShaper::update(const JointVec& tau_desired, TorqueShaperStatus& status) {
+  status = {};
+  if (!tau_desired.allFinite()) {
+    status.non_finite = true;
+    return tau_;
+  }
+  for (int i = 0; i < kArmDof; ++i) {
+    double target = tau_desired[i];
+    if (std::abs(target) > params_.tau_max[i]) {
+      target = std::copysign(params_.tau_max[i], target);
+      status.saturated = true;
+    }
+    const double step = target - tau_[i];
+    if (std::abs(step) > max_step_) {
+      tau_[i] += std::copysign(max_step_, step);
+      status.rate_limited = true;
+    } else {
+      tau_[i] = target;
+    }
+  }
+  return tau_;
+}
+
+}  // namespace fictel::replica

@@ -1,0 +1,1 @@
+fictel_add_module(scenarios SOURCES plot.cpp trajectory.cpp DEPS Eigen3::Eigen)

@@ -1,0 +1,96 @@
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include <fictel/config/config.h>
+
+namespace fictel::config {
+namespace {
+
+const char* kYaml = R"(
+fic:
+  linear: {stiffness: 500, saturation: 0.06}
+  enabled: true
+  name: ee
+  q: [0, 0, 0, -1.57, 0, 1.57, 0.78]
+)";
+
+std::string errorOf(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, ReadsTypedValues) {
+  const Config c = Config::parse(kYaml);
+  EXPECT_DOUBLE_EQ(c.number("fic.linear.stiffness"), 500.0);
+  EXPECT_TRUE(c.flag("fic.enabled"));
+  EXPECT_EQ(c.text("fic.name"), "ee");
+  EXPECT_DOUBLE_EQ(c.joints("fic.q")[3], -1.57);
+  EXPECT_TRUE(c.has("fic.linear"));
+  EXPECT_FALSE(c.has("fic.angular"));
+}
+
+TEST(Config, ErrorsNameTheField) {
+  const Config c = Config::parse(kYaml);
+  EXPECT_NE(errorOf([&] { c.number("fic.angular.stiffness"); }).find("fic.angular"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { c.number("fic.name"); }).find("fic.name"), std::string::npos);
+  EXPECT_NE(errorOf([&] { c.vec3("fic.q"); }).find("fic.q"), std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { c.inRange("fic.linear.saturation", 0.1, 1.0); }).find("fic.linear.saturation"),
+      std::string::npos);
+  EXPECT_NE(errorOf([&] { Config::parse("a: [1, 2", "broken.yaml"); }).find("broken.yaml"),
+            std::string::npos);
+}
+
+TEST(Config, RejectsNonFiniteNumbers) {
+  const Config c = Config::parse("a: {b: .nan, c: .inf, d: -3}");
+  EXPECT_NE(errorOf([&] { c.number("a.b"); }).find("a.b"), std::string::npos);
+  EXPECT_NE(errorOf([&] { c.number("a.c"); }).find("a.c"), std::string::npos);
+  EXPECT_NE(errorOf([&] { c.positive("a.d"); }).find("a.d"), std::string::npos);
+}
+
+TEST(Config, SetOverridesExistingKeysOnlyAndKeepsTypes) {
+  Config c = Config::parse(kYaml);
+  c.setAssignment("fic.linear.stiffness=800");
+  EXPECT_DOUBLE_EQ(c.number("fic.linear.stiffness"), 800.0);
+  c.set("fic.enabled", "false");
+  EXPECT_FALSE(c.flag("fic.enabled"));
+  c.set("fic.q", "[1, 1, 1, -1, 1, 1, 1]");
+  EXPECT_DOUBLE_EQ(c.joints("fic.q")[0], 1.0);
+
+  EXPECT_NE(errorOf([&] { c.set("fic.linear.stifness", "1"); }).find("fic.linear.stifness"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { c.set("fic.linear.stiffness", "soft"); }).find("fic.linear.stiffness"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { c.set("fic.linear.stiffness", "nan"); }).find("finite"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { c.set("fic.enabled", "3"); }).find("fic.enabled"), std::string::npos);
+  EXPECT_NE(errorOf([&] { c.set("fic.q", "[1, 2]"); }).find("fic.q"), std::string::npos);
+  EXPECT_NE(errorOf([&] { c.set("fic.linear", "3"); }).find("section"), std::string::npos);
+  EXPECT_NE(errorOf([&] { c.setAssignment("novalue"); }).find("key=value"), std::string::npos);
+  // A failed set leaves the value untouched.
+  EXPECT_DOUBLE_EQ(c.number("fic.linear.stiffness"), 800.0);
+}
+
+TEST(Config, LookupDoesNotCreateKeys) {
+  const Config c = Config::parse(kYaml);
+  const auto before = c.leafKeys();
+  EXPECT_FALSE(c.has("fic.missing.deeper"));
+  EXPECT_EQ(c.leafKeys(), before);
+}
+
+TEST(Config, MergeRejectsDuplicateSections) {
+  Config a = Config::parse("x: {v: 1}", "a.yaml");
+  a.merge(Config::parse("y: {v: 2}", "b.yaml"));
+  EXPECT_DOUBLE_EQ(a.number("y.v"), 2.0);
+  EXPECT_NE(errorOf([&] { a.merge(Config::parse("x: {v: 3}", "c.yaml")); }).find("'x'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace fictel::config
