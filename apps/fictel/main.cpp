@@ -1,16 +1,57 @@
-// The `fictel` command line: run scenarios, sweeps and benchmarks on the simulated setup.
+// The `fictel` command line: run scenarios and benchmarks on the embedded simulated setup.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <string>
+#include <vector>
+
+#include <fictel/config/config.h>
+#include <fictel/scenarios/scenario.h>
 
 #ifdef FICTEL_WITH_BENCH
 #include "bench_runner.h"
 #endif
 
+namespace {
+
+int runCommand(const std::string& name, const std::string& out_dir,
+               const std::vector<std::string>& overrides, bool quiet) {
+  fictel::scenarios::ScenarioContext ctx;
+  ctx.out_dir = out_dir.empty() ? "runs/" + name : out_dir;
+  ctx.progress = !quiet;
+  const nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx);
+  std::printf("%s\n", summary.dump(2).c_str());
+  std::fprintf(stderr, "wrote %s/{log.csv,summary.json,config.yaml,%s.png}\n", ctx.out_dir.c_str(),
+               name.c_str());
+  return summary.value("completed", false) ? 0 : 3;
+}
+
+#ifdef FICTEL_WITH_BENCH
+void printBench(const std::string& group, bool json, double min_time) {
+  const auto rows = fictel::bench::runBenchmarks(group, min_time);
+  std::fputs((json ? fictel::bench::formatJson(rows) : fictel::bench::formatTable(rows)).c_str(),
+             stdout);
+}
+#endif
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"fictel — Fractal Impedance Control teleoperation stack"};
+  CLI::App app{"fictel — bilateral teleoperation with Fractal Impedance Control (simulated setup)"};
   app.require_subcommand(1);
+
+  auto* run = app.add_subcommand("run", "Run a scenario on the simulated setup");
+  std::string scenario, out_dir;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  std::string names;
+  for (const auto& s : fictel::scenarios::registeredScenarios()) {
+    names += std::string(names.empty() ? "" : ", ") + s.name;
+  }
+  run->add_option("scenario", scenario, "Scenario: " + names)->required();
+  run->add_option("--out", out_dir, "Output directory (default runs/<scenario>)");
+  run->add_option("--set", overrides, "Override a config value: key=value (repeatable)");
+  run->add_flag("--quiet", quiet, "No progress line");
 
 #ifdef FICTEL_WITH_BENCH
   auto* bench = app.add_subcommand("bench", "Run the latency benchmarks and print a table");
@@ -20,13 +61,20 @@ int main(int argc, char** argv) {
   bench->add_option("group", bench_group, "Only benchmarks whose name matches this regex");
   bench->add_flag("--json", bench_json, "Print JSON instead of a table");
   bench->add_option("--min-time", bench_min_time, "Minimum seconds per benchmark");
-  bench->callback([&] {
-    const auto rows = fictel::bench::runBenchmarks(bench_group, bench_min_time);
-    std::fputs((bench_json ? fictel::bench::formatJson(rows) : fictel::bench::formatTable(rows)).c_str(),
-               stdout);
-  });
 #endif
 
   CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run) return runCommand(scenario, out_dir, overrides, quiet);
+#ifdef FICTEL_WITH_BENCH
+    if (*bench) printBench(bench_group, bench_json, bench_min_time);
+#endif
+  } catch (const fictel::config::ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }

@@ -1,1 +1,1 @@
-fictel_add_module(config SOURCES config.cpp DEPS Eigen3::Eigen yaml-cpp)
+fictel_add_module(config SOURCES config.cpp gains.cpp DEPS Eigen3::Eigen yaml-cpp)

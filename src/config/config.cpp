@@ -176,6 +176,30 @@ std::vector<double> Config::numbers(const std::string& key) const {
   return out;
 }
 
+std::vector<std::vector<double>> Config::rows(const std::string& key, std::size_t columns) const {
+  const YAML::Node n = lookup(key);
+  if (!n.IsSequence()) throw ConfigError("config field '" + key + "' must be a list of rows");
+  std::vector<std::vector<double>> out;
+  for (std::size_t r = 0; r < n.size(); ++r) {
+    const std::string row_key = key + "[" + std::to_string(r) + "]";
+    if (!n[r].IsSequence() || n[r].size() != columns) {
+      throw ConfigError("config field '" + row_key + "' must have " + std::to_string(columns) +
+                        " numbers");
+    }
+    std::vector<double> row;
+    for (std::size_t i = 0; i < columns; ++i) {
+      double v = 0.0;
+      if (!parsesAsNumber(n[r][i], v) || !std::isfinite(v)) {
+        throw ConfigError("config field '" + row_key + "[" + std::to_string(i) +
+                          "]' must be a finite number");
+      }
+      row.push_back(v);
+    }
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 Vec3 Config::vec3(const std::string& key) const {
   const auto v = numbers(key);
   if (v.size() != 3) throw ConfigError("config field '" + key + "' must have 3 numbers");

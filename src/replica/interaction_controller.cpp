@@ -33,7 +33,9 @@ void InteractionController::configure(const InteractionParams& params,
                                 params.flange_site + "'");
   }
   params_ = params;
-  nlpd_.configure(params.nlpd);
+  if (auto err = nlpd_.configure(params.nlpd, "interaction.nlpd"); !err.empty()) {
+    throw std::invalid_argument(err);
+  }
   shaper_.configure(params.shaper);
   for (TermSwitch* s : {&load_, &posture_, &dynamics_})
     s->configure(params.switch_ramp_s, params.dt);

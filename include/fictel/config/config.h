@@ -47,6 +47,8 @@ class Config {
   Vec3 vec3(const std::string& key) const;
   JointVec joints(const std::string& key) const;  ///< exactly 7 finite numbers
   std::vector<double> numbers(const std::string& key) const;
+  /// A list of rows, each exactly `columns` finite numbers (e.g. timed waypoints).
+  std::vector<std::vector<double>> rows(const std::string& key, std::size_t columns) const;
 
   /// Every leaf key ("a.b.c"), sorted, for listing and for tests.
   std::vector<std::string> leafKeys() const;

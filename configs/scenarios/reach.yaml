@@ -1,0 +1,22 @@
+# `fictel run reach`: one simulated Panda follows a scripted Cartesian trajectory (minimum-jerk moves
+# between waypoints), is pushed by an external force, and returns. Gains come from configs/gains.yaml.
+plant:
+  model: models/panda.xml
+  initial_q: [0.0, 0.0, 0.0, -1.5707963, 0.0, 1.5707963, 0.7853982]  # [rad] home
+  gravity_compensation: true   # the Panda firmware compensates the arm's weight
+  friction: true               # Gaz et al. sigmoid joint friction
+reach:
+  duration: 16.0               # [s] simulated
+  # Each waypoint: [time s, dx, dy, dz m, rx, ry, rz rad (rotation vector)], relative to the start
+  # pose of the control site, world frame.
+  waypoints:
+    - [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    - [3.0, 0.10, 0.0, 0.0, 0.0, 0.0, 0.0]
+    - [5.0, 0.10, 0.10, -0.05, 0.0, 0.0, 0.3]
+    - [7.0, 0.0, 0.10, 0.05, 0.2, 0.0, 0.0]
+    - [9.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+  push:
+    site: ee
+    start: 11.0                # [s]
+    duration: 1.0              # [s]
+    force: [0.0, 30.0, 0.0]    # [N] world frame, through the site

@@ -1,0 +1,18 @@
+// Reads the controller gains (configs/gains.yaml) into the controllers' parameter structs. Every
+// value is checked here, at load time, with the offending key named in the error.
+#pragma once
+
+#include <fictel/config/config.h>
+#include <fictel/replica/interaction_controller.h>
+
+namespace fictel::config {
+
+struct InteractionConfig {
+  replica::InteractionParams params;
+  replica::InteractionSwitches initial_switches;
+};
+
+/// Reads section `interaction`. Throws ConfigError naming the key of the first bad value.
+InteractionConfig readInteraction(const Config& c, double dt);
+
+}  // namespace fictel::config

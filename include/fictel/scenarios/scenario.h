@@ -1,0 +1,43 @@
+// The registry of runnable experiments (`fictel run <name>`), and how their configuration is
+// assembled: configs/gains.yaml (the one gain set) + configs/scenarios/<name>.yaml + --set overrides.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <fictel/config/config.h>
+
+namespace fictel::scenarios {
+
+struct ScenarioContext {
+  std::string out_dir;    ///< where log.csv, summary.json, plots and config.yaml go
+  bool progress = true;   ///< print a progress line on stderr
+};
+
+/// Runs one experiment and returns its summary (also written to out_dir/summary.json).
+using ScenarioFn = nlohmann::json (*)(const config::Config& config, const ScenarioContext& ctx);
+
+struct ScenarioInfo {
+  const char* name;
+  const char* description;
+  ScenarioFn run;
+};
+
+std::span<const ScenarioInfo> registeredScenarios();
+const ScenarioInfo* findScenario(const std::string& name);
+
+/// Loads the gains and the scenario's file, then applies every "key=value" override in order.
+/// Throws config::ConfigError naming the key.
+config::Config loadScenarioConfig(const std::string& name, const std::vector<std::string>& overrides);
+
+/// Runs a scenario end to end: writes out_dir/config.yaml, runs it, writes summary.json.
+nlohmann::json runScenario(const std::string& name, const std::vector<std::string>& overrides,
+                           const ScenarioContext& ctx);
+
+// The scenarios themselves.
+nlohmann::json runReach(const config::Config& config, const ScenarioContext& ctx);
+
+}  // namespace fictel::scenarios

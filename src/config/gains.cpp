@@ -1,0 +1,71 @@
+#include <fictel/config/gains.h>
+
+namespace fictel::config {
+namespace {
+
+replica::FicProfile readProfile(const Config& c, const std::string& key) {
+  replica::FicProfile p;
+  p.k0 = c.positive(key + ".stiffness");
+  p.linear_limit = c.positive(key + ".linear_limit");
+  p.saturation = c.positive(key + ".saturation");
+  p.max_force = c.positive(key + ".max_force");
+  // Report with the YAML key names (the struct's own names differ slightly).
+  if (!(p.saturation > p.linear_limit)) {
+    throw ConfigError("config field '" + key + ".saturation' must be greater than '" + key +
+                      ".linear_limit'");
+  }
+  if (!(p.max_force > p.k0 * p.linear_limit)) {
+    throw ConfigError("config field '" + key + ".max_force' must exceed stiffness × linear_limit");
+  }
+  return p;
+}
+
+}  // namespace
+
+InteractionConfig readInteraction(const Config& c, double dt) {
+  const std::string s = "interaction";
+  InteractionConfig out;
+  replica::InteractionParams& p = out.params;
+  p.dt = dt;
+  p.control_site = c.text(s + ".control_site");
+  p.flange_site = c.text(s + ".flange_site");
+  p.switch_ramp_s = c.nonNegative(s + ".switch_ramp_s");
+
+  p.nlpd.linear = readProfile(c, s + ".nlpd.linear");
+  p.nlpd.angular = readProfile(c, s + ".nlpd.angular");
+  p.nlpd.damping_linear = c.nonNegative(s + ".nlpd.linear_damping");
+  p.nlpd.damping_angular = c.nonNegative(s + ".nlpd.angular_damping");
+  p.nlpd.sample_period = dt;
+
+  out.initial_switches.load_compensation = c.flag(s + ".load_compensation.enabled");
+  p.load.include_arm = c.flag(s + ".load_compensation.include_arm");
+  p.load.payload_mass = c.nonNegative(s + ".load_compensation.payload_mass");
+  p.load.payload_com_flange = c.vec3(s + ".load_compensation.payload_com");
+
+  out.initial_switches.postural = c.flag(s + ".postural.enabled");
+  p.posture.stiffness = c.joints(s + ".postural.stiffness");
+  p.posture.damping = c.joints(s + ".postural.damping");
+  out.initial_switches.dynamics_compensation = c.flag(s + ".dynamics_compensation.enabled");
+
+  p.shaper.tau_max = c.joints(s + ".torque.max");
+  p.shaper.tau_rate_max = c.positive(s + ".torque.rate_max");
+  p.shaper.dt = dt;
+
+  for (int i = 0; i < kArmDof; ++i) {
+    const std::string idx = "[" + std::to_string(i) + "]";
+    if (p.posture.stiffness[i] < 0.0) {
+      throw ConfigError("config field '" + s + ".postural.stiffness" + idx + "' must be >= 0");
+    }
+    if (p.posture.damping[i] < 0.0) {
+      throw ConfigError("config field '" + s + ".postural.damping" + idx + "' must be >= 0");
+    }
+    if (!(p.shaper.tau_max[i] > 0.0)) {
+      throw ConfigError("config field '" + s + ".torque.max" + idx + "' must be > 0");
+    }
+  }
+  // Anything the checks above missed is caught by the controller's own validation.
+  if (auto err = p.validate(s); !err.empty()) throw ConfigError("config: " + err);
+  return out;
+}
+
+}  // namespace fictel::config
