@@ -187,7 +187,7 @@ bool SimulatedChannel::poll(double now_s, std::span<std::uint8_t> out, Delivery&
     --count_;
     free_.push_back(id);
     if (slot.size > out.size()) {
-      ++counters_.rejected_oversize;
+      ++counters_.dropped_receive_buffer;
       continue;
     }
     const std::uint8_t* data =

@@ -17,17 +17,19 @@
 namespace fictel::link {
 
 /// Event counts of one channel since configure/reset. Identity for a SimulatedChannel:
-/// sent + duplicated = delivered + lost + dropped_overflow + in flight.
+/// sent + duplicated = delivered + lost + dropped_overflow + dropped_receive_buffer + in flight.
 struct ChannelCounters {
-  std::uint64_t sent = 0;                ///< datagrams accepted by send() (lost ones included)
-  std::uint64_t delivered = 0;           ///< datagrams handed out by poll()
-  std::uint64_t lost = 0;                ///< dropped by the (simulated) network
-  std::uint64_t duplicated = 0;          ///< extra copies created by the network
-  std::uint64_t reordered = 0;           ///< delivered after a datagram sent later than them
-  std::uint64_t dropped_overflow = 0;    ///< dropped because the in-flight queue was full
-  std::uint64_t dropped_rate_limit = 0;  ///< refused by send(): faster than the rate limit
-  std::uint64_t rejected_oversize = 0;  ///< refused: larger than the slot, or poll buffer too small
-  std::uint64_t corrupted = 0;          ///< datagrams whose bytes the simulated network damaged
+  std::uint64_t sent = 0;                    ///< datagrams accepted by send() (lost ones included)
+  std::uint64_t delivered = 0;               ///< datagrams handed out by poll()
+  std::uint64_t lost = 0;                    ///< dropped by the (simulated) network
+  std::uint64_t duplicated = 0;              ///< extra copies created by the network
+  std::uint64_t reordered = 0;               ///< delivered after a datagram sent later than them
+  std::uint64_t dropped_overflow = 0;        ///< dropped because the in-flight queue was full
+  std::uint64_t dropped_rate_limit = 0;      ///< refused by send(): faster than the rate limit
+  std::uint64_t rejected_oversize = 0;       ///< refused by send(): larger than the datagram size
+  std::uint64_t dropped_receive_buffer = 0;  ///< discarded by poll(): larger than its buffer
+  /// Delivered datagrams whose bytes the simulated network damaged (one bit flipped).
+  std::uint64_t corrupted = 0;
   std::uint64_t rejected_malformed = 0;  ///< (typed endpoint) frames that failed to decode
 };
 
@@ -53,7 +55,7 @@ class ByteChannel {
   /// Sends one datagram at time now_s [s].
   virtual SendResult send(std::span<const std::uint8_t> bytes, double now_s) = 0;
   /// Moves the next datagram that has arrived by now_s into `out`. Returns false when there is
-  /// none. A datagram larger than `out` is discarded and counted in rejected_oversize.
+  /// none. A datagram larger than `out` is discarded and counted in dropped_receive_buffer.
   virtual bool poll(double now_s, std::span<std::uint8_t> out, Delivery& delivery) = 0;
   virtual const ChannelCounters& counters() const = 0;
   /// Largest datagram send() accepts [bytes].

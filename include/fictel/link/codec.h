@@ -14,7 +14,10 @@
 //   12+N    4     CRC-32 (crc32.h) of bytes [0, 12+N)
 //
 // Booleans are one byte, 0 or 1; enums one byte; reserved bytes must be 0. A frame must fill the
-// buffer given to decode exactly (datagram semantics): trailing bytes are an error.
+// buffer given to decode exactly (datagram semantics): trailing bytes are an error. Magic, length
+// field and trailing CRC keep their places in every version, so decode checks the checksum
+// before the version: corruption reads as kBadChecksum, a clean frame of another version as
+// kBadVersion.
 #pragma once
 
 #include <cstddef>
@@ -60,6 +63,9 @@ enum class CodecError : std::uint8_t {
   kNotUnitQuaternion,  ///< |‖q‖ − 1| > kUnitQuaternionTolerance
   kBadEnum,            ///< enum or boolean byte outside its values
 };
+
+/// The brief's name for the decode side of the same codes.
+using DecodeError = CodecError;
 
 /// Result of validate / encode / decode. `field` names the offending field (a string literal,
 /// e.g. "command.arms[1].q_W_ee_d"), or is empty when ok.

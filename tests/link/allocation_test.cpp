@@ -1,0 +1,131 @@
+// Proves the per-message paths allocate nothing after configure: the global operator new of this
+// test executable counts calls while a test arms it.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <fictel/link/channel.h>
+#include <fictel/link/codec.h>
+#include <fictel/link/latest_receiver.h>
+#include <fictel/link/simulated_channel.h>
+
+#include "message_testing.h"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+
+void* countedAlloc(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) {
+  return countedAlloc(n);
+}
+void* operator new[](std::size_t n) {
+  return countedAlloc(n);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace fictel::link {
+namespace {
+
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~AllocationCounter() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+
+TEST(Allocation, TheCounterSeesAllocations) {
+  long seen = 0;
+  {
+    AllocationCounter counter;
+    std::vector<int> v(100);
+    v[3] = 1;
+    seen = counter.count() + v[3] - 1;  // use v so the allocation cannot be elided
+  }
+  EXPECT_GE(seen, 1);
+}
+
+TEST(Allocation, SendPollEncodeDecodeAfterConfigureAllocateNothing) {
+  // Everything on: jitter, loss, duplicates, corruption, reordering, a small queue that
+  // overflows (both policies), a rate limit on feedback.
+  SimulatedChannelParams down;
+  down.delay_s = 0.05;
+  down.jitter = JitterModel::kTruncatedNormal;
+  down.jitter_stddev_s = 0.01;
+  down.jitter_bound_s = 0.03;
+  down.loss_probability = 0.05;
+  down.duplicate_probability = 0.1;
+  down.corrupt_probability = 0.02;
+  down.allow_reordering = true;
+  down.capacity = 40;
+  SimulatedChannelParams up = down;
+  up.allow_reordering = false;
+  up.max_rate_hz = 10.0;
+  up.overflow = OverflowPolicy::kDropNewest;
+  up.capacity = 0;
+  SimulatedChannel down_wire(down);
+  SimulatedChannel up_wire(up);
+  Channel<Command> cmd_tx(down_wire);
+  Channel<Command> cmd_rx(down_wire);
+  Channel<Feedback> fb_tx(up_wire);
+  Channel<Feedback> fb_rx(up_wire);
+  LatestReceiver<Command> replica_in(cmd_rx, FreshnessParams{});
+  LatestReceiver<Feedback> master_in(fb_rx, FreshnessParams{});
+  testing::MessageGenerator gen(41);
+  std::vector<Command> commands;
+  std::vector<Feedback> feedbacks;
+  for (int i = 0; i < 64; ++i) {
+    commands.push_back(gen.command());
+    feedbacks.push_back(gen.feedback());
+  }
+  std::array<std::uint8_t, kMaxFrameBytes> buf{};
+
+  long allocations = 0;
+  std::uint64_t work = 0;
+  {
+    AllocationCounter counter;
+    for (int k = 0; k < 20'000; ++k) {
+      const double t = k * 1e-3;
+      const auto i = static_cast<std::size_t>(k % 64);
+      cmd_tx.publish(commands[i], t);
+      work += static_cast<std::uint64_t>(replica_in.update(t));
+      fb_tx.publish(feedbacks[i], t);
+      work += static_cast<std::uint64_t>(master_in.update(t));
+      const EncodeResult enc = encode(commands[i], buf);
+      Command back;
+      work += decode(std::span(buf.data(), enc.size), back).ok();
+      work += replica_in.stale(t);
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(work, 20'000u);
+  EXPECT_GT(down_wire.counters().dropped_overflow, 0u);  // the overflow path ran too
+  EXPECT_GT(cmd_rx.counters().rejected_malformed, 0u);   // and the rejection path
+}
+
+}  // namespace
+}  // namespace fictel::link
