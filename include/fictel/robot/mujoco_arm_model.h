@@ -1,0 +1,65 @@
+// ArmModel backed by MuJoCo: kinematics and rigid-body dynamics of one Panda evaluated on a private
+// mjModel/mjData pair (never the plant's), so a controller can query its model at any time.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fictel/robot/arm_model.h>
+#include <fictel/robot/mujoco_arm_joints.h>
+
+namespace fictel::robot {
+
+/// The model may hold more than the arm (a second arm, free objects): the arm's joints are found by
+/// name (`<prefix>joint1..7`) and every other coordinate stays at its qpos0 with zero velocity.
+/// Quantities are for the arm's seven DoF only: M is the 7×7 block of the full mass matrix
+/// (including the joints' armature), bias and gravity are the arm's rows of C(q,q̇)q̇ + g(q).
+///
+/// Not thread-safe: const queries write to a private scratch buffer.
+class MujocoArmModel final : public ArmModel {
+ public:
+  /// Loads the MJCF at `mjcf_path`. Throws std::runtime_error when the file does not load or the
+  /// arm's joints/motors are missing or malformed.
+  explicit MujocoArmModel(const std::string& mjcf_path, std::string_view joint_prefix = {});
+  /// Copies `model` (the caller keeps ownership of its own). Throws like the other constructor.
+  explicit MujocoArmModel(const mjModel& model, std::string_view joint_prefix = {});
+  MujocoArmModel(const MujocoArmModel&) = delete;
+  MujocoArmModel& operator=(const MujocoArmModel&) = delete;
+  ~MujocoArmModel() override = default;
+
+  void update(const JointVec& q, const JointVec& qd) override;
+
+  int siteId(std::string_view name) const override;
+  /// Identity pose for an unknown site id.
+  math::Pose sitePose(int site) const override;
+  /// Zero Jacobian for an unknown site id.
+  void siteJacobian(int site, Jacobian& jac) const override;
+
+  const JointMat& massMatrix() const override { return mass_; }
+  const JointVec& bias() const override { return bias_; }
+  const JointVec& gravity() const override { return gravity_; }
+  const JointLimits& limits() const override { return limits_; }
+
+  /// The private model (for inspection: masses, names, …).
+  const mjModel& model() const { return *model_; }
+  const MujocoArmJoints& joints() const { return joints_; }
+
+ private:
+  MujocoArmModel(MjModelPtr model, std::string_view joint_prefix);
+
+  MjModelPtr model_;
+  MjDataPtr data_;
+  MujocoArmJoints joints_;
+  JointLimits limits_;
+
+  JointMat mass_ = JointMat::Identity();
+  JointVec bias_ = JointVec::Zero();
+  JointVec gravity_ = JointVec::Zero();
+
+  std::vector<mjtNum> full_mass_;     // nv × nv, row-major
+  mutable std::vector<mjtNum> jacp_;  // 3 × nv, row-major
+  mutable std::vector<mjtNum> jacr_;  // 3 × nv, row-major
+};
+
+}  // namespace fictel::robot
