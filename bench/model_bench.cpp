@@ -1,0 +1,60 @@
+// The 1 kHz costs of the robot model (what a controller pays per cycle) and of the simulated plant.
+#include <cmath>
+
+#include <fictel/robot/mujoco_arm_model.h>
+#include <fictel/robot/panda_limits.h>
+#include <fictel/sim/arm_plant.h>
+
+#include "latency_stats.h"
+
+namespace fictel::bench {
+namespace {
+
+const char* kPandaModel = FICTEL_SOURCE_DIR "/models/panda.xml";
+
+void BM_ModelUpdate(benchmark::State& state) {
+  robot::MujocoArmModel model(kPandaModel);
+  const int flange = model.siteId("flange");
+  JointVec q = robot::panda::kHome;
+  const JointVec qd = JointVec::Constant(0.1);
+  Jacobian jac;
+  LatencyStats stats;
+  double t = 0.0;
+  for (auto _ : state) {
+    q[0] = 0.5 * std::sin(t);  // a new configuration every call
+    t += 1e-3;
+    stats.add(timeUs([&] {
+      model.update(q, qd);
+      model.siteJacobian(flange, jac);
+      benchmark::DoNotOptimize(model.massMatrix().data());
+      benchmark::DoNotOptimize(model.bias().data());
+    }));
+    benchmark::DoNotOptimize(jac.data());
+  }
+  stats.report(state);
+}
+BENCHMARK(BM_ModelUpdate)->Name("model_update");
+
+void BM_PlantStep(benchmark::State& state) {
+  sim::ArmPlant plant{sim::ArmPlantConfig{}};
+  JointVec tau = JointVec::Zero();
+  LatencyStats stats;
+  int k = 0;
+  const double q1_home = plant.state().q[0];
+  for (auto _ : state) {
+    // Joint 1 swings under a 2 Hz torque, held near home by a soft PD (rate-limit safe).
+    const robot::ArmState& s = plant.state();
+    tau[0] = std::sin(4.0 * M_PI * 1e-3 * k++) + 20.0 * (q1_home - s.q[0]) - 5.0 * s.qd[0];
+    bool ok = false;
+    stats.add(timeUs([&] { ok = plant.step(tau); }));
+    if (!ok) {
+      state.SkipWithError(plant.fault().message().data());
+      break;
+    }
+  }
+  stats.report(state);
+}
+BENCHMARK(BM_PlantStep)->Name("plant_step");
+
+}  // namespace
+}  // namespace fictel::bench

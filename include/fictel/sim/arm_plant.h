@@ -1,0 +1,148 @@
+// The simulated robot: MuJoCo stepped at the model's timestep (1 kHz) from commanded joint torques,
+// behaving like a Franka Panda in torque-control mode.
+//
+// Per step, for every arm, the joint torque is
+//   τ = τ_cmd + g(q) − τ_f(q̇)            (running)
+//   τ = K_b (q_hold − q) − B_b q̇          (after a fault: brakes)
+// τ_cmd drives the arm's <motor> actuators; the firmware's gravity compensation g(q) (computed from
+// the plant's own model, including whatever is mounted in the tool body) and the Gaz friction go
+// through qfrc_applied. Commands exclude gravity and friction, as on the real robot.
+//
+// Safety, as the real robot: a command is refused when any τ_i is NaN/Inf, |τ_i| > τ_max,i, or
+// |τ_i − τ_i,last|/Δt > τ̇_max (the last accepted command starts at 0). Reflexes trip when q leaves
+// [q_min, q_max] or |q̇| > q̇_max after a step. Any of these latches a PlantFault on that arm and
+// engages its brakes for the rest of the run: the motor torque drops to zero and a very stiff,
+// implicitly integrated joint damper plus a position spring hold the pose the arm had.
+//
+// Sensors (ArmState), sampled each step:
+// - q, q̇ at the end of the step (time = state().time);
+// - tau_measured: link-side joint torque τ over the step (motor incl. gravity compensation, minus
+//   friction; brake torque when braked), the rotor inertia reaction is not subtracted;
+// - tau_commanded: the last accepted command;
+// - wrench_flange: the wrench the environment applies to the tool, [f; m] in the world frame, the
+//   moment taken about the ft_sensor site point, sampled at the start of the step. MuJoCo's
+//   force/torque sensors at `ft_sensor` give the force F_s and moment M_s that link 7 applies to
+//   the tool subtree (in the site frame); the tool's own weight is removed:
+//     f = −R F_s − m_tool g⃗,  m = −R M_s − (c_tool − p_site) × m_tool g⃗.
+//   The tool's inertial forces are not removed (a real F/T sensor sees them too).
+//
+// Ownership: the plant owns its mjModel copy and mjData. It writes ctrl of the arms' motors, the
+// arms' rows of qfrc_applied and all of xfrc_applied every step; environments add their own
+// forces through setExternalWrench() or on their own coordinates.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fictel/robot/arm_state.h>
+#include <fictel/robot/mujoco_arm_joints.h>
+#include <fictel/robot/panda_limits.h>
+#include <fictel/sim/joint_friction.h>
+#include <fictel/sim/plant_fault.h>
+
+namespace fictel::sim {
+
+/// One arm of the plant, found in the model by its joint-name prefix.
+struct ArmSetup {
+  std::string prefix;                        ///< "" for panda.xml, "left_" / "right_" in scenes
+  JointVec initial_q = robot::panda::kHome;  ///< [rad]
+  JointVec initial_qd = JointVec::Zero();    ///< [rad/s]
+};
+
+struct ArmPlantConfig {
+  std::string model_path = FICTEL_SOURCE_DIR "/models/panda.xml";
+  std::vector<ArmSetup> arms{ArmSetup{}};
+  bool gravity_compensation = true;  ///< the firmware adds g(q): commands exclude gravity
+  bool friction = true;              ///< apply the Gaz sigmoid joint friction
+  SigmoidFriction friction_model = SigmoidFriction::pandaGaz();
+  /// Safety limits; empty = the model's (jnt_range, motor ctrlrange) with the datasheet rates.
+  std::optional<robot::JointLimits> limits;
+};
+
+/// Split of the joint torque applied in the last step, for logging and tests [Nm].
+struct AppliedTorques {
+  JointVec motor = JointVec::Zero();                 ///< accepted command (0 when braked)
+  JointVec gravity_compensation = JointVec::Zero();  ///< + g(q) (0 when off or braked)
+  JointVec friction = JointVec::Zero();              ///< τ_f(q̇), applied as −τ_f
+  JointVec brake = JointVec::Zero();                 ///< brake torque (0 unless faulted)
+};
+
+class ArmPlant {
+ public:
+  /// Loads the model and places every arm at its initial state. Throws std::runtime_error naming
+  /// the bad field (model file, prefix, initial_q outside the limits, timestep, …).
+  explicit ArmPlant(const ArmPlantConfig& config);
+  /// Same, on a copy of an already compiled model (config.model_path is ignored).
+  ArmPlant(const mjModel& model, const ArmPlantConfig& config);
+  ArmPlant(const ArmPlant&) = delete;
+  ArmPlant& operator=(const ArmPlant&) = delete;
+
+  /// One step with one torque command per arm. Returns false when any arm is faulted after it
+  /// (refused command, reflex, or an earlier fault). No allocation, no throw.
+  bool step(std::span<const JointVec> tau_cmd);
+  /// Single-arm convenience: step({tau_cmd}).
+  bool step(const JointVec& tau_cmd) { return step(std::span<const JointVec>(&tau_cmd, 1)); }
+
+  int numArms() const { return static_cast<int>(arms_.size()); }
+  const robot::ArmState& state(int arm = 0) const { return arms_[arm].state; }
+  const PlantFault& fault(int arm = 0) const { return arms_[arm].fault; }
+  bool faulted(int arm = 0) const { return arms_[arm].fault.active(); }
+  const AppliedTorques& appliedTorques(int arm = 0) const { return arms_[arm].torques; }
+  const robot::JointLimits& limits() const { return limits_; }
+  const robot::MujocoArmJoints& joints(int arm = 0) const { return arms_[arm].joints; }
+
+  /// Id of a named site, −1 if none.
+  int siteId(std::string_view name) const;
+  /// Pushes with `wrench_world` = [force; moment] (world frame), the force acting through the
+  /// site's current position, from the next step on until changed. Returns false for a bad site.
+  bool setExternalWrench(int site, const Vec6& wrench_world);
+  void clearExternalWrenches();
+
+  double time() const { return data_->time; }
+  double timestep() const { return model_->opt.timestep; }
+  /// The world, for environments (contacts, objects, rendering). Edits take effect at next step.
+  const mjModel& model() const { return *model_; }
+  mjModel& model() { return *model_; }
+  const mjData& data() const { return *data_; }
+  mjData& data() { return *data_; }
+
+  /// Brake parameters: the damper is integrated implicitly by MuJoCo's Euler integrator (stable
+  /// for any value); spring/damper ratio 200 s⁻¹ settles the position in ~20 steps of 1 ms.
+  static constexpr double kBrakeDamping = 1e5;    ///< [Nm·s/rad]
+  static constexpr double kBrakeStiffness = 2e7;  ///< [Nm/rad], 70 Nm of load → 3.5e-6 rad
+
+ private:
+  struct Arm {
+    std::string prefix;
+    robot::MujocoArmJoints joints;
+    robot::ArmState state;
+    AppliedTorques torques;
+    PlantFault fault;
+    JointVec q_hold = JointVec::Zero();
+    int ft_site = -1, ft_force_adr = -1, ft_torque_adr = -1, tool_body = -1;
+  };
+
+  ArmPlant(robot::MjModelPtr model, const ArmPlantConfig& config);
+  void validateCommand(Arm& arm, const JointVec& tau);
+  void latchFault(Arm& arm, FaultKind kind, int joint, double value, double limit);
+  void checkReflexes(Arm& arm);
+  void computeGravity();
+  void applyExternalWrenches();
+  void readSensors(Arm& arm);
+  JointVec armPositions(const Arm& arm) const;
+  JointVec armVelocities(const Arm& arm) const;
+
+  robot::MjModelPtr model_;
+  robot::MjDataPtr data_;
+  robot::MjDataPtr gravity_data_;  // scratch for g(q): same qpos, zero velocity
+  ArmPlantConfig config_;
+  robot::JointLimits limits_;
+  std::vector<Arm> arms_;
+  std::vector<Vec6> pushes_;     // per site, world [f; m]
+  std::vector<int> push_sites_;  // sites with a push (capacity nsite, reserved)
+};
+
+}  // namespace fictel::sim

@@ -1,0 +1,2 @@
+fictel_add_module(sim SOURCES arm_plant.cpp joint_friction.cpp
+                  DEPS fictel_robot mujoco::mujoco Eigen3::Eigen)

@@ -1,0 +1,97 @@
+// Shared helpers for the plant tests: a rate-limited joint PD that holds a pose, a bimanual scene
+// generated from panda.xml, and energy bookkeeping.
+#pragma once
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fictel/robot/mujoco_arm_model.h>
+#include <fictel/robot/panda_limits.h>
+#include <fictel/sim/arm_plant.h>
+
+namespace fictel::testing {
+
+inline const char* pandaModelPath() {
+  return FICTEL_SOURCE_DIR "/models/panda.xml";
+}
+
+/// Joint PD towards q_ref, its output moved at most `max_step` [Nm] per call (stays under the
+/// 1000 Nm/s rate limit) and clipped to the torque limits.
+class HoldController {
+ public:
+  explicit HoldController(const JointVec& q_ref, double max_step = 0.9)
+      : q_ref_(q_ref), max_step_(max_step) {
+    kp_ << 600, 600, 600, 600, 250, 150, 50;
+    kd_ << 50, 50, 50, 50, 10, 10, 5;
+  }
+  JointVec operator()(const robot::ArmState& s) {
+    const JointVec target = kp_.cwiseProduct(q_ref_ - s.q) - kd_.cwiseProduct(s.qd);
+    JointVec next = last_ + (target - last_).cwiseMax(-max_step_).cwiseMin(max_step_);
+    next = next.cwiseMax(-0.99 * robot::panda::kTauMax).cwiseMin(0.99 * robot::panda::kTauMax);
+    last_ = next;
+    return next;
+  }
+
+ private:
+  JointVec q_ref_, kp_, kd_, last_ = JointVec::Zero();
+  double max_step_;
+};
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void replaceAll(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+}
+
+// Text between `open` (inclusive) and `close` (exclusive, searched from the end when `last`).
+inline std::string between(const std::string& s, const std::string& open, const std::string& close,
+                           bool last = false) {
+  const std::size_t a = s.find(open);
+  const std::size_t b = last ? s.rfind(close) : s.find(close, a);
+  return s.substr(a, b - a);
+}
+
+/// Two Pandas ("left_" at y = +0.4 m, "right_" at y = −0.4 m) in one world, built from panda.xml:
+/// the arm body, its motors and its sensors are copied with every name prefixed.
+inline std::string writeBimanualScene() {
+  const std::string xml = readFile(pandaModelPath());
+  const std::string arm = between(xml, "<body name=\"link0\"", "</worldbody>", true);
+  const std::string motors = between(xml, "<motor name=", "</actuator>");
+  const std::string sensors = between(xml, "<force name=", "</sensor>");
+  auto prefixed = [](std::string block, const std::string& p) {
+    replaceAll(block, "name=\"", "name=\"" + p);
+    replaceAll(block, "joint=\"", "joint=\"" + p);
+    replaceAll(block, "site=\"", "site=\"" + p);
+    return block;
+  };
+  std::string left = prefixed(arm, "left_"), right = prefixed(arm, "right_");
+  replaceAll(left, "<body name=\"left_link0\"", "<body name=\"left_link0\" pos=\"0 0.4 0\"");
+  replaceAll(right, "<body name=\"right_link0\"", "<body name=\"right_link0\" pos=\"0 -0.4 0\"");
+  std::string scene = xml;
+  scene.replace(scene.find(arm), arm.size(), left + "\n" + right);
+  scene.replace(scene.find(motors), motors.size(),
+                prefixed(motors, "left_") + prefixed(motors, "right_"));
+  scene.replace(scene.find(sensors), sensors.size(),
+                prefixed(sensors, "left_") + prefixed(sensors, "right_"));
+  const std::string path = ::testing::TempDir() + "/fictel_bimanual_scene.xml";
+  std::ofstream(path) << scene;
+  return path;
+}
+
+/// ½ q̇ᵀ M(q) q̇ of one arm [J].
+inline double kineticEnergy(robot::MujocoArmModel& model, const robot::ArmState& s) {
+  model.update(s.q, s.qd);
+  return 0.5 * s.qd.dot(model.massMatrix() * s.qd);
+}
+
+}  // namespace fictel::testing
