@@ -1,6 +1,6 @@
 <!--
   Franka Emika Panda, fictel's own model (Apache-2.0), written from published figures
-  (docs/REFERENCE.md §5 in the design notes):
+  (design notes, REFERENCE.md §5):
   - kinematics: the manufacturer's modified (Craig) DH table. Every link body frame IS the
     modified-DH frame i: T_{i-1,i} = Rot_x(alpha_i) Trans_x(a_i) Rot_z(q_i) Trans_z(d_i).
     Rot_z and Trans_z commute, so each body sits at pos = Rot_x(alpha_i) (a_i, 0, d_i) =
@@ -121,6 +121,8 @@
 
                     <!-- Everything mounted after the flange. Swap this body to change tool. -->
                     <body name="tool" pos="0 0 0.107" axisangle="0 0 1 -0.7853981633974483">
+                      <!-- Mass and COM: franka_ros. The principal inertia is franka_ros's diagonal
+                           hand inertia (not in REFERENCE.md; small next to the armature). -->
                       <inertial pos="0 0 0.03" mass="0.73" diaginertia="0.001 0.0025 0.0017"/>
                       <!-- F/T sensor frame: at the flange, aligned with the flange frame (undoes
                            the tool's -pi/4) so raw readings do not depend on the tool mount. -->

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/robot/panda_limits.h>
 #include <fictel/sim/arm_plant.h>
