@@ -40,11 +40,14 @@ void BM_PlantStep(benchmark::State& state) {
   JointVec tau = JointVec::Zero();
   LatencyStats stats;
   int k = 0;
-  const double q1_home = plant.state().q[0];
+  const JointVec q_home = plant.state().q;
+  const JointVec kp = (JointVec() << 20, 20, 20, 20, 5, 5, 5).finished();
+  const JointVec kd = (JointVec() << 5, 5, 5, 5, 0.5, 0.5, 0.5).finished();
   for (auto _ : state) {
-    // Joint 1 swings under a 2 Hz torque, held near home by a soft PD (rate-limit safe).
+    // Joint 1 swings under a 2 Hz torque; a soft PD keeps every joint near home for long runs.
     const robot::ArmState& s = plant.state();
-    tau[0] = std::sin(4.0 * M_PI * 1e-3 * k++) + 20.0 * (q1_home - s.q[0]) - 5.0 * s.qd[0];
+    tau = kp.cwiseProduct(q_home - s.q) - kd.cwiseProduct(s.qd);
+    tau[0] += std::sin(4.0 * M_PI * 1e-3 * k++);
     bool ok = false;
     stats.add(timeUs([&] { ok = plant.step(tau); }));
     if (!ok) {
