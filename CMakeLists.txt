@@ -17,6 +17,18 @@ include(cmake/FictelModule.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
+# Debian bookworm's mujocoTargets.cmake lists /usr/include/libqhull_r/ (a libqhull-dev path that
+# MuJoCo's public headers never include), and CMake refuses imported targets whose include
+# directories are missing: keep only the directories that exist.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(_mujoco_existing_includes "")
+foreach(dir IN LISTS _mujoco_includes)
+  if(EXISTS "${dir}")
+    list(APPEND _mujoco_existing_includes "${dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
+                                                "${_mujoco_existing_includes}")
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)

@@ -1,0 +1,1 @@
+fictel_add_test(test_ic_closed_loop SOURCES ic_closed_loop_test.cpp LABELS integration TIMEOUT 600)
