@@ -8,6 +8,11 @@ add_library(fictel_warnings INTERFACE)
 target_compile_options(fictel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wnon-virtual-dtor -Wcast-align -Wunused -Woverloaded-virtual
                        -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough)
+# GCC 12 reports false -Wrestrict positives inside libstdc++ for `"literal" + std::string` at -O3
+# (GCC bug 105329); the warning is unusable until GCC 13.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(fictel_warnings INTERFACE -Wno-restrict)
+endif()
 if(FICTEL_WERROR)
   target_compile_options(fictel_warnings INTERFACE -Werror)
 endif()

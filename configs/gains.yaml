@@ -9,14 +9,14 @@ interaction:
       stiffness: 500.0      # K0 [N/m]
       linear_limit: 0.02    # x̃0 [m]: linear region
       saturation: 0.06      # x̃b [m]: force saturates from here on
-      max_force: 30.0       # Fmax [N]
+      max_force: 50.0       # Fmax [N]: above the 30-40 N the scenarios meet
     angular:
-      stiffness: 10.0       # K0 [Nm/rad]
-      linear_limit: 0.2     # θ0 [rad]
-      saturation: 0.6       # θb [rad]
-      max_force: 3.0        # τmax [Nm]
-    linear_damping: 25.0    # [Ns/m]
-    angular_damping: 1.0    # [Nms/rad]
+      stiffness: 30.0       # K0 [Nm/rad]
+      linear_limit: 0.1     # θ0 [rad]
+      saturation: 0.4       # θb [rad]
+      max_force: 6.0        # τmax [Nm]: half the wrist motors' 12 Nm
+    linear_damping: 40.0    # [Ns/m]
+    angular_damping: 1.5    # [Nms/rad]
   load_compensation:        # feed-forward gravity of the declared payload/tool
     enabled: true
     include_arm: false      # the Panda firmware already compensates the arm's own weight
@@ -28,6 +28,9 @@ interaction:
     damping: [2.0, 2.0, 2.0, 2.0, 0.5, 0.5, 0.2]         # [Nms/rad]
   dynamics_compensation:    # Coriolis/centrifugal feed-forward C(q, q̇)q̇
     enabled: true
+  speed_guard:              # always on: joint damping that grows as |q̇| nears q̇_max (passive)
+    onset_ratio: 0.4        # |q̇|/q̇_max where it starts
+    full_ratio: 0.85        # |q̇|/q̇_max where it reaches the joint's torque limit
   torque:
     max: [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0]  # [Nm] datasheet limits
     rate_max: 950.0         # [Nm/s]: 5 % under the robot's 1000 Nm/s reflex

@@ -1,5 +1,7 @@
 #include <fictel/config/gains.h>
 
+#include <fictel/robot/panda_limits.h>
+
 namespace fictel::config {
 namespace {
 
@@ -50,6 +52,10 @@ InteractionConfig readInteraction(const Config& c, double dt) {
   p.shaper.tau_max = c.joints(s + ".torque.max");
   p.shaper.tau_rate_max = c.positive(s + ".torque.rate_max");
   p.shaper.dt = dt;
+  p.speed_guard.onset_ratio = c.inRange(s + ".speed_guard.onset_ratio", 0.0, 1.0);
+  p.speed_guard.full_ratio = c.inRange(s + ".speed_guard.full_ratio", 0.0, 1.0);
+  p.speed_guard.tau_max = p.shaper.tau_max;
+  p.speed_guard.qd_max = robot::panda::kQdMax;
 
   for (int i = 0; i < kArmDof; ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";

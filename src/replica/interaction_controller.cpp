@@ -10,6 +10,7 @@ std::string InteractionParams::validate(const std::string& prefix) const {
   if (auto e = load.validate(prefix + ".load_compensation"); !e.empty()) return e;
   if (auto e = posture.validate(prefix + ".postural"); !e.empty()) return e;
   if (auto e = shaper.validate(prefix + ".torque"); !e.empty()) return e;
+  if (auto e = speed_guard.validate(prefix + ".speed_guard"); !e.empty()) return e;
   if (!std::isfinite(switch_ramp_s) || switch_ramp_s < 0.0) {
     return prefix + ".switch_ramp_s must be finite and >= 0";
   }
@@ -98,7 +99,10 @@ void InteractionController::update(const robot::ArmState& state, const robot::Ar
           : JointVec::Zero();
   out.tau_dynamics = out.w_dynamics * (model.bias() - model.gravity());
 
-  const JointVec tau_desired = out.tau_nlpd + out.tau_load + out.tau_posture + out.tau_dynamics;
+  out.tau_guard = jointSpeedGuardTorque(params_.speed_guard, state.qd);
+
+  const JointVec tau_desired =
+      out.tau_nlpd + out.tau_load + out.tau_posture + out.tau_dynamics + out.tau_guard;
   out.tau = shaper_.update(tau_desired, out.shaper);
 }
 

@@ -27,7 +27,7 @@ JointVec posturalTorque(const PosturalParams& params, const JointVec& q, const J
   const Eigen::LLT<JointMat> mllt(mass);
   const Eigen::Matrix<double, kArmDof, 6> minv_jt = mllt.solve(jac.transpose());
   Mat6 lambda_inv = jac * minv_jt;
-  lambda_inv.diagonal().array() += params.singular_damping;
+  lambda_inv.diagonal().array() += params.singular_damping * lambda_inv.trace() / 6.0;
   const Eigen::LDLT<Mat6> lldt(lambda_inv);
   // J̄ᵀ τ0 = (J M⁻¹ Jᵀ)⁻¹ J M⁻¹ τ0
   const Vec6 task_part = lldt.solve(minv_jt.transpose() * tau0);

@@ -26,8 +26,11 @@ void TorqueShaper::configure(const TorqueShaperParams& params) {
 }
 
 void TorqueShaper::reset(const JointVec& tau_start) {
-  tau_ = tau_start.allFinite() ? tau_start.cwiseMax(-params_.tau_max).cwiseMin(params_.tau_max)
-                               : JointVec::Zero();
+  if (tau_start.allFinite()) {
+    tau_ = tau_start.cwiseMax(-params_.tau_max).cwiseMin(params_.tau_max);
+  } else {
+    tau_.setZero();
+  }
 }
 
 const JointVec& TorqueShaper::update(const JointVec& tau_desired, TorqueShaperStatus& status) {

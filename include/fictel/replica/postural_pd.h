@@ -11,7 +11,9 @@ namespace fictel::replica {
 struct PosturalParams {
   JointVec stiffness = JointVec::Constant(10.0);  ///< [Nm/rad]
   JointVec damping = JointVec::Constant(1.0);     ///< [Nms/rad]
-  double singular_damping = 1e-3;  ///< regularises (J M⁻¹ Jᵀ)⁻¹ near singularities
+  /// Regularises (J M⁻¹ Jᵀ)⁻¹ near singularities, relative to its mean diagonal. Kept tiny: the
+  /// regularisation lets a fraction λ/σ_min of the postural torque leak into the task space.
+  double singular_damping = 1e-6;
   std::string validate(const std::string& prefix) const;
 };
 

@@ -1,0 +1,38 @@
+#include <fictel/replica/joint_speed_guard.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fictel::replica {
+
+std::string JointSpeedGuardParams::validate(const std::string& prefix) const {
+  if (!(std::isfinite(onset_ratio) && onset_ratio > 0.0 && onset_ratio < full_ratio)) {
+    return prefix + ".onset_ratio must be in (0, full_ratio)";
+  }
+  if (!(std::isfinite(full_ratio) && full_ratio <= 1.0)) {
+    return prefix + ".full_ratio must be in (onset_ratio, 1]";
+  }
+  for (int i = 0; i < kArmDof; ++i) {
+    if (!(std::isfinite(qd_max[i]) && qd_max[i] > 0.0)) {
+      return prefix + ".qd_max[" + std::to_string(i) + "] must be finite and > 0";
+    }
+    if (!(std::isfinite(tau_max[i]) && tau_max[i] >= 0.0)) {
+      return prefix + ".tau_max[" + std::to_string(i) + "] must be finite and >= 0";
+    }
+  }
+  return {};
+}
+
+JointVec jointSpeedGuardTorque(const JointSpeedGuardParams& params, const JointVec& qd) {
+  JointVec tau = JointVec::Zero();
+  const double span = params.full_ratio - params.onset_ratio;
+  for (int i = 0; i < kArmDof; ++i) {
+    const double ratio = std::abs(qd[i]) / params.qd_max[i];
+    if (ratio <= params.onset_ratio) continue;
+    const double s = std::min(1.0, (ratio - params.onset_ratio) / span);
+    tau[i] = -std::copysign(params.tau_max[i] * s * s, qd[i]);
+  }
+  return tau;
+}
+
+}  // namespace fictel::replica
