@@ -1,0 +1,107 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <fictel/replica/fic_profile.h>
+
+namespace fictel::replica {
+namespace {
+
+// The exponential covers 20 length constants between x̃0 and x̃b (published choice).
+constexpr double kDecayLengths = 20.0;
+// c = 1 − exp(−20): renormalises the exponential so that F(x̃b) = Fmax exactly.
+const double kRenorm = -std::expm1(-kDecayLengths);
+
+std::string fieldMessage(std::string_view prefix, const char* field, double value,
+                         const char* requirement) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%.*s.%s (%g) %s", static_cast<int>(prefix.size()), prefix.data(),
+                field, value, requirement);
+  return buf;
+}
+
+}  // namespace
+
+std::string FicProfile::validate(std::string_view prefix) const {
+  const struct {
+    const char* name;
+    double value;
+  } fields[] = {{"k0", k0},
+                {"linear_limit", linear_limit},
+                {"saturation", saturation},
+                {"max_force", max_force}};
+  for (const auto& f : fields) {
+    if (!std::isfinite(f.value)) return fieldMessage(prefix, f.name, f.value, "must be finite");
+  }
+  if (!(k0 > 0.0)) return fieldMessage(prefix, "k0", k0, "must be positive");
+  if (!(linear_limit > 0.0)) {
+    return fieldMessage(prefix, "linear_limit", linear_limit, "must be positive");
+  }
+  if (!(saturation > linear_limit)) {
+    char req[160];
+    std::snprintf(req, sizeof req, "must be greater than %.*s.linear_limit (%g)",
+                  static_cast<int>(prefix.size()), prefix.data(), linear_limit);
+    return fieldMessage(prefix, "saturation", saturation, req);
+  }
+  const double linear_end_force = k0 * linear_limit;
+  if (!(max_force > linear_end_force) || !std::isfinite(linear_end_force)) {
+    char req[200];
+    std::snprintf(req, sizeof req,
+                  "must be greater than %.*s.k0 * %.*s.linear_limit (%g), the force at the end of "
+                  "the linear range",
+                  static_cast<int>(prefix.size()), prefix.data(), static_cast<int>(prefix.size()),
+                  prefix.data(), linear_end_force);
+    return fieldMessage(prefix, "max_force", max_force, req);
+  }
+  return {};
+}
+
+double FicProfile::force(double e) const {
+  const double a = std::abs(e);
+  double f;
+  if (a < linear_limit) {
+    f = k0 * a;
+  } else if (a < saturation) {
+    const double b = (saturation - linear_limit) / kDecayLengths;
+    const double delta_f = max_force - k0 * linear_limit;
+    // −expm1(−u) = 1 − exp(−u) without cancellation near x̃0; min() guards the last ulp at x̃b.
+    f = std::min(max_force,
+                 k0 * linear_limit - delta_f * std::expm1(-(a - linear_limit) / b) / kRenorm);
+  } else {
+    f = max_force;
+  }
+  return std::copysign(f, e);
+}
+
+double FicProfile::storedEnergy(double e_abs) const {
+  const double a = std::abs(e_abs);
+  const double f0 = k0 * linear_limit;
+  const double u0 = 0.5 * f0 * linear_limit;
+  if (a <= linear_limit) return 0.5 * k0 * a * a;
+  const double b = (saturation - linear_limit) / kDecayLengths;
+  const double delta_f = max_force - f0;
+  // ∫0^s (1 − exp(−t/b)) dt = b·(u + expm1(−u)), u = s/b.
+  auto exponential_part = [&](double s) {
+    const double u = s / b;
+    return delta_f / kRenorm * b * (u + std::expm1(-u));
+  };
+  if (a < saturation) {
+    const double s = a - linear_limit;
+    return u0 + f0 * s + exponential_part(s);
+  }
+  const double s_b = saturation - linear_limit;
+  return u0 + f0 * s_b + exponential_part(s_b) + max_force * (a - saturation);
+}
+
+double FicProfile::stiffness(double e) const {
+  const double a = std::abs(e);
+  if (a < linear_limit) return k0;
+  return force(a) / a;
+}
+
+double FicProfile::maxSlope() const {
+  const double b = (saturation - linear_limit) / kDecayLengths;
+  return std::max(k0, (max_force - k0 * linear_limit) / (b * kRenorm));
+}
+
+}  // namespace fictel::replica
