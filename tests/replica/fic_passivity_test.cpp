@@ -158,6 +158,7 @@ void checkPassivity(ConvergenceForm form, const char* label) {
   const int runs = 1000;
   const double t_end = 5.0;
   double worst_absorbed = 0.0, worst_margin = 0.0, worst_vs_tol = 0.0;
+  double worst_by_profile[4] = {};  // min over runs of min(E, E − V)/Vmax, per profile family
   for (int run = 0; run < runs; ++run) {
     FicProfile p;
     switch (run % 4) {
@@ -184,6 +185,8 @@ void checkPassivity(ConvergenceForm form, const char* label) {
     if (r.max_stored > 1e-9) {
       worst_absorbed = std::min(worst_absorbed, r.min_absorbed / r.max_stored);
       worst_margin = std::min(worst_margin, r.min_margin / r.max_stored);
+      double& w = worst_by_profile[run % 4];
+      w = std::min(w, std::min(r.min_absorbed, r.min_margin) / r.max_stored);
     }
     worst_vs_tol = std::max(worst_vs_tol, -std::min(r.min_absorbed, r.min_margin) / tol);
   }
@@ -191,6 +194,10 @@ void checkPassivity(ConvergenceForm form, const char* label) {
       "[ measure ] %s, %d runs of %.0f s: min E/Vmax = %.3g, min (E - V)/Vmax = %.3g, "
       "worst dip = %.2f tol\n",
       label, runs, t_end, worst_absorbed, worst_margin, worst_vs_tol);
+  std::printf(
+      "[ measure ] %s, min(E, E - V)/Vmax by profile: replica %.3g, KUKA-like %.3g, slow %.3g, "
+      "random %.3g\n",
+      label, worst_by_profile[0], worst_by_profile[1], worst_by_profile[2], worst_by_profile[3]);
 }
 
 TEST(FicPassivity, EnergyFormNeverReturnsMoreThanItAbsorbed) {

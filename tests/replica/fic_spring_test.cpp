@@ -355,6 +355,76 @@ TEST(FicSpring3, HoldCompensationRemovesTheTangentialDrift) {
       drift_held, drift_held / p.storedEnergy(radius), drift_comp);
 }
 
+TEST(FicSpring3, PhaseFollowsTheRadialRateWithHysteresis) {
+  FicSpring3 s = makeSpring(test::replicaLinear(), ConvergenceForm::kEnergy);
+  const Vec3 e(0.03, 0.01, 0.0);
+  const Vec3 radial = e.normalized(), tangential = Vec3(-0.01, 0.03, 0.0).normalized();
+  s.update(e, Vec3::Zero());
+  EXPECT_FALSE(s.converging());                      // at rest: divergence
+  s.update(e, 0.9e-3 * -radial + 0.5 * tangential);  // inside the deadband, fast tangentially
+  EXPECT_FALSE(s.converging());
+  s.update(e, 1.1e-3 * -radial);  // shrinking faster than ε
+  EXPECT_TRUE(s.converging());
+  EXPECT_EQ(s.maxError(), e.norm());
+  s.update(e, 0.6e-3 * -radial);  // slower than ε but faster than ε/2: stays
+  EXPECT_TRUE(s.converging());
+  s.update(e, 0.4e-3 * -radial);  // slower than ε/2: divergence again
+  EXPECT_FALSE(s.converging());
+  EXPECT_EQ(s.deficit(), 0.0);  // the published case: nothing was over-returned
+}
+
+TEST(FicSpring3, AStorageDeficitRunsOutWithoutGoingNegative) {
+  // Cycle in the slow saturating profile's pump band until a re-seed leaves a deficit, then let
+  // the error creep inward inside the deadband (the divergence law stays on): the spring must not
+  // return more than it holds, and ends with zero force once the storage is spent.
+  const FicProfile p = test::slowSaturating();
+  FicSpring3 s = makeSpring(p, ConvergenceForm::kEnergy);
+  const Vec3 dir = Vec3(1.0, 0.5, -0.5).normalized();
+  double r = 0.0, absorbed = 0.0;
+  Vec3 e = Vec3::Zero();
+  auto step = [&](double r_dot) {
+    const Vec3 h = s.update(e, r_dot * dir);
+    r = std::max(0.0, r + r_dot * kDt);
+    absorbed += h.dot(r * dir - e);
+    e = r * dir;
+    return h;
+  };
+  for (int k = 0; k < 200; ++k) step(0.25);  // out to 0.05 m
+  bool deficit_seen = false;
+  for (int cycle = 0; cycle < 40 && !deficit_seen; ++cycle) {
+    for (int k = 0; k < 50; ++k) step(-0.15);  // in by 7.5 mm
+    for (int k = 0; k < 2 && !deficit_seen; ++k) {
+      step(0.15);
+      deficit_seen = s.deficit() > 0.0;
+    }
+    for (int k = 0; k < 48 && !deficit_seen; ++k) step(0.15);
+  }
+  ASSERT_TRUE(deficit_seen);
+  // E and V compared at the same sample: E before the first creeping step's work, V after its
+  // update.
+  const double absorbed_at_start = absorbed;
+  step(-0.8e-3);  // creeping inward at 0.8 mm/s < ε: the divergence law stays on
+  const double held = s.storedEnergy();
+  double min_stored = held, force_after = 0.0;
+  bool spent = false;
+  for (int k = 0; k < 200000 && r > 0.0; ++k) {
+    const double absorbed_k = absorbed;
+    const Vec3 h = step(-0.8e-3);
+    min_stored = std::min(min_stored, s.storedEnergy());
+    EXPECT_GE(absorbed_k - absorbed_at_start, -held + s.storedEnergy() - 1e-9);
+    EXPECT_GE(absorbed - absorbed_at_start, -held - 1e-9);  // never more than it held
+    spent = spent || s.converging();  // entered convergence with what was left
+    if (spent) force_after = std::max(force_after, h.norm());
+  }
+  EXPECT_GE(min_stored, -1e-9 * held);
+  EXPECT_TRUE(spent);
+  EXPECT_LT(force_after, 1e-4 * p.max_force);  // the profile force stops when the storage does
+  std::printf(
+      "[ measure ] deficit run-out: held %.4g J, returned %.4g J, min storage %.3g J, force "
+      "after %.3g N\n",
+      held, absorbed_at_start - absorbed, min_stored, force_after);
+}
+
 TEST(FicSpring3, OnlineProfileChangeNeverRaisesTheStoredEnergy) {
   std::mt19937 rng(25);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

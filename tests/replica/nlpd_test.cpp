@@ -1,5 +1,7 @@
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -7,6 +9,7 @@
 #include <fictel/math/se3.h>
 #include <fictel/replica/nlpd.h>
 
+#include "fic_alloc_counter.h"
 #include "fic_test_support.h"
 
 namespace fictel::replica {
@@ -24,6 +27,8 @@ NlpdParams replicaParams() {
   p.damping_angular = 1.25;
   return p;
 }
+
+double benchmark_sink_ = 0.0;  // keeps the update loops from being optimised away
 
 Nlpd makeNlpd(const NlpdParams& p) {
   Nlpd n;
@@ -52,6 +57,28 @@ TEST(Nlpd, ConfigureNamesTheBadFieldAndKeepsTheOldSetup) {
   EXPECT_EQ(n.params().damping_linear, 2.5);
   EXPECT_EQ(n.linear().profile().k0, 100.0);
   EXPECT_EQ(n.angular().profile().saturation, 0.785);
+}
+
+TEST(Nlpd, UpdateDoesNotAllocate) {
+  NlpdParams p = replicaParams();
+  Nlpd n = makeNlpd(p);
+  p.linear.k0 = 150.0;
+  ASSERT_EQ(n.configure(p), "");  // an online change, applied inside the next update
+  Vec6 e, rate, twist;
+  const long before = test::allocationCount();
+  for (int k = 0; k < 5000; ++k) {
+    const double t = k * kDt;
+    e << 0.08 * std::cos(3 * t), 0.01, 0.0, 0.9 * std::sin(2 * t), 0.0, 0.1;
+    rate << -0.24 * std::sin(3 * t), 0.0, 0.0, 1.8 * std::cos(2 * t), 0.0, 0.0;
+    twist = -rate;
+    if (k == 100) e(0) = std::numeric_limits<double>::quiet_NaN();  // the fault path too
+    benchmark_sink_ += n.update(e, rate, twist).sum();
+  }
+  EXPECT_EQ(test::allocationCount() - before, 0);
+  EXPECT_EQ(n.faultCount(), 1u);
+  const std::string probe(64, 'x');  // the counter itself works
+  EXPECT_GT(test::allocationCount() - before, 0);
+  benchmark_sink_ += static_cast<double>(probe.size());
 }
 
 TEST(Nlpd, NonFiniteInputGivesZeroAndCountsAFault) {

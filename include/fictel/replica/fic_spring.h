@@ -6,7 +6,9 @@
 //   energy form (default): K_c = S/(x̃_M/2)²             → returns S/2 down to x̃_M/2, absorbs it
 //                                                         back by the target;
 //   paper form:            K_c = 2·F(x̃_M)/x̃_M  (i.e. h = F(x̃_M)/x̃_M·(2|x̃| − x̃_M)), capped at
-//                          2·S/(x̃_M/2)² so it never returns more than S.
+//                          2·S/(x̃_M/2)² so it never returns more than S. Uncapped it returns
+//                          F(x̃_M)·x̃_M/4 by the midpoint, which exceeds U(x̃_M) just past a
+//                          steep exponential (replica gains, x̃_M = 52 mm: 1.46·U).
 // S is the energy the spring holds when convergence starts; for a divergence that began at rest at
 // the target S = U(x̃_M) = ∫0^x̃_M F, and the laws above are exactly the published ones.
 //
@@ -28,7 +30,9 @@
 //   the divergence force stays the profile F, but the next convergence starts from S = U − d ≤ B.
 //   When B ≥ U(r) (the usual case) d = 0 and the excess B − U(r) is dissipated: the published law.
 // - a divergence with d > 0 whose storage would run out while |x̃| shrinks slowly (inside the
-//   deadband) enters convergence with whatever is left; with nothing left the force is zero.
+//   deadband) enters convergence with whatever is left; with nothing left the force is zero until
+//   the error grows again (a passive spring with no energy cannot pull). The capped paper form
+//   reaches this after a reversal right at x̃_M/2; the energy form keeps ≥ S/2 at any reversal.
 // - the Fmax clamp of the energy form is symmetric about x̃_M/2, so it lowers the energy returned
 //   before the midpoint and re-absorbed after it alike; P includes it exactly.
 // - configure() on a running spring (profile changed online) takes effect at the next update, which
@@ -70,6 +74,8 @@ struct FicSpringOptions {
   /// ε [m/s] or [rad/s]: convergence starts when d|x̃|/dt < −ε and ends when d|x̃|/dt ≥ −ε/2.
   /// It keeps a robot at rest (velocity noise ~1e-3) in divergence, i.e. holding with the stiff
   /// profile, and the hysteresis stops the phase from chattering. It does not affect passivity.
+  /// Cost: an oscillation whose radial speed stays below ε meets only the (conservative)
+  /// divergence law — amplitude ≤ ε/ω — and is left to the NLPD's damping.
   double rate_deadband = 1e-3;
 
   /// Empty when usable; otherwise a message naming "<prefix>.<field>".
