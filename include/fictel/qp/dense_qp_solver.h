@@ -1,0 +1,104 @@
+// Dense strictly convex QP solver: the dual active-set method of Goldfarb and Idnani.
+//
+//   D. Goldfarb, A. Idnani, "A numerically stable dual method for solving strictly convex quadratic
+//   programs", Mathematical Programming 27 (1983) 1–33.
+//
+// Why a dual method: it starts from the unconstrained minimum −H⁻¹g (one Cholesky of H) and adds
+// the most violated constraint at each step, so a 1 kHz problem with a handful of active
+// constraints needs a handful of O(n²) steps, and it never needs a feasible starting point. The
+// active set is kept as J = L⁻ᵀQ with H = LLᵀ and JᵀN = [R; 0] (N: active normals, R upper
+// triangular), updated with Givens rotations when a constraint enters or leaves.
+//
+// Constraint handling: equalities are added first and never leave. Each two-sided row l ≤ cᵀx ≤ u
+// and each variable bound is ONE constraint that can be active at its lower or its upper side;
+// bound normals are unit vectors, so Jᵀe_k is just row k of J (O(n) instead of O(n²)).
+//
+// Real time: configure() allocates everything; solve() performs no heap allocation, throws nothing
+// and does no I/O.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <fictel/qp/qp_problem.h>
+#include <fictel/qp/qp_types.h>
+
+namespace fictel::qp {
+
+class DenseQpSolver {
+ public:
+  /// Sizes the workspace. Throws std::invalid_argument naming the bad field (n_vars ≥ 1,
+  /// n_eq ≥ 0, n_ineq ≥ 0, tolerances ≥ 0 and finite, max_iterations ≥ 0). Clears the warm start.
+  void configure(int n_vars, int n_eq, int n_ineq, const Settings& settings = {});
+
+  /// Solves `problem` (sizes as configured) into x (size n_vars). On optimal, x is the minimiser
+  /// and dualEq()/dualIneq()/dualBounds() its multipliers. On infeasible, the duals hold a Farkas
+  /// certificate y (max |y| = 1): Aᵀy_eq + Cᵀy_in + y_bd = 0 while
+  /// bᵀy_eq + Σ σ_[l_j,u_j](y_in_j) + Σ σ_[lb_k,ub_k](y_bd_k) < 0, with σ_[l,u](y) = max(y·l, y·u);
+  /// x is the last iterate. On iteration_limit x is the last iterate (it may be infeasible).
+  ///
+  /// With Settings::warm_start, the inequality constraints active at the previous optimum (same
+  /// side) are put in the factorisation first, x and the duals are computed in closed form, and
+  /// constraints with a wrong-sign dual are removed before the dual iterations resume.
+  SolveStatus solve(const QpProblem& problem, Eigen::Ref<Eigen::VectorXd> x, SolveReport& report);
+
+  /// Forgets the active set remembered for the warm start.
+  void resetWarmStart() { warm_count_ = 0; }
+
+  const Eigen::VectorXd& dualEq() const { return y_eq_; }
+  const Eigen::VectorXd& dualIneq() const { return y_in_; }
+  const Eigen::VectorXd& dualBounds() const { return y_bd_; }
+  /// Side of each inequality row at the end of the last solve: −1 upper, 0 inactive, +1 lower.
+  int rowSide(int row) const { return side_[static_cast<std::size_t>(n_eq_ + row)]; }
+  /// Side of each variable bound at the end of the last solve: −1 upper, 0 inactive, +1 lower.
+  int boundSide(int var) const { return side_[static_cast<std::size_t>(n_eq_ + n_ineq_ + var)]; }
+
+  int numVars() const { return n_; }
+  int numEq() const { return n_eq_; }
+  int numIneq() const { return n_ineq_; }
+  const Settings& settings() const { return settings_; }
+
+ private:
+  // Constraint ids: [0, n_eq) equalities, [n_eq, n_eq + n_ineq) rows of C, then the n bounds.
+  // The dual method sees every active constraint as nᵀx ≥ β with n = side·(row), β = side·(bound).
+  enum class Kind : std::uint8_t { eq, row, bound };
+  Kind kindOf(int id) const {
+    if (id < n_eq_) return Kind::eq;
+    return id < n_eq_ + n_ineq_ ? Kind::row : Kind::bound;
+  }
+  double rowDot(const QpProblem& p, int id, const Eigen::VectorXd& v) const;  // (row of id)ᵀv
+  double sideBound(const QpProblem& p, int id, int side) const;               // β
+  void computeStepVectors(const QpProblem& p, int id, int side);  // d = Jᵀn, r, ‖d₂‖², ‖d‖²
+  bool addToFactor(int id, int side);  // uses d_; false if linearly dependent
+  void dropFromFactor(int pos);
+  void solveR(int q);  // r_ ← R⁻¹ d_[0:q)
+  void closedFormPrimalDual(const QpProblem& p);
+  int selectViolated(const QpProblem& p, int& side, double& slack);
+  bool initialiseActiveSet(const QpProblem& p, SolveReport& report);
+  void writeCertificate(int violated_id, int violated_side);
+  void writeDuals();
+  bool validate(const QpProblem& p, SolveReport& report) const;
+  bool factorHessian(const QpProblem& p);
+
+  Settings settings_;
+  int n_ = 0, n_eq_ = 0, n_ineq_ = 0, max_iter_ = 0;
+  bool configured_ = false;
+
+  Eigen::MatrixXd J_;  // n×n, L⁻ᵀQ
+  Eigen::MatrixXd R_;  // n×n, upper triangle of the first q columns used
+  Eigen::VectorXd d_, z_, r_, u_, tmp_, x_;
+  Eigen::VectorXd inv_diag_;       // 1/R(j,j): the triangular solves multiply instead of divide
+  Eigen::VectorXd cx_, inv_norm_;  // C·x; 1/‖row‖ for equalities and rows (1 for bounds)
+  Eigen::VectorXd y_eq_, y_in_, y_bd_, kkt_scratch_;
+  double d_tail_sq_ = 0.0, d_sq_ = 0.0;  // ‖d[q:n)‖², ‖d‖²
+  int q_ = 0;                            // active constraints
+  int q_eq_ = 0;  // active equalities: always positions [0, q_eq_) since they come first and stay
+  std::vector<int> act_id_;            // position → constraint id
+  std::vector<std::int8_t> act_side_;  // position → side (+1 lower, −1 upper; eq: ±1 too)
+  std::vector<std::int8_t> side_;      // constraint id → side, 0 inactive
+  std::vector<int> warm_id_;
+  std::vector<std::int8_t> warm_side_;
+  int warm_count_ = 0;
+};
+
+}  // namespace fictel::qp

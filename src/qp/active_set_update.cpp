@@ -1,0 +1,176 @@
+// The J = L⁻ᵀQ, JᵀN = [R; 0] factorisation of the active set: step vectors, Givens updates when a
+// constraint enters or leaves, and the closed-form primal-dual point of an active set.
+#include <cmath>
+
+#include <fictel/qp/dense_qp_solver.h>
+
+namespace fictel::qp {
+namespace {
+
+// Rotates the column pair (a, b) of length n: a ← c·a + s·b, b ← −s·a + c·b.
+inline void rotateColumns(double* a, double* b, int n, double c, double s) {
+  for (int i = 0; i < n; ++i) {
+    const double ai = a[i];
+    const double bi = b[i];
+    a[i] = c * ai + s * bi;
+    b[i] = c * bi - s * ai;
+  }
+}
+
+}  // namespace
+
+double DenseQpSolver::rowDot(const QpProblem& p, int id, const Eigen::VectorXd& v) const {
+  switch (kindOf(id)) {
+    case Kind::eq:
+      return p.A.row(id).dot(v);
+    case Kind::row:
+      return p.C.row(id - n_eq_).dot(v);
+    case Kind::bound:
+      break;
+  }
+  return v(id - n_eq_ - n_ineq_);
+}
+
+double DenseQpSolver::sideBound(const QpProblem& p, int id, int side) const {
+  switch (kindOf(id)) {
+    case Kind::eq:
+      return side * p.b(id);
+    case Kind::row:
+      return side > 0 ? p.l(id - n_eq_) : -p.u(id - n_eq_);
+    case Kind::bound:
+      break;
+  }
+  const int k = id - n_eq_ - n_ineq_;
+  return side > 0 ? p.lb(k) : -p.ub(k);
+}
+
+void DenseQpSolver::computeStepVectors(const QpProblem& p, int id, int side) {
+  const double sgn = side;
+  switch (kindOf(id)) {
+    case Kind::eq:
+      tmp_ = sgn * p.A.row(id).transpose();
+      d_.noalias() = J_.transpose() * tmp_;
+      break;
+    case Kind::row:
+      tmp_ = sgn * p.C.row(id - n_eq_).transpose();
+      d_.noalias() = J_.transpose() * tmp_;
+      break;
+    case Kind::bound:
+      d_ = sgn * J_.row(id - n_eq_ - n_ineq_).transpose();  // Jᵀe_k is row k of J
+      break;
+  }
+  const int q = q_;
+  double head = 0.0, tail = 0.0;
+  for (int i = 0; i < q; ++i) head += d_(i) * d_(i);
+  for (int i = q; i < n_; ++i) tail += d_(i) * d_(i);
+  d_tail_sq_ = tail;
+  d_sq_ = head + tail;
+  solveR(q);
+}
+
+void DenseQpSolver::solveR(int q) {
+  // Back substitution by columns of R (contiguous in memory).
+  for (int i = 0; i < q; ++i) r_(i) = d_(i);
+  for (int j = q - 1; j >= 0; --j) {
+    const double* rj = &R_(0, j);
+    const double v = r_(j) * inv_diag_(j);
+    r_(j) = v;
+    for (int i = 0; i < j; ++i) r_(i) -= v * rj[i];
+  }
+}
+
+bool DenseQpSolver::addToFactor(int id, int side) {
+  const double tol = settings_.dependency_tol;
+  if (!(d_tail_sq_ > tol * tol * d_sq_)) return false;
+  // Rotate d[q:n) onto d[q] from the bottom up; J's columns follow so that d stays Jᵀn. The
+  // rotation at i meets d[i−1] and b, the gathered tail (±d[i] before any rotation, τ_i = ‖d[i:n)‖
+  // after one), and produces τ_{i−1}: precomputing the suffix norms τ keeps the square roots out
+  // of the dependency chain.
+  const int q = q_;
+  double* tau = z_.data();  // z_ is free here: the primal step was taken before the add
+  double acc = 0.0;
+  for (int i = n_ - 1; i >= q; --i) {
+    acc += d_(i) * d_(i);
+    tau[i] = acc;
+  }
+  for (int i = q; i < n_; ++i) tau[i] = std::sqrt(tau[i]);
+  double b = d_(n_ - 1);
+  for (int i = n_ - 1; i > q; --i) {
+    if (b == 0.0) {  // nothing gathered yet: d[i−1] becomes the tail as it is
+      b = d_(i - 1);
+      continue;
+    }
+    const double inv_h = 1.0 / tau[i - 1];
+    rotateColumns(&J_(0, i - 1), &J_(0, i), n_, d_(i - 1) * inv_h, b * inv_h);
+    b = tau[i - 1];
+  }
+  d_(q) = b;
+  for (int i = q + 1; i < n_; ++i) d_(i) = 0.0;
+  inv_diag_(q) = 1.0 / b;
+  double* rq = &R_(0, q);
+  for (int i = 0; i <= q; ++i) rq[i] = d_(i);
+  act_id_[static_cast<std::size_t>(q)] = id;
+  act_side_[static_cast<std::size_t>(q)] = static_cast<std::int8_t>(side);
+  side_[static_cast<std::size_t>(id)] = static_cast<std::int8_t>(side);
+  ++q_;
+  return true;
+}
+
+void DenseQpSolver::dropFromFactor(int pos) {
+  const int q = q_;
+  side_[static_cast<std::size_t>(act_id_[static_cast<std::size_t>(pos)])] = 0;
+  // Shift the later columns of R left: R becomes upper Hessenberg from column pos on.
+  for (int j = pos; j < q - 1; ++j) {
+    double* dst = &R_(0, j);
+    const double* src = &R_(0, j + 1);
+    for (int i = 0; i <= j + 1; ++i) dst[i] = src[i];
+    act_id_[static_cast<std::size_t>(j)] = act_id_[static_cast<std::size_t>(j + 1)];
+    act_side_[static_cast<std::size_t>(j)] = act_side_[static_cast<std::size_t>(j + 1)];
+    u_(j) = u_(j + 1);
+  }
+  // Restore the triangle: rotate rows (j, j+1) of R and columns (j, j+1) of J.
+  for (int j = pos; j < q - 1; ++j) {
+    const double a = R_(j, j);
+    const double b = R_(j + 1, j);
+    if (b == 0.0) {  // already triangular here, but the diagonal entry is a new one
+      inv_diag_(j) = 1.0 / a;
+      continue;
+    }
+    const double h = std::sqrt(a * a + b * b);
+    const double inv_h = 1.0 / h;
+    const double c = a * inv_h;
+    const double s = b * inv_h;
+    R_(j, j) = h;
+    R_(j + 1, j) = 0.0;
+    inv_diag_(j) = inv_h;
+    for (int k = j + 1; k < q - 1; ++k) {
+      const double rj = R_(j, k);
+      const double rj1 = R_(j + 1, k);
+      R_(j, k) = c * rj + s * rj1;
+      R_(j + 1, k) = c * rj1 - s * rj;
+    }
+    rotateColumns(&J_(0, j), &J_(0, j + 1), n_, c, s);
+  }
+  --q_;
+}
+
+void DenseQpSolver::closedFormPrimalDual(const QpProblem& p) {
+  // For the active set N with right-hand sides β: x = J₁R⁻ᵀβ − J₂J₂ᵀg and u = R⁻¹(R⁻ᵀβ + J₁ᵀg),
+  // the minimiser of the objective on {Nᵀx = β} and its multipliers (Hx + g = Nu).
+  const int q = q_;
+  for (int i = 0; i < q; ++i) {  // w = R⁻ᵀβ by forward substitution on columns of R
+    const auto k = static_cast<std::size_t>(i);
+    const double* ri = &R_(0, i);
+    double s = sideBound(p, act_id_[k], act_side_[k]);
+    for (int m = 0; m < i; ++m) s -= ri[m] * z_(m);
+    z_(i) = s * inv_diag_(i);
+  }
+  tmp_.noalias() = J_.transpose() * p.g;
+  x_.noalias() = J_.leftCols(q) * z_.head(q);
+  x_.noalias() -= J_.rightCols(n_ - q) * tmp_.tail(n_ - q);
+  for (int i = 0; i < q; ++i) d_(i) = z_(i) + tmp_(i);
+  solveR(q);
+  u_.head(q) = r_.head(q);
+}
+
+}  // namespace fictel::qp

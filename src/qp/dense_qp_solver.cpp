@@ -1,0 +1,425 @@
+// The Goldfarb–Idnani dual active-set iterations (Math. Programming 27, 1983, Sect. 3):
+// start at the unconstrained minimum, add the most violated constraint p with a step that keeps
+// every multiplier ≥ 0, drop a blocking constraint when a multiplier would turn negative, stop
+// when nothing is violated. Infeasibility shows up as a violated constraint whose normal lies in
+// the span of the active ones with no multiplier left to give way (a Farkas certificate).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <fictel/qp/dense_qp_solver.h>
+#include <fictel/qp/kkt_residuals.h>
+
+namespace fictel::qp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool nonNegativeFinite(double v) {
+  return std::isfinite(v) && v >= 0.0;
+}
+
+// True when no entry is NaN or ±∞: x·0 is 0 for finite x and NaN otherwise, and Eigen vectorises
+// the sum (its allFinite() evaluates x − x == x − x per element and is slower).
+template <typename Dense>
+bool allFinite(const Dense& m) {
+  return m.size() == 0 || !std::isnan((m.array() * 0.0).sum());
+}
+
+// True when lo ≤ hi, lo < +∞ and hi > −∞ everywhere (NaN fails the first test). Non-short-circuit
+// so that the loop has no branches.
+bool sidesValid(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  bool ok = true;
+  for (Eigen::Index i = 0; i < lo.size(); ++i) {
+    ok &= (lo(i) <= hi(i)) & (lo(i) < kInf) & (hi(i) > -kInf);
+  }
+  return ok;
+}
+
+// Multipliers r_j at or below this fraction of max|r| are taken as rounding noise, not as a
+// constraint that could give way; an exact zero would turn rounding into huge dual steps.
+constexpr double kRatioTestRelTol = 1e-12;
+
+}  // namespace
+
+const char* toString(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::optimal:
+      return "optimal";
+    case SolveStatus::infeasible:
+      return "infeasible";
+    case SolveStatus::iteration_limit:
+      return "iteration_limit";
+    case SolveStatus::non_convex:
+      return "non_convex";
+    case SolveStatus::invalid_input:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& settings) {
+  if (n_vars < 1)
+    throw std::invalid_argument("qp: n_vars must be >= 1, got " + std::to_string(n_vars));
+  if (n_eq < 0) throw std::invalid_argument("qp: n_eq must be >= 0, got " + std::to_string(n_eq));
+  if (n_ineq < 0) {
+    throw std::invalid_argument("qp: n_ineq must be >= 0, got " + std::to_string(n_ineq));
+  }
+  if (settings.max_iterations < 0) throw std::invalid_argument("qp: Settings.max_iterations < 0");
+  if (!nonNegativeFinite(settings.primal_tol)) {
+    throw std::invalid_argument("qp: Settings.primal_tol must be finite and >= 0");
+  }
+  if (!nonNegativeFinite(settings.dependency_tol)) {
+    throw std::invalid_argument("qp: Settings.dependency_tol must be finite and >= 0");
+  }
+  if (!nonNegativeFinite(settings.hessian_regularization)) {
+    throw std::invalid_argument("qp: Settings.hessian_regularization must be finite and >= 0");
+  }
+  settings_ = settings;
+  n_ = n_vars;
+  n_eq_ = n_eq;
+  n_ineq_ = n_ineq;
+  max_iter_ =
+      settings.max_iterations > 0 ? settings.max_iterations : 10 * (2 * n_vars + n_eq + n_ineq);
+  const int m = n_eq + n_ineq + n_vars;
+  J_.setZero(n_, n_);
+  R_.setZero(n_, n_);
+  d_.setZero(n_);
+  z_.setZero(n_);
+  r_.setZero(n_);
+  inv_diag_.setZero(n_);
+  u_.setZero(n_);
+  tmp_.setZero(n_);
+  x_.setZero(n_);
+  kkt_scratch_.setZero(n_);
+  cx_.setZero(n_ineq_);
+  inv_norm_.setOnes(n_eq_ + n_ineq_);
+  y_eq_.setZero(n_eq_);
+  y_in_.setZero(n_ineq_);
+  y_bd_.setZero(n_);
+  act_id_.assign(static_cast<std::size_t>(n_), -1);
+  act_side_.assign(static_cast<std::size_t>(n_), 0);
+  side_.assign(static_cast<std::size_t>(m), 0);
+  warm_id_.assign(static_cast<std::size_t>(n_), -1);
+  warm_side_.assign(static_cast<std::size_t>(n_), 0);
+  warm_count_ = 0;
+  q_ = 0;
+  configured_ = true;
+}
+
+bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
+  auto fail = [&](const char* what) {
+    report.message = what;
+    return false;
+  };
+  if (!configured_) return fail("solver not configured");
+  if (p.H.rows() != n_ || p.H.cols() != n_) return fail("H has the wrong size");
+  if (p.g.size() != n_) return fail("g has the wrong size");
+  if (p.A.rows() != n_eq_ || p.A.cols() != n_ || p.b.size() != n_eq_) {
+    return fail("A or b has the wrong size");
+  }
+  if (p.C.rows() != n_ineq_ || p.C.cols() != n_ || p.l.size() != n_ineq_ || p.u.size() != n_ineq_) {
+    return fail("C, l or u has the wrong size");
+  }
+  if (p.lb.size() != n_ || p.ub.size() != n_) return fail("lb or ub has the wrong size");
+  if (!allFinite(p.H)) return fail("H is not finite");
+  if (!allFinite(p.g)) return fail("g is not finite");
+  if (!allFinite(p.A) || !allFinite(p.b)) return fail("A or b is not finite");
+  if (!allFinite(p.C)) return fail("C is not finite");
+  if (!sidesValid(p.l, p.u)) {
+    for (int j = 0; j < n_ineq_; ++j) {  // name the problem (cold path)
+      if (std::isnan(p.l(j)) || std::isnan(p.u(j))) return fail("l or u is NaN");
+      if (p.l(j) == kInf || p.u(j) == -kInf) return fail("l = +inf or u = -inf");
+    }
+    return fail("l > u");
+  }
+  if (!sidesValid(p.lb, p.ub)) {
+    for (int k = 0; k < n_; ++k) {
+      if (std::isnan(p.lb(k)) || std::isnan(p.ub(k))) return fail("lb or ub is NaN");
+      if (p.lb(k) == kInf || p.ub(k) == -kInf) return fail("lb = +inf or ub = -inf");
+    }
+    return fail("lb > ub");
+  }
+  return true;
+}
+
+int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) {
+  const double tol = settings_.primal_tol * (1.0 + x_.lpNorm<Eigen::Infinity>());
+  double best = tol;
+  int best_id = -1;
+  int best_side = 0;
+  if (n_ineq_ > 0) cx_.noalias() = p.C * x_;
+  for (int j = 0; j < n_ineq_; ++j) {
+    const int id = n_eq_ + j;
+    if (side_[static_cast<std::size_t>(id)] != 0) continue;
+    const double w = inv_norm_(id);
+    // −∞/+∞ sides give −∞: never violated. Only the larger side matters here.
+    const double v = std::max(p.l(j) - cx_(j), cx_(j) - p.u(j)) * w;
+    if (v > best) {
+      best = v;
+      best_id = id;
+    }
+  }
+  const int bound0 = n_eq_ + n_ineq_;
+  for (int k = 0; k < n_; ++k) {
+    if (side_[static_cast<std::size_t>(bound0 + k)] != 0) continue;
+    const double v = std::max(p.lb(k) - x_(k), x_(k) - p.ub(k));
+    if (v > best) {
+      best = v;
+      best_id = bound0 + k;
+    }
+  }
+  if (best_id >= 0) {
+    if (best_id < bound0) {
+      const int j = best_id - n_eq_;
+      best_side = p.l(j) - cx_(j) >= cx_(j) - p.u(j) ? 1 : -1;
+    } else {
+      const int k = best_id - bound0;
+      best_side = p.lb(k) - x_(k) >= x_(k) - p.ub(k) ? 1 : -1;
+    }
+  }
+  if (best_id < 0) return -1;
+  side = best_side;
+  // Unnormalised slack nᵀx − β < 0 of the chosen side.
+  slack = best_id < bound0 ? -best / inv_norm_(best_id) : -best;
+  return best_id;
+}
+
+void DenseQpSolver::writeDuals() {
+  // Goldfarb–Idnani multipliers u ≥ 0 satisfy Hx + g = Σ u_j·side_j·row_j; our duals y enter as
+  // Hx + g + Σ y_j·row_j = 0, hence y_j = −side_j·u_j.
+  y_eq_.setZero();
+  y_in_.setZero();
+  y_bd_.setZero();
+  for (int j = 0; j < q_; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const int id = act_id_[k];
+    const double y = -act_side_[k] * u_(j);
+    switch (kindOf(id)) {
+      case Kind::eq:
+        y_eq_(id) = y;
+        break;
+      case Kind::row:
+        y_in_(id - n_eq_) = y;
+        break;
+      case Kind::bound:
+        y_bd_(id - n_eq_ - n_ineq_) = y;
+        break;
+    }
+  }
+}
+
+void DenseQpSolver::writeCertificate(int violated_id, int violated_side) {
+  // The violated normal n_p = N r with r_j ≤ 0 on every active inequality, and nᵀ_p x < β_p while
+  // N_Aᵀx = β_A. Then λ = (1 on p, −r on A) ≥ 0 on inequalities, Σλn = 0 and Σλβ = β_p − n_pᵀx > 0:
+  // Farkas' lemma. In the y convention (y = −side·λ) this is the documented certificate.
+  // Components of r inside the ratio-test noise band may carry the wrong sign; they are zero.
+  for (int j = 0; j < q_; ++j) u_(j) = j < q_eq_ ? -r_(j) : std::max(0.0, -r_(j));
+  writeDuals();
+  const double y_p = -violated_side * 1.0;
+  switch (kindOf(violated_id)) {
+    case Kind::eq:
+      y_eq_(violated_id) += y_p;
+      break;
+    case Kind::row:
+      y_in_(violated_id - n_eq_) += y_p;
+      break;
+    case Kind::bound:
+      y_bd_(violated_id - n_eq_ - n_ineq_) += y_p;
+      break;
+  }
+  const double scale = std::max({y_eq_.size() ? y_eq_.lpNorm<Eigen::Infinity>() : 0.0,
+                                 y_in_.size() ? y_in_.lpNorm<Eigen::Infinity>() : 0.0,
+                                 y_bd_.lpNorm<Eigen::Infinity>()});
+  if (scale > 0.0) {
+    y_eq_ /= scale;
+    y_in_ /= scale;
+    y_bd_ /= scale;
+  }
+}
+
+bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report) {
+  // Unconstrained minimum x = −JJᵀg.
+  tmp_.noalias() = J_.transpose() * p.g;
+  x_.noalias() = -J_ * tmp_;
+
+  // Equalities first, each with the full step that puts x on it; a dependent one must already
+  // hold, or the equalities contradict each other.
+  for (int i = 0; i < n_eq_; ++i) {
+    const double res = p.A.row(i).dot(x_) - p.b(i);
+    const int side = res > 0.0 ? -1 : 1;
+    computeStepVectors(p, i, side);
+    const double slack = side * res;  // ≤ 0
+    if (!(d_tail_sq_ > settings_.dependency_tol * settings_.dependency_tol * d_sq_)) {
+      const double tol = settings_.primal_tol * (1.0 + x_.lpNorm<Eigen::Infinity>());
+      if (std::abs(res) * inv_norm_(i) <= tol) continue;  // redundant equality
+      writeCertificate(i, side);
+      return false;
+    }
+    const int q = q_;
+    z_.noalias() = J_.rightCols(n_ - q) * d_.tail(n_ - q);
+    const double t = -slack / d_tail_sq_;
+    x_ += t * z_;
+    u_.head(q) -= t * r_.head(q);
+    addToFactor(i, side);
+    u_(q) = t;
+    q_eq_ = q_;
+    ++report.factor_updates;
+  }
+
+  if (!settings_.warm_start || warm_count_ == 0) return true;
+  // Warm start: put the previous active inequalities in the factorisation without moving x,
+  // then take the minimiser on their intersection in closed form.
+  bool added = false;
+  for (int w = 0; w < warm_count_; ++w) {
+    const auto k = static_cast<std::size_t>(w);
+    const int id = warm_id_[k];
+    const int side = warm_side_[k];
+    if (q_ == n_) break;
+    if (side_[static_cast<std::size_t>(id)] != 0) continue;
+    if (!std::isfinite(sideBound(p, id, side))) continue;  // that side was opened since
+    computeStepVectors(p, id, side);
+    if (addToFactor(id, side)) {
+      added = true;
+      ++report.factor_updates;
+    }
+  }
+  if (!added) return true;
+  closedFormPrimalDual(p);
+  // The guess may hold constraints whose multipliers are now negative: drop the worst one and
+  // recompute until the pair is dual feasible, which the dual method requires.
+  for (;;) {
+    int worst = -1;
+    double most_negative = 0.0;
+    for (int j = q_eq_; j < q_; ++j) {
+      if (u_(j) < most_negative) {
+        most_negative = u_(j);
+        worst = j;
+      }
+    }
+    if (worst < 0) return true;
+    dropFromFactor(worst);
+    ++report.iterations;
+    ++report.factor_updates;
+    closedFormPrimalDual(p);
+  }
+}
+
+SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x,
+                                 SolveReport& report) {
+  report = SolveReport{};
+  auto finish = [&](SolveStatus status) {
+    report.status = status;
+    report.active_set_size = q_;
+    if (x.size() == x_.size()) x = x_;
+    return status;
+  };
+  if (!validate(p, report) || x.size() != n_) {
+    if (report.message[0] == '\0') report.message = "x has the wrong size";
+    report.status = SolveStatus::invalid_input;
+    return SolveStatus::invalid_input;
+  }
+  q_ = 0;
+  q_eq_ = 0;
+  std::fill(side_.begin(), side_.end(), std::int8_t{0});
+  if (!factorHessian(p)) {
+    x_.setZero();
+    report.message = "H + regularisation is not positive definite";
+    return finish(SolveStatus::non_convex);
+  }
+  for (int i = 0; i < n_eq_; ++i) {
+    const double nrm = p.A.row(i).norm();
+    inv_norm_(i) = nrm > 0.0 ? 1.0 / nrm : 1.0;
+  }
+  for (int j = 0; j < n_ineq_; ++j) {
+    const double nrm = p.C.row(j).norm();
+    inv_norm_(n_eq_ + j) = nrm > 0.0 ? 1.0 / nrm : 1.0;
+  }
+
+  if (!initialiseActiveSet(p, report)) return finish(SolveStatus::infeasible);
+
+  for (;;) {
+    int side = 0;
+    double slack = 0.0;
+    const int p_id = selectViolated(p, side, slack);
+    if (p_id < 0) break;
+    double u_plus = 0.0;  // multiplier of the entering constraint
+    for (;;) {
+      if (report.iterations >= max_iter_) {
+        writeDuals();
+        return finish(SolveStatus::iteration_limit);
+      }
+      ++report.iterations;
+      computeStepVectors(p, p_id, side);
+      const int q = q_;
+      const bool dependent =
+          !(d_tail_sq_ > settings_.dependency_tol * settings_.dependency_tol * d_sq_);
+      // Dual step length: the first active inequality whose multiplier reaches zero.
+      double r_max = 0.0;
+      for (int j = 0; j < q; ++j) r_max = std::max(r_max, std::abs(r_(j)));
+      const double r_tol = kRatioTestRelTol * r_max;
+      double t1 = kInf;
+      int block = -1;
+      for (int j = q_eq_; j < q; ++j) {
+        if (r_(j) <= r_tol) continue;
+        const double ratio = u_(j) / r_(j);
+        if (ratio < t1) {
+          t1 = ratio;
+          block = j;
+        }
+      }
+      // Primal step length: reach the violated constraint.
+      const double t2 = dependent ? kInf : -slack / d_tail_sq_;
+      if (block < 0 && dependent) {
+        writeCertificate(p_id, side);
+        return finish(SolveStatus::infeasible);
+      }
+      if (dependent) {  // pure dual step, then let the blocking constraint go
+        u_.head(q) -= t1 * r_.head(q);
+        u_plus += t1;
+        u_(block) = 0.0;
+        dropFromFactor(block);
+        ++report.factor_updates;
+        continue;
+      }
+      const double t = std::min(t1, t2);
+      z_.noalias() = J_.rightCols(n_ - q) * d_.tail(n_ - q);
+      x_ += t * z_;
+      u_.head(q) -= t * r_.head(q);
+      u_plus += t;
+      slack += t * d_tail_sq_;
+      ++report.factor_updates;
+      if (t2 <= t1) {
+        addToFactor(p_id, side);
+        u_(q) = u_plus;
+        break;
+      }
+      u_(block) = 0.0;
+      dropFromFactor(block);
+    }
+  }
+
+  writeDuals();
+  report.objective = p.objective(x_);
+  if (settings_.compute_kkt_residuals) {
+    const KktResiduals res = computeKktResiduals(p, x_, y_eq_, y_in_, y_bd_, kkt_scratch_);
+    report.stationarity = res.stationarity;
+    report.primal_feasibility = res.primal_feasibility;
+    report.dual_feasibility = res.dual_feasibility;
+    report.complementarity = res.complementarity;
+  }
+  if (settings_.warm_start) {
+    warm_count_ = 0;
+    for (int j = q_eq_; j < q_; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      warm_id_[static_cast<std::size_t>(warm_count_)] = act_id_[k];
+      warm_side_[static_cast<std::size_t>(warm_count_)] = act_side_[k];
+      ++warm_count_;
+    }
+  }
+  return finish(SolveStatus::optimal);
+}
+
+}  // namespace fictel::qp
