@@ -5,6 +5,7 @@
 // solves the same seeded set as the reference.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -14,6 +15,9 @@
 
 #ifdef FICTEL_HAVE_ALGLIB
 #include <optimization.h>
+#endif
+#ifdef __linux__
+#include <sys/resource.h>
 #endif
 
 namespace fictel::bench {
@@ -81,29 +85,219 @@ const std::vector<qp::QpProblem>& problemSet() {
   return set;
 }
 
+// A 1 kHz controller builds its QP right before solving it, so the data is in cache: each tick's
+// problem is copied into the working buffer outside the timed region (for both solvers).
+void copyInto(const qp::QpProblem& src, qp::QpProblem& dst) {
+  dst.H = src.H;
+  dst.g = src.g;
+  dst.A = src.A;
+  dst.b = src.b;
+  dst.C = src.C;
+  dst.l = src.l;
+  dst.u = src.u;
+  dst.lb = src.lb;
+  dst.ub = src.ub;
+}
+
+// The raw max of a run on a shared machine is set by preemption. The slowest problem of the set
+// is found by timing every problem on each pass and keeping its fastest pass: the largest of
+// these per-problem times is the algorithm's worst case ("worst_problem_us").
+class PerProblemBest {
+ public:
+  explicit PerProblemBest(std::size_t n) : best_(n, kInf) {}
+  void add(std::size_t i, double us) { best_[i] = std::min(best_[i], us); }
+  double worst() const {
+    double w = 0.0;
+    for (double b : best_) w = std::isfinite(b) ? std::max(w, b) : w;
+    return w;
+  }
+
+ private:
+  std::vector<double> best_;
+};
+
+// Involuntary context switches of this thread so far (Linux; 0 elsewhere). Read outside the timed
+// region to tell samples that were preempted by other processes from the solver's own tail.
+long involuntarySwitches() {
+#ifdef __linux__
+  rusage usage{};
+  getrusage(RUSAGE_THREAD, &usage);
+  return usage.ru_nivcsw;
+#else
+  return 0;
+#endif
+}
+
 void BM_QpOurs(benchmark::State& state) {
   const auto& set = problemSet();
+  PerProblemBest per_problem(set.size());
   qp::DenseQpSolver solver;
   solver.configure(kVars, kEq, kIneq);
+  qp::QpProblem tick(kVars, kEq, kIneq);
   Eigen::VectorXd x(kVars);
   qp::SolveReport rep;
   LatencyStats stats;
   std::size_t i = 0;
-  long active = 0, solves = 0, failures = 0;
+  long active = 0, solves = 0, failures = 0, iterations = 0, preempted = 0;
+  double max_unpreempted = 0.0;
   for (auto _ : state) {
-    const qp::QpProblem& p = set[i];
-    stats.add(timeUs([&] { solver.solve(p, x, rep); }));
+    copyInto(set[i], tick);
+    const long switches = involuntarySwitches();
+    const double us = timeUs([&] { solver.solve(tick, x, rep); });
+    if (involuntarySwitches() == switches) {
+      max_unpreempted = std::max(max_unpreempted, us);
+    } else {
+      ++preempted;
+    }
+    stats.add(us);
+    per_problem.add(i, us);
     benchmark::DoNotOptimize(x.data());
     failures += rep.status != qp::SolveStatus::optimal;
     active += rep.active_set_size - kEq;
+    iterations += rep.iterations;
     ++solves;
     i = (i + 1) % set.size();
   }
   stats.report(state);
   state.counters["active_ineq"] = static_cast<double>(active) / static_cast<double>(solves);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(solves);
   state.counters["failures"] = static_cast<double>(failures);
+  state.counters["worst_problem_us"] = per_problem.worst();
+  state.counters["max_us_unpreempted"] = max_unpreempted;
+  state.counters["preempted_samples"] = static_cast<double>(preempted);
 }
 BENCHMARK(BM_QpOurs)->Name("qp_ours");
+
+// The same arm drifting slowly over consecutive ticks, solved with the warm start: the set's
+// problem k plus a small, smooth perturbation of g and b (sub-millimetre target motion).
+void BM_QpOursWarm(benchmark::State& state) {
+  const auto& set = problemSet();
+  qp::Settings settings;
+  settings.warm_start = true;
+  qp::DenseQpSolver solver;
+  solver.configure(kVars, kEq, kIneq, settings);
+  qp::QpProblem tick(kVars, kEq, kIneq);
+  Eigen::VectorXd x(kVars);
+  qp::SolveReport rep;
+  LatencyStats stats;
+  long solves = 0, failures = 0, iterations = 0;
+  constexpr int kTicksPerProblem = 100;
+  for (auto _ : state) {
+    const auto k = static_cast<std::size_t>(solves / kTicksPerProblem) % set.size();
+    const double phase = 0.05 * static_cast<double>(solves % kTicksPerProblem);
+    copyInto(set[k], tick);
+    tick.g.array() *= 1.0 + 0.02 * std::sin(phase);
+    tick.b.array() += 1e-5 * std::cos(phase);
+    stats.add(timeUs([&] { solver.solve(tick, x, rep); }));
+    benchmark::DoNotOptimize(x.data());
+    failures += rep.status != qp::SolveStatus::optimal;
+    iterations += rep.iterations;
+    ++solves;
+  }
+  stats.report(state);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(solves);
+  state.counters["failures"] = static_cast<double>(failures);
+}
+BENCHMARK(BM_QpOursWarm)->Name("qp_ours_warm");
+
+#ifdef FICTEL_HAVE_ALGLIB
+// ALGLIB's dense QP (DENSE-IPM: on this set it is faster than BLEIC and as accurate) with its
+// data copied from the tick's problem inside the timed region, as a user of it would have to.
+struct AlglibQp {
+  alglib::real_2d_array h, a;
+  alglib::real_1d_array g, bl, bu, al, au, scale, x;
+  AlglibQp() {
+    h.setlength(kVars, kVars);
+    a.setlength(kEq + kIneq, kVars);
+    for (auto* v : {&g, &bl, &bu, &scale, &x}) v->setlength(kVars);
+    al.setlength(kEq + kIneq);
+    au.setlength(kEq + kIneq);
+    for (int i = 0; i < kVars; ++i) scale[i] = 1.0;
+  }
+  static double side(double v) {
+    return std::isfinite(v) ? v : (v > 0 ? alglib::fp_posinf : alglib::fp_neginf);
+  }
+  int solve(const qp::QpProblem& p, bool ipm) {
+    for (int i = 0; i < kVars; ++i) {
+      for (int j = 0; j < kVars; ++j) h[i][j] = i >= j ? p.H(i, j) : p.H(j, i);
+      g[i] = p.g(i);
+      bl[i] = side(p.lb(i));
+      bu[i] = side(p.ub(i));
+    }
+    for (int r = 0; r < kEq; ++r) {
+      for (int j = 0; j < kVars; ++j) a[r][j] = p.A(r, j);
+      al[r] = au[r] = p.b(r);
+    }
+    for (int r = 0; r < kIneq; ++r) {
+      for (int j = 0; j < kVars; ++j) a[kEq + r][j] = p.C(r, j);
+      al[kEq + r] = side(p.l(r));
+      au[kEq + r] = side(p.u(r));
+    }
+    alglib::minqpstate state;
+    alglib::minqpreport rep;
+    alglib::minqpcreate(kVars, state);
+    alglib::minqpsetquadraticterm(state, h, false);
+    alglib::minqpsetlinearterm(state, g);
+    alglib::minqpsetbc(state, bl, bu);
+    alglib::minqpsetlc2dense(state, a, al, au, kEq + kIneq);
+    alglib::minqpsetscale(state, scale);
+    if (ipm) {
+      alglib::minqpsetalgodenseipm(state, 1e-10);
+    } else {
+      alglib::minqpsetalgobleic(state, 0.0, 0.0, 1e-10, 0);
+    }
+    alglib::minqpoptimize(state);
+    alglib::minqpresults(state, x, rep);
+    return static_cast<int>(rep.terminationtype);
+  }
+};
+
+void runAlglib(benchmark::State& state, bool ipm) {
+  const auto& set = problemSet();
+  PerProblemBest per_problem(set.size());
+  AlglibQp solver;
+  qp::DenseQpSolver ours;  // only to check that both agree on the answer
+  ours.configure(kVars, kEq, kIneq);
+  qp::QpProblem tick(kVars, kEq, kIneq);
+  Eigen::VectorXd x_ours(kVars), x_ref(kVars);
+  qp::SolveReport rep;
+  LatencyStats stats;
+  std::size_t i = 0;
+  long failures = 0, solves = 0;
+  double worst_rel = 0.0;
+  for (auto _ : state) {
+    copyInto(set[i], tick);
+    int code = 0;
+    const double us = timeUs([&] { code = solver.solve(tick, ipm); });
+    stats.add(us);
+    per_problem.add(i, us);
+    failures += code <= 0;
+    if (solves < static_cast<long>(set.size())) {
+      state.PauseTiming();
+      for (int k = 0; k < kVars; ++k) x_ref(k) = solver.x[k];
+      ours.solve(tick, x_ours, rep);
+      const double rel =
+          std::abs(tick.objective(x_ref) - rep.objective) / (1.0 + std::abs(rep.objective));
+      worst_rel = std::max(worst_rel, rel);
+      state.ResumeTiming();
+    }
+    ++solves;
+    i = (i + 1) % set.size();
+  }
+  stats.report(state);
+  state.counters["failures"] = static_cast<double>(failures);
+  state.counters["worst_rel_obj_vs_ours"] = worst_rel;
+  state.counters["worst_problem_us"] = per_problem.worst();
+}
+void BM_QpAlglib(benchmark::State& state) {
+  runAlglib(state, true);
+}
+void BM_QpAlglibBleic(benchmark::State& state) {
+  runAlglib(state, false);
+}
+BENCHMARK(BM_QpAlglib)->Name("qp_alglib");
+BENCHMARK(BM_QpAlglibBleic)->Name("qp_alglib_bleic");
+#endif
 
 }  // namespace
 }  // namespace fictel::bench

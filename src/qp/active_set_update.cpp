@@ -80,8 +80,7 @@ void DenseQpSolver::solveR(int q) {
 }
 
 bool DenseQpSolver::addToFactor(int id, int side) {
-  const double tol = settings_.dependency_tol;
-  if (!(d_tail_sq_ > tol * tol * d_sq_)) return false;
+  if (stepIsDependent()) return false;
   // Rotate d[q:n) onto d[q] from the bottom up; J's columns follow so that d stays Jᵀn. The
   // rotation at i meets d[i−1] and b, the gathered tail (±d[i] before any rotation, τ_i = ‖d[i:n)‖
   // after one), and produces τ_{i−1}: precomputing the suffix norms τ keeps the square roots out

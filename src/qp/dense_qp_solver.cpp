@@ -95,6 +95,7 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   x_.setZero(n_);
   kkt_scratch_.setZero(n_);
   cx_.setZero(n_ineq_);
+  viol_.setZero(n_ineq_ + n_);
   inv_norm_.setOnes(n_eq_ + n_ineq_);
   y_eq_.setZero(n_eq_);
   y_in_.setZero(n_ineq_);
@@ -146,45 +147,31 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
 }
 
 int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) {
-  const double tol = settings_.primal_tol * (1.0 + x_.lpNorm<Eigen::Infinity>());
-  double best = tol;
-  int best_id = -1;
-  int best_side = 0;
-  if (n_ineq_ > 0) cx_.noalias() = p.C * x_;
-  for (int j = 0; j < n_ineq_; ++j) {
-    const int id = n_eq_ + j;
-    if (side_[static_cast<std::size_t>(id)] != 0) continue;
-    const double w = inv_norm_(id);
-    // −∞/+∞ sides give −∞: never violated. Only the larger side matters here.
-    const double v = std::max(p.l(j) - cx_(j), cx_(j) - p.u(j)) * w;
-    if (v > best) {
-      best = v;
-      best_id = id;
-    }
-  }
+  // Scaled violations of both sides of every row and bound in one vectorised pass (open sides give
+  // −∞), the active constraints masked out, then the arg-max: no data-dependent branches per row.
+  const int mi = n_ineq_;
   const int bound0 = n_eq_ + n_ineq_;
-  for (int k = 0; k < n_; ++k) {
-    if (side_[static_cast<std::size_t>(bound0 + k)] != 0) continue;
-    const double v = std::max(p.lb(k) - x_(k), x_(k) - p.ub(k));
-    if (v > best) {
-      best = v;
-      best_id = bound0 + k;
-    }
+  if (mi > 0) {
+    cx_.noalias() = p.C * x_;
+    viol_.head(mi) = (p.l - cx_).cwiseMax(cx_ - p.u).cwiseProduct(inv_norm_.tail(mi));
   }
-  if (best_id >= 0) {
-    if (best_id < bound0) {
-      const int j = best_id - n_eq_;
-      best_side = p.l(j) - cx_(j) >= cx_(j) - p.u(j) ? 1 : -1;
-    } else {
-      const int k = best_id - bound0;
-      best_side = p.lb(k) - x_(k) >= x_(k) - p.ub(k) ? 1 : -1;
-    }
+  viol_.tail(n_) = (p.lb - x_).cwiseMax(x_ - p.ub);
+  for (int j = q_eq_; j < q_; ++j) viol_(act_id_[static_cast<std::size_t>(j)] - n_eq_) = -kInf;
+  Eigen::Index best = 0;
+  const double worst = viol_.maxCoeff(&best);
+  const double tol = settings_.primal_tol * (1.0 + x_.lpNorm<Eigen::Infinity>());
+  if (!(worst > tol)) return -1;
+  const int id = n_eq_ + static_cast<int>(best);
+  if (id < bound0) {
+    const int j = id - n_eq_;
+    side = p.l(j) - cx_(j) >= cx_(j) - p.u(j) ? 1 : -1;
+    slack = -worst / inv_norm_(id);  // unnormalised nᵀx − β < 0 of that side
+  } else {
+    const int k = id - bound0;
+    side = p.lb(k) - x_(k) >= x_(k) - p.ub(k) ? 1 : -1;
+    slack = -worst;
   }
-  if (best_id < 0) return -1;
-  side = best_side;
-  // Unnormalised slack nᵀx − β < 0 of the chosen side.
-  slack = best_id < bound0 ? -best / inv_norm_(best_id) : -best;
-  return best_id;
+  return id;
 }
 
 void DenseQpSolver::writeDuals() {
@@ -252,7 +239,7 @@ bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report)
     const int side = res > 0.0 ? -1 : 1;
     computeStepVectors(p, i, side);
     const double slack = side * res;  // ≤ 0
-    if (!(d_tail_sq_ > settings_.dependency_tol * settings_.dependency_tol * d_sq_)) {
+    if (stepIsDependent()) {
       const double tol = settings_.primal_tol * (1.0 + x_.lpNorm<Eigen::Infinity>());
       if (std::abs(res) * inv_norm_(i) <= tol) continue;  // redundant equality
       writeCertificate(i, side);
@@ -307,6 +294,16 @@ bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report)
   }
 }
 
+void DenseQpSolver::fillQuality(const QpProblem& p, SolveReport& report) {
+  report.objective = p.objective(x_);
+  if (!settings_.compute_kkt_residuals) return;
+  const KktResiduals res = computeKktResiduals(p, x_, y_eq_, y_in_, y_bd_, kkt_scratch_);
+  report.stationarity = res.stationarity;
+  report.primal_feasibility = res.primal_feasibility;
+  report.dual_feasibility = res.dual_feasibility;
+  report.complementarity = res.complementarity;
+}
+
 SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x,
                                  SolveReport& report) {
   report = SolveReport{};
@@ -349,13 +346,13 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
     for (;;) {
       if (report.iterations >= max_iter_) {
         writeDuals();
+        fillQuality(p, report);
         return finish(SolveStatus::iteration_limit);
       }
       ++report.iterations;
       computeStepVectors(p, p_id, side);
       const int q = q_;
-      const bool dependent =
-          !(d_tail_sq_ > settings_.dependency_tol * settings_.dependency_tol * d_sq_);
+      const bool dependent = stepIsDependent();
       // Dual step length: the first active inequality whose multiplier reaches zero.
       double r_max = 0.0;
       for (int j = 0; j < q; ++j) r_max = std::max(r_max, std::abs(r_(j)));
@@ -402,14 +399,7 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
   }
 
   writeDuals();
-  report.objective = p.objective(x_);
-  if (settings_.compute_kkt_residuals) {
-    const KktResiduals res = computeKktResiduals(p, x_, y_eq_, y_in_, y_bd_, kkt_scratch_);
-    report.stationarity = res.stationarity;
-    report.primal_feasibility = res.primal_feasibility;
-    report.dual_feasibility = res.dual_feasibility;
-    report.complementarity = res.complementarity;
-  }
+  fillQuality(p, report);
   if (settings_.warm_start) {
     warm_count_ = 0;
     for (int j = q_eq_; j < q_; ++j) {

@@ -110,5 +110,45 @@ TEST(DenseQpRandom, KktAndAlglibOnTenThousandProblems) {
       static_cast<double>(st.iterations) / kProblems, st.max_iterations);
 }
 
+// Warm start on the random families: solve a problem, perturb its gradient, solve again warm from
+// the first active set; status and objective must match a cold solve, KKT must still hold.
+TEST(DenseQpRandom, WarmStartAgreesWithColdOnRandomFamilies) {
+  std::normal_distribution<double> nd(0.0, 1.0);
+  int compared = 0, warm_iterations = 0, cold_iterations = 0;
+  double worst_obj = 0.0, worst_kkt = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    std::mt19937 rng(500000 + i);
+    GeneratedQp gq = randomQp(rng, static_cast<Family>(i % 3));
+    QpProblem& p = gq.problem;
+    Settings ws;
+    ws.warm_start = true;
+    DenseQpSolver warm, cold;
+    warm.configure(p.numVars(), p.numEq(), p.numIneq(), ws);
+    cold.configure(p.numVars(), p.numEq(), p.numIneq());
+    Eigen::VectorXd xw(p.numVars()), xc(p.numVars());
+    SolveReport rw, rc;
+    warm.solve(p, xw, rw);
+    for (int k = 0; k < p.numVars(); ++k) p.g(k) *= 1.0 + 0.01 * nd(rng);
+    const SolveStatus sw = warm.solve(p, xw, rw);
+    const SolveStatus sc = cold.solve(p, xc, rc);
+    ASSERT_EQ(sw, sc) << "problem " << i << " " << gq.what;
+    if (sc != SolveStatus::optimal) continue;
+    ++compared;
+    warm_iterations += rw.iterations;
+    cold_iterations += rc.iterations;
+    const double rel = std::abs(rw.objective - rc.objective) / (1.0 + std::abs(rc.objective));
+    worst_obj = std::max(worst_obj, rel);
+    EXPECT_LE(rel, 1e-9) << "problem " << i << " " << gq.what;
+    const ScaledKkt kkt = scaledKkt(p, xw, warm.dualEq(), warm.dualIneq(), warm.dualBounds());
+    worst_kkt = std::max(worst_kkt, kkt.worst());
+    EXPECT_LE(kkt.worst(), kKktTol) << "problem " << i << " " << gq.what;
+  }
+  std::printf(
+      "[qp] warm vs cold on %d perturbed random problems: worst rel objective diff %.3g, "
+      "worst scaled KKT %.3g, iterations warm %d vs cold %d\n",
+      compared, worst_obj, worst_kkt, warm_iterations, cold_iterations);
+  EXPECT_LT(warm_iterations, cold_iterations);
+}
+
 }  // namespace
 }  // namespace fictel::qp::testing

@@ -35,7 +35,8 @@ class DenseQpSolver {
   /// and dualEq()/dualIneq()/dualBounds() its multipliers. On infeasible, the duals hold a Farkas
   /// certificate y (max |y| = 1): Aᵀy_eq + Cᵀy_in + y_bd = 0 while
   /// bᵀy_eq + Σ σ_[l_j,u_j](y_in_j) + Σ σ_[lb_k,ub_k](y_bd_k) < 0, with σ_[l,u](y) = max(y·l, y·u);
-  /// x is the last iterate. On iteration_limit x is the last iterate (it may be infeasible).
+  /// x is the last iterate. On iteration_limit x is the last iterate (it may be infeasible) with
+  /// its current duals. On non_convex x is zero; on invalid_input x and the duals are untouched.
   ///
   /// With Settings::warm_start, the inequality constraints active at the previous optimum (same
   /// side) are put in the factorisation first, x and the duals are computed in closed form, and
@@ -69,6 +70,12 @@ class DenseQpSolver {
   double rowDot(const QpProblem& p, int id, const Eigen::VectorXd& v) const;  // (row of id)ᵀv
   double sideBound(const QpProblem& p, int id, int side) const;               // β
   void computeStepVectors(const QpProblem& p, int id, int side);  // d = Jᵀn, r, ‖d₂‖², ‖d‖²
+  // The normal behind d_ lies in the span of the active normals: its part outside the span,
+  // ‖d[q:n)‖, is at most dependency_tol·‖d‖ (H⁻¹ metric). NaN counts as dependent.
+  bool stepIsDependent() const {
+    const double tol = settings_.dependency_tol;
+    return !(d_tail_sq_ > tol * tol * d_sq_);
+  }
   bool addToFactor(int id, int side);  // uses d_; false if linearly dependent
   void dropFromFactor(int pos);
   void solveR(int q);  // r_ ← R⁻¹ d_[0:q)
@@ -77,6 +84,7 @@ class DenseQpSolver {
   bool initialiseActiveSet(const QpProblem& p, SolveReport& report);
   void writeCertificate(int violated_id, int violated_side);
   void writeDuals();
+  void fillQuality(const QpProblem& p, SolveReport& report);  // objective and KKT residuals
   bool validate(const QpProblem& p, SolveReport& report) const;
   bool factorHessian(const QpProblem& p);
 
@@ -88,7 +96,8 @@ class DenseQpSolver {
   Eigen::MatrixXd R_;  // n×n, upper triangle of the first q columns used
   Eigen::VectorXd d_, z_, r_, u_, tmp_, x_;
   Eigen::VectorXd inv_diag_;       // 1/R(j,j): the triangular solves multiply instead of divide
-  Eigen::VectorXd cx_, inv_norm_;  // C·x; 1/‖row‖ for equalities and rows (1 for bounds)
+  Eigen::VectorXd cx_, inv_norm_;  // C·x; 1/‖row‖ for equalities and rows
+  Eigen::VectorXd viol_;           // scaled violation of each row, then each bound
   Eigen::VectorXd y_eq_, y_in_, y_bd_, kkt_scratch_;
   double d_tail_sq_ = 0.0, d_sq_ = 0.0;  // ‖d[q:n)‖², ‖d‖²
   int q_ = 0;                            // active constraints

@@ -29,12 +29,14 @@ struct Settings {
   /// positive semidefinite H definite (the solution then minimises the objective plus ½δ‖x‖²). A
   /// pivot of H + δI below δ/2, or any failure when δ = 0, returns non_convex.
   double hessian_regularization = 1e-12;
-  /// Compute the KKT residuals of the report after an optimal solve (O(n² + n·m), ~1 µs at n=14).
+  /// Compute the KKT residuals of the report after an optimal or iteration_limit solve
+  /// (O(n² + n·m), well under 1 µs at n = 14).
   bool compute_kkt_residuals = true;
 };
 
-/// What one solve did and how good its answer is. Residuals are absolute ∞-norms (see
-/// computeKktResiduals()), computed from the returned x and duals after the solve.
+/// What one solve did and how good its answer is. Objective and residuals are filled on optimal
+/// and iteration_limit; residuals are absolute ∞-norms (see computeKktResiduals()) computed from
+/// the returned x and duals after the solve.
 struct SolveReport {
   SolveStatus status = SolveStatus::invalid_input;
   int iterations = 0;       ///< Active-set changes chosen by the dual method (adds + drops).
