@@ -19,18 +19,6 @@ inline void rotateColumns(double* a, double* b, int n, double c, double s) {
 
 }  // namespace
 
-double DenseQpSolver::rowDot(const QpProblem& p, int id, const Eigen::VectorXd& v) const {
-  switch (kindOf(id)) {
-    case Kind::eq:
-      return p.A.row(id).dot(v);
-    case Kind::row:
-      return p.C.row(id - n_eq_).dot(v);
-    case Kind::bound:
-      break;
-  }
-  return v(id - n_eq_ - n_ineq_);
-}
-
 double DenseQpSolver::sideBound(const QpProblem& p, int id, int side) const {
   switch (kindOf(id)) {
     case Kind::eq:

@@ -1,10 +1,12 @@
-// solve() must not touch the heap: every global operator new of this executable is counted while
-// a solve runs, over all code paths (optimal, degenerate, infeasible, warm start, iteration limit,
-// non-convex and invalid input).
+// solve() must not touch the heap. Eigen allocates with std::malloc (not operator new), so this
+// executable interposes the C allocator itself: every malloc/calloc/realloc/aligned allocation is
+// counted while a solve runs (operator new ends up in malloc too), over all code paths (optimal,
+// degenerate, infeasible, warm start, iteration limit, non-convex and invalid input).
 #include <atomic>
-#include <cstdlib>
+#include <cmath>
+#include <cstddef>
 #include <limits>
-#include <new>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -15,55 +17,47 @@
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
-
-void* countedAlloc(std::size_t size) {
+inline void countOne() {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* countedAlignedAlloc(std::size_t size, std::align_val_t align) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  const auto a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
 }
 }  // namespace
 
-void* operator new(std::size_t size) {
-  return countedAlloc(size);
+// glibc's own entry points; defining malloc & co. in the executable interposes them process-wide.
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t n, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t align, std::size_t size);
+void __libc_free(void* p);
+
+void* malloc(std::size_t size) {
+  countOne();
+  return __libc_malloc(size);
 }
-void* operator new[](std::size_t size) {
-  return countedAlloc(size);
+void* calloc(std::size_t n, std::size_t size) {
+  countOne();
+  return __libc_calloc(n, size);
 }
-void* operator new(std::size_t size, std::align_val_t a) {
-  return countedAlignedAlloc(size, a);
+void* realloc(void* p, std::size_t size) {
+  countOne();
+  return __libc_realloc(p, size);
 }
-void* operator new[](std::size_t size, std::align_val_t a) {
-  return countedAlignedAlloc(size, a);
+void* memalign(std::size_t align, std::size_t size) {
+  countOne();
+  return __libc_memalign(align, size);
 }
-void operator delete(void* p) noexcept {
-  std::free(p);
+void* aligned_alloc(std::size_t align, std::size_t size) {
+  countOne();
+  return __libc_memalign(align, size);
 }
-void operator delete[](void* p) noexcept {
-  std::free(p);
+int posix_memalign(void** out, std::size_t align, std::size_t size) {
+  countOne();
+  *out = __libc_memalign(align, size);
+  return *out ? 0 : 12;  // ENOMEM
 }
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
+void free(void* p) {
+  __libc_free(p);
 }
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
 }
 
 namespace fictel::qp::testing {
@@ -84,13 +78,20 @@ Counted countedSolve(DenseQpSolver& solver, const QpProblem& p, Eigen::VectorXd&
 }
 
 TEST(DenseQpNoAlloc, CounterSeesAllocations) {
-  // The counter itself works: a vector allocation inside the window is seen.
+  // The counter itself works: operator new and an Eigen temporary inside the window are seen.
   g_allocations = 0;
   g_counting = true;
   auto* v = new std::vector<double>(100);
   g_counting = false;
   delete v;
   EXPECT_GE(g_allocations.load(), 2);
+  const Eigen::MatrixXd m = Eigen::MatrixXd::Random(20, 20);
+  g_allocations = 0;
+  g_counting = true;
+  const Eigen::MatrixXd product = m * m;  // Eigen's storage comes from std::malloc
+  g_counting = false;
+  EXPECT_GE(g_allocations.load(), 1);
+  EXPECT_TRUE(std::isfinite(product.trace()));
 }
 
 TEST(DenseQpNoAlloc, SolveNeverAllocates) {

@@ -67,8 +67,7 @@ class DenseQpSolver {
     if (id < n_eq_) return Kind::eq;
     return id < n_eq_ + n_ineq_ ? Kind::row : Kind::bound;
   }
-  double rowDot(const QpProblem& p, int id, const Eigen::VectorXd& v) const;  // (row of id)ᵀv
-  double sideBound(const QpProblem& p, int id, int side) const;               // β
+  double sideBound(const QpProblem& p, int id, int side) const;  // β
   void computeStepVectors(const QpProblem& p, int id, int side);  // d = Jᵀn, r, ‖d₂‖², ‖d‖²
   // The normal behind d_ lies in the span of the active normals: its part outside the span,
   // ‖d[q:n)‖, is at most dependency_tol·‖d‖ (H⁻¹ metric). NaN counts as dependent.
