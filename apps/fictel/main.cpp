@@ -31,6 +31,17 @@ void printBench(const std::string& group, bool json, double min_time) {
   const auto rows = fictel::bench::runBenchmarks(group, min_time);
   std::fputs((json ? fictel::bench::formatJson(rows) : fictel::bench::formatTable(rows)).c_str(),
              stdout);
+  if (json) return;
+  // The QP goal is relative: ours against the ALGLIB oracle on the same problems.
+  const fictel::bench::BenchRow *ours = nullptr, *alglib = nullptr;
+  for (const auto& r : rows) {
+    if (r.name == "qp_ours") ours = &r;
+    if (r.name == "qp_alglib") alglib = &r;
+  }
+  if (ours && alglib && ours->median_us > 0.0) {
+    std::printf("qp_alglib / qp_ours: %.1fx at the median, %.1fx at p99\n",
+                alglib->median_us / ours->median_us, alglib->p99_us / ours->p99_us);
+  }
 }
 #endif
 

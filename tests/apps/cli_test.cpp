@@ -1,0 +1,105 @@
+// The `fictel` command line as a user runs it: outputs, reproducibility, and errors that name the
+// offending key.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string cmd = std::string(FICTEL_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("fictel_cli_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(Cli, RunReachWritesLogSummaryAndPlotAndIsBitForBitReproducible) {
+  const fs::path a = tempDir("a"), b = tempDir("b");
+  const std::string opts = " --quiet --set reach.duration=4 --set reach.push.start=2.5";
+  const Result ra = run("run reach --out " + a.string() + opts);
+  ASSERT_EQ(ra.code, 0) << ra.output;
+  const Result rb = run("run reach --out " + b.string() + opts);
+  ASSERT_EQ(rb.code, 0) << rb.output;
+
+  const std::string log_a = slurp(a / "log.csv");
+  ASSERT_FALSE(log_a.empty());
+  EXPECT_EQ(log_a, slurp(b / "log.csv")) << "same command, different log";
+  EXPECT_EQ(log_a.substr(0, log_a.find('\n')).rfind("time,q1,", 0), 0u) << "header row";
+
+  const auto summary = nlohmann::json::parse(slurp(a / "summary.json"));
+  for (const char* key : {"tracking_rms_m", "max_torque_rate_nm_s", "limit_violations",
+                          "sim_seconds", "wall_seconds"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(summary["limit_violations"], 0);
+  EXPECT_DOUBLE_EQ(summary["sim_seconds"].get<double>(), 4.0);
+  EXPECT_LE(summary["max_torque_rate_nm_s"].get<double>(), 1000.0);
+  EXPECT_TRUE(fs::exists(a / "reach.png")) << summary.dump();
+  EXPECT_NE(ra.output.find("tracking_rms_m"), std::string::npos) << "prints the summary";
+}
+
+TEST(Cli, UnknownKeyOrBadValueIsAnErrorNamingTheKey) {
+  const fs::path d = tempDir("bad");
+  Result r = run("run reach --quiet --out " + d.string() + " --set interaction.nlpd.linear.stifness=1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("interaction.nlpd.linear.stifness"), std::string::npos) << r.output;
+
+  r = run("run reach --quiet --out " + d.string() + " --set interaction.nlpd.linear.stiffness=-5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("interaction.nlpd.linear.stiffness"), std::string::npos) << r.output;
+
+  r = run("run reach --quiet --out " + d.string() + " --set reach.push.force=[1,2]");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("reach.push.force"), std::string::npos) << r.output;
+
+  r = run("run nowhere --quiet --out " + d.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("nowhere"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BenchJsonHasTheDocumentedShape) {
+  const Result r = run("bench ic_update_1arm --json --min-time 0.02");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  ASSERT_EQ(j["benchmarks"].size(), 1u);
+  const auto& b = j["benchmarks"][0];
+  EXPECT_EQ(b["name"], "ic_update_1arm");
+  for (const char* key : {"median_us", "p99_us", "max_us"}) {
+    EXPECT_GT(b[key].get<double>(), 0.0) << key;
+  }
+  EXPECT_LE(b["median_us"].get<double>(), b["p99_us"].get<double>());
+  EXPECT_LE(b["p99_us"].get<double>(), b["max_us"].get<double>());
+}
+
+}  // namespace
