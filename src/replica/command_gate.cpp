@@ -1,0 +1,112 @@
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fictel/link/message_conversions.h>
+#include <fictel/replica/command_gate.h>
+
+namespace fictel::replica {
+namespace {
+
+bool finite(const link::ArmCommand& a) {
+  for (double v : a.p_W_ee_d) {
+    if (!std::isfinite(v)) return false;
+  }
+  for (double v : a.q_W_ee_d) {
+    if (!std::isfinite(v)) return false;
+  }
+  for (double v : a.v_W_ee_d) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+// Smooth 0 → 1 ramp (minimum-jerk shape) so the blended target starts and ends with zero rate.
+double smooth(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+}
+
+}  // namespace
+
+std::string CommandGateParams::validate(const std::string& prefix) const {
+  if (!std::isfinite(resume_ramp_s) || resume_ramp_s < 0.0) {
+    return prefix + ".resume_ramp_s must be finite and >= 0";
+  }
+  return {};
+}
+
+void CommandGate::configure(const CommandGateParams& params, int arm_index, double dt) {
+  if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
+  if (arm_index < 0 || arm_index >= link::kMaxArms) {
+    throw std::invalid_argument("command_gate.arm_index out of range");
+  }
+  if (!(dt > 0.0)) throw std::invalid_argument("command_gate.dt must be > 0");
+  params_ = params;
+  arm_ = arm_index;
+  dt_ = dt;
+}
+
+void CommandGate::reset(const math::Pose& x_measured, const InteractionSwitches& switches) {
+  state_ = GateState::kHolding;
+  hold_ = x_measured;
+  switches_ = switches;
+  blend_ = 0.0;
+}
+
+void CommandGate::update(const link::Command* cmd, bool fresh, const math::Pose& x_measured,
+                         GateOutput& out) {
+  HoldReason reason = HoldReason::kNone;
+  const link::ArmCommand* arm = cmd ? &cmd->arms[static_cast<std::size_t>(arm_)] : nullptr;
+  if (!cmd) {
+    reason = HoldReason::kNoCommand;
+  } else if (!fresh) {
+    reason = HoldReason::kStale;
+  } else if (!link::armSelected(cmd->target_arms, arm_)) {
+    reason = HoldReason::kNotAddressed;
+  } else if (!finite(*arm)) {
+    reason = HoldReason::kBadCommand;
+  } else if (cmd->operator_state != link::OperatorState::kEnabled) {
+    reason = HoldReason::kNotEngaged;
+  }
+  // Switches follow any fresh, valid command, even while the operator is not engaged.
+  if (arm && fresh && reason != HoldReason::kBadCommand && reason != HoldReason::kNotAddressed) {
+    switches_.load_compensation = arm->interaction.load_compensation;
+    switches_.postural = arm->interaction.postural_pd;
+    switches_.dynamics_compensation = arm->interaction.dynamics_compensation;
+  }
+
+  if (reason != HoldReason::kNone) {
+    if (state_ == GateState::kFollowing) {
+      hold_ = math::isFinite(x_measured) ? x_measured : hold_;
+      ++holds_;
+    }
+    state_ = GateState::kHolding;
+    blend_ = 0.0;
+    out.x_d = hold_;
+    out.twist_d.setZero();
+  } else {
+    if (state_ == GateState::kHolding) blend_ = 0.0;
+    state_ = GateState::kFollowing;
+    blend_ =
+        params_.resume_ramp_s > 0.0 ? std::min(1.0, blend_ + dt_ / params_.resume_ramp_s) : 1.0;
+    const math::Pose target = link::desiredPose(*arm);
+    const Vec6 twist = link::toVec6(arm->v_W_ee_d);
+    if (blend_ >= 1.0) {
+      out.x_d = target;
+      out.twist_d = twist;
+    } else {
+      const double s = smooth(blend_);
+      out.x_d.p = hold_.p + s * (target.p - hold_.p);
+      out.x_d.q =
+          (math::quatExp(s * math::quatLog(target.q * hold_.q.conjugate())) * hold_.q).normalized();
+      out.twist_d = s * twist;
+    }
+  }
+  out.switches = switches_;
+  out.state = state_;
+  out.reason = reason;
+  out.blend = blend_;
+}
+
+}  // namespace fictel::replica
