@@ -34,3 +34,21 @@ interaction:
   torque:
     max: [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0]  # [Nm] datasheet limits
     rate_max: 950.0         # [Nm/s]: 5 % under the robot's 1000 Nm/s reflex
+
+retarget:                   # motion adaptation (MA): one SEIKO-style QP per 1 kHz tick
+  enabled: true
+  position_weight: 1000.0   # pose task, linear rows [1/m²]
+  rotation_weight: 100.0    # pose task, angular rows [1/rad²]
+  position_clamp: 0.01      # [m] largest position error handed to one QP
+  rotation_clamp: 0.01      # [rad] largest rotation error handed to one QP
+  posture_weight: 2.5       # Δq ≈ clamp(q_posture − q, ±posture_clamp)
+  posture_clamp: 0.1        # [rad]
+  step_weight: 10.0         # ‖Δq‖²: Levenberg–Marquardt damping of singular directions
+  torque_weight: 1.0e-4     # ‖τ_static‖² [1/Nm²]
+  null_space_damping: 0.1   # posture/torque terms act in the damped null space of the pose task
+  reference_radius_position: 0.03  # [m] target re-projected into this sphere (anti-wind-up)
+  reference_radius_rotation: 0.2   # [rad]
+  joint_limit_fraction: 0.1 # a step covers at most this fraction of the distance to a limit
+  joint_limit_margin: 0.05  # [rad] adapted joints stay this far inside the limits
+  velocity_factor: 0.9      # |Δq| ≤ dt·q̇_max·factor
+  torque_factor: 0.9        # |static torque| ≤ τ_max·factor
