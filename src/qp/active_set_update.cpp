@@ -19,18 +19,6 @@ inline void rotateColumns(double* a, double* b, int n, double c, double s) {
 
 }  // namespace
 
-double DenseQpSolver::rowDot(const QpProblem& p, int id, const Eigen::VectorXd& v) const {
-  switch (kindOf(id)) {
-    case Kind::eq:
-      return p.A.row(id).dot(v);
-    case Kind::row:
-      return p.C.row(id - n_eq_).dot(v);
-    case Kind::bound:
-      break;
-  }
-  return v(id - n_eq_ - n_ineq_);
-}
-
 double DenseQpSolver::sideBound(const QpProblem& p, int id, int side) const {
   switch (kindOf(id)) {
     case Kind::eq:
@@ -80,8 +68,7 @@ void DenseQpSolver::solveR(int q) {
 }
 
 bool DenseQpSolver::addToFactor(int id, int side) {
-  const double tol = settings_.dependency_tol;
-  if (!(d_tail_sq_ > tol * tol * d_sq_)) return false;
+  if (stepIsDependent()) return false;
   // Rotate d[q:n) onto d[q] from the bottom up; J's columns follow so that d stays Jᵀn. The
   // rotation at i meets d[i−1] and b, the gathered tail (±d[i] before any rotation, τ_i = ‖d[i:n)‖
   // after one), and produces τ_{i−1}: precomputing the suffix norms τ keeps the square roots out
