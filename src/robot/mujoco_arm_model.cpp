@@ -5,6 +5,14 @@
 
 namespace fictel::robot {
 
+namespace {
+// True when `body` is `root` or one of its descendants.
+bool inSubtree(const mjModel& m, int body, int root) {
+  while (body != root && body > 0) body = m.body_parentid[body];
+  return body == root;
+}
+}  // namespace
+
 MujocoArmModel::MujocoArmModel(const std::string& mjcf_path, std::string_view joint_prefix)
     : MujocoArmModel(loadMjModel(mjcf_path), joint_prefix) {}
 
@@ -20,6 +28,21 @@ MujocoArmModel::MujocoArmModel(MjModelPtr model, std::string_view joint_prefix)
   full_mass_.assign(nv * nv, 0.0);
   jacp_.assign(3 * nv, 0.0);
   jacr_.assign(3 * nv, 0.0);
+  for (int k = 0; k < kArmDof; ++k) {
+    const int jk = joints_.joint_id[k], bk = model_->jnt_bodyid[jk];
+    for (int j = 0; j < kArmDof; ++j) {
+      const int jj = joints_.joint_id[j], bj = model_->jnt_bodyid[jj];
+      std::uint8_t rel = 0;
+      if (bj == bk) {
+        rel = jj <= jk ? 1 : 2;  // joints of one body act in order: the first is inboard
+      } else if (inSubtree(*model_, bk, bj)) {
+        rel = 1;
+      } else if (inSubtree(*model_, bj, bk)) {
+        rel = 2;
+      }
+      relation_[k][j] = rel;
+    }
+  }
   // Coordinates that are not the arm's stay at qpos0 / rest forever (mj_makeData set them).
   update(JointVec::Zero(), JointVec::Zero());
 }
@@ -84,6 +107,38 @@ void MujocoArmModel::siteJacobian(int site, Jacobian& jac) const {
     for (int r = 0; r < 3; ++r) {
       jac(r, j) = jacp_[r * nv + c];
       jac(3 + r, j) = jacr_[r * nv + c];
+    }
+  }
+}
+
+void MujocoArmModel::gravityJacobian(JointMat& dg_dq) const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  dg_dq.setZero();
+  if (m->opt.disableflags & mjDSBL_GRAVITY) return;
+  const Vec3 gravity(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
+  // Per arm joint: axis z, moment arm r = c − p of its subtree COM, holding force f = −M·g⃗.
+  std::array<Vec3, kArmDof> z, r, f;
+  for (int k = 0; k < kArmDof; ++k) {
+    const int jid = joints_.joint_id[k];
+    const int body = m->jnt_bodyid[jid];
+    z[k] = Eigen::Map<const Vec3>(d->xaxis + 3 * jid);
+    r[k] = Eigen::Map<const Vec3>(d->subtree_com + 3 * body) -
+           Eigen::Map<const Vec3>(d->xanchor + 3 * jid);
+    f[k] = -m->body_subtreemass[body] * gravity;
+  }
+  for (int k = 0; k < kArmDof; ++k) {
+    for (int j = 0; j < kArmDof; ++j) {
+      switch (relation_[k][j]) {
+        case 1:  // z_k and the whole subtree of k turn about z_j; only f_k stays put
+          dg_dq(k, j) = -z[k].dot(r[k].cross(z[j].cross(f[k])));
+          break;
+        case 2:  // only the subtree of j moves: M_k·c_k changes by M_j·(z_j × r_j)
+          dg_dq(k, j) = z[k].dot(z[j].cross(r[j]).cross(f[j]));
+          break;
+        default:
+          break;
+      }
     }
   }
 }

@@ -1,5 +1,6 @@
 fictel_add_test(test_robot
                 SOURCES mujoco_kinematics_test.cpp mujoco_dynamics_test.cpp
-                        mujoco_arm_model_test.cpp alloc_counter.cpp
+                        mujoco_arm_model_test.cpp gravity_jacobian_test.cpp
+                        alloc_counter.cpp
                 LIBS mujoco::mujoco
                 LABELS unit)

@@ -33,6 +33,9 @@ class ArmModel {
   virtual const JointVec& bias() const = 0;
   /// Gravity torques g(q) [Nm] (the bias at zero velocity).
   virtual const JointVec& gravity() const = 0;
+  /// ∂g/∂q [Nm/rad] at the last `update()`: row k is the gradient of g_k. Symmetric (g is the
+  /// gradient of the potential energy). Allocation-free.
+  virtual void gravityJacobian(JointMat& dg_dq) const = 0;
 
   virtual const JointLimits& limits() const = 0;
 };

@@ -2,6 +2,8 @@
 // mjModel/mjData pair (never the plant's), so a controller can query its model at any time.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,6 +41,12 @@ class MujocoArmModel final : public ArmModel {
   const JointMat& massMatrix() const override { return mass_; }
   const JointVec& bias() const override { return bias_; }
   const JointVec& gravity() const override { return gravity_; }
+  /// Analytic, from the subtree masses and COMs and the joint anchors and axes: with f_k = −M_k·g⃗
+  /// the force that holds the subtree of joint k (mass M_k, COM c_k) and r_k = c_k − p_k,
+  /// g_k = z_k·(r_k × f_k), and turning joint j rotates everything outboard of it about z_j:
+  ///   j inboard of (or at) k:  ∂g_k/∂q_j = −z_k·(r_k × (z_j × f_k))
+  ///   j outboard of k:         ∂g_k/∂q_j =  z_k·((z_j × r_j) × f_j)
+  void gravityJacobian(JointMat& dg_dq) const override;
   const JointLimits& limits() const override { return limits_; }
 
   /// The private model (for inspection: masses, names, …).
@@ -52,6 +60,9 @@ class MujocoArmModel final : public ArmModel {
   MjDataPtr data_;
   MujocoArmJoints joints_;
   JointLimits limits_;
+  // How joint j moves joint k's subtree: 1 = j is inboard of (or at) k, 2 = j is outboard of k,
+  // 0 = different branches. Indexed [k][j].
+  std::array<std::array<std::uint8_t, kArmDof>, kArmDof> relation_{};
 
   JointMat mass_ = JointMat::Identity();
   JointVec bias_ = JointVec::Zero();
