@@ -1,0 +1,80 @@
+// One arm's replica pipeline, MA → IC: the motion adaptation turns the commanded pose into the
+// closest feasible next state (joint limits, joint speed, static torque), and the interaction
+// controller tracks that state compliantly. With the MA off the command goes straight to the IC.
+//
+//   MA on:  IC.x_d = x_adapted, IC.twist_d = J(q_a)·q̇_adapted, IC.q_ref = q_adapted
+//   MA off: IC.x_d = command.x_d, IC.twist_d = command.twist_d, IC.q_ref = q at reset()
+//
+// When the MA's QP fails, x_adapted/q_adapted stay at the last feasible state (twist 0), so the
+// IC holds it. The controller owns no model: it is given two ArmModels, one evaluated at the MA's
+// adapted state and one at the measured state, and evaluates both itself every cycle.
+#pragma once
+
+#include <string>
+
+#include <fictel/replica/interaction_controller.h>
+#include <fictel/replica/retarget.h>
+
+namespace fictel::replica {
+
+struct ArmControllerParams {
+  InteractionParams ic;
+  RetargetParams ma;
+  bool ma_enabled = true;
+  /// Empty when valid; otherwise a message naming the first bad field ("interaction.…",
+  /// "retarget.…"). The MA must act on the IC's control and flange sites at the IC's period.
+  std::string validate() const;
+};
+
+/// What the operator side asks of one arm each cycle.
+struct ArmCommand {
+  math::Pose x_d;                    ///< desired pose of the control site, world
+  Vec6 twist_d = Vec6::Zero();       ///< desired twist [m/s, rad/s]; used with the MA off only
+  Vec6 wrench_extra = Vec6::Zero();  ///< further task wrench at the control site [N, Nm]
+  InteractionSwitches switches;
+};
+
+struct ArmControllerOutput {
+  JointVec tau = JointVec::Zero();  ///< the command to send [Nm] (excluding arm gravity)
+  InteractionInput ic_input;        ///< what the IC was asked to track this cycle
+  InteractionOutput ic;
+  RetargetOutput ma;        ///< meaningful when the MA is enabled
+  double ma_cost_us = 0.0;  ///< [µs] wall time of the MA (its model evaluation included)
+  double ic_cost_us = 0.0;  ///< [µs] wall time of the IC model evaluation + IC
+};
+
+class ArmController {
+ public:
+  /// `ma_model` is evaluated at the MA's adapted state, `ic_model` at the measured state: two
+  /// distinct objects of the same robot, both outliving the controller.
+  ArmController(robot::ArmModel& ma_model, robot::ArmModel& ic_model);
+
+  /// Validates and configures MA (with `ma_model`'s joint limits) and IC. Throws
+  /// std::invalid_argument naming the bad field.
+  void configure(const ArmControllerParams& params);
+  /// Starts from the measured state (IC target = current pose, τ = 0, MA at the measured q).
+  /// Returns false, and leaves the controller inactive, for a non-finite state.
+  bool reset(const robot::ArmState& state, const InteractionSwitches& switches);
+  /// One 1 kHz cycle; returns out.tau. Before a successful reset() it returns zero torque.
+  /// No allocation, no throw.
+  const JointVec& update(const robot::ArmState& state, const ArmCommand& command,
+                         ArmControllerOutput& out);
+
+  const ArmControllerParams& params() const { return params_; }
+  const MotionAdaptation& ma() const { return ma_; }
+  const InteractionController& ic() const { return ic_; }
+  const JointVec& startQ() const { return start_q_; }
+  const math::Pose& startPose() const { return start_pose_; }
+
+ private:
+  robot::ArmModel& ma_model_;
+  robot::ArmModel& ic_model_;
+  ArmControllerParams params_;
+  MotionAdaptation ma_;
+  InteractionController ic_;
+  bool configured_ = false, reset_ = false;
+  JointVec start_q_ = JointVec::Zero();
+  math::Pose start_pose_;
+};
+
+}  // namespace fictel::replica

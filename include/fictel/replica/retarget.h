@@ -1,0 +1,130 @@
+// Motion adaptation (MA) of one arm: every tick, turns the desired Cartesian pose into the closest
+// feasible next joint state, which the interaction controller then tracks. SEIKO-style
+// retargeting (Rouxel et al., TMECH 2022; REFERENCE.md §3): one SQP iteration per tick, i.e. one
+// dense QP in Δq (7 variables) built at the MA's own configuration q_a, then q_a ← q_a + Δq.
+//
+//   min  ½ w_p‖J_p Δq − e_p‖² + ½ w_r‖J_r Δq − e_r‖² + ½ w_post‖Δq − e_post‖² + ½ w_step‖Δq‖²
+//        + ½ w_τ‖τ₀ + T Δq‖²
+//   s.t. lb ≤ Δq ≤ ub                                   (joint limits and joint speed)
+//        −τ_lim ≤ τ₀ + T Δq ≤ τ_lim                     (static torque, linearised)
+//
+// with J = [J_p; J_r] the control site's Jacobian at q_a, e_p = clampNorm(p_ref − p, c_p),
+// e_r = clampNorm(log(R_ref Rᵀ), c_r), (p_ref, R_ref) the target re-projected into a sphere
+// around the adapted pose (anti-wind-up), e_post = clamp(q_posture − q_a, ±c_post), and the
+// static equilibrium τ(q_a + Δq) ≈ τ₀ + T·Δq, τ₀ = g(q_a) + τ_payload(q_a), T = ∂τ₀/∂q (exact:
+// ArmModel::gravityJacobian() and pointForceTorqueJacobian()). τ_lim = torque_factor·τ_max
+// applies to the *motor* torque, which on the Panda includes the gravity the firmware adds.
+// Bounds, per joint: |Δq| ≤ dt·q̇_max·velocity_factor and, with q_lo/q_hi the limits moved
+// joint_limit_margin inside, fraction·(q_lo − q_a) ≤ Δq ≤ fraction·(q_hi − q_a), so q_a only
+// approaches a limit geometrically. A q_a inside the margin band (a reset there) may not go
+// deeper but is free to come back. When τ₀ is already beyond τ_lim (e.g. a payload declared at a
+// heavy pose), that side of the row is relaxed to "do not increase". So for any q_a within
+// [q_min, q_max], Δq = 0 is feasible and the QP has a solution; a q_a outside [q_min, q_max]
+// makes the bounds inconsistent and the QP fails (the MA never plans from a state the robot
+// cannot be in).
+//
+// The model passed in is dedicated to the MA: it is evaluated at q_a, never at the measured q
+// (the IC has its own). reset() and every successful update() leave it at the new q_a, which is
+// what the next update() reads, so one model evaluation serves each tick.
+#pragma once
+
+#include <cstdint>
+
+#include <fictel/math/se3.h>
+#include <fictel/qp/dense_qp_solver.h>
+#include <fictel/replica/load_compensation.h>
+#include <fictel/replica/retarget_params.h>
+#include <fictel/replica/retarget_static_torque.h>
+#include <fictel/robot/arm_model.h>
+
+namespace fictel::replica {
+
+enum class RetargetStatus : std::uint8_t {
+  ok,         ///< the QP was solved and q_a moved by its Δq
+  qp_failed,  ///< no QP solution: q_a kept (the last feasible state), failure counted
+  not_reset,  ///< update() before a successful reset(): nothing was done
+};
+
+const char* toString(RetargetStatus status);
+
+/// Which hard constraints bind at the QP solution; bit i is joint i.
+struct RetargetActiveSet {
+  std::uint8_t joint_limit = 0;  ///< Δq on its joint-limit bound
+  std::uint8_t velocity = 0;     ///< Δq on its speed bound
+  std::uint8_t torque = 0;       ///< static torque on its limit
+  bool any() const { return (joint_limit | velocity | torque) != 0; }
+};
+
+struct RetargetOutput {
+  JointVec q_adapted = JointVec::Zero();   ///< [rad] adapted state q_a after this tick
+  JointVec qd_adapted = JointVec::Zero();  ///< [rad/s] Δq/dt (0 when the QP failed)
+  math::Pose x_adapted;                    ///< FK of q_adapted at the control site, world
+  /// [m/s, rad/s] J(q_a)·qd_adapted with J taken where the step started: the feed-forward twist.
+  Vec6 twist_adapted = Vec6::Zero();
+  math::Pose x_reference;                  ///< target re-projected around the pre-step pose
+  Vec6 target_error = Vec6::Zero();        ///< target ⊖ pre-step adapted pose [m, rad]
+  JointVec tau_static = JointVec::Zero();  ///< [Nm] τ₀ + T·Δq: linearised static torque at q_a
+  RetargetStatus status = RetargetStatus::not_reset;
+  qp::SolveStatus qp_status = qp::SolveStatus::invalid_input;
+  int qp_iterations = 0;
+  RetargetActiveSet active;
+  long failures = 0;             ///< QP failures since reset()
+  bool target_rejected = false;  ///< non-finite target: the last valid one was used
+};
+
+class MotionAdaptation {
+ public:
+  /// Validates params and limits, resolves the sites in `model`, sizes the QP workspace.
+  /// Throws std::invalid_argument naming the bad field. The MA then needs a reset().
+  void configure(const RetargetParams& params, const robot::JointLimits& limits,
+                 const robot::ArmModel& model);
+  /// Starts the adapted state at the measured q (evaluates `model` there). Returns false (and
+  /// stays not reset) when q is not finite or configure() was not called. No allocation.
+  bool reset(robot::ArmModel& model, const JointVec& q_measured);
+  /// One tick towards `x_target` (control site, world). `payload` (may be null) is the declared
+  /// payload whose weight the motors must hold. `model` must be the one given to reset(), left
+  /// untouched in between. No allocation, no throw.
+  const RetargetOutput& update(robot::ArmModel& model, const math::Pose& x_target,
+                               const LoadParams* payload = nullptr);
+
+  /// Changes the posture reference (finite values only; others are ignored).
+  void setPosture(const JointVec& q_posture);
+
+  const RetargetOutput& output() const { return out_; }
+  const JointVec& posture() const { return q_posture_; }
+  const RetargetParams& params() const { return params_; }
+  const robot::JointLimits& limits() const { return limits_; }
+  int controlSite() const { return control_site_; }
+  int flangeSite() const { return flange_site_; }
+  /// The QP of the last update() (for tests and diagnostics).
+  const qp::QpProblem& problem() const { return problem_; }
+
+ private:
+  void buildProblem(const math::Pose& x_a, const math::Pose& target);
+  void failTick();
+
+  RetargetParams params_;
+  robot::JointLimits limits_;
+  bool configured_ = false, reset_ = false;
+  int control_site_ = -1, flange_site_ = -1;
+
+  JointVec q_a_ = JointVec::Zero();
+  JointVec q_posture_ = JointVec::Zero();
+  math::Pose x_a_;                         // FK(q_a) at the control site
+  math::Pose last_target_;                 // last finite target
+  JointVec step_max_ = JointVec::Zero();   // dt·q̇_max·velocity_factor [rad]
+  JointVec tau_limit_ = JointVec::Zero();  // τ_max·torque_factor [Nm]
+
+  Jacobian jac_ = Jacobian::Zero();
+  Jacobian jac_flange_ = Jacobian::Zero();
+  StaticTorque static_;
+  std::uint8_t lower_from_limit_ = 0, upper_from_limit_ = 0;  // bound set by a joint limit
+
+  qp::DenseQpSolver solver_;
+  qp::QpProblem problem_;
+  qp::SolveReport report_;
+  Eigen::VectorXd dq_;
+  RetargetOutput out_;
+};
+
+}  // namespace fictel::replica

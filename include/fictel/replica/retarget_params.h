@@ -1,0 +1,55 @@
+// Parameters of the motion adaptation (MA, replica/retarget.h): the weights, clamps and safety
+// fractions of its one-QP-per-tick retargeting. Defaults follow SEIKO (Rouxel et al., TMECH 2022;
+// REFERENCE.md §3) at the Panda's 1 kHz.
+#pragma once
+
+#include <string>
+
+#include <fictel/math/types.h>
+#include <fictel/robot/arm_state.h>
+
+namespace fictel::replica {
+
+struct RetargetParams {
+  double dt = 1e-3;                    ///< [s] control period (one QP per period)
+  std::string control_site = "ee";     ///< frame whose pose is adapted (the IC's control site)
+  std::string flange_site = "flange";  ///< frame a declared payload is given in
+
+  // Cost: ½ Σ w‖A·Δq − b‖², all soft.
+  double position_weight = 1000.0;  ///< pose task, linear rows [1/m²]
+  double rotation_weight = 100.0;   ///< pose task, angular rows [1/rad²]
+  double position_clamp = 0.01;     ///< [m] largest position error handed to one QP
+  double rotation_clamp = 0.01;     ///< [rad] largest rotation error handed to one QP
+  double posture_weight = 2.5;      ///< Δq ≈ clamp(q_posture − q)
+  double posture_clamp = 0.1;       ///< [rad] per joint
+  /// ‖Δq‖² weight, ≈ 1e4·dt: Levenberg–Marquardt damping of singular directions, keeps H > 0.
+  double step_weight = 10.0;
+  double torque_weight = 1e-4;  ///< ‖τ_static‖² [1/Nm²]: prefers postures that hold loads cheaply
+
+  // Anti-wind-up: the target is re-projected into this sphere around the current adapted pose.
+  double reference_radius_position = 0.03;  ///< [m]
+  double reference_radius_rotation = 0.2;   ///< [rad]
+
+  // Hard constraints.
+  /// Each step may cover at most this fraction of the remaining distance to a joint limit.
+  double joint_limit_fraction = 0.1;
+  /// [rad] the adapted joints stay this far inside [q_min, q_max]: the arm that tracks them lags
+  /// and may overshoot a little, and the Panda's reflex trips at the limit itself.
+  double joint_limit_margin = 0.05;
+  double velocity_factor = 0.9;  ///< |Δq| ≤ dt·q̇_max·factor
+  double torque_factor = 0.9;    ///< |g(q) + τ_payload(q)| ≤ τ_max·factor, linearised
+
+  /// Posture reference: the q given to reset() when true, else `q_posture`.
+  bool posture_from_reset = true;
+  JointVec q_posture = JointVec::Zero();  ///< [rad]
+
+  /// Empty when valid; otherwise a message naming the first bad field.
+  std::string validate(const std::string& prefix = "retarget") const;
+};
+
+/// Empty when `limits` are usable by the MA with `margin` [rad] inside the position range;
+/// otherwise a message naming the first bad field (e.g. "limits.q_max[3] ...").
+std::string validateRetargetLimits(const robot::JointLimits& limits, double margin,
+                                   const std::string& prefix = "limits");
+
+}  // namespace fictel::replica

@@ -1,0 +1,89 @@
+#include <chrono>
+#include <stdexcept>
+
+#include <fictel/replica/arm_controller.h>
+
+namespace fictel::replica {
+
+namespace {
+double microsecondsBetween(std::chrono::steady_clock::time_point a,
+                           std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+}  // namespace
+
+std::string ArmControllerParams::validate() const {
+  if (auto err = ic.validate("interaction"); !err.empty()) return err;
+  if (auto err = ma.validate("retarget"); !err.empty()) return err;
+  if (ma.control_site != ic.control_site) {
+    return "retarget.control_site must be the IC's control site '" + ic.control_site + "'";
+  }
+  if (ma.flange_site != ic.flange_site) {
+    return "retarget.flange_site must be the IC's flange site '" + ic.flange_site + "'";
+  }
+  if (ma.dt != ic.dt) return "retarget.dt must equal interaction.dt";
+  return {};
+}
+
+ArmController::ArmController(robot::ArmModel& ma_model, robot::ArmModel& ic_model)
+    : ma_model_(ma_model), ic_model_(ic_model) {}
+
+void ArmController::configure(const ArmControllerParams& params) {
+  if (&ma_model_ == &ic_model_) {
+    throw std::invalid_argument(
+        "arm_controller: the MA and the IC need two distinct models (q_a vs measured q)");
+  }
+  if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
+  ic_.configure(params.ic, ic_model_);
+  ma_.configure(params.ma, ma_model_.limits(), ma_model_);
+  params_ = params;
+  configured_ = true;
+  reset_ = false;
+}
+
+bool ArmController::reset(const robot::ArmState& state, const InteractionSwitches& switches) {
+  reset_ = false;
+  if (!configured_ || !state.q.allFinite() || !state.qd.allFinite()) return false;
+  ic_model_.update(state.q, state.qd);
+  ic_.reset(state, ic_model_, switches);
+  if (params_.ma_enabled && !ma_.reset(ma_model_, state.q)) return false;
+  start_q_ = state.q;
+  start_pose_ = ic_model_.sitePose(ic_.controlSite());
+  reset_ = true;
+  return true;
+}
+
+const JointVec& ArmController::update(const robot::ArmState& state, const ArmCommand& command,
+                                      ArmControllerOutput& out) {
+  if (!reset_) {
+    out.tau.setZero();
+    return out.tau;
+  }
+  InteractionInput& in = out.ic_input;
+  in.switches = command.switches;
+  in.wrench_extra = command.wrench_extra;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  if (params_.ma_enabled) {
+    // The declared payload weighs on the motors whether or not the IC compensates it now.
+    out.ma = ma_.update(ma_model_, command.x_d, &params_.ic.load);
+    in.x_d = out.ma.x_adapted;
+    in.twist_d = out.ma.twist_adapted;
+    in.q_ref = out.ma.q_adapted;
+  } else {
+    in.x_d = command.x_d;
+    in.twist_d = command.twist_d;
+    in.q_ref = start_q_;
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  ic_model_.update(state.q, state.qd);
+  ic_.update(state, ic_model_, in, out.ic);
+  const auto t2 = std::chrono::steady_clock::now();
+
+  out.ma_cost_us = params_.ma_enabled ? microsecondsBetween(t0, t1) : 0.0;
+  out.ic_cost_us = microsecondsBetween(t1, t2);
+  out.tau = out.ic.tau;
+  return out.tau;
+}
+
+}  // namespace fictel::replica

@@ -1,0 +1,198 @@
+#include <algorithm>
+#include <stdexcept>
+
+#include <fictel/replica/retarget.h>
+
+namespace fictel::replica {
+
+const char* toString(RetargetStatus status) {
+  switch (status) {
+    case RetargetStatus::ok:
+      return "ok";
+    case RetargetStatus::qp_failed:
+      return "qp_failed";
+    case RetargetStatus::not_reset:
+      return "not_reset";
+  }
+  return "unknown";
+}
+
+void MotionAdaptation::configure(const RetargetParams& params, const robot::JointLimits& limits,
+                                 const robot::ArmModel& model) {
+  if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
+  if (auto err = validateRetargetLimits(limits, params.joint_limit_margin); !err.empty()) {
+    throw std::invalid_argument(err);
+  }
+  const int control = model.siteId(params.control_site);
+  if (control < 0) {
+    throw std::invalid_argument("retarget.control_site: the model has no site '" +
+                                params.control_site + "'");
+  }
+  const int flange = model.siteId(params.flange_site);
+  if (flange < 0) {
+    throw std::invalid_argument("retarget.flange_site: the model has no site '" +
+                                params.flange_site + "'");
+  }
+  params_ = params;
+  limits_ = limits;
+  control_site_ = control;
+  flange_site_ = flange;
+  step_max_ = params.dt * params.velocity_factor * limits.qd_max;
+  tau_limit_ = params.torque_factor * limits.tau_max;
+
+  qp::Settings settings;
+  settings.warm_start = true;  // consecutive ticks differ little: start from the last active set
+  settings.compute_kkt_residuals = false;
+  solver_.configure(kArmDof, 0, kArmDof, settings);
+  problem_.resize(kArmDof, 0, kArmDof);
+  dq_ = Eigen::VectorXd::Zero(kArmDof);
+  configured_ = true;
+  reset_ = false;
+  out_ = RetargetOutput{};
+}
+
+bool MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measured) {
+  if (!configured_ || !q_measured.allFinite()) {
+    reset_ = false;
+    out_.status = RetargetStatus::not_reset;
+    return false;
+  }
+  q_a_ = q_measured;
+  model.update(q_a_, JointVec::Zero());
+  x_a_ = model.sitePose(control_site_);
+  last_target_ = x_a_;
+  q_posture_ = params_.posture_from_reset ? q_measured : params_.q_posture;
+  solver_.resetWarmStart();
+  out_ = RetargetOutput{};
+  out_.q_adapted = q_a_;
+  out_.x_adapted = x_a_;
+  out_.x_reference = x_a_;
+  out_.tau_static = model.gravity();
+  out_.status = RetargetStatus::ok;
+  reset_ = true;
+  return true;
+}
+
+void MotionAdaptation::setPosture(const JointVec& q_posture) {
+  if (q_posture.allFinite()) q_posture_ = q_posture;
+}
+
+const RetargetOutput& MotionAdaptation::update(robot::ArmModel& model, const math::Pose& x_target,
+                                               const LoadParams* payload) {
+  if (!reset_) {
+    out_.status = RetargetStatus::not_reset;
+    return out_;
+  }
+  out_.target_rejected = !math::isFinite(x_target) || x_target.q.norm() < 1e-6;
+  if (!out_.target_rejected) last_target_ = {x_target.p, x_target.q.normalized()};
+
+  // The model still sits at q_a (left there by reset() or the previous update()).
+  model.siteJacobian(control_site_, jac_);
+  computeStaticTorque(model, flange_site_, payload, jac_flange_, static_);
+  buildProblem(x_a_, last_target_);
+
+  out_.qp_status = solver_.solve(problem_, dq_, report_);
+  out_.qp_iterations = report_.iterations;
+  if (out_.qp_status != qp::SolveStatus::optimal || !dq_.allFinite()) {
+    failTick();
+    return out_;
+  }
+
+  // The solver meets the bounds to its tolerance; clamping makes them exact.
+  JointVec dq;
+  RetargetActiveSet active;
+  for (int i = 0; i < kArmDof; ++i) {
+    dq[i] = std::clamp(dq_[i], problem_.lb[i], problem_.ub[i]);
+    const auto bit = static_cast<std::uint8_t>(1u << i);
+    const int side = solver_.boundSide(i);
+    const bool from_limit =
+        (side > 0 && (lower_from_limit_ & bit)) || (side < 0 && (upper_from_limit_ & bit));
+    if (side != 0) (from_limit ? active.joint_limit : active.velocity) |= bit;
+    if (solver_.rowSide(i) != 0) active.torque |= bit;
+  }
+  q_a_ += dq;
+  const JointVec qd = dq / params_.dt;
+  model.update(q_a_, qd);
+  x_a_ = model.sitePose(control_site_);
+
+  out_.status = RetargetStatus::ok;
+  out_.active = active;
+  out_.q_adapted = q_a_;
+  out_.qd_adapted = qd;
+  out_.x_adapted = x_a_;
+  out_.twist_adapted = jac_ * qd;
+  out_.tau_static = static_.tau + static_.dtau * dq;
+  return out_;
+}
+
+void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& target) {
+  const RetargetParams& p = params_;
+  // Target error, then the reference re-projected into the sphere around x_a, then the clamp.
+  const Vec6 error = math::poseError(target, x_a);
+  const Vec3 dp = math::clampNorm(error.head<3>(), p.reference_radius_position);
+  const Vec3 dr = math::clampNorm(error.tail<3>(), p.reference_radius_rotation);
+  out_.target_error = error;
+  out_.x_reference.p = x_a.p + dp;
+  out_.x_reference.q = (math::quatExp(dr) * x_a.q).normalized();
+  Vec6 e;
+  e.head<3>() = math::clampNorm(dp, p.position_clamp);
+  e.tail<3>() = math::clampNorm(dr, p.rotation_clamp);
+
+  Vec6 w;
+  w << p.position_weight, p.position_weight, p.position_weight, p.rotation_weight,
+      p.rotation_weight, p.rotation_weight;
+  const Jacobian wj = w.asDiagonal() * jac_;
+  const JointMat& t = static_.dtau;
+  JointVec e_posture;
+  for (int i = 0; i < kArmDof; ++i) {
+    e_posture[i] = std::clamp(q_posture_[i] - q_a_[i], -p.posture_clamp, p.posture_clamp);
+  }
+  JointMat h = jac_.transpose() * wj + p.torque_weight * (t.transpose() * t);
+  h.diagonal().array() += p.posture_weight + p.step_weight;
+  const JointVec g = -(wj.transpose() * e) - p.posture_weight * e_posture +
+                     p.torque_weight * (t.transpose() * static_.tau);
+  problem_.H = h;
+  problem_.g = g;
+
+  // Static torque rows; a side already violated at q_a becomes "do not get worse".
+  problem_.C = t;
+  for (int i = 0; i < kArmDof; ++i) {
+    problem_.l[i] = std::min(-tau_limit_[i] - static_.tau[i], 0.0);
+    problem_.u[i] = std::max(tau_limit_[i] - static_.tau[i], 0.0);
+  }
+
+  // Joint bounds: speed, and a fraction of the distance to the limits moved in by the margin.
+  lower_from_limit_ = upper_from_limit_ = 0;
+  for (int i = 0; i < kArmDof; ++i) {
+    const double v = step_max_[i];
+    const double q = q_a_[i];
+    double lo = p.joint_limit_fraction * (limits_.q_min[i] + p.joint_limit_margin - q);
+    double hi = p.joint_limit_fraction * (limits_.q_max[i] - p.joint_limit_margin - q);
+    if (q >= limits_.q_min[i] && q <= limits_.q_max[i]) {
+      // Inside the margin band (e.g. reset there): never deeper, free to come back. Δq = 0 then
+      // always meets the bounds, and the relaxed torque rows, so the QP is feasible.
+      lo = std::min(lo, 0.0);
+      hi = std::max(hi, 0.0);
+    }
+    const auto bit = static_cast<std::uint8_t>(1u << i);
+    if (lo > -v) lower_from_limit_ |= bit;
+    if (hi < v) upper_from_limit_ |= bit;
+    problem_.lb[i] = std::max(-v, lo);
+    problem_.ub[i] = std::min(v, hi);
+  }
+}
+
+void MotionAdaptation::failTick() {
+  // Keep the last feasible state: the IC holds it until a QP succeeds again.
+  solver_.resetWarmStart();
+  ++out_.failures;
+  out_.status = RetargetStatus::qp_failed;
+  out_.active = {};
+  out_.q_adapted = q_a_;
+  out_.qd_adapted.setZero();
+  out_.x_adapted = x_a_;
+  out_.twist_adapted.setZero();
+  out_.tau_static = static_.tau;
+}
+
+}  // namespace fictel::replica

@@ -1,0 +1,36 @@
+#include <fictel/replica/retarget_static_torque.h>
+
+namespace fictel::replica {
+
+JointMat pointForceTorqueJacobian(const Jacobian& jac_point, const Vec3& force) {
+  // τ_k = z_k·((c − p_k) × f). Turning joint j ≤ k turns z_k, p_k and c together, which is the
+  // same as turning f the other way: −z_k·((c − p_k) × (z_j × f)) = f·(z_j × v_k). Turning j > k
+  // moves c alone, by v_j: z_k·(v_j × f) = f·(z_k × v_j).
+  JointMat d;
+  for (int k = 0; k < kArmDof; ++k) {
+    const Vec3 v_k = jac_point.block<3, 1>(0, k);
+    for (int j = 0; j <= k; ++j) {
+      const Vec3 z_j = jac_point.block<3, 1>(3, j);
+      d(k, j) = force.dot(z_j.cross(v_k));
+      d(j, k) = d(k, j);
+    }
+  }
+  return d;
+}
+
+void computeStaticTorque(const robot::ArmModel& model, int flange_site, const LoadParams* payload,
+                         Jacobian& jac_flange, StaticTorque& out) {
+  out.tau = model.gravity();
+  model.gravityJacobian(out.dtau);
+  out.payload.setZero();
+  if (payload == nullptr || payload->payload_mass == 0.0) return;
+  model.siteJacobian(flange_site, jac_flange);
+  const math::Pose flange = model.sitePose(flange_site);
+  const Jacobian jc = pointJacobian(jac_flange, flange.q * payload->payload_com_flange);
+  const Vec3 hold_force = -payload->payload_mass * payload->gravity_W;
+  out.payload = jc.topRows<3>().transpose() * hold_force;
+  out.tau += out.payload;
+  out.dtau += pointForceTorqueJacobian(jc, hold_force);
+}
+
+}  // namespace fictel::replica
