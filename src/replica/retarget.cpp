@@ -1,5 +1,8 @@
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Cholesky>
 
 #include <fictel/replica/retarget.h>
 
@@ -62,6 +65,7 @@ bool MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measured)
   x_a_ = model.sitePose(control_site_);
   last_target_ = x_a_;
   q_posture_ = params_.posture_from_reset ? q_measured : params_.q_posture;
+  allowance_set_ = false;  // the first update() sets it, with that tick's payload
   solver_.resetWarmStart();
   out_ = RetargetOutput{};
   out_.q_adapted = q_a_;
@@ -138,28 +142,47 @@ void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& tar
   e.head<3>() = math::clampNorm(dp, p.position_clamp);
   e.tail<3>() = math::clampNorm(dr, p.rotation_clamp);
 
-  Vec6 w;
-  w << p.position_weight, p.position_weight, p.position_weight, p.rotation_weight,
-      p.rotation_weight, p.rotation_weight;
-  const Jacobian wj = w.asDiagonal() * jac_;
-  const JointMat& t = static_.dtau;
+  // Primary: the pose task, weighted, and the step regularisation.
+  Vec6 sqrt_w;
+  sqrt_w.head<3>().setConstant(std::sqrt(p.position_weight));
+  sqrt_w.tail<3>().setConstant(std::sqrt(p.rotation_weight));
+  const Jacobian jw = sqrt_w.asDiagonal() * jac_;
+  JointMat h = jw.transpose() * jw;
+  h.diagonal().array() += p.step_weight;
+  JointVec g = -(jw.transpose() * sqrt_w.asDiagonal() * e);
+
+  // Secondary: posture and static torque, seen through the projector N (identity, or the damped
+  // null space of the weighted task: N = I − J_wᵀ(J_w J_wᵀ + μI)⁻¹J_w, which passes the task's
+  // near-singular directions, σ_w² ≲ μ, so the posture still holds the arm away from them).
+  JointMat n = JointMat::Identity();
+  if (p.null_space_damping > 0.0) {
+    Mat6 a = jw * jw.transpose();
+    a.diagonal().array() += p.null_space_damping;
+    n -= jw.transpose() * Eigen::LLT<Mat6>(a).solve(jw);
+  }
   JointVec e_posture;
   for (int i = 0; i < kArmDof; ++i) {
     e_posture[i] = std::clamp(q_posture_[i] - q_a_[i], -p.posture_clamp, p.posture_clamp);
   }
-  JointMat h = jac_.transpose() * wj + p.torque_weight * (t.transpose() * t);
-  h.diagonal().array() += p.posture_weight + p.step_weight;
-  const JointVec g = -(wj.transpose() * e) - p.posture_weight * e_posture +
-                     p.torque_weight * (t.transpose() * static_.tau);
+  const JointMat tn = static_.dtau * n;  // torque change through the secondary motions
+  h += p.posture_weight * (n.transpose() * n) + p.torque_weight * (tn.transpose() * tn);
+  g += -p.posture_weight * (n.transpose() * (n * e_posture)) +
+       p.torque_weight * (tn.transpose() * static_.tau);
   problem_.H = h;
   problem_.g = g;
 
-  // Static torque rows; a side already violated at q_a becomes "do not get worse".
-  problem_.C = t;
+  // Static torque rows |τ₀ + T·Δq| ≤ allowance. The allowance is τ_lim, or the static torque of
+  // an over-limit state the MA was handed (a reset or a payload declared at a heavy pose), and it
+  // only shrinks as the overload is worked off. Being stored rather than re-read from τ₀, it
+  // also pulls back the O(Δq²) linearisation excess of the last step instead of ratcheting up.
+  problem_.C = static_.dtau;
   for (int i = 0; i < kArmDof; ++i) {
-    problem_.l[i] = std::min(-tau_limit_[i] - static_.tau[i], 0.0);
-    problem_.u[i] = std::max(tau_limit_[i] - static_.tau[i], 0.0);
+    const double over = std::max(tau_limit_[i], std::abs(static_.tau[i]));
+    tau_allowance_[i] = allowance_set_ ? std::min(tau_allowance_[i], over) : over;
+    problem_.l[i] = -tau_allowance_[i] - static_.tau[i];
+    problem_.u[i] = tau_allowance_[i] - static_.tau[i];
   }
+  allowance_set_ = true;
 
   // Joint bounds: speed, and a fraction of the distance to the limits moved in by the margin.
   lower_from_limit_ = upper_from_limit_ = 0;
@@ -183,8 +206,11 @@ void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& tar
 }
 
 void MotionAdaptation::failTick() {
-  // Keep the last feasible state: the IC holds it until a QP succeeds again.
+  // Keep the last feasible state: the IC holds it until a QP succeeds again. Should the torque
+  // rows have caused it (a heavier payload declared at this pose), accept the present static
+  // torque as the allowance, so that "do not get worse" (Δq = 0) is feasible next tick.
   solver_.resetWarmStart();
+  if (static_.tau.allFinite()) tau_allowance_ = tau_allowance_.cwiseMax(static_.tau.cwiseAbs());
   ++out_.failures;
   out_.status = RetargetStatus::qp_failed;
   out_.active = {};

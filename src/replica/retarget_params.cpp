@@ -43,6 +43,9 @@ std::string RetargetParams::validate(const std::string& prefix) const {
   }
   if (!nonNegativeFinite(posture_weight)) return p + "posture_weight must be finite and >= 0";
   if (!nonNegativeFinite(torque_weight)) return p + "torque_weight must be finite and >= 0";
+  if (!nonNegativeFinite(null_space_damping)) {
+    return p + "null_space_damping must be finite and >= 0";
+  }
   if (!nonNegativeFinite(joint_limit_margin)) {
     return p + "joint_limit_margin must be finite and >= 0";
   }

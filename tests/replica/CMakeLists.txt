@@ -5,3 +5,4 @@ fictel_add_test(test_replica_fic
 fictel_add_test(test_interaction_terms SOURCES interaction_terms_test.cpp LABELS unit)
 fictel_add_test(test_interaction_controller SOURCES interaction_controller_test.cpp LABELS unit)
 fictel_add_test(test_retarget SOURCES retarget_test.cpp LIBS mujoco::mujoco LABELS unit)
+fictel_add_test(test_arm_controller SOURCES arm_controller_test.cpp LIBS mujoco::mujoco LABELS unit)

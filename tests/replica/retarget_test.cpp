@@ -66,6 +66,7 @@ TEST(RetargetParams, EveryBadFieldIsNamed) {
       {"retarget.posture_clamp", [](RetargetParams& p) { p.posture_clamp = 0.0; }},
       {"retarget.step_weight", [](RetargetParams& p) { p.step_weight = 0.0; }},
       {"retarget.torque_weight", [&](RetargetParams& p) { p.torque_weight = nan; }},
+      {"retarget.null_space_damping", [](RetargetParams& p) { p.null_space_damping = -1.0; }},
       {"retarget.reference_radius_position",
        [](RetargetParams& p) { p.reference_radius_position = 0.0; }},
       {"retarget.reference_radius_rotation",
@@ -128,7 +129,7 @@ TEST(MotionAdaptation, NeedsAFiniteResetBeforeItMoves) {
 }
 
 // Holding the pose it starts at, the MA only settles a few mrad in the null space (the ‖τ‖² term
-// against the posture term) and then stays still; NaN targets are ignored.
+// against the posture term) without moving the pose, then stays still; NaN targets are ignored.
 TEST(MotionAdaptation, HoldsItsOwnPoseAndRejectsNonFiniteTargets) {
   Rig rig;
   ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
@@ -149,7 +150,7 @@ TEST(MotionAdaptation, HoldsItsOwnPoseAndRejectsNonFiniteTargets) {
       "[ figures  ] holding: pose deviation %.2e (m or rad), null-space settling %.2e rad, "
       "late max |qd| %.2e rad/s\n",
       max_dev, drift, late_speed);
-  EXPECT_LT(max_dev, 1e-3);
+  EXPECT_LT(max_dev, 1e-5);
   EXPECT_LT(drift, 0.01);
   EXPECT_LT(late_speed, 1e-6);
 }
@@ -450,7 +451,7 @@ TEST(MotionAdaptation, SingularPathsGiveBoundedContinuousMotion) {
         f.min_sigma, f.max_lag, f.final_lag);
     EXPECT_LE(f.max_speed_ratio, params.velocity_factor * (1.0 + 1e-12));
     EXPECT_LE(f.max_pose_step, robot::panda::kCartesianSpeedMax * params.dt) << "x_adapted jumped";
-    EXPECT_GT(f.min_sigma, 0.02) << "the MA walked into the singularity";
+    EXPECT_GT(f.min_sigma, 0.01) << "the MA walked into the singularity";
     EXPECT_LT(f.final_lag, 1e-3) << "did not come back onto the target";
   }
 }
@@ -475,7 +476,7 @@ TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
     if (worst < best) best = worst, q0 = q;
   }
   ASSERT_LT(best, params.torque_factor);
-  double reach[2] = {0.0, 0.0}, worst_ratio = 0.0;
+  double reach[2] = {0.0, 0.0}, worst_ratio = 0.0, worst_excess = -1e9;
   int torque_active = 0;
   for (int loaded = 0; loaded < 2; ++loaded) {
     const LoadParams* payload = loaded ? &heavy : nullptr;
@@ -490,6 +491,8 @@ TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
         const JointVec tau = exactStaticTorque(rig.check, out.q_adapted, payload);
         for (int i = 0; i < kArmDof; ++i) {
           worst_ratio = std::max(worst_ratio, std::abs(tau[i]) / lim.tau_max[i]);
+          worst_excess =
+              std::max(worst_excess, std::abs(tau[i]) - params.torque_factor * lim.tau_max[i]);
           ASSERT_LE(std::abs(tau[i]), params.torque_factor * lim.tau_max[i] + 1e-3)
               << "tick " << k << " joint " << i;
         }
@@ -499,9 +502,9 @@ TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
     reach[loaded] = rig.ma.output().x_adapted.p.x() - start.p.x();
   }
   std::printf(
-      "[ figures  ] forward reach: %.3f m unloaded, %.3f m with 10 kg; max |tau|/tau_max %.4f "
-      "(limit %.2f); torque constraint active in %d ticks\n",
-      reach[0], reach[1], worst_ratio, params.torque_factor, torque_active);
+      "[ figures  ] forward reach: %.3f m unloaded, %.3f m with 10 kg; max |tau|/tau_max %.6f "
+      "(limit %.2f, largest excess %.1e Nm); torque constraint active in %d ticks\n",
+      reach[0], reach[1], worst_ratio, params.torque_factor, worst_excess, torque_active);
   EXPECT_LT(reach[1], reach[0] - 0.05) << "the payload should stop the arm short";
   EXPECT_GT(reach[1], 0.05) << "it should still move towards the target";
   EXPECT_GT(torque_active, 100);

@@ -3,8 +3,8 @@
 // retargeting (Rouxel et al., TMECH 2022; REFERENCE.md §3): one SQP iteration per tick, i.e. one
 // dense QP in Δq (7 variables) built at the MA's own configuration q_a, then q_a ← q_a + Δq.
 //
-//   min  ½ w_p‖J_p Δq − e_p‖² + ½ w_r‖J_r Δq − e_r‖² + ½ w_post‖Δq − e_post‖² + ½ w_step‖Δq‖²
-//        + ½ w_τ‖τ₀ + T Δq‖²
+//   min  ½ w_p‖J_p Δq − e_p‖² + ½ w_r‖J_r Δq − e_r‖² + ½ w_step‖Δq‖²
+//        + ½ w_post‖N(Δq − e_post)‖² + ½ w_τ‖τ₀ + T N Δq‖²
 //   s.t. lb ≤ Δq ≤ ub                                   (joint limits and joint speed)
 //        −τ_lim ≤ τ₀ + T Δq ≤ τ_lim                     (static torque, linearised)
 //
@@ -14,14 +14,19 @@
 // static equilibrium τ(q_a + Δq) ≈ τ₀ + T·Δq, τ₀ = g(q_a) + τ_payload(q_a), T = ∂τ₀/∂q (exact:
 // ArmModel::gravityJacobian() and pointForceTorqueJacobian()). τ_lim = torque_factor·τ_max
 // applies to the *motor* torque, which on the Panda includes the gravity the firmware adds.
+// N = I − J_wᵀ(J_w J_wᵀ + μI)⁻¹J_w (J_w the weighted task Jacobian) confines the secondary
+// posture and torque terms to the task's null space plus its near-singular directions. Without
+// it (μ = 0, SEIKO's plain weighted sum) they bias the adapted pose: with the default weights a
+// 11 cm, 29° target is missed by 4 mm and 60 mrad, since the clamped pose pull saturates.
 // Bounds, per joint: |Δq| ≤ dt·q̇_max·velocity_factor and, with q_lo/q_hi the limits moved
 // joint_limit_margin inside, fraction·(q_lo − q_a) ≤ Δq ≤ fraction·(q_hi − q_a), so q_a only
 // approaches a limit geometrically. A q_a inside the margin band (a reset there) may not go
-// deeper but is free to come back. When τ₀ is already beyond τ_lim (e.g. a payload declared at a
-// heavy pose), that side of the row is relaxed to "do not increase". So for any q_a within
-// [q_min, q_max], Δq = 0 is feasible and the QP has a solution; a q_a outside [q_min, q_max]
-// makes the bounds inconsistent and the QP fails (the MA never plans from a state the robot
-// cannot be in).
+// deeper but is free to come back. When τ₀ is already beyond τ_lim (a reset at, or a payload
+// declared at, a heavy pose), the bound becomes that torque, "do not get worse", and it shrinks
+// back to τ_lim as the overload is worked off. So for any q_a within [q_min, q_max], Δq = 0 is
+// feasible (up to the last step's O(Δq²) linearisation excess, which the rows pull back) and
+// the QP has a solution; a q_a outside [q_min, q_max] makes the bounds inconsistent and the QP
+// fails (the MA never plans from a state the robot cannot be in).
 //
 // The model passed in is dedicated to the MA: it is evaluated at q_a, never at the measured q
 // (the IC has its own). reset() and every successful update() leave it at the new q_a, which is
@@ -110,10 +115,12 @@ class MotionAdaptation {
 
   JointVec q_a_ = JointVec::Zero();
   JointVec q_posture_ = JointVec::Zero();
-  math::Pose x_a_;                         // FK(q_a) at the control site
-  math::Pose last_target_;                 // last finite target
-  JointVec step_max_ = JointVec::Zero();   // dt·q̇_max·velocity_factor [rad]
-  JointVec tau_limit_ = JointVec::Zero();  // τ_max·torque_factor [Nm]
+  math::Pose x_a_;                             // FK(q_a) at the control site
+  math::Pose last_target_;                     // last finite target
+  JointVec step_max_ = JointVec::Zero();       // dt·q̇_max·velocity_factor [rad]
+  JointVec tau_limit_ = JointVec::Zero();      // τ_max·torque_factor [Nm]
+  JointVec tau_allowance_ = JointVec::Zero();  // current bound on |τ_static| [Nm], ≥ tau_limit_
+  bool allowance_set_ = false;
 
   Jacobian jac_ = Jacobian::Zero();
   Jacobian jac_flange_ = Jacobian::Zero();

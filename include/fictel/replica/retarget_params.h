@@ -25,6 +25,11 @@ struct RetargetParams {
   /// ‖Δq‖² weight, ≈ 1e4·dt: Levenberg–Marquardt damping of singular directions, keeps H > 0.
   double step_weight = 10.0;
   double torque_weight = 1e-4;  ///< ‖τ_static‖² [1/Nm²]: prefers postures that hold loads cheaply
+  /// μ of the damped null-space projector applied to the posture and torque terms (0: no
+  /// projection, plain weighted sum as in SEIKO). Projected, they cannot pull the adapted pose
+  /// off a reachable target; directions where the weighted task is near-singular (σ_w² ≲ μ)
+  /// stay open to them.
+  double null_space_damping = 0.1;
 
   // Anti-wind-up: the target is re-projected into this sphere around the current adapted pose.
   double reference_radius_position = 0.03;  ///< [m]

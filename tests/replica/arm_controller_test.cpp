@@ -1,0 +1,232 @@
+// ArmController (MA → IC) wiring, with the gains of configs/gains.yaml: the IC tracks the MA's
+// adapted state when the MA is on and the raw command when it is off (each cross-checked against
+// a separately composed MA + IC), a failing MA leaves the IC on the last feasible state, and bad
+// set-ups are named.
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <fictel/config/gains.h>
+#include <fictel/replica/arm_controller.h>
+
+#include "retarget_test_support.h"
+
+namespace fictel::replica {
+namespace {
+
+using test::pandaPath;
+
+ArmControllerParams gains(bool ma_enabled = true) {
+  ArmControllerParams p;
+  p.ic = config::readInteraction(config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"),
+                                 1e-3)
+             .params;
+  p.ma_enabled = ma_enabled;
+  return p;
+}
+
+InteractionSwitches switchesFromGains() {
+  return config::readInteraction(config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"),
+                                 1e-3)
+      .initial_switches;
+}
+
+robot::ArmState homeState() {
+  robot::ArmState s;
+  s.q = robot::panda::kHome;
+  return s;
+}
+
+// A measured state that drifts a little each tick, so the IC model is evaluated off the MA's q.
+robot::ArmState driftingState(int k) {
+  robot::ArmState s = homeState();
+  s.q[0] = 0.02 * std::sin(0.003 * k);
+  s.qd[0] = 0.06 * std::cos(0.003 * k);
+  s.time = 1e-3 * k;
+  return s;
+}
+
+std::string configureError(const ArmControllerParams& p, bool same_model = false) {
+  robot::MujocoArmModel a(pandaPath()), b(pandaPath());
+  ArmController c(a, same_model ? a : b);
+  try {
+    c.configure(p);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(ArmController, BadSetUpsAreNamed) {
+  EXPECT_EQ(configureError(gains()), "");
+  ArmControllerParams p = gains();
+  p.ic.nlpd.damping_linear = -1.0;
+  EXPECT_NE(configureError(p).find("interaction.nlpd"), std::string::npos) << configureError(p);
+  p = gains();
+  p.ma.step_weight = 0.0;
+  EXPECT_NE(configureError(p).find("retarget.step_weight"), std::string::npos);
+  p = gains();
+  p.ma.control_site = "tool_mount";
+  EXPECT_NE(configureError(p).find("retarget.control_site"), std::string::npos);
+  p = gains();
+  p.ma.flange_site = "ft_sensor";
+  EXPECT_NE(configureError(p).find("retarget.flange_site"), std::string::npos);
+  p = gains();
+  p.ma.dt = 2e-3;
+  EXPECT_NE(configureError(p).find("retarget.dt"), std::string::npos);
+  EXPECT_NE(configureError(gains(), true).find("two distinct models"), std::string::npos);
+}
+
+TEST(ArmController, RejectsANonFiniteResetAndCommandsNothingUntilReset) {
+  robot::MujocoArmModel a(pandaPath()), b(pandaPath());
+  ArmController c(a, b);
+  c.configure(gains());
+  ArmCommand cmd;
+  ArmControllerOutput out;
+  robot::ArmState s = homeState();
+  s.qd[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(c.reset(s, switchesFromGains()));
+  EXPECT_EQ(c.update(homeState(), cmd, out), JointVec::Zero());
+  ASSERT_TRUE(c.reset(homeState(), switchesFromGains()));
+  cmd.x_d = c.startPose();
+  cmd.switches = switchesFromGains();
+  c.update(homeState(), cmd, out);
+  EXPECT_TRUE(out.tau.allFinite());
+}
+
+// MA on: the IC is fed exactly the MA's adapted pose, twist and posture, and the torque equals
+// that of an MA and an IC composed by hand on their own models.
+TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
+  const ArmControllerParams params = gains(true);
+  robot::MujocoArmModel ma_model(pandaPath()), ic_model(pandaPath());
+  ArmController c(ma_model, ic_model);
+  c.configure(params);
+  robot::MujocoArmModel ref_ma_model(pandaPath()), ref_ic_model(pandaPath());
+  MotionAdaptation ref_ma;
+  ref_ma.configure(params.ma, ref_ma_model.limits(), ref_ma_model);
+  InteractionController ref_ic;
+  ref_ic.configure(params.ic, ref_ic_model);
+
+  const InteractionSwitches sw = switchesFromGains();
+  ASSERT_TRUE(c.reset(homeState(), sw));
+  ASSERT_TRUE(ref_ma.reset(ref_ma_model, homeState().q));
+  ref_ic_model.update(homeState().q, homeState().qd);
+  ref_ic.reset(homeState(), ref_ic_model, sw);
+
+  ArmCommand cmd;
+  cmd.switches = sw;
+  cmd.x_d = c.startPose();
+  cmd.x_d.p += Vec3(0.1, -0.05, 0.0);  // a 11 cm jump of the command
+  cmd.twist_d << 9, 9, 9, 9, 9, 9;     // ignored with the MA on
+  ArmControllerOutput out;
+  InteractionOutput ref_out;
+  double max_cost = 0.0;
+  robot::MujocoArmModel check(pandaPath());
+  const int ee = check.siteId(params.ic.control_site);
+  for (int k = 0; k < 300; ++k) {
+    const robot::ArmState s = driftingState(k);
+    check.update(c.ma().output().q_adapted, JointVec::Zero());  // where the step starts
+    Jacobian jac;
+    check.siteJacobian(ee, jac);
+    c.update(s, cmd, out);
+    ASSERT_LE((out.ic_input.twist_d - jac * out.ma.qd_adapted).cwiseAbs().maxCoeff(), 1e-12);
+    const RetargetOutput& ma = ref_ma.update(ref_ma_model, cmd.x_d, &params.ic.load);
+    InteractionInput in;
+    in.x_d = ma.x_adapted;
+    in.twist_d = ma.twist_adapted;
+    in.q_ref = ma.q_adapted;
+    in.switches = sw;
+    ref_ic_model.update(s.q, s.qd);
+    ref_ic.update(s, ref_ic_model, in, ref_out);
+
+    ASSERT_EQ(out.ma.status, RetargetStatus::ok);
+    ASSERT_EQ(out.ic_input.x_d.p, out.ma.x_adapted.p);
+    ASSERT_EQ(out.ic_input.q_ref, out.ma.q_adapted);
+    ASSERT_EQ(out.ic_input.twist_d, out.ma.twist_adapted);
+    ASSERT_EQ(out.ma.q_adapted, ma.q_adapted) << "tick " << k;
+    ASSERT_EQ(out.tau, ref_out.tau) << "tick " << k;
+    EXPECT_GT(out.ma_cost_us, 0.0);
+    max_cost = std::max(max_cost, out.ma_cost_us);
+  }
+  // The adapted pose reached the command.
+  EXPECT_LT((out.ma.x_adapted.p - cmd.x_d.p).norm(), 2e-3);
+  std::printf("[ figures  ] MA cost in the loop (unloaded machine or not): max %.1f us\n",
+              max_cost);
+}
+
+// MA off: the command goes straight through, with the reset posture as the IC's q_ref.
+TEST(ArmController, WithoutMaTheCommandPassesStraightThrough) {
+  const ArmControllerParams params = gains(false);
+  robot::MujocoArmModel ma_model(pandaPath()), ic_model(pandaPath());
+  ArmController c(ma_model, ic_model);
+  c.configure(params);
+  robot::MujocoArmModel ref_model(pandaPath());
+  InteractionController ref_ic;
+  ref_ic.configure(params.ic, ref_model);
+  const InteractionSwitches sw = switchesFromGains();
+  ASSERT_TRUE(c.reset(homeState(), sw));
+  ref_model.update(homeState().q, homeState().qd);
+  ref_ic.reset(homeState(), ref_model, sw);
+  std::mt19937 rng(4);
+  ArmControllerOutput out;
+  InteractionOutput ref_out;
+  for (int k = 0; k < 200; ++k) {
+    ArmCommand cmd;
+    cmd.switches = sw;
+    cmd.x_d = test::randomNearbyPose(rng, c.startPose(), 0.02, 0.05);
+    cmd.twist_d = 0.01 * Vec6::Random();
+    const robot::ArmState s = driftingState(k);
+    c.update(s, cmd, out);
+    InteractionInput in;
+    in.x_d = cmd.x_d;
+    in.twist_d = cmd.twist_d;
+    in.q_ref = homeState().q;
+    in.switches = sw;
+    ref_model.update(s.q, s.qd);
+    ref_ic.update(s, ref_model, in, ref_out);
+    ASSERT_EQ(out.ic_input.x_d.p, cmd.x_d.p);
+    ASSERT_EQ(out.ic_input.twist_d, cmd.twist_d);
+    ASSERT_EQ(out.ic_input.q_ref, homeState().q);
+    ASSERT_EQ(out.tau, ref_out.tau);
+    EXPECT_EQ(out.ma_cost_us, 0.0);
+  }
+}
+
+// The MA's model breaks (NaN gravity): the MA reports qp_failed every tick and the IC keeps the
+// last feasible adapted pose with zero feed-forward twist; the MA recovers when the model does.
+TEST(ArmController, AFailingMaLeavesTheIcOnTheLastFeasibleState) {
+  test::CorruptibleModel ma_model(pandaPath());
+  robot::MujocoArmModel ic_model(pandaPath());
+  ArmController c(ma_model, ic_model);
+  c.configure(gains(true));
+  const InteractionSwitches sw = switchesFromGains();
+  ASSERT_TRUE(c.reset(homeState(), sw));
+  ArmCommand cmd;
+  cmd.switches = sw;
+  cmd.x_d = c.startPose();
+  cmd.x_d.p.z() -= 0.05;
+  ArmControllerOutput out;
+  for (int k = 0; k < 10; ++k) c.update(driftingState(k), cmd, out);
+  ASSERT_EQ(out.ma.status, RetargetStatus::ok);
+  const math::Pose last_feasible = out.ma.x_adapted;
+  const JointVec q_feasible = out.ma.q_adapted;
+  ma_model.corrupt = true;
+  for (int k = 10; k < 60; ++k) {
+    c.update(driftingState(k), cmd, out);
+    ASSERT_EQ(out.ma.status, RetargetStatus::qp_failed);
+    ASSERT_EQ(out.ma.failures, k - 9);
+    ASSERT_EQ(out.ic_input.x_d.p, last_feasible.p);
+    ASSERT_EQ(out.ic_input.q_ref, q_feasible);
+    ASSERT_EQ(out.ic_input.twist_d, Vec6::Zero());
+    ASSERT_TRUE(out.tau.allFinite());
+  }
+  ma_model.corrupt = false;
+  c.update(driftingState(60), cmd, out);
+  EXPECT_EQ(out.ma.status, RetargetStatus::ok);
+  EXPECT_NE(out.ic_input.x_d.p, last_feasible.p);
+}
+
+}  // namespace
+}  // namespace fictel::replica
