@@ -6,3 +6,5 @@ fictel_add_test(test_interaction_terms SOURCES interaction_terms_test.cpp LABELS
 fictel_add_test(test_interaction_controller SOURCES interaction_controller_test.cpp LABELS unit)
 fictel_add_test(test_retarget SOURCES retarget_test.cpp LIBS mujoco::mujoco LABELS unit)
 fictel_add_test(test_arm_controller SOURCES arm_controller_test.cpp LIBS mujoco::mujoco LABELS unit)
+# Allocation counting interposes malloc and operator new, so it lives in its own executable.
+fictel_add_test(test_retarget_alloc SOURCES retarget_alloc_test.cpp LIBS mujoco::mujoco LABELS unit)
