@@ -68,7 +68,7 @@ const JointVec& ArmController::update(const robot::ArmState& state, const ArmCom
     // The declared payload weighs on the motors whether or not the IC compensates it now.
     out.ma = ma_.update(ma_model_, command.x_d, &params_.ic.load);
     in.x_d = out.ma.x_adapted;
-    in.twist_d = out.ma.twist_adapted;
+    in.twist_d = params_.feed_forward_twist ? out.ma.twist_adapted : Vec6::Zero();
     in.q_ref = out.ma.q_adapted;
   } else {
     in.x_d = command.x_d;

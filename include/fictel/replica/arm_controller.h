@@ -2,7 +2,7 @@
 // closest feasible next state (joint limits, joint speed, static torque), and the interaction
 // controller tracks that state compliantly. With the MA off the command goes straight to the IC.
 //
-//   MA on:  IC.x_d = x_adapted, IC.twist_d = J(q_a)·q̇_adapted, IC.q_ref = q_adapted
+//   MA on:  IC.x_d = x_adapted, IC.twist_d = J(q_a)·q̇_adapted (or 0), IC.q_ref = q_adapted
 //   MA off: IC.x_d = command.x_d, IC.twist_d = command.twist_d, IC.q_ref = q at reset()
 //
 // When the MA's QP fails, x_adapted/q_adapted stay at the last feasible state (twist 0), so the
@@ -21,6 +21,9 @@ struct ArmControllerParams {
   InteractionParams ic;
   RetargetParams ma;
   bool ma_enabled = true;
+  /// Feed J(q_a)·q̇_a forward to the IC as twist_d (else 0). Helps the arm follow moving targets;
+  /// on a 10 cm step it raises the overshoot from 3 % to 6 % (tests/integration).
+  bool feed_forward_twist = true;
   /// Empty when valid; otherwise a message naming the first bad field ("interaction.…",
   /// "retarget.…"). The MA must act on the IC's control and flange sites at the IC's period.
   std::string validate() const;
