@@ -155,6 +155,42 @@ TEST(MotionAdaptation, HoldsItsOwnPoseAndRejectsNonFiniteTargets) {
   EXPECT_LT(late_speed, 1e-6);
 }
 
+// Reachable targets (FK of random configurations up to 0.4 rad per joint from the start) are
+// reached: the posture and torque terms act in the task's null space and do not bias the pose.
+// The same runs with SEIKO's plain weighted sum (null_space_damping = 0) show the bias avoided.
+TEST(MotionAdaptation, ReachableTargetsAreReachedWithoutPostureBias) {
+  double worst[2] = {0.0, 0.0}, worst_rot[2] = {0.0, 0.0};
+  for (int projected = 0; projected < 2; ++projected) {
+    RetargetParams params;
+    if (!projected) params.null_space_damping = 0.0;
+    Rig rig(params);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-0.4, 0.4);
+    const int ee = rig.check.siteId("ee");
+    for (int trial = 0; trial < 40; ++trial) {
+      JointVec q_goal = robot::panda::kHome;
+      for (int i = 0; i < kArmDof; ++i) {
+        q_goal[i] =
+            std::clamp(q_goal[i] + u(rng), rig.lim().q_min[i] + 0.1, rig.lim().q_max[i] - 0.1);
+      }
+      rig.check.update(q_goal, JointVec::Zero());
+      const math::Pose target = rig.check.sitePose(ee);
+      ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
+      for (int k = 0; k < 1500; ++k) rig.ma.update(rig.model, target);
+      const Vec6 e = math::poseError(target, rig.ma.output().x_adapted);
+      worst[projected] = std::max(worst[projected], e.head<3>().norm());
+      worst_rot[projected] = std::max(worst_rot[projected], e.tail<3>().norm());
+    }
+  }
+  std::printf(
+      "[ figures  ] reachable targets, worst residual after 1.5 s: %.1e m / %.1e rad with the "
+      "null-space projection, %.1e m / %.1e rad with the plain weighted sum\n",
+      worst[1], worst_rot[1], worst[0], worst_rot[0]);
+  EXPECT_LT(worst[1], 2e-4);
+  EXPECT_LT(worst_rot[1], 1e-3);
+  EXPECT_GT(worst[0] + worst_rot[0], 10.0 * (worst[1] + worst_rot[1]));
+}
+
 // The MA's static torque against loadCompensationTorque, and its derivative against central
 // differences of that independent torque.
 TEST(RetargetStaticTorque, MatchesLoadCompensationAndFiniteDifferences) {

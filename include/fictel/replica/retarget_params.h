@@ -31,7 +31,9 @@ struct RetargetParams {
   /// stay open to them.
   double null_space_damping = 0.1;
 
-  // Anti-wind-up: the target is re-projected into this sphere around the current adapted pose.
+  // Anti-wind-up: the target is re-projected into this sphere around the current adapted pose
+  // (reported as RetargetOutput::x_reference). With the clamps below the radii, as by default,
+  // the QP sees the same clamped error either way; the sphere bounds what a larger clamp passes.
   double reference_radius_position = 0.03;  ///< [m]
   double reference_radius_rotation = 0.2;   ///< [rad]
 
