@@ -546,6 +546,51 @@ TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
   EXPECT_GT(torque_active, 100);
 }
 
+// A 10 kg payload declared while the arm is reached out (static torque then beyond τ_lim): the MA
+// does not freeze; it never lets the static torque grow beyond what it was at the declaration,
+// keeps moving where the torque allows (bringing the load in lowers the overload, and the lower
+// allowance then holds), and reports at most one failed tick.
+TEST(MotionAdaptation, APayloadDeclaredAtAHeavyPoseNeverFreezesTheMa) {
+  RetargetParams params;
+  Rig rig(params);
+  const auto& lim = rig.lim();
+  ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
+  math::Pose far = rig.ma.output().x_adapted;
+  far.p += Vec3(0.45, 0.0, -0.1);
+  for (int k = 0; k < 1500; ++k) rig.ma.update(rig.model, far);
+  const LoadParams heavy = payloadOf(10.0);
+  const JointVec tau_declared = exactStaticTorque(rig.check, rig.ma.output().q_adapted, &heavy);
+  const double overload =
+      (tau_declared.cwiseAbs().array() / (params.torque_factor * lim.tau_max.array())).maxCoeff();
+  ASSERT_GT(overload, 1.0) << "the declaration must overload the pose for this test";
+  const JointVec allowed = tau_declared.cwiseAbs().cwiseMax(params.torque_factor * lim.tau_max);
+  math::Pose back = rig.ma.output().x_adapted;
+  back.p += Vec3(-0.3, 0.0, 0.1);  // then the operator brings the load back in
+  long failures = 0;
+  double moved = 0.0;
+  const JointVec q_declared = rig.ma.output().q_adapted;
+  for (int k = 0; k < 3000; ++k) {
+    const RetargetOutput& out = rig.ma.update(rig.model, k < 1000 ? far : back, &heavy);
+    failures = out.failures;
+    const JointVec tau = exactStaticTorque(rig.check, out.q_adapted, &heavy);
+    for (int i = 0; i < kArmDof; ++i) ASSERT_LE(std::abs(tau[i]), allowed[i] + 1e-3) << i;
+    moved = std::max(moved, (out.q_adapted - q_declared).cwiseAbs().maxCoeff());
+  }
+  const JointVec tau_end = exactStaticTorque(rig.check, rig.ma.output().q_adapted, &heavy);
+  const double end_ratio =
+      (tau_end.cwiseAbs().array() / (params.torque_factor * lim.tau_max.array())).maxCoeff();
+  std::printf(
+      "[ figures  ] payload declared at a heavy pose: |tau|/tau_lim %.3f at the declaration, "
+      "%.3f after bringing it in; %ld failed tick(s), joints moved up to %.3f rad\n",
+      overload, end_ratio, failures, moved);
+  EXPECT_LE(failures, 1);
+  EXPECT_EQ(rig.ma.output().status, RetargetStatus::ok);
+  EXPECT_GT(moved, 0.05);
+  // The hand-down orientation of the target keeps the wrist loaded (at the home pose alone 10 kg
+  // needs 11 of joint 6's 10.8 Nm allowance), so the overload shrinks but need not vanish.
+  EXPECT_LT(end_ratio, 0.9 * overload) << "bringing the load in should work the overload off";
+}
+
 // QP failures: (1) a state outside the joint range makes the bounds inconsistent; (2) a model
 // that returns NaN makes the QP data invalid. Either way q_a stays, the failure is counted, and a
 // later tick from a good state succeeds again.
