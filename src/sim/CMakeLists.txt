@@ -1,2 +1,4 @@
-fictel_add_module(sim SOURCES arm_plant.cpp joint_friction.cpp recorder.cpp
+fictel_add_module(sim
+                  SOURCES arm_plant.cpp joint_friction.cpp recorder.cpp haptic_device_sim.cpp
+                          operator_hand.cpp
                   DEPS fictel_robot mujoco::mujoco Eigen3::Eigen)

@@ -1,0 +1,41 @@
+// How much of the replica's feedback the operator feels:
+//   K_H(grasp): the haptic gain of the paper, set online with the grasp DoF,
+//     K_H = k_h_max · clamp((g − g0)/(g1 − g0), 0, 1)^γ   (monotone non-decreasing in g)
+//     or a fixed value when the grasp is not used for it;
+//   w(age): the freshness weight of a feedback message of age a,
+//     w = 1 for a ≤ T,  ½·(1 + cos(π·(a − T)/F)) for T < a < T + F,  0 beyond (and for NaN):
+//     a stale message fades out smoothly (C¹) instead of holding an old force, and a fresh one
+//     fades back in along the same curve.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace fictel::master {
+
+struct HapticGainParams {
+  bool from_grasp = true;      ///< false: K_H = fixed
+  double grasp_at_zero = 0.1;  ///< g0: K_H = 0 at or below this grasp, in [0, 1)
+  double grasp_at_full = 0.9;  ///< g1: K_H = k_h_max at or above, in (g0, 1]
+  double exponent = 1.0;       ///< γ > 0: < 1 rises early, > 1 late
+  double k_h_max = 1.0;        ///< in (0, 1]
+  double fixed = 0.5;          ///< K_H when !from_grasp, in [0, 1]
+
+  /// Empty when valid, else a message naming "<prefix>.<field>".
+  std::string validate(std::string_view prefix = "haptic_gain") const;
+};
+
+/// K_H ∈ [0, k_h_max] (or `fixed`). A non-finite grasp gives 0.
+double hapticGain(const HapticGainParams& params, double grasp);
+
+struct FeedbackFadeParams {
+  double timeout_s = 0.25;  ///< T [s] > 0: full weight up to this age
+  double fade_s = 0.25;     ///< F [s] > 0: from full weight to zero over this time
+
+  std::string validate(std::string_view prefix = "fade") const;
+};
+
+/// w(age) ∈ [0, 1], non-increasing in age; a negative age counts as 0, NaN as stale.
+double feedbackWeight(const FeedbackFadeParams& params, double age_s);
+
+}  // namespace fictel::master

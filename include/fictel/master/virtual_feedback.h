@@ -1,0 +1,153 @@
+// C_M: the haptic feedback wrench rendered on the handle, in the device frame D,
+//
+//   h_M = sat( w_c·h_centre + h_boundary − D_h·ẋ_M + r·w·(h_limit + K_H·S·R_DW·h_e) )
+//
+// (a) h_centre: velocity mode only (ramped in and out over centring_ramp_s) — an NLPD (FIC spring
+//     + damping, replica/nlpd.h) pulling the handle to the device centre, so the operator feels
+//     the rate command. Its Fmax/τmax are lowered to the device limits at configure, so the
+//     spring's energy bookkeeping matches what is actually rendered.
+// (b) h_boundary: an FIC spring (FicSpring3) on the penetration of the handle beyond
+//     boundary_onset_m, pushing it back toward the centre before it meets the mechanical stop.
+//     h_limit: the replica's residual range of motion. When the replica reports that it is at its
+//     limits, the lag between the pose it was asked for and the pose it reached (lag_p_W,
+//     lag_r_W: x_d − x_reached) is rendered through an FIC profile as a resistive force
+//     −F(|lag|/s − deadzone)·laĝ (s: the translation scale, so the wall feels the same at any
+//     scale), low-passed over replica_limit_filter_s because it arrives at the feedback rate.
+//     It is an exogenous bounded force (≤ its Fmax), not a passive element.
+// (c) h_e: the replica's measured wrench (environment on the end-effector, W), rotated into D
+//     and scaled by K_H (haptic_gain.h) times S = diag(force_scale·I, torque_scale·I), after a
+//     first-order filter of h_e_filter_s.
+// w is the feedback freshness weight (haptic_gain.h: stale feedback fades to zero), r a ramp
+// (haptic_ramp_s) that fades h_limit and h_e in when teleoperation starts and out when it stops.
+// sat clips |f| and |τ| to the device limits (counted).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include <fictel/link/messages.h>
+#include <fictel/master/haptic_device.h>
+#include <fictel/master/haptic_gain.h>
+#include <fictel/math/se3.h>
+#include <fictel/replica/fic_spring.h>
+#include <fictel/replica/nlpd.h>
+#include <fictel/replica/term_switch.h>
+
+namespace fictel::master {
+
+/// Published master centring gains (REFERENCE.md §2): K0 100 N/m, D 2.5 N·s/m, box 0.05 m / 45°,
+/// Fmax 17.5 N, τmax 0.3 N·m. The angular K0 and damping are not published: 0.25 N·m/rad and
+/// 0.01 N·m·s/rad keep the handle's angular spring well below its 0.2 N·m rendering limit.
+replica::NlpdParams publishedCentringGains();
+
+struct VirtualFeedbackParams {
+  replica::NlpdParams centring = publishedCentringGains();  ///< (a), device frame
+  double centring_ramp_s = 0.2;  ///< [s] ≥ 0, fade of (a) when the mode changes
+
+  bool boundary_enabled = true;
+  double boundary_onset_m = 0.06;  ///< [m], in (0, workspace radius)
+  /// (b) on the penetration beyond the onset: [N/m], [m], [m], [N].
+  replica::FicProfile boundary{.k0 = 400.0, .linear_limit = 0.01, .saturation = 0.015,
+                               .max_force = 8.0};
+
+  /// (b) replica at its limits, on the lag in handle units beyond the deadzone.
+  replica::FicProfile replica_limit_linear{.k0 = 150.0, .linear_limit = 0.02,
+                                           .saturation = 0.03, .max_force = 4.0};
+  replica::FicProfile replica_limit_angular{.k0 = 0.1, .linear_limit = 0.3, .saturation = 0.5,
+                                            .max_force = 0.08};
+  double replica_limit_deadzone_m = 0.005;    ///< [m] ≥ 0 (handle units)
+  double replica_limit_deadzone_rad = 0.05;   ///< [rad] ≥ 0
+  double replica_limit_filter_s = 0.05;       ///< [s] ≥ 0
+
+  HapticGainParams k_h;          ///< grasp → K_H
+  double force_scale = 1.0;      ///< S force part, in [0, 1] (the public FIC code used 0.5)
+  double torque_scale = 0.015;   ///< S torque part, in [0, 1] (public FIC code)
+  double h_e_filter_s = 0.01;    ///< [s] ≥ 0, 0 = no filter
+  FeedbackFadeParams fade;       ///< staleness of the feedback
+  double haptic_ramp_s = 0.1;    ///< [s] ≥ 0
+
+  double damping_linear = 0.0;   ///< D_h, always-on handle damping [N·s/m] ≥ 0
+  double damping_angular = 0.0;  ///< [N·m·s/rad] ≥ 0
+  double dt = 1e-3;              ///< [s] > 0
+
+  /// Empty when valid for a device with these limits, else a message naming "<prefix>.<field>".
+  std::string validate(const HapticDeviceLimits& limits,
+                       std::string_view prefix = "virtual_feedback") const;
+};
+
+struct VirtualFeedbackInput {
+  math::Pose handle_D;           ///< handle pose (unit quaternion)
+  Vec6 twist_D = Vec6::Zero();   ///< handle twist [m/s; rad/s] in D
+  double grasp = 0.0;            ///< [0, 1]
+  link::TeleopMode mode = link::TeleopMode::kPosition;
+  bool teleoperating = false;    ///< operator state Enabled: h_limit and h_e are rendered
+  bool haptic_feedback = true;   ///< the K_H switch: off → K_H = 0
+  bool replica_limit_feedback = true;  ///< switch of h_limit
+
+  bool has_feedback = false;     ///< a feedback message has been received
+  double feedback_age_s = 0.0;   ///< its age [s]
+  Vec6 h_e_W = Vec6::Zero();     ///< replica wrench [N; N·m] in W (summed over driven arms)
+  bool replica_at_limit = false;  ///< the replica reports it is at its limits
+  Vec3 lag_p_W = Vec3::Zero();   ///< x_d − x_reached, position [m] in W
+  Vec3 lag_r_W = Vec3::Zero();   ///< x_d − x_reached, rotation vector [rad] in W
+};
+
+struct VirtualFeedbackOutput {
+  Vec6 wrench_D = Vec6::Zero();    ///< h_M, saturated to the device limits
+  Vec6 centring_D = Vec6::Zero();  ///< w_c·h_centre
+  Vec6 boundary_D = Vec6::Zero();
+  Vec6 replica_limit_D = Vec6::Zero();  ///< r·w·h_limit
+  Vec6 haptic_D = Vec6::Zero();         ///< r·w·K_H·S·R_DW·h_e
+  Vec6 damping_D = Vec6::Zero();
+  double k_h = 0.0;                ///< K_H in effect (0 with the switch off)
+  double feedback_weight = 0.0;    ///< w
+  double centring_weight = 0.0;    ///< w_c
+  double haptic_ramp = 0.0;        ///< r
+  bool saturated = false;          ///< the sum was clipped
+  bool input_rejected = false;     ///< non-finite handle: zero wrench
+};
+
+struct VirtualFeedbackCounters {
+  std::uint64_t saturations = 0;     ///< ticks whose sum exceeded a device limit
+  std::uint64_t handle_faults = 0;   ///< non-finite handle state (zero wrench)
+  std::uint64_t feedback_faults = 0;  ///< non-finite feedback values (feedback terms dropped)
+};
+
+class VirtualFeedback {
+ public:
+  /// Validates and installs. R_WD: device → world rotation of the mapping; translation_scale: the
+  /// mapping's s (> 0). "" or the message naming the field; unchanged on error.
+  [[nodiscard]] std::string configure(const VirtualFeedbackParams& params,
+                                      const HapticDeviceLimits& limits, const Mat3& R_WD,
+                                      double translation_scale,
+                                      std::string_view prefix = "virtual_feedback");
+  /// Springs and filters to rest; centring weight to the given mode.
+  void reset(link::TeleopMode mode);
+  /// One 1 kHz tick. No allocation, no throw.
+  void update(const VirtualFeedbackInput& in, VirtualFeedbackOutput& out);
+
+  /// Energy held by the centring NLPD and the boundary spring [J] (for passivity checks).
+  double storedEnergy() const;
+  const replica::Nlpd& centring() const { return centring_; }
+  const VirtualFeedbackCounters& counters() const { return counters_; }
+  const VirtualFeedbackParams& params() const { return params_; }
+  const HapticDeviceLimits& limits() const { return limits_; }
+
+ private:
+  VirtualFeedbackParams params_{};
+  HapticDeviceLimits limits_{};
+  Mat3 R_WD_ = Mat3::Identity();
+  double scale_ = 1.0;
+  bool configured_ = false;
+  replica::Nlpd centring_;
+  replica::FicSpring3 boundary_;
+  replica::TermSwitch centring_switch_;
+  replica::TermSwitch haptic_switch_;
+  bool centring_live_ = false;  // the NLPD has state worth keeping (weight > 0)
+  Vec6 h_e_filtered_D_ = Vec6::Zero();
+  Vec6 limit_filtered_D_ = Vec6::Zero();
+  VirtualFeedbackCounters counters_;
+};
+
+}  // namespace fictel::master

@@ -1,0 +1,334 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <fictel/link/message_conversions.h>
+#include <fictel/master/master_controller.h>
+
+#include "field_message.h"
+
+namespace fictel::master {
+namespace {
+
+bool finiteArray(const double* a, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(a[i])) return false;
+  }
+  return true;
+}
+
+bool unitish(const std::array<double, 4>& q) {
+  if (!finiteArray(q.data(), 4)) return false;
+  const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  return std::abs(n2 - 1.0) < 1e-3;
+}
+
+int lowestArm(link::ArmMask mask) {
+  for (int i = 0; i < link::kMaxArms; ++i) {
+    if (link::armSelected(mask, i)) return i;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::string MasterSwitches::validate(std::string_view prefix) const {
+  if (static_cast<std::uint8_t>(mode) >= link::kTeleopModeCount) {
+    return detail::join(prefix, "mode is not a known teleoperation mode");
+  }
+  for (int i = 0; i < link::kMaxArms; ++i) {
+    const auto& f = force[static_cast<std::size_t>(i)];
+    char name[48];
+    std::snprintf(name, sizeof name, "force[%d]", i);
+    if ((f.axes & ~link::kAllAxes) != 0) {
+      return detail::join(prefix, name) + ".axes has bits beyond the 6 Cartesian axes";
+    }
+    if (!finiteArray(f.h_d_W.data(), 6)) {
+      return detail::join(prefix, name) + ".h_d_W must be finite";
+    }
+  }
+  return {};
+}
+
+std::string MasterParams::validate(const HapticDeviceLimits& limits,
+                                   std::string_view prefix) const {
+  if (auto e = detail::checkNonNegative(prefix, "dt", dt, true); !e.empty()) return e;
+  if (driven_arms == 0 || (driven_arms & ~link::kAllArms) != 0) {
+    return detail::fieldMessage(prefix, "driven_arms", driven_arms,
+                                "must select at least one arm and only existing arms");
+  }
+  TeleopMappingParams m = mapping;
+  m.dt = dt;
+  if (auto e = m.validate(detail::join(prefix, "mapping")); !e.empty()) return e;
+  VirtualFeedbackParams f = feedback;
+  f.dt = dt;
+  if (auto e = f.validate(limits, detail::join(prefix, "feedback")); !e.empty()) return e;
+  if (auto e = operator_states.validate(detail::join(prefix, "operator_states")); !e.empty()) {
+    return e;
+  }
+  if (auto e = initial_switches.validate(detail::join(prefix, "initial_switches")); !e.empty()) {
+    return e;
+  }
+  if (auto e = detail::checkNonNegative(prefix, "history_s", history_s, true); !e.empty()) {
+    return e;
+  }
+  if (history_s / dt > 1e7) {
+    return detail::fieldMessage(prefix, "history_s", history_s, "is too long (> 1e7 ticks)");
+  }
+  if ((limit_status_mask & ~link::kKnownArmStatus) != 0) {
+    return detail::fieldMessage(prefix, "limit_status_mask", limit_status_mask,
+                                "has bits that are not link::ArmStatus flags");
+  }
+  return {};
+}
+
+std::string MasterController::configure(const MasterParams& params_in) {
+  const HapticDeviceLimits limits = device_->limits();
+  if (std::string err = params_in.validate(limits); !err.empty()) return err;
+  MasterParams p = params_in;
+  p.mapping.dt = p.dt;
+  p.feedback.dt = p.dt;
+  TeleopMapping mapping;
+  if (std::string err = mapping.configure(p.mapping, "master.mapping"); !err.empty()) return err;
+  VirtualFeedback cm;
+  if (std::string err = cm.configure(p.feedback, limits, mapping.rotationWD(),
+                                     p.mapping.translation_scale, "master.feedback");
+      !err.empty()) {
+    return err;
+  }
+  OperatorStateMachine states;
+  if (std::string err = states.configure(p.operator_states, "master.operator_states");
+      !err.empty()) {
+    return err;
+  }
+  params_ = p;
+  mapping_ = mapping;
+  cm_ = cm;
+  states_ = states;
+  primary_arm_ = lowestArm(p.driven_arms);
+  history_.configure(static_cast<std::size_t>(std::ceil(p.history_s / p.dt)) + 1);
+  configured_ = true;
+  reset(math::Pose{});
+  return {};
+}
+
+bool MasterController::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W) {
+  switches_ = params_.initial_switches;
+  const bool ok = mapping_.reset(x_d_W, params_.driven_arms);
+  mapping_.setMode(switches_.mode, math::Pose{});
+  states_.reset();
+  cm_.reset(switches_.mode);
+  history_.clear();
+  has_feedback_ = false;
+  held_feedback_ = {};
+  last_bad_send_time_s_ = -1.0;
+  diag_ = {};
+  counters_ = {};
+  written_ = {};
+  fillCommand();
+  return ok;
+}
+
+bool MasterController::reset(const math::Pose& x_d_W) {
+  std::array<math::Pose, link::kMaxArms> poses;
+  poses.fill(x_d_W);
+  return reset(poses);
+}
+
+bool MasterController::reseed(const std::array<math::Pose, link::kMaxArms>& x_d_W) {
+  if (states_.state() != OperatorState::kDisabled) return false;
+  for (const auto& pose : x_d_W) {
+    if (!math::isFinite(pose) || pose.q.norm() < 1e-12) return false;
+  }
+  const link::TeleopMode mode = mapping_.mode();
+  mapping_.reset(x_d_W, params_.driven_arms);
+  mapping_.setMode(mode, math::Pose{});
+  fillCommand();
+  return true;
+}
+
+bool MasterController::setSwitches(const MasterSwitches& switches) {
+  if (!switches.validate().empty()) return false;
+  switches_ = switches;
+  return true;
+}
+
+bool MasterController::readDevice(HapticDeviceState& s) {
+  if (!device_->read(s)) return false;
+  if (!std::isfinite(s.time_s) || !math::isFinite(s.pose_D_handle) ||
+      !s.twist_D_handle.allFinite() || !std::isfinite(s.grasp)) {
+    return false;
+  }
+  const double qn = s.pose_D_handle.q.norm();
+  if (!(std::abs(qn - 1.0) < 1e-3)) return false;
+  s.pose_D_handle.q.normalize();
+  s.grasp = std::clamp(s.grasp, 0.0, 1.0);
+  return true;
+}
+
+void MasterController::takeFeedback(const link::Feedback* fb, double age_s, double now_s) {
+  if (fb == nullptr) return;
+  const bool same_as_held = has_feedback_ &&
+                            fb->header.sequence == held_feedback_.header.sequence &&
+                            fb->header.send_time_s == held_feedback_.header.send_time_s;
+  if (same_as_held) return;
+  const bool same_as_bad = fb->header.sequence == last_bad_sequence_ &&
+                           fb->header.send_time_s == last_bad_send_time_s_;
+  if (same_as_bad) return;
+
+  bool ok = std::isfinite(fb->header.send_time_s) && std::isfinite(age_s) &&
+            std::isfinite(fb->last_command_send_time_s);
+  for (int i = 0; i < link::kMaxArms && ok; ++i) {
+    if (!link::armSelected(params_.driven_arms, i) || !link::armSelected(fb->active_arms, i)) {
+      continue;
+    }
+    const link::ArmFeedback& arm = fb->arms[static_cast<std::size_t>(i)];
+    ok = finiteArray(arm.h_e_W.data(), 6) && finiteArray(arm.p_W_ee.data(), 3) &&
+         unitish(arm.q_W_ee);
+  }
+  if (!ok) {
+    ++counters_.feedback_faults;
+    last_bad_sequence_ = fb->header.sequence;
+    last_bad_send_time_s_ = fb->header.send_time_s;
+    return;
+  }
+  held_feedback_ = *fb;
+  has_feedback_ = true;
+  feedback_arrival_s_ = now_s - std::max(0.0, age_s);
+  ++counters_.feedback_messages;
+  computeLag();
+}
+
+void MasterController::computeLag() {
+  diag_.replica_at_limit = false;
+  diag_.lag_p_W.setZero();
+  diag_.lag_r_W.setZero();
+  const link::Feedback& fb = held_feedback_;
+  if ((fb.status & link::kReplicaCommandReceived) == 0) return;
+  DesiredPoseHistory::Poses sent;
+  if (!history_.lookup(fb.last_command_send_time_s, sent)) {
+    ++counters_.lag_lookups_missed;
+    return;
+  }
+  for (int i = 0; i < link::kMaxArms; ++i) {
+    if (!link::armSelected(params_.driven_arms, i) || !link::armSelected(fb.active_arms, i)) {
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(i);
+    const link::ArmFeedback& arm = fb.arms[k];
+    if (params_.limit_status_mask != 0 && (arm.status & params_.limit_status_mask) == 0) continue;
+    const math::Pose measured{link::toVec3(arm.p_W_ee), link::toQuat(arm.q_W_ee).normalized()};
+    const Vec6 lag = math::poseError(sent[k], measured);
+    diag_.replica_at_limit = true;
+    if (lag.head<3>().norm() > diag_.lag_p_W.norm()) diag_.lag_p_W = lag.head<3>();
+    if (lag.tail<3>().norm() > diag_.lag_r_W.norm()) diag_.lag_r_W = lag.tail<3>();
+  }
+}
+
+MasterStatus MasterController::update(const link::Feedback* feedback, double feedback_age_s) {
+  if (!configured_) {
+    diag_.status = MasterStatus::kNotConfigured;
+    return diag_.status;
+  }
+  ++counters_.ticks;
+  HapticDeviceState s;
+  if (!readDevice(s)) {
+    ++counters_.device_faults;
+    written_ = {};
+    device_->write(written_);
+    OperatorInputs fault_in;
+    fault_in.time_s = diag_.device.time_s;
+    fault_in.fault = params_.disable_on_device_fault;
+    fault_in.alignment_error_rad = std::numeric_limits<double>::quiet_NaN();
+    fault_in.buttons = diag_.device.buttons;
+    fault_in.grasp = diag_.device.grasp;
+    if (params_.disable_on_device_fault) states_.update(fault_in);
+    mapping_.hold();
+    diag_.feedback = {};
+    diag_.status = MasterStatus::kDeviceFault;
+    fillCommand();
+    return diag_.status;
+  }
+  diag_.device = s;
+  const math::Pose& handle = s.pose_D_handle;
+
+  // Mode first: whether alignment is needed depends on it.
+  if (switches_.mode != mapping_.mode()) mapping_.setMode(switches_.mode, handle);
+  diag_.alignment_error_rad = mapping_.alignmentError(handle, primary_arm_);
+  OperatorInputs in;
+  in.time_s = s.time_s;
+  in.buttons = s.buttons;
+  in.grasp = s.grasp;
+  in.alignment_error_rad = diag_.alignment_error_rad;
+  in.alignment_needed =
+      params_.mapping.rotation_enabled && mapping_.mode() == link::TeleopMode::kPosition;
+  const OperatorState state = states_.update(in);
+  if (states_.enteredEnabled()) {
+    mapping_.engage(handle);
+  } else if (state != OperatorState::kEnabled) {
+    mapping_.hold();
+  }
+  mapping_.update(handle, s.twist_D_handle);
+
+  DesiredPoseHistory::Poses x_d;
+  for (int i = 0; i < link::kMaxArms; ++i) x_d[static_cast<std::size_t>(i)] = mapping_.desired(i);
+  history_.push(s.time_s, x_d);
+
+  takeFeedback(feedback, feedback_age_s, s.time_s);
+  diag_.has_feedback = has_feedback_;
+  diag_.feedback_age_s = has_feedback_ ? s.time_s - feedback_arrival_s_ : 0.0;
+
+  VirtualFeedbackInput cm_in;
+  cm_in.handle_D = handle;
+  cm_in.twist_D = s.twist_D_handle;
+  cm_in.grasp = s.grasp;
+  cm_in.mode = mapping_.mode();
+  cm_in.teleoperating = state == OperatorState::kEnabled;
+  cm_in.haptic_feedback = switches_.haptic_feedback;
+  cm_in.replica_limit_feedback = switches_.replica_limit_feedback;
+  cm_in.has_feedback = has_feedback_;
+  cm_in.feedback_age_s = diag_.feedback_age_s;
+  if (has_feedback_) {
+    Vec6 h_e = Vec6::Zero();
+    for (int i = 0; i < link::kMaxArms; ++i) {
+      if (link::armSelected(params_.driven_arms, i) &&
+          link::armSelected(held_feedback_.active_arms, i)) {
+        h_e += link::toVec6(held_feedback_.arms[static_cast<std::size_t>(i)].h_e_W);
+      }
+    }
+    cm_in.h_e_W = h_e;
+    cm_in.replica_at_limit = diag_.replica_at_limit;
+    cm_in.lag_p_W = diag_.lag_p_W;
+    cm_in.lag_r_W = diag_.lag_r_W;
+  }
+  cm_.update(cm_in, diag_.feedback);
+  written_.wrench_D = diag_.feedback.wrench_D;
+  written_.gripper_force_N = 0.0;
+  device_->write(written_);
+  diag_.status = MasterStatus::kOk;
+  fillCommand();
+  return diag_.status;
+}
+
+void MasterController::fillCommand() {
+  link::Command& c = command_;
+  c.target_arms = params_.driven_arms;
+  c.mode = mapping_.mode();
+  c.operator_state = states_.state();
+  c.k_h = std::clamp(diag_.feedback.k_h, 0.0, 1.0);
+  c.relative_cartesian = switches_.relative_cartesian;
+  c.multi_arm_coordination = switches_.multi_arm_coordination;
+  const bool moving = states_.state() == OperatorState::kEnabled;
+  const Vec6 twist = moving ? mapping_.desiredTwist() : Vec6::Zero();
+  for (int i = 0; i < link::kMaxArms; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    link::ArmCommand& arm = c.arms[k];
+    link::setDesiredPose(arm, mapping_.desired(i));
+    arm.v_W_ee_d = link::toArray(link::armSelected(params_.driven_arms, i) ? twist : Vec6::Zero());
+    arm.force = switches_.force[k];
+    arm.interaction = switches_.interaction[k];
+  }
+}
+
+}  // namespace fictel::master

@@ -1,0 +1,148 @@
+#include <cmath>
+#include <limits>
+
+#include <fictel/link/message_conversions.h>
+#include <fictel/master/teleop_mapping.h>
+
+#include "field_message.h"
+
+namespace fictel::master {
+namespace {
+
+// v̂·max(0, |v| − δ): zero inside the deadband, continuous at its edge.
+Vec3 deadband(const Vec3& v, double width) {
+  const double n = v.norm();
+  if (n <= width) return Vec3::Zero();
+  return v * ((n - width) / n);
+}
+
+}  // namespace
+
+std::string TeleopMappingParams::validate(std::string_view prefix) const {
+  if (auto e = detail::checkUnitQuaternion(prefix, "q_W_D", q_W_D); !e.empty()) return e;
+  if (auto e = detail::checkUnitQuaternion(prefix, "q_handle_ee", q_handle_ee); !e.empty()) {
+    return e;
+  }
+  const struct {
+    const char* name;
+    double value;
+    bool strictly_positive;
+  } fields[] = {{"translation_scale", translation_scale, true},
+                {"velocity_gain_linear", velocity_gain_linear, false},
+                {"velocity_gain_angular", velocity_gain_angular, false},
+                {"deadband_linear_m", deadband_linear_m, false},
+                {"deadband_angular_rad", deadband_angular_rad, false},
+                {"max_speed_linear", max_speed_linear, true},
+                {"max_speed_angular", max_speed_angular, true},
+                {"dt", dt, true}};
+  for (const auto& f : fields) {
+    if (auto e = detail::checkNonNegative(prefix, f.name, f.value, f.strictly_positive);
+        !e.empty()) {
+      return e;
+    }
+  }
+  return {};
+}
+
+std::string TeleopMapping::configure(const TeleopMappingParams& params, std::string_view prefix) {
+  if (std::string err = params.validate(prefix); !err.empty()) return err;
+  params_ = params;
+  params_.q_W_D.normalize();
+  params_.q_handle_ee.normalize();
+  R_WD_ = params_.q_W_D.toRotationMatrix();
+  return {};
+}
+
+bool TeleopMapping::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W,
+                          link::ArmMask driven_arms) {
+  bool ok = true;
+  for (std::size_t i = 0; i < x_d_W.size(); ++i) {
+    const bool finite = math::isFinite(x_d_W[i]) && x_d_W[i].q.norm() > 1e-12;
+    ok = ok && finite;
+    x_d_[i] = finite ? math::Pose{x_d_W[i].p, x_d_W[i].q.normalized()} : math::Pose{};
+  }
+  x_d_anchor_ = x_d_;
+  driven_ = driven_arms & link::kAllArms;
+  following_ = false;
+  twist_d_.setZero();
+  return ok;
+}
+
+void TeleopMapping::reindex(const math::Pose& handle_D) {
+  handle_anchor_ = handle_D;
+  x_d_anchor_ = x_d_;
+}
+
+void TeleopMapping::engage(const math::Pose& handle_D) {
+  reindex(handle_D);
+  following_ = true;
+  twist_d_.setZero();
+}
+
+void TeleopMapping::setMode(link::TeleopMode mode, const math::Pose& handle_D) {
+  if (mode == mode_) return;
+  mode_ = mode;
+  reindex(handle_D);
+}
+
+Vec6 TeleopMapping::velocityRate(const math::Pose& handle_D) const {
+  Vec6 rate = Vec6::Zero();
+  rate.head<3>() = math::clampNorm(
+      params_.velocity_gain_linear * (R_WD_ * deadband(handle_D.p, params_.deadband_linear_m)),
+      params_.max_speed_linear);
+  if (params_.rotation_enabled) {
+    const Vec3 phi = math::quatLog(handle_D.q);
+    rate.tail<3>() = math::clampNorm(
+        params_.velocity_gain_angular * (R_WD_ * deadband(phi, params_.deadband_angular_rad)),
+        params_.max_speed_angular);
+  }
+  return rate;
+}
+
+bool TeleopMapping::update(const math::Pose& handle_D, const Vec6& twist_D) {
+  if (!math::isFinite(handle_D) || !twist_D.allFinite()) {
+    twist_d_.setZero();
+    return false;
+  }
+  if (!following_) {
+    twist_d_.setZero();
+    return true;
+  }
+  if (mode_ == link::TeleopMode::kPosition) {
+    const Vec3 dp_W = params_.translation_scale * (R_WD_ * (handle_D.p - handle_anchor_.p));
+    Quat dq_W = Quat::Identity();
+    if (params_.rotation_enabled) {
+      dq_W = Quat(R_WD_ * (handle_D.q * handle_anchor_.q.conjugate()).toRotationMatrix() *
+                  R_WD_.transpose());
+    }
+    for (int i = 0; i < link::kMaxArms; ++i) {
+      if (!link::armSelected(driven_, i)) continue;
+      const auto k = static_cast<std::size_t>(i);
+      x_d_[k].p = x_d_anchor_[k].p + dp_W;
+      x_d_[k].q = (dq_W * x_d_anchor_[k].q).normalized();
+    }
+    twist_d_.head<3>() = params_.translation_scale * (R_WD_ * twist_D.head<3>());
+    twist_d_.tail<3>() =
+        params_.rotation_enabled ? Vec3(R_WD_ * twist_D.tail<3>()) : Vec3(Vec3::Zero());
+    return true;
+  }
+  twist_d_ = velocityRate(handle_D);
+  const Quat step = math::quatExp(params_.dt * twist_d_.tail<3>());
+  for (int i = 0; i < link::kMaxArms; ++i) {
+    if (!link::armSelected(driven_, i)) continue;
+    const auto k = static_cast<std::size_t>(i);
+    x_d_[k].p += params_.dt * twist_d_.head<3>();
+    x_d_[k].q = (step * x_d_[k].q).normalized();
+  }
+  return true;
+}
+
+double TeleopMapping::alignmentError(const math::Pose& handle_D, int arm) const {
+  if (!math::isFinite(handle_D) || arm < 0 || arm >= link::kMaxArms) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const Quat q_W_ee_from_handle = params_.q_W_D * handle_D.q * params_.q_handle_ee;
+  return math::quatLog(desired(arm).q * q_W_ee_from_handle.conjugate()).norm();
+}
+
+}  // namespace fictel::master

@@ -1,0 +1,253 @@
+#include <algorithm>
+#include <cmath>
+
+#include <fictel/master/virtual_feedback.h>
+
+#include "field_message.h"
+
+namespace fictel::master {
+namespace {
+
+Mat3 skew(const Vec3& v) {
+  Mat3 s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+// φ̇ for R = exp(φ) turning at the spatial angular velocity ω: φ̇ = J_l⁻¹(φ)·ω with
+// J_l⁻¹ = I − ½[φ]× + (1/θ² − (1 + cos θ)/(2θ sin θ))·[φ]×².
+Vec3 rotationVectorRate(const Vec3& phi, const Vec3& omega) {
+  const double theta = phi.norm();
+  const Mat3 S = skew(phi);
+  double c;
+  if (theta < 1e-4) {
+    c = 1.0 / 12.0 + theta * theta / 720.0;
+  } else {
+    c = 1.0 / (theta * theta) - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
+  }
+  return omega - 0.5 * (S * omega) + c * (S * (S * omega));
+}
+
+// One-pole low-pass coefficient for a filter time constant tau (0 = pass-through).
+double lowPassAlpha(double tau, double dt) { return tau > 0.0 ? dt / (tau + dt) : 1.0; }
+
+// Resistive force against a lag: −F(max(0, |lag|·k − deadzone))·laĝ.
+Vec3 lagForce(const replica::FicProfile& profile, const Vec3& lag, double k, double deadzone) {
+  const double n = lag.norm();
+  if (!(n > 0.0)) return Vec3::Zero();
+  const double e = std::max(0.0, n * k - deadzone);
+  return -profile.force(e) * (lag / n);
+}
+
+}  // namespace
+
+replica::NlpdParams publishedCentringGains() {
+  replica::NlpdParams p;
+  p.linear = {.k0 = 100.0, .linear_limit = 0.04, .saturation = 0.05, .max_force = 17.5};
+  p.angular = {.k0 = 0.25, .linear_limit = 0.6, .saturation = 0.785, .max_force = 0.3};
+  p.damping_linear = 2.5;
+  p.damping_angular = 0.01;
+  return p;
+}
+
+std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
+                                            std::string_view prefix) const {
+  using detail::checkNonNegative;
+  using detail::join;
+  if (auto e = centring.validate(join(prefix, "centring")); !e.empty()) return e;
+  if (auto e = boundary.validate(join(prefix, "boundary")); !e.empty()) return e;
+  if (auto e = replica_limit_linear.validate(join(prefix, "replica_limit_linear")); !e.empty()) {
+    return e;
+  }
+  if (auto e = replica_limit_angular.validate(join(prefix, "replica_limit_angular"));
+      !e.empty()) {
+    return e;
+  }
+  if (auto e = k_h.validate(join(prefix, "k_h")); !e.empty()) return e;
+  if (auto e = fade.validate(join(prefix, "fade")); !e.empty()) return e;
+  const struct {
+    const char* name;
+    double value;
+    bool strictly_positive;
+  } fields[] = {{"centring_ramp_s", centring_ramp_s, false},
+                {"boundary_onset_m", boundary_onset_m, true},
+                {"replica_limit_deadzone_m", replica_limit_deadzone_m, false},
+                {"replica_limit_deadzone_rad", replica_limit_deadzone_rad, false},
+                {"replica_limit_filter_s", replica_limit_filter_s, false},
+                {"force_scale", force_scale, false},
+                {"torque_scale", torque_scale, false},
+                {"h_e_filter_s", h_e_filter_s, false},
+                {"haptic_ramp_s", haptic_ramp_s, false},
+                {"damping_linear", damping_linear, false},
+                {"damping_angular", damping_angular, false},
+                {"dt", dt, true}};
+  for (const auto& f : fields) {
+    if (auto e = checkNonNegative(prefix, f.name, f.value, f.strictly_positive); !e.empty()) {
+      return e;
+    }
+  }
+  if (force_scale > 1.0) {
+    return detail::fieldMessage(prefix, "force_scale", force_scale, "must be in [0, 1]");
+  }
+  if (torque_scale > 1.0) {
+    return detail::fieldMessage(prefix, "torque_scale", torque_scale, "must be in [0, 1]");
+  }
+  if (!(boundary_onset_m < limits.workspace_radius_m)) {
+    return detail::fieldMessage(prefix, "boundary_onset_m", boundary_onset_m,
+                                "must be below the device workspace radius");
+  }
+  return {};
+}
+
+std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
+                                       const HapticDeviceLimits& limits, const Mat3& R_WD,
+                                       double translation_scale, std::string_view prefix) {
+  if (!(limits.max_force_N > 0.0) || !(limits.max_torque_Nm > 0.0) ||
+      !(limits.workspace_radius_m > 0.0) || !std::isfinite(limits.max_force_N) ||
+      !std::isfinite(limits.max_torque_Nm) || !std::isfinite(limits.workspace_radius_m)) {
+    return detail::join(prefix, "device limits must be finite and positive");
+  }
+  if (!R_WD.allFinite() || (R_WD * R_WD.transpose() - Mat3::Identity()).norm() > 1e-9 ||
+      R_WD.determinant() < 0.0) {
+    return detail::join(prefix, "R_WD must be a rotation matrix");
+  }
+  if (auto e = detail::checkNonNegative(prefix, "translation_scale", translation_scale, true);
+      !e.empty()) {
+    return e;
+  }
+  if (std::string err = params.validate(limits, prefix); !err.empty()) return err;
+
+  VirtualFeedbackParams p = params;
+  // The centring spring never asks for more than the device renders (see header).
+  const auto lower = [](replica::FicProfile& prof, double limit) {
+    if (prof.max_force > limit && limit > prof.k0 * prof.linear_limit) prof.max_force = limit;
+  };
+  lower(p.centring.linear, limits.max_force_N);
+  lower(p.centring.angular, limits.max_torque_Nm);
+  p.centring.sample_period = p.dt;
+
+  replica::Nlpd centring;
+  if (std::string err = centring.configure(p.centring, detail::join(prefix, "centring"));
+      !err.empty()) {
+    return err;
+  }
+  replica::FicSpringOptions boundary_options;
+  boundary_options.sample_period = p.dt;
+  replica::FicSpring3 boundary;
+  if (std::string err = boundary.configure(p.boundary, boundary_options,
+                                           detail::join(prefix, "boundary"));
+      !err.empty()) {
+    return err;
+  }
+  params_ = p;
+  limits_ = limits;
+  R_WD_ = R_WD;
+  scale_ = translation_scale;
+  centring_ = centring;
+  boundary_ = boundary;
+  centring_switch_.configure(p.centring_ramp_s, p.dt);
+  haptic_switch_.configure(p.haptic_ramp_s, p.dt);
+  configured_ = true;
+  reset(link::TeleopMode::kPosition);
+  return {};
+}
+
+void VirtualFeedback::reset(link::TeleopMode mode) {
+  centring_.reset();
+  boundary_.reset();
+  centring_switch_.reset(mode == link::TeleopMode::kVelocity);
+  centring_live_ = mode == link::TeleopMode::kVelocity;
+  haptic_switch_.reset(false);
+  h_e_filtered_D_.setZero();
+  limit_filtered_D_.setZero();
+}
+
+double VirtualFeedback::storedEnergy() const {
+  return centring_.storedEnergy() + boundary_.storedEnergy();
+}
+
+void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutput& out) {
+  out = VirtualFeedbackOutput{};
+  if (!configured_ || !math::isFinite(in.handle_D) || !in.twist_D.allFinite() ||
+      in.handle_D.q.norm() < 1e-12) {
+    ++counters_.handle_faults;
+    out.input_rejected = true;
+    return;
+  }
+  const Vec3 p = in.handle_D.p;
+  const Vec3 v = in.twist_D.head<3>();
+  const Vec3 omega = in.twist_D.tail<3>();
+  const Quat q = in.handle_D.q.normalized();
+
+  // (a) centring NLPD about the device centre, velocity mode only.
+  centring_switch_.request(in.mode == link::TeleopMode::kVelocity);
+  out.centring_weight = centring_switch_.update();
+  if (out.centring_weight > 0.0) {
+    if (!centring_live_) {
+      centring_.reset();  // starts afresh: its storage is the spring at the current displacement
+      centring_live_ = true;
+    }
+    const Vec3 phi = math::quatLog(q);
+    Vec6 error, rate;
+    error << -p, -phi;
+    rate << -v, -rotationVectorRate(phi, omega);
+    out.centring_D = out.centring_weight * centring_.update(error, rate, in.twist_D);
+  } else {
+    centring_live_ = false;
+  }
+
+  // (b) workspace boundary: FIC spring on the penetration beyond the onset radius.
+  if (params_.boundary_enabled) {
+    const double r = p.norm();
+    const double r0 = params_.boundary_onset_m;
+    Vec3 error = Vec3::Zero(), rate = Vec3::Zero();
+    if (r > r0) {
+      const Vec3 n = p / r;
+      error = -(p - r0 * n);
+      rate = -(v - (r0 / r) * (v - n * n.dot(v)));
+    }
+    out.boundary_D.head<3>() = boundary_.update(error, rate);
+  }
+
+  out.damping_D << -params_.damping_linear * v, -params_.damping_angular * omega;
+
+  // Feedback-driven terms: h_limit and K_H·h_e, faded by staleness and by the teleop ramp.
+  haptic_switch_.request(in.teleoperating);
+  out.haptic_ramp = haptic_switch_.update();
+  bool feedback_ok = in.h_e_W.allFinite() && in.lag_p_W.allFinite() && in.lag_r_W.allFinite() &&
+                     !std::isnan(in.feedback_age_s);
+  if (in.has_feedback && !feedback_ok) ++counters_.feedback_faults;
+  feedback_ok = feedback_ok && in.has_feedback;
+  out.feedback_weight = feedback_ok ? feedbackWeight(params_.fade, in.feedback_age_s) : 0.0;
+  out.k_h = in.haptic_feedback ? hapticGain(params_.k_h, in.grasp) : 0.0;
+
+  const Mat3 R_DW = R_WD_.transpose();
+  Vec6 h_e_D = Vec6::Zero();
+  Vec6 limit_D = Vec6::Zero();
+  if (feedback_ok) {
+    h_e_D << R_DW * in.h_e_W.head<3>(), R_DW * in.h_e_W.tail<3>();
+    if (in.replica_at_limit && in.replica_limit_feedback) {
+      limit_D << R_DW * lagForce(params_.replica_limit_linear, in.lag_p_W, 1.0 / scale_,
+                                 params_.replica_limit_deadzone_m),
+          R_DW * lagForce(params_.replica_limit_angular, in.lag_r_W, 1.0,
+                          params_.replica_limit_deadzone_rad);
+    }
+  }
+  h_e_filtered_D_ += lowPassAlpha(params_.h_e_filter_s, params_.dt) * (h_e_D - h_e_filtered_D_);
+  limit_filtered_D_ +=
+      lowPassAlpha(params_.replica_limit_filter_s, params_.dt) * (limit_D - limit_filtered_D_);
+  const double w = out.haptic_ramp * out.feedback_weight;
+  out.replica_limit_D = w * limit_filtered_D_;
+  out.haptic_D << (w * out.k_h * params_.force_scale) * h_e_filtered_D_.head<3>(),
+      (w * out.k_h * params_.torque_scale) * h_e_filtered_D_.tail<3>();
+
+  const Vec6 sum = out.centring_D + out.boundary_D + out.damping_D + out.replica_limit_D +
+                   out.haptic_D;
+  out.wrench_D.head<3>() = math::clampNorm(sum.head<3>(), limits_.max_force_N);
+  out.wrench_D.tail<3>() = math::clampNorm(sum.tail<3>(), limits_.max_torque_Nm);
+  out.saturated = sum.head<3>().norm() > limits_.max_force_N ||
+                  sum.tail<3>().norm() > limits_.max_torque_Nm;
+  if (out.saturated) ++counters_.saturations;
+}
+
+}  // namespace fictel::master
