@@ -20,8 +20,8 @@ inline std::string join(std::string_view prefix, std::string_view child) {
 inline std::string fieldMessage(std::string_view prefix, const char* field, double value,
                                 const char* requirement) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%.*s.%s (%g) %s", static_cast<int>(prefix.size()),
-                prefix.data(), field, value, requirement);
+  std::snprintf(buf, sizeof buf, "%.*s.%s (%g) %s", static_cast<int>(prefix.size()), prefix.data(),
+                field, value, requirement);
   return buf;
 }
 

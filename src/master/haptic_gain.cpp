@@ -14,8 +14,7 @@ std::string HapticGainParams::validate(std::string_view prefix) const {
     return fieldMessage(prefix, "grasp_at_zero", grasp_at_zero, "must be in [0, 1)");
   }
   if (!std::isfinite(grasp_at_full) || !(grasp_at_full > grasp_at_zero) || grasp_at_full > 1.0) {
-    return fieldMessage(prefix, "grasp_at_full", grasp_at_full,
-                        "must be in (grasp_at_zero, 1]");
+    return fieldMessage(prefix, "grasp_at_full", grasp_at_full, "must be in (grasp_at_zero, 1]");
   }
   if (!std::isfinite(exponent) || !(exponent > 0.0)) {
     return fieldMessage(prefix, "exponent", exponent, "must be finite and positive");
@@ -32,8 +31,8 @@ std::string HapticGainParams::validate(std::string_view prefix) const {
 double hapticGain(const HapticGainParams& p, double grasp) {
   if (!p.from_grasp) return p.fixed;
   if (!std::isfinite(grasp)) return 0.0;
-  const double u = std::clamp((grasp - p.grasp_at_zero) / (p.grasp_at_full - p.grasp_at_zero),
-                              0.0, 1.0);
+  const double u =
+      std::clamp((grasp - p.grasp_at_zero) / (p.grasp_at_full - p.grasp_at_zero), 0.0, 1.0);
   return p.k_h_max * (p.exponent == 1.0 ? u : std::pow(u, p.exponent));
 }
 

@@ -173,8 +173,8 @@ void MasterController::takeFeedback(const link::Feedback* fb, double age_s, doub
                             fb->header.sequence == held_feedback_.header.sequence &&
                             fb->header.send_time_s == held_feedback_.header.send_time_s;
   if (same_as_held) return;
-  const bool same_as_bad = fb->header.sequence == last_bad_sequence_ &&
-                           fb->header.send_time_s == last_bad_send_time_s_;
+  const bool same_as_bad =
+      fb->header.sequence == last_bad_sequence_ && fb->header.send_time_s == last_bad_send_time_s_;
   if (same_as_bad) return;
 
   bool ok = std::isfinite(fb->header.send_time_s) && std::isfinite(age_s) &&

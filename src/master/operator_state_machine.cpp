@@ -108,9 +108,9 @@ OperatorState OperatorStateMachine::update(const OperatorInputs& in) {
   const bool gesture = gesture_on && !gesture_was_on_;
   engage_was_held_ = engage_held;
   gesture_was_on_ = gesture_on;
-  const bool aligned = !in.alignment_needed ||
-                       (std::isfinite(in.alignment_error_rad) &&
-                        in.alignment_error_rad <= params_.alignment_tolerance_rad);
+  const bool aligned =
+      !in.alignment_needed || (std::isfinite(in.alignment_error_rad) &&
+                               in.alignment_error_rad <= params_.alignment_tolerance_rad);
   const double t = in.time_s;
 
   if (in.fault) {

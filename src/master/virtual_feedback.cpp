@@ -29,7 +29,9 @@ Vec3 rotationVectorRate(const Vec3& phi, const Vec3& omega) {
 }
 
 // One-pole low-pass coefficient for a filter time constant tau (0 = pass-through).
-double lowPassAlpha(double tau, double dt) { return tau > 0.0 ? dt / (tau + dt) : 1.0; }
+double lowPassAlpha(double tau, double dt) {
+  return tau > 0.0 ? dt / (tau + dt) : 1.0;
+}
 
 // Resistive force against a lag: −F(max(0, |lag|·k − deadzone))·laĝ.
 Vec3 lagForce(const replica::FicProfile& profile, const Vec3& lag, double k, double deadzone) {
@@ -47,6 +49,8 @@ replica::NlpdParams publishedCentringGains() {
   p.angular = {.k0 = 0.25, .linear_limit = 0.6, .saturation = 0.785, .max_force = 0.3};
   p.damping_linear = 2.5;
   p.damping_angular = 0.01;
+  p.deadband_linear = 0.04;
+  p.deadband_angular = 1.0;
   return p;
 }
 
@@ -59,8 +63,7 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
   if (auto e = replica_limit_linear.validate(join(prefix, "replica_limit_linear")); !e.empty()) {
     return e;
   }
-  if (auto e = replica_limit_angular.validate(join(prefix, "replica_limit_angular"));
-      !e.empty()) {
+  if (auto e = replica_limit_angular.validate(join(prefix, "replica_limit_angular")); !e.empty()) {
     return e;
   }
   if (auto e = k_h.validate(join(prefix, "k_h")); !e.empty()) return e;
@@ -71,6 +74,7 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
     bool strictly_positive;
   } fields[] = {{"centring_ramp_s", centring_ramp_s, false},
                 {"boundary_onset_m", boundary_onset_m, true},
+                {"boundary_rate_deadband", boundary_rate_deadband, false},
                 {"replica_limit_deadzone_m", replica_limit_deadzone_m, false},
                 {"replica_limit_deadzone_rad", replica_limit_deadzone_rad, false},
                 {"replica_limit_filter_s", replica_limit_filter_s, false},
@@ -133,9 +137,10 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
   }
   replica::FicSpringOptions boundary_options;
   boundary_options.sample_period = p.dt;
+  boundary_options.rate_deadband = p.boundary_rate_deadband;
   replica::FicSpring3 boundary;
-  if (std::string err = boundary.configure(p.boundary, boundary_options,
-                                           detail::join(prefix, "boundary"));
+  if (std::string err =
+          boundary.configure(p.boundary, boundary_options, detail::join(prefix, "boundary"));
       !err.empty()) {
     return err;
   }
@@ -160,6 +165,7 @@ void VirtualFeedback::reset(link::TeleopMode mode) {
   haptic_switch_.reset(false);
   h_e_filtered_D_.setZero();
   limit_filtered_D_.setZero();
+  has_prev_twist_ = false;
 }
 
 double VirtualFeedback::storedEnergy() const {
@@ -175,9 +181,18 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
     return;
   }
   const Vec3 p = in.handle_D.p;
-  const Vec3 v = in.twist_D.head<3>();
-  const Vec3 omega = in.twist_D.tail<3>();
   const Quat q = in.handle_D.q.normalized();
+  // The FIC springs decide their phase, and predict the next sample, from the error rate. A
+  // sampled handle that chatters at the Nyquist rate (a light handle, a force that changes with
+  // the phase) reverses its velocity every tick, so the measured velocity predicts the wrong
+  // direction and the springs pay out energy. The mean of the last two twists is zero for such a
+  // chatter and within O(T) of the twist for a smooth motion.
+  if (!has_prev_twist_) prev_twist_D_ = in.twist_D;
+  const Vec6 mean_twist = 0.5 * (in.twist_D + prev_twist_D_);
+  prev_twist_D_ = in.twist_D;
+  has_prev_twist_ = true;
+  const Vec3 v = mean_twist.head<3>();
+  const Vec3 omega = mean_twist.tail<3>();
 
   // (a) centring NLPD about the device centre, velocity mode only.
   centring_switch_.request(in.mode == link::TeleopMode::kVelocity);
@@ -191,7 +206,8 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
     Vec6 error, rate;
     error << -p, -phi;
     rate << -v, -rotationVectorRate(phi, omega);
-    out.centring_D = out.centring_weight * centring_.update(error, rate, in.twist_D);
+    out.centring_D =
+        out.centring_weight * centring_.update(error, rate, in.twist_D);  // damping: raw
   } else {
     centring_live_ = false;
   }
@@ -209,7 +225,8 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
     out.boundary_D.head<3>() = boundary_.update(error, rate);
   }
 
-  out.damping_D << -params_.damping_linear * v, -params_.damping_angular * omega;
+  out.damping_D << -params_.damping_linear * in.twist_D.head<3>(),
+      -params_.damping_angular * in.twist_D.tail<3>();
 
   // Feedback-driven terms: h_limit and K_H·h_e, faded by staleness and by the teleop ramp.
   haptic_switch_.request(in.teleoperating);
@@ -241,12 +258,12 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
   out.haptic_D << (w * out.k_h * params_.force_scale) * h_e_filtered_D_.head<3>(),
       (w * out.k_h * params_.torque_scale) * h_e_filtered_D_.tail<3>();
 
-  const Vec6 sum = out.centring_D + out.boundary_D + out.damping_D + out.replica_limit_D +
-                   out.haptic_D;
+  const Vec6 sum =
+      out.centring_D + out.boundary_D + out.damping_D + out.replica_limit_D + out.haptic_D;
   out.wrench_D.head<3>() = math::clampNorm(sum.head<3>(), limits_.max_force_N);
   out.wrench_D.tail<3>() = math::clampNorm(sum.tail<3>(), limits_.max_torque_Nm);
-  out.saturated = sum.head<3>().norm() > limits_.max_force_N ||
-                  sum.tail<3>().norm() > limits_.max_torque_Nm;
+  out.saturated =
+      sum.head<3>().norm() > limits_.max_force_N || sum.tail<3>().norm() > limits_.max_torque_Nm;
   if (out.saturated) ++counters_.saturations;
 }
 

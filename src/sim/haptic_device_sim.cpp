@@ -166,9 +166,9 @@ void HapticDeviceSim::step(const HandAction& hand_in) {
     const double r = pose_.p.norm();
     if (r > p.limits.workspace_radius_m) {
       const Vec3 n = pose_.p / r;
-      f_stop = -stopPush(p.stop_stiffness, p.stop_damping, r - p.limits.workspace_radius_m,
-                         n.dot(v)) *
-               n;
+      f_stop =
+          -stopPush(p.stop_stiffness, p.stop_damping, r - p.limits.workspace_radius_m, n.dot(v)) *
+          n;
     }
     f += f_stop;
     v = (v + (h / p.mass_kg) * f) / (1.0 + h * p.damping_linear / p.mass_kg);
@@ -197,7 +197,8 @@ void HapticDeviceSim::step(const HandAction& hand_in) {
     const double L = p.gripper_travel_m;
     double ydot = L * grasp_rate_;
     const double fg = hand.grasp_force_N - rendered_gripper_N_;
-    ydot = (ydot + (h / p.gripper_mass_kg) * fg) / (1.0 + h * p.gripper_damping / p.gripper_mass_kg);
+    ydot =
+        (ydot + (h / p.gripper_mass_kg) * fg) / (1.0 + h * p.gripper_damping / p.gripper_mass_kg);
     double s_next = grasp_ + h * ydot / L;
     if (s_next <= 0.0) {
       s_next = 0.0;

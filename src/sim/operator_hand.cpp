@@ -136,8 +136,9 @@ OperatorIntent KeyframeScript::at(double t) const {
     return out;
   }
   // First keyframe strictly after t.
-  const auto next = std::upper_bound(frames_.begin(), frames_.end(), t,
-                                     [](double v, const IntentKeyframe& k) { return v < k.time_s; });
+  const auto next =
+      std::upper_bound(frames_.begin(), frames_.end(), t,
+                       [](double v, const IntentKeyframe& k) { return v < k.time_s; });
   const IntentKeyframe& b = *next;
   const IntentKeyframe& a = *(next - 1);
   const double span = b.time_s - a.time_s;

@@ -2,3 +2,7 @@ fictel_add_test(test_sim
                 SOURCES arm_plant_test.cpp joint_friction_test.cpp ../robot/alloc_counter.cpp
                 LIBS mujoco::mujoco
                 LABELS unit sim)
+# Own executable: no MuJoCo needed, and it counts allocations of the device loop.
+fictel_add_test(test_haptic_device_sim
+                SOURCES haptic_device_sim_test.cpp ../robot/alloc_counter.cpp
+                LABELS unit sim)

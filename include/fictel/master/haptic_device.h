@@ -23,24 +23,25 @@ enum DeviceButton : std::uint32_t {
 
 /// What the device can render and where its handle can go.
 struct HapticDeviceLimits {
-  double workspace_radius_m = 0.0;  ///< translational workspace: a sphere about the centre [m]
-  double max_force_N = 0.0;         ///< largest force the handle can render [N]
-  double max_torque_Nm = 0.0;       ///< largest torque the handle can render [N·m]
+  double workspace_radius_m = 0.0;   ///< translational workspace: a sphere about the centre [m]
+  double max_force_N = 0.0;          ///< largest force the handle can render [N]
+  double max_torque_Nm = 0.0;        ///< largest torque the handle can render [N·m]
   double max_gripper_force_N = 0.0;  ///< largest force on the grasp DoF [N]
 };
 
 /// Sigma.7 figures (CHAI3D device table, REFERENCE.md §2).
-inline constexpr HapticDeviceLimits kSigma7Limits{
-    .workspace_radius_m = 0.075, .max_force_N = 12.0, .max_torque_Nm = 0.2,
-    .max_gripper_force_N = 8.0};
+inline constexpr HapticDeviceLimits kSigma7Limits{.workspace_radius_m = 0.075,
+                                                  .max_force_N = 12.0,
+                                                  .max_torque_Nm = 0.2,
+                                                  .max_gripper_force_N = 8.0};
 
 /// One sample of the device.
 struct HapticDeviceState {
-  double time_s = 0.0;                ///< when the sample was taken [s] (device or sim clock)
-  math::Pose pose_D_handle;           ///< handle pose relative to the workspace centre [m]
+  double time_s = 0.0;                 ///< when the sample was taken [s] (device or sim clock)
+  math::Pose pose_D_handle;            ///< handle pose relative to the workspace centre [m]
   Vec6 twist_D_handle = Vec6::Zero();  ///< handle twist [v (m/s); ω (rad/s)] in D
-  double grasp = 0.0;                 ///< grasp DoF, 0 = open … 1 = fully closed
-  std::uint32_t buttons = 0;          ///< DeviceButton bits held down
+  double grasp = 0.0;                  ///< grasp DoF, 0 = open … 1 = fully closed
+  std::uint32_t buttons = 0;           ///< DeviceButton bits held down
 };
 
 /// What the master asks the device to render.

@@ -33,9 +33,9 @@ namespace fictel::master {
 /// What scenarios (or the operator's console) toggle online; carried by every command.
 struct MasterSwitches {
   link::TeleopMode mode = link::TeleopMode::kPosition;
-  bool haptic_feedback = true;         ///< K_H path: off → K_H = 0 (command.k_h = 0)
-  bool replica_limit_feedback = true;  ///< C_M's residual-range-of-motion term
-  bool relative_cartesian = false;     ///< → Command::relative_cartesian
+  bool haptic_feedback = true;          ///< K_H path: off → K_H = 0 (command.k_h = 0)
+  bool replica_limit_feedback = true;   ///< C_M's residual-range-of-motion term
+  bool relative_cartesian = false;      ///< → Command::relative_cartesian
   bool multi_arm_coordination = false;  ///< → Command::multi_arm_coordination
   std::array<link::ForceControlCommand, link::kMaxArms> force{};  ///< FC of each arm
   /// IC terms of each arm (on by default, as in configs/gains.yaml).
@@ -47,7 +47,7 @@ struct MasterSwitches {
 };
 
 struct MasterParams {
-  double dt = 1e-3;  ///< [s] > 0; overrides mapping.dt and feedback.dt
+  double dt = 1e-3;                  ///< [s] > 0; overrides mapping.dt and feedback.dt
   link::ArmMask driven_arms = 0x01;  ///< arms this device drives (non-zero, < kMaxArms bits)
   TeleopMappingParams mapping;
   VirtualFeedbackParams feedback;
@@ -73,8 +73,8 @@ enum class MasterStatus : std::uint8_t {
 struct MasterCounters {
   std::uint64_t ticks = 0;
   std::uint64_t device_faults = 0;
-  std::uint64_t feedback_messages = 0;  ///< distinct valid feedback messages taken in
-  std::uint64_t feedback_faults = 0;    ///< distinct invalid feedback messages (ignored)
+  std::uint64_t feedback_messages = 0;   ///< distinct valid feedback messages taken in
+  std::uint64_t feedback_faults = 0;     ///< distinct invalid feedback messages (ignored)
   std::uint64_t lag_lookups_missed = 0;  ///< echoed send time older than the history
 };
 
@@ -85,8 +85,8 @@ struct MasterDiagnostics {
   bool has_feedback = false;         ///< a valid feedback message is held
   double feedback_age_s = 0.0;       ///< its age [s]
   bool replica_at_limit = false;
-  Vec3 lag_p_W = Vec3::Zero();       ///< x_d(echo) − x_measured of the most lagging arm [m]
-  Vec3 lag_r_W = Vec3::Zero();       ///< [rad]
+  Vec3 lag_p_W = Vec3::Zero();  ///< x_d(echo) − x_measured of the most lagging arm [m]
+  Vec3 lag_r_W = Vec3::Zero();  ///< [rad]
   MasterStatus status = MasterStatus::kNotConfigured;
 };
 

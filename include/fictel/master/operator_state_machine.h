@@ -100,7 +100,7 @@ class OperatorStateMachine {
   OperatorStateMachineParams params_{};
   OperatorState state_ = OperatorState::kDisabled;
   bool entered_enabled_ = false;
-  bool engage_was_held_ = true;   // a button held at start is not a press
+  bool engage_was_held_ = true;  // a button held at start is not a press
   bool gesture_was_on_ = true;
   bool disable_requested_ = false;
   std::array<OperatorEvent, kEventCapacity> events_{};

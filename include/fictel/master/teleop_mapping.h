@@ -32,8 +32,8 @@ struct TeleopMappingParams {
   /// Orientation of the replica end-effector relative to the handle when the two are aligned
   /// (R_W_ee = R_WD·R_M·R_handle_ee); used only by alignmentError().
   Quat q_handle_ee = Quat::Identity();
-  double translation_scale = 1.0;  ///< s, position mode (> 0; dVRK uses 0.2)
-  bool rotation_enabled = true;    ///< off: x_d keeps its orientation in both modes
+  double translation_scale = 1.0;      ///< s, position mode (> 0; dVRK uses 0.2)
+  bool rotation_enabled = true;        ///< off: x_d keeps its orientation in both modes
   double velocity_gain_linear = 2.0;   ///< g [1/s]: replica speed [m/s] per m beyond the deadband
   double velocity_gain_angular = 1.5;  ///< g_r [1/s]: [rad/s] per rad beyond the deadband
   double deadband_linear_m = 0.005;    ///< δ [m] ≥ 0

@@ -6,6 +6,8 @@
 //     + damping, replica/nlpd.h) pulling the handle to the device centre, so the operator feels
 //     the rate command. Its Fmax/τmax are lowered to the device limits at configure, so the
 //     spring's energy bookkeeping matches what is actually rendered.
+//     Both FIC springs see the mean of the last two handle twists as their error rate (a chatter
+//     at the Nyquist rate averages out); the NLPD's damping uses the measured twist.
 // (b) h_boundary: an FIC spring (FicSpring3) on the penetration of the handle beyond
 //     boundary_onset_m, pushing it back toward the centre before it meets the mechanical stop.
 //     h_limit: the replica's residual range of motion. When the replica reports that it is at its
@@ -39,6 +41,15 @@ namespace fictel::master {
 /// Published master centring gains (REFERENCE.md §2): K0 100 N/m, D 2.5 N·s/m, box 0.05 m / 45°,
 /// Fmax 17.5 N, τmax 0.3 N·m. The angular K0 and damping are not published: 0.25 N·m/rad and
 /// 0.01 N·m·s/rad keep the handle's angular spring well below its 0.2 N·m rendering limit.
+///
+/// Rate deadbands (ours): an FIC spring's force changes with its phase, and the phase with the
+/// sign of d|x̃|/dt. On a light handle sampled at 1 kHz, a force change ΔF reverses the velocity
+/// within one tick (Δv = ΔF·T/m), which can lock the spring into a chatter that flips phase every
+/// few ticks and drains — and pays out — its storage (seen in the closed-loop test with the
+/// replica's default 1e-3 m/s). A deadband above the chatter amplitude of the (two-tick mean)
+/// rate, ≈ Fmax·T/(2m) = 12 N·1 ms/(2·0.2 kg) = 0.03 m/s and τmax·T/(2I) = 1 rad/s for a
+/// Sigma.7-like handle, keeps such a handle in divergence (a conservative spring, plus damping);
+/// the convergence law then acts on deliberate returns faster than that. We use 0.04 m/s, 1 rad/s.
 replica::NlpdParams publishedCentringGains();
 
 struct VirtualFeedbackParams {
@@ -46,26 +57,27 @@ struct VirtualFeedbackParams {
   double centring_ramp_s = 0.2;  ///< [s] ≥ 0, fade of (a) when the mode changes
 
   bool boundary_enabled = true;
-  double boundary_onset_m = 0.06;  ///< [m], in (0, workspace radius)
+  double boundary_onset_m = 0.06;        ///< [m], in (0, workspace radius)
+  double boundary_rate_deadband = 0.04;  ///< [m/s] ≥ 0, see publishedCentringGains()
   /// (b) on the penetration beyond the onset: [N/m], [m], [m], [N].
-  replica::FicProfile boundary{.k0 = 400.0, .linear_limit = 0.01, .saturation = 0.015,
-                               .max_force = 8.0};
+  replica::FicProfile boundary{
+      .k0 = 400.0, .linear_limit = 0.01, .saturation = 0.015, .max_force = 8.0};
 
   /// (b) replica at its limits, on the lag in handle units beyond the deadzone.
-  replica::FicProfile replica_limit_linear{.k0 = 150.0, .linear_limit = 0.02,
-                                           .saturation = 0.03, .max_force = 4.0};
-  replica::FicProfile replica_limit_angular{.k0 = 0.1, .linear_limit = 0.3, .saturation = 0.5,
-                                            .max_force = 0.08};
-  double replica_limit_deadzone_m = 0.005;    ///< [m] ≥ 0 (handle units)
-  double replica_limit_deadzone_rad = 0.05;   ///< [rad] ≥ 0
-  double replica_limit_filter_s = 0.05;       ///< [s] ≥ 0
+  replica::FicProfile replica_limit_linear{
+      .k0 = 150.0, .linear_limit = 0.02, .saturation = 0.03, .max_force = 4.0};
+  replica::FicProfile replica_limit_angular{
+      .k0 = 0.1, .linear_limit = 0.3, .saturation = 0.5, .max_force = 0.08};
+  double replica_limit_deadzone_m = 0.005;   ///< [m] ≥ 0 (handle units)
+  double replica_limit_deadzone_rad = 0.05;  ///< [rad] ≥ 0
+  double replica_limit_filter_s = 0.05;      ///< [s] ≥ 0
 
-  HapticGainParams k_h;          ///< grasp → K_H
-  double force_scale = 1.0;      ///< S force part, in [0, 1] (the public FIC code used 0.5)
-  double torque_scale = 0.015;   ///< S torque part, in [0, 1] (public FIC code)
-  double h_e_filter_s = 0.01;    ///< [s] ≥ 0, 0 = no filter
-  FeedbackFadeParams fade;       ///< staleness of the feedback
-  double haptic_ramp_s = 0.1;    ///< [s] ≥ 0
+  HapticGainParams k_h;         ///< grasp → K_H
+  double force_scale = 1.0;     ///< S force part, in [0, 1] (the public FIC code used 0.5)
+  double torque_scale = 0.015;  ///< S torque part, in [0, 1] (public FIC code)
+  double h_e_filter_s = 0.01;   ///< [s] ≥ 0, 0 = no filter
+  FeedbackFadeParams fade;      ///< staleness of the feedback
+  double haptic_ramp_s = 0.1;   ///< [s] ≥ 0
 
   double damping_linear = 0.0;   ///< D_h, always-on handle damping [N·s/m] ≥ 0
   double damping_angular = 0.0;  ///< [N·m·s/rad] ≥ 0
@@ -77,20 +89,20 @@ struct VirtualFeedbackParams {
 };
 
 struct VirtualFeedbackInput {
-  math::Pose handle_D;           ///< handle pose (unit quaternion)
-  Vec6 twist_D = Vec6::Zero();   ///< handle twist [m/s; rad/s] in D
-  double grasp = 0.0;            ///< [0, 1]
+  math::Pose handle_D;          ///< handle pose (unit quaternion)
+  Vec6 twist_D = Vec6::Zero();  ///< handle twist [m/s; rad/s] in D
+  double grasp = 0.0;           ///< [0, 1]
   link::TeleopMode mode = link::TeleopMode::kPosition;
-  bool teleoperating = false;    ///< operator state Enabled: h_limit and h_e are rendered
-  bool haptic_feedback = true;   ///< the K_H switch: off → K_H = 0
+  bool teleoperating = false;          ///< operator state Enabled: h_limit and h_e are rendered
+  bool haptic_feedback = true;         ///< the K_H switch: off → K_H = 0
   bool replica_limit_feedback = true;  ///< switch of h_limit
 
-  bool has_feedback = false;     ///< a feedback message has been received
-  double feedback_age_s = 0.0;   ///< its age [s]
-  Vec6 h_e_W = Vec6::Zero();     ///< replica wrench [N; N·m] in W (summed over driven arms)
+  bool has_feedback = false;      ///< a feedback message has been received
+  double feedback_age_s = 0.0;    ///< its age [s]
+  Vec6 h_e_W = Vec6::Zero();      ///< replica wrench [N; N·m] in W (summed over driven arms)
   bool replica_at_limit = false;  ///< the replica reports it is at its limits
-  Vec3 lag_p_W = Vec3::Zero();   ///< x_d − x_reached, position [m] in W
-  Vec3 lag_r_W = Vec3::Zero();   ///< x_d − x_reached, rotation vector [rad] in W
+  Vec3 lag_p_W = Vec3::Zero();    ///< x_d − x_reached, position [m] in W
+  Vec3 lag_r_W = Vec3::Zero();    ///< x_d − x_reached, rotation vector [rad] in W
 };
 
 struct VirtualFeedbackOutput {
@@ -100,17 +112,17 @@ struct VirtualFeedbackOutput {
   Vec6 replica_limit_D = Vec6::Zero();  ///< r·w·h_limit
   Vec6 haptic_D = Vec6::Zero();         ///< r·w·K_H·S·R_DW·h_e
   Vec6 damping_D = Vec6::Zero();
-  double k_h = 0.0;                ///< K_H in effect (0 with the switch off)
-  double feedback_weight = 0.0;    ///< w
-  double centring_weight = 0.0;    ///< w_c
-  double haptic_ramp = 0.0;        ///< r
-  bool saturated = false;          ///< the sum was clipped
-  bool input_rejected = false;     ///< non-finite handle: zero wrench
+  double k_h = 0.0;              ///< K_H in effect (0 with the switch off)
+  double feedback_weight = 0.0;  ///< w
+  double centring_weight = 0.0;  ///< w_c
+  double haptic_ramp = 0.0;      ///< r
+  bool saturated = false;        ///< the sum was clipped
+  bool input_rejected = false;   ///< non-finite handle: zero wrench
 };
 
 struct VirtualFeedbackCounters {
-  std::uint64_t saturations = 0;     ///< ticks whose sum exceeded a device limit
-  std::uint64_t handle_faults = 0;   ///< non-finite handle state (zero wrench)
+  std::uint64_t saturations = 0;      ///< ticks whose sum exceeded a device limit
+  std::uint64_t handle_faults = 0;    ///< non-finite handle state (zero wrench)
   std::uint64_t feedback_faults = 0;  ///< non-finite feedback values (feedback terms dropped)
 };
 
@@ -147,6 +159,8 @@ class VirtualFeedback {
   bool centring_live_ = false;  // the NLPD has state worth keeping (weight > 0)
   Vec6 h_e_filtered_D_ = Vec6::Zero();
   Vec6 limit_filtered_D_ = Vec6::Zero();
+  Vec6 prev_twist_D_ = Vec6::Zero();
+  bool has_prev_twist_ = false;
   VirtualFeedbackCounters counters_;
 };
 

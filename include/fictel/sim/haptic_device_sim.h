@@ -36,22 +36,22 @@ struct HandAction {
 
 struct HapticDeviceSimParams {
   master::HapticDeviceLimits limits = master::kSigma7Limits;
-  double dt = 1e-3;                      ///< tick [s] > 0
-  int substeps = 1;                      ///< integration steps per tick (≥ 1), inputs held
-  double mass_kg = 0.2;                  ///< translational inertia of the handle [kg]
-  double inertia_kgm2 = 1e-4;            ///< rotational inertia of the handle [kg·m²]
-  double damping_linear = 1.0;           ///< intrinsic viscous damping [N·s/m] ≥ 0
-  double damping_angular = 2e-3;         ///< intrinsic viscous damping [N·m·s/rad] ≥ 0
-  double stop_stiffness = 1e4;           ///< workspace stop [N/m] > 0
-  double stop_damping = 40.0;            ///< workspace stop [N·s/m] ≥ 0
-  double rotation_limit_rad = 1.22;      ///< wrist cone half-angle [rad] (≈ 70°), in (0, π)
+  double dt = 1e-3;                       ///< tick [s] > 0
+  int substeps = 1;                       ///< integration steps per tick (≥ 1), inputs held
+  double mass_kg = 0.2;                   ///< translational inertia of the handle [kg]
+  double inertia_kgm2 = 1e-4;             ///< rotational inertia of the handle [kg·m²]
+  double damping_linear = 1.0;            ///< intrinsic viscous damping [N·s/m] ≥ 0
+  double damping_angular = 2e-3;          ///< intrinsic viscous damping [N·m·s/rad] ≥ 0
+  double stop_stiffness = 5e4;            ///< workspace stop [N/m] > 0
+  double stop_damping = 150.0;            ///< workspace stop [N·s/m] ≥ 0
+  double rotation_limit_rad = 1.22;       ///< wrist cone half-angle [rad] (≈ 70°), in (0, π)
   double rotation_stop_stiffness = 20.0;  ///< [N·m/rad] > 0
   double rotation_stop_damping = 0.05;    ///< [N·m·s/rad] ≥ 0
-  double gripper_travel_m = 0.03;        ///< finger travel from open to closed [m] > 0
-  double gripper_mass_kg = 0.02;         ///< [kg] > 0
-  double gripper_damping = 0.5;          ///< [N·s/m] ≥ 0
-  math::Pose initial_pose_D;             ///< handle pose at reset (inside the workspace)
-  double initial_grasp = 0.0;            ///< [0, 1]
+  double gripper_travel_m = 0.03;         ///< finger travel from open to closed [m] > 0
+  double gripper_mass_kg = 0.02;          ///< [kg] > 0
+  double gripper_damping = 0.5;           ///< [N·s/m] ≥ 0
+  math::Pose initial_pose_D;              ///< handle pose at reset (inside the workspace)
+  double initial_grasp = 0.0;             ///< [0, 1]
 
   /// Empty when valid, else a message naming "<prefix>.<field>" and its value.
   std::string validate(const std::string& prefix = "haptic_device") const;
@@ -61,11 +61,11 @@ struct HapticDeviceSimParams {
 struct HapticDeviceSimCounters {
   std::uint64_t ticks = 0;
   std::uint64_t writes = 0;
-  std::uint64_t force_saturations = 0;    ///< writes whose |f| exceeded max_force_N
-  std::uint64_t torque_saturations = 0;   ///< writes whose |τ| exceeded max_torque_Nm
-  std::uint64_t gripper_saturations = 0;  ///< writes whose |gripper force| exceeded its limit
-  std::uint64_t command_faults = 0;       ///< non-finite writes (rendered as zero)
-  std::uint64_t hand_faults = 0;          ///< non-finite hand actions (treated as no action)
+  std::uint64_t force_saturations = 0;     ///< writes whose |f| exceeded max_force_N
+  std::uint64_t torque_saturations = 0;    ///< writes whose |τ| exceeded max_torque_Nm
+  std::uint64_t gripper_saturations = 0;   ///< writes whose |gripper force| exceeded its limit
+  std::uint64_t command_faults = 0;        ///< non-finite writes (rendered as zero)
+  std::uint64_t hand_faults = 0;           ///< non-finite hand actions (treated as no action)
   std::uint64_t workspace_stop_ticks = 0;  ///< ticks that ended in contact with the sphere stop
   std::uint64_t rotation_stop_ticks = 0;   ///< ticks that ended in contact with the wrist stop
 };

@@ -25,22 +25,22 @@ namespace fictel::sim {
 
 /// What the operator wants at one instant.
 struct OperatorIntent {
-  math::Pose pose_D;             ///< intended handle pose in the device frame D
-  Vec6 twist_D = Vec6::Zero();   ///< its rate [m/s; rad/s] (the damper's reference)
-  double grasp = 0.0;            ///< intended grasp, 0 open … 1 closed
-  std::uint32_t buttons = 0;     ///< master::DeviceButton bits held down
+  math::Pose pose_D;            ///< intended handle pose in the device frame D
+  Vec6 twist_D = Vec6::Zero();  ///< its rate [m/s; rad/s] (the damper's reference)
+  double grasp = 0.0;           ///< intended grasp, 0 open … 1 closed
+  std::uint32_t buttons = 0;    ///< master::DeviceButton bits held down
 };
 
 struct OperatorHandParams {
-  double stiffness_linear = 300.0;   ///< K [N/m] > 0
-  double damping_linear = 10.0;      ///< D [N·s/m] ≥ 0
-  double stiffness_angular = 1.0;    ///< K_r [N·m/rad] > 0
-  double damping_angular = 0.02;     ///< D_r [N·m·s/rad] ≥ 0
-  double grasp_stiffness = 300.0;    ///< K_g [N/m of finger travel] > 0
-  double gripper_travel_m = 0.03;    ///< L [m] > 0, the device's finger travel
-  double max_force_N = 40.0;         ///< what a hand can push [N] > 0
-  double max_torque_Nm = 1.5;        ///< what a wrist can twist [N·m] > 0
-  double max_grasp_force_N = 20.0;   ///< what fingers can squeeze [N] > 0
+  double stiffness_linear = 300.0;  ///< K [N/m] > 0
+  double damping_linear = 10.0;     ///< D [N·s/m] ≥ 0
+  double stiffness_angular = 1.0;   ///< K_r [N·m/rad] > 0
+  double damping_angular = 0.02;    ///< D_r [N·m·s/rad] ≥ 0
+  double grasp_stiffness = 300.0;   ///< K_g [N/m of finger travel] > 0
+  double gripper_travel_m = 0.03;   ///< L [m] > 0, the device's finger travel
+  double max_force_N = 40.0;        ///< what a hand can push [N] > 0
+  double max_torque_Nm = 1.5;       ///< what a wrist can twist [N·m] > 0
+  double max_grasp_force_N = 20.0;  ///< what fingers can squeeze [N] > 0
 
   /// Empty when valid, else a message naming "<prefix>.<field>".
   std::string validate(const std::string& prefix = "operator_hand") const;

@@ -1,0 +1,11 @@
+# One executable; it replaces the global operator new (alloc_counter.cpp) to prove that the
+# 1 kHz path does not allocate.
+fictel_add_test(test_master
+  SOURCES
+    teleop_mapping_test.cpp
+    virtual_feedback_test.cpp
+    operator_state_machine_test.cpp
+    master_controller_test.cpp
+    master_loop_test.cpp
+    ../robot/alloc_counter.cpp
+  LABELS unit master)
