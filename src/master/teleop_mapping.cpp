@@ -18,6 +18,10 @@ Vec3 deadband(const Vec3& v, double width) {
 
 }  // namespace
 
+Quat alignedHandleOffset(const Quat& q_W_D, const Quat& q_W_ee, const Quat& q_D_handle) {
+  return ((q_W_D * q_D_handle).conjugate() * q_W_ee).normalized();
+}
+
 std::string TeleopMappingParams::validate(std::string_view prefix) const {
   if (auto e = detail::checkUnitQuaternion(prefix, "q_W_D", q_W_D); !e.empty()) return e;
   if (auto e = detail::checkUnitQuaternion(prefix, "q_handle_ee", q_handle_ee); !e.empty()) {

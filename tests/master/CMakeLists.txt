@@ -7,5 +7,6 @@ fictel_add_test(test_master
     operator_state_machine_test.cpp
     master_controller_test.cpp
     master_loop_test.cpp
+    master_link_test.cpp
     ../robot/alloc_counter.cpp
   LABELS unit master)

@@ -246,6 +246,12 @@ TEST(TeleopMapping, AlignmentErrorComparesTheMappedHandleWithTheTarget) {
     const double off = std::uniform_real_distribution<double>(0.01, 1.0)(rng);
     const Quat tilted = math::quatExp(off * test::randomUnit(rng)) * aligned;
     EXPECT_NEAR(m.alignmentError({Vec3::Zero(), tilted}, 0), off, 1e-9);
+    // The helper computes the offset that makes a given handle orientation aligned.
+    const Quat rest = test::randomRotation(rng, 0.5);
+    TeleopMappingParams q = p;
+    q.q_handle_ee = alignedHandleOffset(p.q_W_D, x_d0.q, rest);
+    TeleopMapping n = makeMapping(q, x_d0);
+    EXPECT_LT(n.alignmentError({Vec3::Zero(), rest}, 0), 1e-9);
   }
 }
 

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -177,6 +178,7 @@ TEST(HapticDeviceSim, CommandIsSaturatedToTheLimitsAndCounted) {
 // balances both: k_s·(r − R) = K_hand·(0.2 − r) + F, an independent closed form for r.
 TEST(HapticDeviceSim, WorkspaceStopHoldsTheHandleWhenTheOperatorPullsOutward) {
   std::mt19937_64 rng(14);
+  double worst = 0.0, worst_rest = 0.0;
   for (int trial = 0; trial < 10; ++trial) {
     HapticDeviceSim dev;
     OperatorHand hand;
@@ -198,15 +200,20 @@ TEST(HapticDeviceSim, WorkspaceStopHoldsTheHandleWhenTheOperatorPullsOutward) {
     const double r_rest = (ks * R + K * 0.2 + F) / (ks + K);
     EXPECT_NEAR(dev.pose().p.norm(), r_rest, 1e-6);
     EXPECT_LT(r_max, R + 0.006);  // a few millimetres of penetration, overshoot included
+    worst = std::max(worst, r_max - R);
+    worst_rest = std::max(worst_rest, dev.pose().p.norm() - R);
     EXPECT_GT(dev.counters().workspace_stop_ticks, 2000u);
     EXPECT_GT(dev.counters().force_saturations, 0u);
     // The hand feels the pull it exerts, pointing out.
     EXPECT_GT(hand.feltWrench().head<3>().dot(-dir), 0.0);
   }
+  std::printf("[ figures  ] workspace stop: max penetration %.2f mm (impact), %.2f mm at rest\n",
+              1e3 * worst, 1e3 * worst_rest);
 }
 
 TEST(HapticDeviceSim, RotationStopHoldsTheWristInsideItsCone) {
   std::mt19937_64 rng(15);
+  double worst = 0.0;
   for (int trial = 0; trial < 10; ++trial) {
     HapticDeviceSim dev;
     OperatorHand hand;
@@ -225,7 +232,9 @@ TEST(HapticDeviceSim, RotationStopHoldsTheWristInsideItsCone) {
     const double at_rest = (k_rs * lim + K_r * 2.5) / (k_rs + K_r);  // torque balance
     EXPECT_NEAR(math::quatLog(dev.pose().q).norm(), at_rest, 1e-4);
     EXPECT_LT(angle_max, lim + 0.15);
+    worst = std::max(worst, angle_max - lim);
   }
+  std::printf("[ figures  ] wrist stop: max overshoot %.3f rad\n", worst);
 }
 
 TEST(HapticDeviceSim, GraspFollowsTheFingersAndStaysInItsRange) {

@@ -46,6 +46,12 @@ struct TeleopMappingParams {
   std::string validate(std::string_view prefix = "mapping") const;
 };
 
+/// The q_handle_ee under which a handle at q_D_handle is aligned with an end-effector at q_W_ee
+/// (R_WD·R_handle·R_handle_ee = R_W_ee): e.g. the replica's start orientation and the handle at
+/// rest, so that the operator is aligned without turning the handle.
+Quat alignedHandleOffset(const Quat& q_W_D, const Quat& q_W_ee,
+                         const Quat& q_D_handle = Quat::Identity());
+
 class TeleopMapping {
  public:
   /// Validates and installs ("" or the message; unchanged on error). Keeps x_d and the mode.

@@ -6,8 +6,6 @@
 //     + damping, replica/nlpd.h) pulling the handle to the device centre, so the operator feels
 //     the rate command. Its Fmax/τmax are lowered to the device limits at configure, so the
 //     spring's energy bookkeeping matches what is actually rendered.
-//     Both FIC springs see the mean of the last two handle twists as their error rate (a chatter
-//     at the Nyquist rate averages out); the NLPD's damping uses the measured twist.
 // (b) h_boundary: an FIC spring (FicSpring3) on the penetration of the handle beyond
 //     boundary_onset_m, pushing it back toward the centre before it meets the mechanical stop.
 //     h_limit: the replica's residual range of motion. When the replica reports that it is at its
@@ -22,6 +20,12 @@
 // w is the feedback freshness weight (haptic_gain.h: stale feedback fades to zero), r a ramp
 // (haptic_ramp_s) that fades h_limit and h_e in when teleoperation starts and out when it stops.
 // sat clips |f| and |τ| to the device limits (counted).
+//
+// Both FIC springs (centring, boundary) see the mean of the last two handle twists as their error
+// rate, so a chatter at the Nyquist rate averages out (see publishedCentringGains()); the NLPD's
+// damping uses the measured twist. While the centring weight ramps (mode change), the NLPD books
+// the energy of its full output although only w_c of it is rendered; outside the ramps its
+// storage is exact, and the closed-loop test checks E_handle + E_hand + V_CM never rises.
 #pragma once
 
 #include <cstdint>
