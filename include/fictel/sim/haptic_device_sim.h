@@ -2,8 +2,9 @@
 // grasp DoF, integrated with plain Eigen (no MuJoCo: it stands in for hardware, not for the
 // world). Per tick of period dt, with the rendered command held over the tick:
 //
-//   m·v̇ = f_cmd + f_hand − c·v + f_stop          p ← p + dt·v          (semi-implicit Euler)
-//   I·ω̇ = τ_cmd + τ_hand − c_r·ω + τ_stop         R ← exp(dt·ω)·R       (on SO(3), spatial ω)
+//   m·v̇ = f_cmd + f_hand − c·v + f_stop          p ← p + h·v           (semi-implicit Euler,
+//   I·ω̇ = τ_cmd + τ_hand − c_r·ω + τ_stop         R ← exp(h·ω)·R        h = dt/substeps; SO(3),
+//                                                                        spatial ω)
 //   m_g·L·s̈ = F_grasp,hand − F_gripper,cmd − c_g·L·ṡ,  s ∈ [0, 1] (grasp), L the finger travel
 //
 // The viscous terms are integrated implicitly (unconditionally stable); the mechanical stops are
@@ -14,7 +15,7 @@
 // compensated by the device (as the real one does).
 //
 // The command written through HapticDevice::write is saturated to the device limits (force and
-// torque by norm, gripper force by value) and each clipped tick is counted; a non-finite command
+// torque by norm, gripper force by value) and each clipped write is counted; a non-finite command
 // renders zero and counts a fault. Deterministic: the same inputs give the same trajectory bit for
 // bit. step() never allocates and never throws.
 #pragma once
