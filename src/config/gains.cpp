@@ -74,4 +74,40 @@ InteractionConfig readInteraction(const Config& c, double dt) {
   return out;
 }
 
+replica::RetargetParams readRetarget(const Config& c, const replica::InteractionParams& ic) {
+  const std::string s = "retarget";
+  replica::RetargetParams p;
+  p.dt = ic.dt;
+  p.control_site = ic.control_site;
+  p.flange_site = ic.flange_site;
+  p.position_weight = c.positive(s + ".position_weight");
+  p.rotation_weight = c.positive(s + ".rotation_weight");
+  p.position_clamp = c.positive(s + ".position_clamp");
+  p.rotation_clamp = c.positive(s + ".rotation_clamp");
+  p.posture_weight = c.nonNegative(s + ".posture_weight");
+  p.posture_clamp = c.positive(s + ".posture_clamp");
+  p.step_weight = c.positive(s + ".step_weight");
+  p.torque_weight = c.nonNegative(s + ".torque_weight");
+  p.null_space_damping = c.nonNegative(s + ".null_space_damping");
+  p.reference_radius_position = c.positive(s + ".reference_radius_position");
+  p.reference_radius_rotation = c.positive(s + ".reference_radius_rotation");
+  p.joint_limit_fraction = c.inRange(s + ".joint_limit_fraction", 1e-6, 1.0);
+  p.joint_limit_margin = c.nonNegative(s + ".joint_limit_margin");
+  p.velocity_factor = c.inRange(s + ".velocity_factor", 1e-6, 1.0);
+  p.torque_factor = c.inRange(s + ".torque_factor", 1e-6, 1.0);
+  if (auto err = p.validate(s); !err.empty()) throw ConfigError("config: " + err);
+  return p;
+}
+
+ArmControllerConfig readArmController(const Config& c, double dt) {
+  const InteractionConfig ic = readInteraction(c, dt);
+  ArmControllerConfig out;
+  out.params.ic = ic.params;
+  out.params.ma = readRetarget(c, ic.params);
+  out.params.ma_enabled = c.flag("retarget.enabled");
+  out.initial_switches = ic.initial_switches;
+  if (auto err = out.params.validate(); !err.empty()) throw ConfigError("config: " + err);
+  return out;
+}
+
 }  // namespace fictel::config

@@ -64,29 +64,28 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
   const auto cycles = static_cast<std::size_t>(std::ceil(duration / dt));
   sim::Recorder rec(logColumns(), cycles + 1);
   RunMetrics metrics(rig.plant().limits(), dt, cycles);
-  replica::InteractionInput in;
-  in.switches = rig.initialSwitches();
-  in.q_ref = rig.startQ();
+  replica::ArmCommand cmd = rig.holdCommand();
   double max_push_displacement = 0.0;
   bool ok = true;
 
   const auto wall0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < cycles; ++k) {
     const double t = rig.state().time;
-    traj.sample(t, in.x_d, in.twist_d);
+    traj.sample(t, cmd.x_d, cmd.twist_d);
     const bool pushing = t >= push_start && t < push_end;
     Vec6 push = Vec6::Zero();
     if (pushing) push.head<3>() = push_force;
     rig.plant().setExternalWrench(push_site, push);
 
     const robot::ArmState before = rig.state();
-    ok = rig.step(in) && ok;
-    const replica::InteractionOutput& o = rig.output();
-    const double err = o.pose_error.head<3>().norm();
+    ok = rig.step(cmd) && ok;
+    const replica::InteractionOutput& o = rig.output().ic;
+    const Vec6 error = math::poseError(cmd.x_d, o.x);  // to the operator's command, not MA's
+    const double err = error.head<3>().norm();
     if (t >= push_start && t < push_end + 1.0) {
       max_push_displacement = std::max(max_push_displacement, err);
     }
-    metrics.addCycle(before, o.tau, err, rig.lastCycleUs());
+    metrics.addCycle(before, o.tau, err, rig.lastCycleUs(), rig.output().ma_cost_us);
 
     rec.beginRow();
     rec.push(t);
@@ -94,8 +93,8 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
     rec.pushAll(before.qd);
     rec.pushAll(o.tau);
     rec.pushAll(o.x.p);
-    rec.pushAll(in.x_d.p);
-    rec.push(o.pose_error.tail<3>().norm());
+    rec.pushAll(cmd.x_d.p);
+    rec.push(error.tail<3>().norm());
     rec.pushAll(before.wrench_flange);
     rec.push(before.wrench_flange.head<3>().norm());
     rec.pushAll(push.head<3>());
@@ -113,7 +112,8 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
   const std::filesystem::path dir(ctx.out_dir);
   rec.writeCsv((dir / "log.csv").string());
   PlotSpec spec;
-  spec.title = "fictel reach: FIC interaction controller, one Panda";
+  spec.title = rig.maEnabled() ? "fictel reach: motion adaptation + FIC interaction controller"
+                               : "fictel reach: FIC interaction controller (no MA)";
   spec.panels = {
       {"position [m]",
        {{"x", "x"}, {"x_d", "x_d"}, {"y", "y"}, {"y_d", "y_d"}, {"z", "z"}, {"z_d", "z_d"}}},
@@ -131,7 +131,9 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
   s["wall_seconds"] = wall;
   s["realtime_factor"] = static_cast<double>(cycles) * dt / wall;
   s["push_max_displacement_m"] = max_push_displacement;
-  s["final_error_m"] = rig.output().pose_error.head<3>().norm();
+  s["final_error_m"] = math::poseError(cmd.x_d, rig.output().ic.x).head<3>().norm();
+  s["ma_enabled"] = rig.maEnabled();
+  s["qp_failures"] = rig.output().ma.failures;
   s["plant_fault"] = rig.plant().faulted() ? std::string(rig.plant().fault().message()) : "";
   s["completed"] = ok;
   s["plot"] = plot_error.empty() ? "reach.png" : "";

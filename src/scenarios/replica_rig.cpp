@@ -1,6 +1,5 @@
 #include <fictel/scenarios/replica_rig.h>
 
-#include <chrono>
 #include <filesystem>
 
 namespace fictel::scenarios {
@@ -25,31 +24,37 @@ ReplicaRig::ReplicaRig(const config::Config& c) {
   const sim::ArmPlantConfig pc = readPlantConfig(c);
   try {
     plant_ = std::make_unique<sim::ArmPlant>(pc);
-    model_ = std::make_unique<robot::MujocoArmModel>(plant_->model());
+    // The controller's models are copies of the plant's: a perfectly identified robot.
+    ma_model_ = std::make_unique<robot::MujocoArmModel>(plant_->model());
+    ic_model_ = std::make_unique<robot::MujocoArmModel>(plant_->model());
   } catch (const std::runtime_error& e) {
     throw config::ConfigError(std::string("plant: ") + e.what());
   }
-  const config::InteractionConfig ic = config::readInteraction(c, plant_->timestep());
-  initial_switches_ = ic.initial_switches;
+  const config::ArmControllerConfig ac = config::readArmController(c, plant_->timestep());
+  params_ = ac.params;
+  initial_switches_ = ac.initial_switches;
+  controller_ = std::make_unique<replica::ArmController>(*ma_model_, *ic_model_);
   try {
-    ic_.configure(ic.params, *model_);
+    controller_->configure(params_);
   } catch (const std::invalid_argument& e) {
     throw config::ConfigError(e.what());
   }
-  const robot::ArmState& s = plant_->state();
-  model_->update(s.q, s.qd);
-  ic_.reset(s, *model_, initial_switches_);
-  start_pose_ = model_->sitePose(ic_.controlSite());
-  start_q_ = s.q;
+  if (!controller_->reset(plant_->state(), initial_switches_)) {
+    throw config::ConfigError("plant.initial_q: the start state is not usable");
+  }
+  start_pose_ = controller_->startPose();
+  start_q_ = plant_->state().q;
 }
 
-bool ReplicaRig::step(const replica::InteractionInput& input) {
-  const robot::ArmState& s = plant_->state();
-  const auto t0 = std::chrono::steady_clock::now();
-  model_->update(s.q, s.qd);
-  ic_.update(s, *model_, input, out_);
-  const auto t1 = std::chrono::steady_clock::now();
-  last_cycle_us_ = std::chrono::duration<double, std::micro>(t1 - t0).count();
+replica::ArmCommand ReplicaRig::holdCommand() const {
+  replica::ArmCommand cmd;
+  cmd.x_d = start_pose_;
+  cmd.switches = initial_switches_;
+  return cmd;
+}
+
+bool ReplicaRig::step(const replica::ArmCommand& command) {
+  controller_->update(plant_->state(), command, out_);
   return plant_->step(out_.tau);
 }
 

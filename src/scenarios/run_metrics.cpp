@@ -8,10 +8,11 @@ namespace fictel::scenarios {
 RunMetrics::RunMetrics(const robot::JointLimits& limits, double dt, std::size_t expected_cycles)
     : limits_(limits), dt_(dt) {
   cost_us_.reserve(expected_cycles);
+  ma_us_.reserve(expected_cycles);
 }
 
 void RunMetrics::addCycle(const robot::ArmState& state, const JointVec& tau, double position_error,
-                          double cycle_us) {
+                          double cycle_us, double ma_us) {
   sum_sq_ += position_error * position_error;
   bool violated = false;
   for (int i = 0; i < kArmDof; ++i) {
@@ -27,6 +28,7 @@ void RunMetrics::addCycle(const robot::ArmState& state, const JointVec& tau, dou
   last_tau_ = tau;
   ++cycles_;
   if (cost_us_.size() < cost_us_.capacity()) cost_us_.push_back(cycle_us);
+  if (ma_us > 0.0 && ma_us_.size() < ma_us_.capacity()) ma_us_.push_back(ma_us);
 }
 
 double RunMetrics::trackingRms() const {
@@ -39,14 +41,19 @@ void RunMetrics::writeTo(nlohmann::json& summary) const {
   summary["limit_violations"] = violations_;
   summary["max_joint_speed_ratio"] = max_speed_ratio_;
   summary["max_torque_ratio"] = max_torque_ratio_;
-  if (!cost_us_.empty()) {
-    std::vector<double> s = cost_us_;
+  auto percentiles = [&](const std::vector<double>& samples, const std::string& prefix) {
+    if (samples.empty()) return;
+    std::vector<double> s = samples;
     std::sort(s.begin(), s.end());
-    auto at = [&](double f) { return s[std::min(s.size() - 1, static_cast<std::size_t>(f * s.size()))]; };
-    summary["controller_median_us"] = at(0.5);
-    summary["controller_p99_us"] = at(0.99);
-    summary["controller_max_us"] = s.back();
-  }
+    auto at = [&](double f) {
+      return s[std::min(s.size() - 1, static_cast<std::size_t>(f * static_cast<double>(s.size())))];
+    };
+    summary[prefix + "_median_us"] = at(0.5);
+    summary[prefix + "_p99_us"] = at(0.99);
+    summary[prefix + "_max_us"] = s.back();
+  };
+  percentiles(cost_us_, "controller");
+  percentiles(ma_us_, "ma");
 }
 
 }  // namespace fictel::scenarios

@@ -11,11 +11,12 @@
 namespace fictel::scenarios {
 namespace {
 
-config::Config rigConfig() { return loadScenarioConfig("reach", {}); }
+// These tests are about the interaction controller: the motion adaptation is off.
+config::Config rigConfig() { return loadScenarioConfig("reach", {"retarget.enabled=false"}); }
 
 // Runs until `t_end` with a fixed target, calling `each(rig)` after every step.
 template <typename Fn>
-void runFor(ReplicaRig& rig, replica::InteractionInput& in, double seconds, Fn&& each) {
+void runFor(ReplicaRig& rig, replica::ArmCommand& in, double seconds, Fn&& each) {
   const auto n = static_cast<int>(std::lround(seconds / rig.dt()));
   for (int k = 0; k < n; ++k) {
     ASSERT_TRUE(rig.step(in)) << rig.plant().fault().message();
@@ -23,20 +24,14 @@ void runFor(ReplicaRig& rig, replica::InteractionInput& in, double seconds, Fn&&
   }
 }
 
-replica::InteractionInput holdInput(const ReplicaRig& rig) {
-  replica::InteractionInput in;
-  in.x_d = rig.startPose();
-  in.q_ref = rig.startQ();
-  in.switches = rig.initialSwitches();
-  return in;
-}
+replica::ArmCommand holdInput(const ReplicaRig& rig) { return rig.holdCommand(); }
 
 TEST(IcClosedLoop, HoldsHomePoseUnderGravityWithinOneMillimetre) {
   ReplicaRig rig(rigConfig());
   auto in = holdInput(rig);
   double max_err = 0.0;
   runFor(rig, in, 5.0, [&](ReplicaRig& r) {
-    max_err = std::max(max_err, r.output().pose_error.head<3>().norm());
+    max_err = std::max(max_err, r.output().ic.pose_error.head<3>().norm());
   });
   EXPECT_LT(max_err, 1e-3);
 }
@@ -52,11 +47,11 @@ TEST(IcClosedLoop, TenCentimetreThirtyDegreeStepConvergesWithoutOvershoot) {
   const math::Pose start = rig.startPose();
   double max_progress = 0.0, max_angle = 0.0;
   runFor(rig, in, 6.0, [&](ReplicaRig& r) {
-    const math::Pose& x = r.output().x;
+    const math::Pose& x = r.output().ic.x;
     max_progress = std::max(max_progress, (x.p - start.p).dot(step_dir));
     max_angle = std::max(max_angle, math::quatLog(x.q * start.q.conjugate()).z());
   });
-  const replica::InteractionOutput& o = rig.output();
+  const replica::InteractionOutput& o = rig.output().ic;
   EXPECT_LE(max_progress, 1.05 * step) << "position overshoot";
   EXPECT_LE(max_angle, 1.05 * angle) << "orientation overshoot";
   EXPECT_LT(o.pose_error.head<3>().norm(), 2e-3) << "did not converge in position";
@@ -73,22 +68,23 @@ TEST(IcClosedLoop, ThirtyNewtonPushGivesBoundedDisplacementAndTheArmReturns) {
   double max_disp = 0.0;
   rig.plant().setExternalWrench(site, push);
   runFor(rig, in, 1.0, [&](ReplicaRig& r) {
-    max_disp = std::max(max_disp, r.output().pose_error.head<3>().norm());
+    max_disp = std::max(max_disp, r.output().ic.pose_error.head<3>().norm());
   });
   rig.plant().clearExternalWrenches();
   runFor(rig, in, 3.0, [&](ReplicaRig& r) {
-    max_disp = std::max(max_disp, r.output().pose_error.head<3>().norm());
+    max_disp = std::max(max_disp, r.output().ic.pose_error.head<3>().norm());
   });
   EXPECT_GT(max_disp, 0.005) << "the push should visibly move a compliant arm";
   EXPECT_LT(max_disp, 0.08) << "displacement under a 30 N push must stay bounded";
-  EXPECT_LT(rig.output().pose_error.head<3>().norm(), 2e-3) << "the arm must return";
+  EXPECT_LT(rig.output().ic.pose_error.head<3>().norm(), 2e-3) << "the arm must return";
 }
 
 // An undeclared-to-the-plant payload: its weight acts at the ee site through an external force
 // (the plant's firmware compensation knows only the mounted tool), and is declared to the IC.
 constexpr double kPayloadKg = 1.0;
 config::Config payloadConfig() {
-  return loadScenarioConfig("reach", {"interaction.load_compensation.payload_mass=1.0",
+  return loadScenarioConfig("reach", {"retarget.enabled=false",
+                                      "interaction.load_compensation.payload_mass=1.0",
                                       "interaction.load_compensation.payload_com=[0, 0, 0.1034]"});
 }
 void hangPayload(ReplicaRig& rig) {
@@ -105,7 +101,7 @@ TEST(IcClosedLoop, LoadCompensationHoldsADeclaredPayload) {
     auto in = holdInput(rig);
     in.switches.load_compensation = on;
     runFor(rig, in, 4.0, [](ReplicaRig&) {});
-    (on ? sag_on : sag_off) = rig.output().pose_error.head<3>().norm();
+    (on ? sag_on : sag_off) = rig.output().ic.pose_error.head<3>().norm();
   }
   EXPECT_LT(sag_on, 1e-3);
   EXPECT_GT(sag_off, 5.0 * sag_on + 5e-3) << "without compensation the FIC spring carries the load";
@@ -146,7 +142,7 @@ TEST(IcClosedLoop, SwitchingTermsAtRandomInstantsKeepsLimitsAndBoundedError) {
         ASSERT_LE(s.q[i], lim.q_max[i]);
       }
       last_tau = tau;
-      if (t > 1.0) max_err = std::max(max_err, rig.output().pose_error.head<3>().norm());
+      if (t > 1.0) max_err = std::max(max_err, rig.output().ic.pose_error.head<3>().norm());
     }
     EXPECT_LT(max_speed_ratio, 1.0) << "seed " << seed;
     EXPECT_LE(max_rate, lim.tau_rate_max) << "seed " << seed;

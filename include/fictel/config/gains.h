@@ -3,6 +3,7 @@
 #pragma once
 
 #include <fictel/config/config.h>
+#include <fictel/replica/arm_controller.h>
 #include <fictel/replica/interaction_controller.h>
 
 namespace fictel::config {
@@ -14,5 +15,15 @@ struct InteractionConfig {
 
 /// Reads section `interaction`. Throws ConfigError naming the key of the first bad value.
 InteractionConfig readInteraction(const Config& c, double dt);
+
+/// Reads section `retarget` (motion adaptation) for the IC's sites and period. Throws ConfigError.
+replica::RetargetParams readRetarget(const Config& c, const replica::InteractionParams& ic);
+
+struct ArmControllerConfig {
+  replica::ArmControllerParams params;
+  replica::InteractionSwitches initial_switches;
+};
+/// Sections `interaction` and `retarget` together: one arm's whole replica pipeline.
+ArmControllerConfig readArmController(const Config& c, double dt);
 
 }  // namespace fictel::config

@@ -14,16 +14,17 @@ class RunMetrics {
  public:
   RunMetrics(const robot::JointLimits& limits, double dt, std::size_t expected_cycles);
 
-  /// tau: the command sent this cycle; state: the state it was computed from; position_error [m].
+  /// tau: the command sent this cycle; state: the state it was computed from; position_error [m]
+  /// to the operator's command; cycle_us: the controller's cost, ma_us the MA's share of it.
   void addCycle(const robot::ArmState& state, const JointVec& tau, double position_error,
-                double cycle_us);
+                double cycle_us, double ma_us = 0.0);
 
   double trackingRms() const;
   double maxTorqueRate() const { return max_tau_rate_; }
   int limitViolations() const { return violations_; }
   double maxJointSpeedRatio() const { return max_speed_ratio_; }  ///< max |q̇_i|/q̇_max,i
   double maxTorqueRatio() const { return max_torque_ratio_; }     ///< max |τ_i|/τ_max,i
-  /// Adds tracking_rms_m, max_torque_rate_nm_s, limit_violations, controller cost figures.
+  /// Adds tracking_rms_m, max_torque_rate_nm_s, limit_violations, controller and MA cost figures.
   void writeTo(nlohmann::json& summary) const;
 
  private:
@@ -33,7 +34,7 @@ class RunMetrics {
   double sum_sq_ = 0.0, max_tau_rate_ = 0.0, max_speed_ratio_ = 0.0, max_torque_ratio_ = 0.0;
   long cycles_ = 0;
   int violations_ = 0;
-  std::vector<double> cost_us_;
+  std::vector<double> cost_us_, ma_us_;
 };
 
 }  // namespace fictel::scenarios
