@@ -17,6 +17,11 @@ interaction:
       max_force: 6.0        # τmax [Nm]: half the wrist motors' 12 Nm
     linear_damping: 40.0    # [Ns/m]
     angular_damping: 1.5    # [Nms/rad]
+    # The FIC enters convergence when the error shrinks faster than this, and leaves it below half
+    # of it. Above the velocity jitter a force change causes in one tick (ΔF·T/m), so the phase
+    # does not chatter while the arm is held against a load.
+    rate_deadband_linear: 0.03    # [m/s]
+    rate_deadband_angular: 0.05   # [rad/s]
   load_compensation:        # feed-forward gravity of the declared payload/tool
     enabled: true
     include_arm: false      # the Panda firmware already compensates the arm's own weight

@@ -38,6 +38,8 @@ InteractionConfig readInteraction(const Config& c, double dt) {
   p.nlpd.damping_linear = c.nonNegative(s + ".nlpd.linear_damping");
   p.nlpd.damping_angular = c.nonNegative(s + ".nlpd.angular_damping");
   p.nlpd.sample_period = dt;
+  p.nlpd.deadband_linear = c.positive(s + ".nlpd.rate_deadband_linear");
+  p.nlpd.deadband_angular = c.positive(s + ".nlpd.rate_deadband_angular");
 
   out.initial_switches.load_compensation = c.flag(s + ".load_compensation.enabled");
   p.load.include_arm = c.flag(s + ".load_compensation.include_arm");
