@@ -8,8 +8,8 @@ fictel_add_test(test_link
     link_endpoint_test.cpp
   LABELS unit)
 
-# Own executable: it replaces the global operator new to count allocations.
-fictel_add_test(test_link_alloc SOURCES allocation_test.cpp LABELS unit)
+# Own executable: it links the allocation counter, which interposes the heap functions.
+fictel_add_test(test_link_alloc SOURCES allocation_test.cpp LIBS fictel_test_alloc_counter LABELS unit)
 
 # libFuzzer target for the decoder; needs Clang. Off by default:
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DFICTEL_LINK_FUZZ=ON

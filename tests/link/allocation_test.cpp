@@ -1,8 +1,5 @@
-// Proves the per-message paths allocate nothing after configure: the global operator new of this
-// test executable counts calls while a test arms it.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// Proves the per-message paths allocate nothing after configure (tests/support/alloc_counter.h
+// counts every heap call of this executable while a guard is armed).
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,50 +9,13 @@
 #include <fictel/link/latest_receiver.h>
 #include <fictel/link/simulated_channel.h>
 
+#include "alloc_counter.h"
 #include "message_testing.h"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void* countedAlloc(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  return countedAlloc(n);
-}
-void* operator new[](std::size_t n) {
-  return countedAlloc(n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace fictel::link {
 namespace {
 
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
+using AllocationCounter = fictel::testing::AllocationGuard;
 
 TEST(Allocation, TheCounterSeesAllocations) {
   long seen = 0;

@@ -1,5 +1,4 @@
-# One executable; it replaces the global operator new (alloc_counter.cpp) to prove that the
-# 1 kHz path does not allocate.
+# One executable; it links the allocation counter to prove that the 1 kHz path does not allocate.
 fictel_add_test(test_master
   SOURCES
     teleop_mapping_test.cpp
@@ -8,5 +7,5 @@ fictel_add_test(test_master
     master_controller_test.cpp
     master_loop_test.cpp
     master_link_test.cpp
-    ../robot/alloc_counter.cpp
+  LIBS fictel_test_alloc_counter
   LABELS unit master)

@@ -8,7 +8,7 @@
 #include <fictel/link/message_conversions.h>
 #include <fictel/master/master_controller.h>
 
-#include "../robot/alloc_counter.h"
+#include "alloc_counter.h"
 #include "master_rig.h"
 #include "master_test_support.h"
 

@@ -14,7 +14,7 @@
 #include <fictel/link/message_conversions.h>
 #include <fictel/link/simulated_channel.h>
 
-#include "../robot/alloc_counter.h"
+#include "alloc_counter.h"
 #include "master_rig.h"
 
 namespace fictel::master {

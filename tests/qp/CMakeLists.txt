@@ -1,6 +1,7 @@
 fictel_add_test(test_qp SOURCES dense_qp_unit_test.cpp LABELS unit)
 # Allocation counting overrides the global operator new, so it lives in its own executable.
-fictel_add_test(test_qp_no_alloc SOURCES dense_qp_no_alloc_test.cpp random_qp.cpp LABELS unit)
+fictel_add_test(test_qp_no_alloc SOURCES dense_qp_no_alloc_test.cpp random_qp.cpp
+                LIBS fictel_test_alloc_counter LABELS unit)
 if(TARGET fictel_alglib)
   fictel_add_test(test_qp_random SOURCES dense_qp_random_test.cpp random_qp.cpp alglib_reference.cpp
                   LIBS fictel_alglib LABELS property)

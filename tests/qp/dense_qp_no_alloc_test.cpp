@@ -1,6 +1,5 @@
-// solve() must not touch the heap. Eigen allocates with std::malloc (not operator new), so this
-// executable interposes the C allocator itself: every malloc/calloc/realloc/aligned allocation is
-// counted while a solve runs (operator new ends up in malloc too), over all code paths (optimal,
+// solve() must not touch the heap: tests/support/alloc_counter.h counts operator new and the C
+// allocator (Eigen allocates with std::malloc) while a solve runs, over all code paths (optimal,
 // degenerate, infeasible, warm start, iteration limit, non-convex and invalid input).
 #include <atomic>
 #include <cmath>
@@ -12,53 +11,8 @@
 
 #include <fictel/qp/dense_qp_solver.h>
 
+#include "alloc_counter.h"
 #include "random_qp.h"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-inline void countOne() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-// glibc's own entry points; defining malloc & co. in the executable interposes them process-wide.
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t align, std::size_t size);
-void __libc_free(void* p);
-
-void* malloc(std::size_t size) {
-  countOne();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  countOne();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  countOne();
-  return __libc_realloc(p, size);
-}
-void* memalign(std::size_t align, std::size_t size) {
-  countOne();
-  return __libc_memalign(align, size);
-}
-void* aligned_alloc(std::size_t align, std::size_t size) {
-  countOne();
-  return __libc_memalign(align, size);
-}
-int posix_memalign(void** out, std::size_t align, std::size_t size) {
-  countOne();
-  *out = __libc_memalign(align, size);
-  return *out ? 0 : 12;  // ENOMEM
-}
-void free(void* p) {
-  __libc_free(p);
-}
-}
 
 namespace fictel::qp::testing {
 namespace {
@@ -70,27 +24,29 @@ struct Counted {
 
 Counted countedSolve(DenseQpSolver& solver, const QpProblem& p, Eigen::VectorXd& x) {
   SolveReport rep;
-  g_allocations = 0;
-  g_counting = true;
+  const fictel::testing::AllocationGuard guard;
   const SolveStatus status = solver.solve(p, x, rep);
-  g_counting = false;
-  return {status, g_allocations.load()};
+  return {status, static_cast<long>(guard.count())};
 }
 
 TEST(DenseQpNoAlloc, CounterSeesAllocations) {
   // The counter itself works: operator new and an Eigen temporary inside the window are seen.
-  g_allocations = 0;
-  g_counting = true;
-  auto* v = new std::vector<double>(100);
-  g_counting = false;
-  delete v;
-  EXPECT_GE(g_allocations.load(), 2);
+  std::size_t by_new = 0, by_eigen = 0;
+  {
+    const fictel::testing::AllocationGuard guard;
+    auto* v = new std::vector<double>(100);
+    by_new = guard.count();
+    delete v;
+  }
+  EXPECT_GE(by_new, 2u);
   const Eigen::MatrixXd m = Eigen::MatrixXd::Random(20, 20);
-  g_allocations = 0;
-  g_counting = true;
-  const Eigen::MatrixXd product = m * m;  // Eigen's storage comes from std::malloc
-  g_counting = false;
-  EXPECT_GE(g_allocations.load(), 1);
+  Eigen::MatrixXd product;
+  {
+    const fictel::testing::AllocationGuard guard;
+    product = m * m;  // Eigen's storage comes from std::malloc
+    by_eigen = guard.count();
+  }
+  EXPECT_GE(by_eigen, 1u);
   EXPECT_TRUE(std::isfinite(product.trace()));
 }
 

@@ -9,7 +9,7 @@
 #include <fictel/math/se3.h>
 #include <fictel/replica/nlpd.h>
 
-#include "fic_alloc_counter.h"
+#include "alloc_counter.h"
 #include "fic_test_support.h"
 
 namespace fictel::replica {
@@ -65,7 +65,7 @@ TEST(Nlpd, UpdateDoesNotAllocate) {
   p.linear.k0 = 150.0;
   ASSERT_EQ(n.configure(p), "");  // an online change, applied inside the next update
   Vec6 e, rate, twist;
-  const long before = test::allocationCount();
+  const fictel::testing::AllocationGuard guard;
   for (int k = 0; k < 5000; ++k) {
     const double t = k * kDt;
     e << 0.08 * std::cos(3 * t), 0.01, 0.0, 0.9 * std::sin(2 * t), 0.0, 0.1;
@@ -74,10 +74,10 @@ TEST(Nlpd, UpdateDoesNotAllocate) {
     if (k == 100) e(0) = std::numeric_limits<double>::quiet_NaN();  // the fault path too
     benchmark_sink_ += n.update(e, rate, twist).sum();
   }
-  EXPECT_EQ(test::allocationCount() - before, 0);
+  EXPECT_EQ(guard.count(), 0u);
   EXPECT_EQ(n.faultCount(), 1u);
   const std::string probe(64, 'x');  // the counter itself works
-  EXPECT_GT(test::allocationCount() - before, 0);
+  EXPECT_GT(guard.count(), 0u);
   benchmark_sink_ += static_cast<double>(probe.size());
 }
 

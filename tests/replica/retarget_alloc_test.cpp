@@ -1,12 +1,6 @@
-// The 1 kHz paths of the MA and of the ArmController touch no heap. Eigen's dynamic matrices (the
-// QP workspace) allocate through std::malloc, not operator new, so this executable counts both:
-// it replaces operator new/delete and interposes glibc's malloc family, and counts every call made
-// while a guard is armed, on every code path (ok, speed/limit/torque active, rejected target,
-// QP failure, not reset, MA on and off).
-#include <atomic>
-#include <cstddef>
-#include <cstdlib>
-#include <new>
+// The 1 kHz paths of the MA and of the ArmController touch no heap (tests/support/alloc_counter.h
+// counts operator new and Eigen's malloc calls), on every code path (ok, speed/limit/torque active,
+// rejected target, QP failure, not reset, MA on and off).
 #include <random>
 
 #include <gtest/gtest.h>
@@ -14,81 +8,12 @@
 #include <fictel/config/gains.h>
 #include <fictel/replica/arm_controller.h>
 
+#include "alloc_counter.h"
 #include "retarget_test_support.h"
 
 namespace {
-std::atomic<bool> g_armed{false};
-std::atomic<long> g_heap_calls{0};
-void noteHeapCall() {
-  if (g_armed.load(std::memory_order_relaxed)) g_heap_calls.fetch_add(1);
-}
-
-class HeapGuard {
- public:
-  HeapGuard() : start_(g_heap_calls.load()) { g_armed = true; }
-  ~HeapGuard() { g_armed = false; }
-  HeapGuard(const HeapGuard&) = delete;
-  HeapGuard& operator=(const HeapGuard&) = delete;
-  long calls() const { return g_heap_calls.load() - start_; }
-
- private:
-  long start_;
-};
+using HeapGuard = fictel::testing::AllocationGuard;
 }  // namespace
-
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t align, std::size_t size);
-void __libc_free(void* p);
-
-void* malloc(std::size_t size) {
-  noteHeapCall();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  noteHeapCall();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  noteHeapCall();
-  return __libc_realloc(p, size);
-}
-void* aligned_alloc(std::size_t align, std::size_t size) {
-  noteHeapCall();
-  return __libc_memalign(align, size);
-}
-int posix_memalign(void** out, std::size_t align, std::size_t size) {
-  noteHeapCall();
-  *out = __libc_memalign(align, size);
-  return *out != nullptr ? 0 : 12;  // ENOMEM
-}
-void free(void* p) {
-  __libc_free(p);
-}
-}
-
-void* operator new(std::size_t size) {
-  noteHeapCall();
-  if (void* p = __libc_malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  __libc_free(p);
-}
-void operator delete[](void* p) noexcept {
-  __libc_free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  __libc_free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  __libc_free(p);
-}
 
 namespace fictel::replica {
 namespace {
@@ -99,7 +24,7 @@ TEST(RetargetAllocation, TheCounterSeesEigenAndOperatorNew) {
   Eigen::VectorXd v(100);
   v.setZero();
   std::vector<int> w(10);
-  EXPECT_GE(guard.calls(), 2) << v.sum() << w.size();
+  EXPECT_GE(static_cast<long>(guard.count()), 2) << v.sum() << w.size();
 }
 
 TEST(RetargetAllocation, MotionAdaptationUpdateDoesNotAllocate) {
@@ -134,7 +59,7 @@ TEST(RetargetAllocation, MotionAdaptationUpdateDoesNotAllocate) {
       torque += out.active.torque != 0;
       failed += out.status == RetargetStatus::qp_failed;
     }
-    calls = guard.calls();
+    calls = static_cast<long>(guard.count());
   }
   EXPECT_EQ(calls, 0);
   // Every path was taken.
@@ -172,7 +97,7 @@ TEST(RetargetAllocation, ArmControllerUpdateDoesNotAllocate) {
         cmd.switches.postural = (k / 200) % 2 == 0;
         c.update(s, cmd, out);
       }
-      calls = guard.calls();
+      calls = static_cast<long>(guard.count());
     }
     EXPECT_EQ(calls, 0) << "MA " << (ma_on ? "on" : "off");
   }

@@ -1,8 +1,9 @@
 fictel_add_test(test_sim
-                SOURCES arm_plant_test.cpp joint_friction_test.cpp ../robot/alloc_counter.cpp
-                LIBS mujoco::mujoco
+                SOURCES arm_plant_test.cpp joint_friction_test.cpp
+                LIBS mujoco::mujoco fictel_test_alloc_counter
                 LABELS unit sim)
 # Own executable: no MuJoCo needed, and it counts allocations of the device loop.
 fictel_add_test(test_haptic_device_sim
-                SOURCES haptic_device_sim_test.cpp ../robot/alloc_counter.cpp
+                SOURCES haptic_device_sim_test.cpp
+                LIBS fictel_test_alloc_counter
                 LABELS unit sim)

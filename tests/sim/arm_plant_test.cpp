@@ -10,7 +10,7 @@
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/sim/arm_plant.h>
 
-#include "../robot/alloc_counter.h"
+#include "alloc_counter.h"
 #include "plant_test_util.h"
 
 namespace fictel::sim {

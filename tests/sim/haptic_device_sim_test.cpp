@@ -11,7 +11,7 @@
 #include <fictel/sim/haptic_device_sim.h>
 #include <fictel/sim/operator_hand.h>
 
-#include "../robot/alloc_counter.h"
+#include "alloc_counter.h"
 
 namespace fictel::sim {
 namespace {

@@ -1,0 +1,28 @@
+// Counts heap allocations while a guard is armed, to prove that a 1 kHz path does not allocate.
+// Eigen allocates through std::malloc, not operator new, so the counter interposes the C
+// allocator (malloc, calloc, realloc, aligned allocations) as well as operator new. Link
+// alloc_counter.cpp into a test executable once (CMake target fictel_test_alloc_counter); it then
+// counts every allocation of that process.
+#pragma once
+
+#include <cstddef>
+
+namespace fictel::testing {
+
+/// Allocations counted while any guard was armed, since the start of the process.
+std::size_t allocationCount();
+
+class AllocationGuard {
+ public:
+  AllocationGuard();
+  ~AllocationGuard();
+  AllocationGuard(const AllocationGuard&) = delete;
+  AllocationGuard& operator=(const AllocationGuard&) = delete;
+  /// Allocations since this guard was armed.
+  std::size_t count() const;
+
+ private:
+  std::size_t start_;
+};
+
+}  // namespace fictel::testing
