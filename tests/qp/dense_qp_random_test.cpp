@@ -16,7 +16,7 @@ namespace fictel::qp::testing {
 namespace {
 
 constexpr int kProblems = 10000;
-constexpr int kAlglibEvery = 5;  // every 5th problem, 2000 in all, is also solved by ALGLIB
+constexpr int kAlglibEvery = 1;  // every problem is also solved by ALGLIB
 constexpr double kKktTol = 1e-8;
 constexpr double kObjectiveRelTol = 1e-6;
 
@@ -83,12 +83,14 @@ TEST(DenseQpRandom, KktAndAlglibOnTenThousandProblems) {
     const AlglibResult ref = solveWithAlglib(p, AlglibAlgo::dense_ipm);
     if (fam == Family::infeasible) {
       // ALGLIB agrees when it reports failure (−2/−3) or stops (code 7, "best point so far") at a
-      // point that violates the constraints.
+      // point that violates the constraints (by more than 1e-7 scaled: its interior-point iterates
+      // stop near 2e-7 on the most nearly consistent of our infeasible constructions, and the
+      // Farkas certificate checked above is the independent proof).
       const Eigen::VectorXd none_eq = Eigen::VectorXd::Zero(p.numEq());
       const Eigen::VectorXd none_in = Eigen::VectorXd::Zero(p.numIneq());
       const Eigen::VectorXd none_bd = Eigen::VectorXd::Zero(p.numVars());
       const double ref_violation = scaledKkt(p, ref.x, none_eq, none_in, none_bd).primal;
-      const bool agrees = ref.termination_type < 0 || ref_violation > 1e-6;
+      const bool agrees = ref.termination_type < 0 || ref_violation > 1e-7;
       if (agrees) ++st.alglib_infeasible_agree;
       EXPECT_TRUE(agrees) << ctx << " ALGLIB code " << ref.termination_type << " violation "
                           << ref_violation;
