@@ -36,6 +36,9 @@ interaction:
   speed_guard:              # always on: joint damping that grows as |q̇| nears q̇_max (passive)
     onset_ratio: 0.4        # |q̇|/q̇_max where it starts
     full_ratio: 0.85        # |q̇|/q̇_max where it reaches the joint's torque limit
+  limit_guard:              # always on: a stiff spring + damper in the last `zone` before a joint limit
+    zone: 0.05              # [rad] (the MA keeps its targets this far inside)
+    damping: [20.0, 20.0, 20.0, 20.0, 5.0, 5.0, 5.0]  # [Nms/rad] toward the limit, at the limit
   torque:
     max: [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0]  # [Nm] datasheet limits
     rate_max: 950.0         # [Nm/s]: 5 % under the robot's 1000 Nm/s reflex

@@ -1,5 +1,4 @@
 #include <fictel/config/gains.h>
-
 #include <fictel/robot/panda_limits.h>
 
 namespace fictel::config {
@@ -58,6 +57,11 @@ InteractionConfig readInteraction(const Config& c, double dt) {
   p.speed_guard.full_ratio = c.inRange(s + ".speed_guard.full_ratio", 0.0, 1.0);
   p.speed_guard.tau_max = p.shaper.tau_max;
   p.speed_guard.qd_max = robot::panda::kQdMax;
+  p.limit_guard.zone = c.positive(s + ".limit_guard.zone");
+  p.limit_guard.damping = c.joints(s + ".limit_guard.damping");
+  p.limit_guard.tau_max = p.shaper.tau_max;
+  p.limit_guard.q_min = robot::panda::kQMin;
+  p.limit_guard.q_max = robot::panda::kQMax;
 
   for (int i = 0; i < kArmDof; ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";

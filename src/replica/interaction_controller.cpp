@@ -11,6 +11,7 @@ std::string InteractionParams::validate(const std::string& prefix) const {
   if (auto e = posture.validate(prefix + ".postural"); !e.empty()) return e;
   if (auto e = shaper.validate(prefix + ".torque"); !e.empty()) return e;
   if (auto e = speed_guard.validate(prefix + ".speed_guard"); !e.empty()) return e;
+  if (auto e = limit_guard.validate(prefix + ".limit_guard"); !e.empty()) return e;
   if (!std::isfinite(switch_ramp_s) || switch_ramp_s < 0.0) {
     return prefix + ".switch_ramp_s must be finite and >= 0";
   }
@@ -99,7 +100,8 @@ void InteractionController::update(const robot::ArmState& state, const robot::Ar
           : JointVec::Zero();
   out.tau_dynamics = out.w_dynamics * (model.bias() - model.gravity());
 
-  out.tau_guard = jointSpeedGuardTorque(params_.speed_guard, state.qd);
+  out.tau_guard = jointSpeedGuardTorque(params_.speed_guard, state.qd) +
+                  jointLimitGuardTorque(params_.limit_guard, state.q, state.qd);
 
   const JointVec tau_desired =
       out.tau_nlpd + out.tau_load + out.tau_posture + out.tau_dynamics + out.tau_guard;

@@ -134,18 +134,17 @@ TEST(MaClosedLoop, UnreachableTargetsStopTheArmAtTheClosestReachablePose) {
   }
 }
 
-// Targets moving through the wrist alignment (q6 → 0 while joints 5 and 7 turn) and the elbow
-// stretch (q4 through 0, beyond its limit), FK of joint paths with a 4 s period, then held: the
-// torque rate stays under the robot's 1000 Nm/s, the joint speed bounded, and the arm settles on
-// the final target. (A path taking q6 on through 0 to −0.9 makes the MA flip the wrist, turning
-// joints 5 and 7 fast near their aligned axes; the real arm cannot follow that motion through
-// the IC's weak null-space posture, lags 0.5 rad in q5/q7, and its q6 then crosses the limit the
-// MA itself respects: the plant's reflex trips. That is outside what the MA can guarantee.)
+// Targets moving through the wrist alignment (q6 from 0.8 through 0 to −0.9, which makes the MA
+// flip the wrist, turning joints 5 and 7 fast near their aligned axes) and the elbow stretch (q4
+// through 0, beyond its limit), FK of joint paths with a 4 s period, then held: the torque rate
+// stays under the robot's 1000 Nm/s, the joint speed bounded, no reflex trips, and the arm settles
+// on the final target. The arm lags the flipping wrist by ~0.5 rad in q5/q7; without the IC's
+// joint-limit guard its q6 then crossed the limit the MA itself respects and the reflex tripped.
 TEST(MaClosedLoop, SingularPathsKeepTorqueRateAndSpeedBounded) {
   const double w = 2.0 * M_PI / 4.0;
   const std::function<JointVec(double)> wrist = [&](double t) {
     JointVec q = robot::panda::kHome;
-    q[5] = 0.4 + 0.4 * std::cos(w * t);  // 0.8 → 0 (joint 5 and 7 axes aligned) → 0.8
+    q[5] = -0.05 + 0.85 * std::cos(w * t);  // 0.8 → −0.9 (through the aligned axes) → 0.8
     q[4] = 0.6 * std::sin(w * t);
     q[6] = robot::panda::kHome[6] - 0.6 * std::sin(w * t);
     return q;

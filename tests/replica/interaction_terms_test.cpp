@@ -1,11 +1,12 @@
 // Unit properties of the IC's building blocks: the torque shaper, term switches, the postural
 // null-space projection, load compensation and the joint-speed guard.
-#include <gtest/gtest.h>
-
-#include <Eigen/LU>
 #include <limits>
 #include <random>
 
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include <fictel/replica/joint_limit_guard.h>
 #include <fictel/replica/joint_speed_guard.h>
 #include <fictel/replica/load_compensation.h>
 #include <fictel/replica/postural_pd.h>
@@ -187,6 +188,54 @@ TEST(LoadCompensation, RejectsNegativeMass) {
   LoadParams p;
   p.payload_mass = -1.0;
   EXPECT_NE(p.validate("load").find("load.payload_mass"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fictel::replica
+
+namespace fictel::replica {
+namespace {
+
+TEST(JointLimitGuard, PushesAwayOnlyInsideTheZoneAndItsDamperOnlyDissipates) {
+  JointLimitGuardParams p;
+  p.q_min = robot::panda::kQMin;
+  p.q_max = robot::panda::kQMax;
+  p.tau_max = robot::panda::kTauMax;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0), v(-2.0, 2.0);
+  for (int k = 0; k < 5000; ++k) {
+    JointVec q, qd;
+    for (int i = 0; i < 7; ++i) {
+      // Half of the samples within 0.1 rad of a limit.
+      const double f = u(rng);
+      q[i] = f < 0.25  ? p.q_min[i] + 0.1 * u(rng)
+             : f < 0.5 ? p.q_max[i] - 0.1 * u(rng)
+                       : p.q_min[i] + (p.q_max[i] - p.q_min[i]) * u(rng);
+      qd[i] = v(rng);
+    }
+    const JointVec tau = jointLimitGuardTorque(p, q, qd);
+    const JointVec spring = jointLimitGuardTorque(p, q, JointVec::Zero());
+    for (int i = 0; i < 7; ++i) {
+      const double d = std::min(q[i] - p.q_min[i], p.q_max[i] - q[i]);
+      if (d >= p.zone) {
+        ASSERT_EQ(tau[i], 0.0);
+        continue;
+      }
+      const double away = (q[i] - p.q_min[i] < p.q_max[i] - q[i]) ? 1.0 : -1.0;
+      ASSERT_GE(spring[i] * away, 0.0) << "the spring pushes away from the limit";
+      ASSERT_LE(std::abs(spring[i]), p.tau_max[i]);
+      ASSERT_LE((tau[i] - spring[i]) * qd[i], 1e-12) << "the damper only dissipates";
+    }
+  }
+}
+
+TEST(JointLimitGuard, RejectsBadParameters) {
+  JointLimitGuardParams p;
+  p.zone = 0.0;
+  EXPECT_NE(p.validate("g").find("g.zone"), std::string::npos);
+  p = {};
+  p.damping[2] = -1.0;
+  EXPECT_NE(p.validate("g").find("g.damping[2]"), std::string::npos);
 }
 
 }  // namespace

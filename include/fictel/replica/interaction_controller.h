@@ -1,13 +1,15 @@
 // The interaction controller (IC) of one arm: a superimposition of passive terms,
-//   τ = Jᵀ·h_NLPD(x_d ⊖ x) + w_load·τ_load + w_post·Nᵀτ_posture + w_dyn·C(q,q̇)q̇ + τ_guard(q̇)
-// then saturated and rate-limited. The NLPD (FIC spring + damping) and the joint-speed guard (a
-// purely dissipative barrier) are always on; every other term can be switched online and is ramped
+//   τ = Jᵀ·h_NLPD(x_d ⊖ x) + w_load·τ_load + w_post·Nᵀτ_posture + w_dyn·C(q,q̇)q̇
+//       + τ_speed_guard(q̇) + τ_limit_guard(q, q̇)
+// then saturated and rate-limited. The NLPD (FIC spring + damping) and the two guards (passive
+// barriers before the robot's velocity and position reflexes) are always on; every other term can be switched online and is ramped
 // in or out so that switching never makes τ jump.
 #pragma once
 
 #include <string>
 
 #include <fictel/math/se3.h>
+#include <fictel/replica/joint_limit_guard.h>
 #include <fictel/replica/joint_speed_guard.h>
 #include <fictel/replica/load_compensation.h>
 #include <fictel/replica/nlpd.h>
@@ -24,6 +26,7 @@ struct InteractionParams {
   PosturalParams posture;
   TorqueShaperParams shaper;
   JointSpeedGuardParams speed_guard;
+  JointLimitGuardParams limit_guard;
   double switch_ramp_s = 0.5;          ///< [s] time for a term to switch fully on or off
   double dt = 1e-3;                    ///< [s] control period
   std::string control_site = "ee";     ///< frame the Cartesian controller acts on
@@ -51,7 +54,7 @@ struct InteractionOutput {
   JointVec tau = JointVec::Zero();  ///< the command to send [Nm] (excluding arm gravity)
   JointVec tau_nlpd = JointVec::Zero(), tau_load = JointVec::Zero();
   JointVec tau_posture = JointVec::Zero(), tau_dynamics = JointVec::Zero();
-  JointVec tau_guard = JointVec::Zero();
+  JointVec tau_guard = JointVec::Zero();  ///< both guards
   Vec6 wrench_nlpd = Vec6::Zero();  ///< NLPD wrench at the control site [N, Nm]
   Vec6 pose_error = Vec6::Zero();   ///< x_d ⊖ x [m, rad]
   math::Pose x;                     ///< measured pose of the control site
