@@ -42,9 +42,6 @@ if(ALGLIB_FOUND)
   target_link_libraries(fictel_alglib INTERFACE ${ALGLIB_LIB})
 endif()
 
-# Paths baked into the library so the CLI and tests find models and configs from any working dir.
-set(FICTEL_SOURCE_DIR_DEFINE "FICTEL_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
-
 # Every block of the paper's Fig. 1 is one module (one folder). Modules are OBJECT libraries so
 # their dependencies are enforced (math/qp/replica/master/link see Eigen only); libfictel bundles
 # them all. A module folder without CMakeLists.txt is simply not built yet.

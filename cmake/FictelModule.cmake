@@ -2,6 +2,7 @@
 
 add_library(fictel_headers INTERFACE)
 target_include_directories(fictel_headers INTERFACE ${CMAKE_SOURCE_DIR}/include)
+# Baked-in source path so the CLI and tests find models/ and configs/ from any working directory.
 target_compile_definitions(fictel_headers INTERFACE "FICTEL_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
 add_library(fictel_warnings INTERFACE)
