@@ -1,8 +1,8 @@
-#include <fictel/scenarios/scenario.h>
-
 #include <array>
 #include <filesystem>
 #include <fstream>
+
+#include <fictel/scenarios/scenario.h>
 
 namespace fictel::scenarios {
 
@@ -11,10 +11,18 @@ constexpr std::array kScenarios{
     ScenarioInfo{"reach",
                  "one arm tracks a scripted Cartesian trajectory, is pushed with 30 N, returns",
                  &runReach},
+    ScenarioInfo{"free-space",
+                 "bilateral teleoperation in free space through a delayed, lossy link",
+                 &runFreeSpace},
+    ScenarioInfo{"contact",
+                 "bilateral teleoperation: press a stiff surface and a soft block, feel h_e",
+                 &runContact},
 };
 }  // namespace
 
-std::span<const ScenarioInfo> registeredScenarios() { return kScenarios; }
+std::span<const ScenarioInfo> registeredScenarios() {
+  return kScenarios;
+}
 
 const ScenarioInfo* findScenario(const std::string& name) {
   for (const ScenarioInfo& s : kScenarios) {

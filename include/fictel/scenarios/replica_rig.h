@@ -41,6 +41,9 @@ class ReplicaRig {
 
   sim::ArmPlant& plant() { return *plant_; }
   replica::ArmController& controller() { return *controller_; }
+  const replica::ArmController& controller() const { return *controller_; }
+  /// The IC's model, evaluated at the measured state of the last step (mass matrix, FK).
+  const robot::ArmModel& icModel() const { return *ic_model_; }
   const replica::InteractionSwitches& initialSwitches() const { return initial_switches_; }
 
  private:

@@ -1,0 +1,153 @@
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include <fictel/link/message_conversions.h>
+#include <fictel/master/teleop_mapping.h>
+#include <fictel/scenarios/teleop_rig.h>
+
+namespace fictel::scenarios {
+
+namespace {
+
+constexpr double kTick_s = 1e-3;
+constexpr double kCommandRate_hz = 1000.0;
+
+link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std::uint64_t seed) {
+  link::SimulatedChannelParams w;
+  w.delay_s = l.delay_s;
+  // Nothing may arrive before it was sent: the jitter bound cannot exceed the delay.
+  const double jitter = std::min(l.jitter_s, l.delay_s);
+  if (jitter > 0.0) {
+    w.jitter = link::JitterModel::kUniform;
+    w.jitter_bound_s = jitter;
+  }
+  w.loss_probability = l.loss;
+  w.max_rate_hz = rate_hz >= kCommandRate_hz ? 0.0 : rate_hz;
+  w.sender_rate_hz = kCommandRate_hz;
+  w.receiver_poll_period_s = kTick_s;
+  w.seed = seed;
+  return w;
+}
+
+master::MasterParams masterParams(const LinkConfig& l, const math::Pose& start) {
+  master::MasterParams p;
+  p.dt = kTick_s;
+  p.mapping.q_handle_ee = master::alignedHandleOffset(p.mapping.q_W_D, start.q);
+  // The echoed send time of a feedback is up to a round trip plus a feedback period old (more
+  // under loss): keep the sent targets for longer than that.
+  p.history_s = 2.0 * (l.delay_s + l.jitter_s) + 4.0 / l.feedback_hz + 1.0;
+  return p;
+}
+
+}  // namespace
+
+LinkConfig readLinkConfig(const config::Config& c) {
+  LinkConfig l;
+  l.delay_s = c.nonNegative("link.delay_s");
+  l.jitter_s = c.nonNegative("link.jitter_s");
+  l.loss = c.inRange("link.loss", 0.0, 1.0);
+  l.feedback_hz = c.inRange("link.feedback_hz", 1e-3, kCommandRate_hz);
+  const int seed = c.integer("link.seed");
+  if (seed < 0) throw config::ConfigError("config field 'link.seed' must be >= 0");
+  l.seed = static_cast<std::uint64_t>(seed);
+  if (c.has("link.command_timeout_s")) l.command_timeout_s = c.positive("link.command_timeout_s");
+  if (!(l.command_timeout_s > 2.0 * l.jitter_s + 0.01)) {
+    throw config::ConfigError(
+        "config field 'link.command_timeout_s' must exceed twice link.jitter_s plus 10 ms, got " +
+        std::to_string(l.command_timeout_s));
+  }
+  return l;
+}
+
+TeleopRig::TeleopRig(const config::Config& c)
+    : link_(readLinkConfig(c)),
+      replica_(c),
+      replica_in_(command_rx_, {.silence_timeout_s = link_.command_timeout_s}),
+      master_in_(feedback_rx_, {.silence_timeout_s = std::max(0.3, 3.0 / link_.feedback_hz)}) {
+  if (std::abs(replica_.dt() - kTick_s) > 1e-12) {
+    throw config::ConfigError("plant.model: the teleoperation rig needs a 1 ms timestep");
+  }
+  try {
+    command_wire_.configure(wireParams(link_, kCommandRate_hz, link_.seed));
+    feedback_wire_.configure(wireParams(link_, link_.feedback_hz, link_.seed + 1));
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(std::string("link: ") + e.what());
+  }
+  const std::string err = master_.configure(masterParams(link_, replica_.startPose()));
+  if (!err.empty()) throw config::ConfigError(err);
+  master_.reset(replica_.startPose());
+  try {
+    gate_.configure({}, 0, kTick_s);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(e.what());
+  }
+  gate_.reset(replica_.startPose(), replica_.initialSwitches());
+  x_measured_ = replica_.startPose();
+  before_ = replica_.state();
+}
+
+bool TeleopRig::tick(const sim::OperatorIntent& intent) {
+  const double t = device_.time();
+
+  // Master: the latest feedback and its age on the master clock, one tick, publish.
+  master_in_.update(t);
+  const link::Feedback* fb = master_in_.hasMessage() ? &master_in_.latest() : nullptr;
+  const double age = fb != nullptr ? t - master_in_.monitor().lastArrivalTime() : 0.0;
+  master_.update(fb, age);
+  command_tx_.publish(master_.command(), master_.diagnostics().device.time_s);
+
+  // The operator's hand acts on the device.
+  master::HapticDeviceState s;
+  device_.read(s);
+  device_.step(hand_.update(intent, s));
+
+  // Replica: latest command → watchdog gate → MA/IC → plant.
+  replica_in_.update(t);
+  const link::Command* cmd = replica_in_.hasMessage() ? &replica_in_.latest() : nullptr;
+  gate_.update(cmd, !replica_in_.stale(t), x_measured_, gate_out_);
+  replica::ArmCommand ac;
+  ac.x_d = gate_out_.x_d;
+  ac.twist_d = gate_out_.twist_d;
+  ac.switches = gate_out_.switches;
+  before_ = replica_.state();
+  ok_ = replica_.step(ac) && ok_;
+  x_measured_ = replica_.output().ic.x;
+
+  // Feedback: built every tick; the wire keeps feedback_hz of it.
+  feedback_ = link::Feedback{};
+  if (cmd != nullptr) {
+    feedback_.status = link::kReplicaCommandReceived;
+    feedback_.last_command_sequence = cmd->header.sequence;
+    feedback_.last_command_send_time_s = cmd->header.send_time_s;
+  }
+  if (gate_out_.reason == replica::HoldReason::kStale) {
+    feedback_.status |= link::kReplicaWatchdogHolding;
+  }
+  link::ArmFeedback& arm = feedback_.arms[0];
+  arm.h_e_W = link::toArray(before_.wrench_flange);
+  link::setMeasuredPose(arm, x_measured_);
+  const replica::RetargetOutput& ma = replica_.output().ma;
+  if (replica_.maEnabled() && (ma.active.any() || ma.status != replica::RetargetStatus::ok)) {
+    arm.status |= link::kArmMaInfeasible;
+  }
+  if (replica_.plant().faulted()) arm.status |= link::kArmPlantFault;
+  feedback_tx_.publish(feedback_, t);
+  return ok_;
+}
+
+double TeleopRig::replicaKineticEnergy() const {
+  // The IC model was evaluated at before_ (the state of this tick's controller update).
+  return 0.5 * before_.qd.dot(replica_.icModel().massMatrix() * before_.qd);
+}
+
+double TeleopRig::nlpdEnergy() const {
+  return replica_.controller().ic().nlpd().storedEnergy();
+}
+
+double TeleopRig::deviceKineticEnergy() const {
+  const Vec3 v = device_.twist().head<3>();
+  return 0.5 * device_.params().mass_kg * v.squaredNorm();
+}
+
+}  // namespace fictel::scenarios

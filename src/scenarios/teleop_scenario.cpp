@@ -1,0 +1,214 @@
+// `fictel run free-space` and `fictel run contact`: closed-loop bilateral teleoperation through a
+// delayed, lossy link (teleop_rig.h). A scripted operator makes the engage gesture, then moves the
+// handle a few cm with the grasp half closed (K_H ≈ 0.5). In `contact` the tool is pressed onto a
+// stiff surface and into a soft block, and the operator feels h_e through the delayed feedback.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include <fictel/scenarios/plot.h>
+#include <fictel/scenarios/run_metrics.h>
+#include <fictel/scenarios/scenario.h>
+#include <fictel/scenarios/teleop_rig.h>
+#include <fictel/sim/recorder.h>
+
+namespace fictel::scenarios {
+namespace {
+
+constexpr double kEnergyWindow_s = 3.0;
+
+std::vector<std::string> logColumns() {
+  return {"time",     "x_d",        "y_d",  "z_d",  "x",        "y",         "z",      "err_norm",
+          "h_e_norm", "dev_f_norm", "k_h",  "gate", "op_state", "e_replica", "e_nlpd", "e_device",
+          "e_total",  "fb_age",     "dx_d", "dy_d", "dz_d",     "dx",        "dy",     "dz"};
+}
+
+/// Rows [time s, x, y, z (handle position in the device frame, m), grasp 0…1, buttons bits].
+sim::KeyframeScript readScript(const config::Config& c) {
+  const auto rows = c.rows("teleop.keyframes", 6);
+  std::vector<sim::IntentKeyframe> frames;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    sim::IntentKeyframe k;
+    k.time_s = r[0];
+    k.pose_D.p = Vec3(r[1], r[2], r[3]);
+    k.grasp = r[4];
+    if (!(r[5] >= 0.0) || r[5] != std::floor(r[5])) {
+      throw config::ConfigError("config field 'teleop.keyframes[" + std::to_string(i) +
+                                "][5]' (buttons) must be a non-negative integer");
+    }
+    k.buttons = static_cast<std::uint32_t>(r[5]);
+    frames.push_back(k);
+  }
+  sim::KeyframeScript script;
+  const std::string err = script.configure(std::move(frames));
+  if (!err.empty()) throw config::ConfigError("config field 'teleop.keyframes': " + err);
+  return script;
+}
+
+double peakToPeak(const sim::Recorder& rec, std::size_t col, double t0, double t1) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t r = 0; r < rec.rows(); ++r) {
+    const double t = rec.at(r, 0);
+    if (t < t0 || t > t1) continue;
+    lo = std::min(lo, rec.at(r, col));
+    hi = std::max(hi, rec.at(r, col));
+  }
+  return hi >= lo ? hi - lo : 0.0;
+}
+
+nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name) {
+  TeleopRig rig(c);
+  const double duration = c.positive("teleop.duration");
+  const sim::KeyframeScript script = readScript(c);
+  const double device_force_limit = rig.device().limits().max_force_N;
+
+  const double dt = 1e-3;
+  const auto cycles = static_cast<std::size_t>(std::ceil(duration / dt));
+  sim::Recorder rec(logColumns(), cycles + 1);
+  RunMetrics metrics(rig.replica().plant().limits(), dt, cycles);
+  double engage_time = -1.0, max_contact = 0.0, max_dev_force = 0.0, sum_dev_f2 = 0.0;
+  double sum_err2 = 0.0;
+  long engaged_cycles = 0;
+  bool ok = true;
+
+  const Vec3 p0 = rig.replica().startPose().p;
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < cycles; ++k) {
+    const double t = rig.time();
+    ok = rig.tick(script.at(t)) && ok;
+    const master::MasterController& m = rig.master();
+    if (engage_time < 0.0 && m.state() == link::OperatorState::kEnabled) engage_time = t;
+
+    const math::Pose& x_d = m.mapping().desired(0);
+    const Vec3 p = rig.replicaPose().p;
+    const double err = (x_d.p - p).norm();
+    const double h_e = rig.replicaStateBefore().wrench_flange.head<3>().norm();
+    const double dev_f = m.wrench().head<3>().norm();
+    if (k > 0) max_contact = std::max(max_contact, h_e);  // tick 0: sensor not yet read
+    max_dev_force = std::max(max_dev_force, dev_f);
+    sum_dev_f2 += dev_f * dev_f;
+    if (engage_time >= 0.0) {
+      sum_err2 += err * err;
+      ++engaged_cycles;
+    }
+    metrics.addCycle(rig.replicaStateBefore(), rig.replica().output().tau, err,
+                     rig.replica().lastCycleUs(), rig.replica().output().ma_cost_us);
+
+    const double e_rep = rig.replicaKineticEnergy(), e_nlpd = rig.nlpdEnergy();
+    const double e_dev = rig.deviceKineticEnergy();
+    rec.beginRow();
+    rec.push(t);
+    rec.pushAll(x_d.p);
+    rec.pushAll(p);
+    rec.push(err);
+    rec.push(h_e);
+    rec.push(dev_f);
+    rec.push(m.diagnostics().feedback.k_h);
+    rec.push(rig.gate().state == replica::GateState::kFollowing ? 1.0 : 0.0);
+    rec.push(static_cast<double>(m.state()));
+    rec.push(e_rep);
+    rec.push(e_nlpd);
+    rec.push(e_dev);
+    rec.push(e_rep + e_nlpd + e_dev);
+    rec.push(m.diagnostics().feedback_age_s);
+    rec.pushAll(Vec3(x_d.p - p0));  // relative to the start pose, for the figure
+    rec.pushAll(Vec3(p - p0));
+    rec.endRow();
+
+    if (ctx.progress && k % 1000 == 0) {
+      std::fprintf(stderr, "\r[%s] t = %5.1f / %.1f s  error %.1f mm  |h_e| %.1f N", name, t,
+                   duration, 1e3 * err, h_e);
+    }
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (ctx.progress) std::fprintf(stderr, "\n");
+
+  // Energy growth: peak-to-peak of the total energy over the last window against the first
+  // window after engagement. A passive loop with the operator at rest at the end only loses
+  // energy, so the ratio stays ≤ 1; a delay-driven oscillation makes it grow.
+  const std::size_t e_col = rec.columnIndex("e_total");
+  const double t_end = static_cast<double>(cycles) * dt;
+  const double t_eng = engage_time < 0.0 ? 0.0 : engage_time;
+  const double ptp_first = peakToPeak(rec, e_col, t_eng, t_eng + kEnergyWindow_s);
+  const double ptp_last = peakToPeak(rec, e_col, t_end - kEnergyWindow_s, t_end);
+  const double ratio = ptp_last / std::max(ptp_first, 1e-6);
+  const bool fault = rig.replica().plant().faulted();
+  const bool stable = engage_time >= 0.0 && ratio <= 1.0 && !fault &&
+                      max_dev_force <= device_force_limit + 1e-9 && metrics.limitViolations() == 0;
+
+  const std::filesystem::path dir(ctx.out_dir);
+  rec.writeCsv((dir / "log.csv").string());
+  PlotSpec spec;
+  spec.title = std::string("fictel ") + name + ": bilateral teleoperation, one-way delay " +
+               std::to_string(rig.linkConfig().delay_s).substr(0, 5) + " s, feedback " +
+               std::to_string(rig.linkConfig().feedback_hz).substr(0, 6) + " Hz, loss " +
+               std::to_string(rig.linkConfig().loss).substr(0, 4);
+  spec.panels = {
+      {"master command x_d - x_0 [m]", {{"dx_d", "x_d"}, {"dy_d", "y_d"}, {"dz_d", "z_d"}}},
+      {"replica position x - x_0 [m]", {{"dx", "x"}, {"dy", "y"}, {"dz", "z"}}},
+      {"force [N]", {{"h_e_norm", "|h_e| replica"}, {"dev_f_norm", "|f| device"}}},
+      {"energy [J]", {{"e_total", "E total"}, {"e_nlpd", "E NLPD"}}},
+  };
+  const std::string png = std::string(name) + ".png";
+  const std::string plot_error =
+      plotCsv((dir / "log.csv").string(), rec.columns(), (dir / png).string(), spec);
+
+  nlohmann::json s;
+  metrics.writeTo(s);
+  s["tracking_rms_m"] =
+      engaged_cycles > 0 ? std::sqrt(sum_err2 / static_cast<double>(engaged_cycles)) : 0.0;
+  s["force_feedback_rms_n"] =
+      std::sqrt(sum_dev_f2 / static_cast<double>(std::max<std::size_t>(cycles, 1)));
+  s["max_device_force_n"] = max_dev_force;
+  s["max_contact_force_n"] = max_contact;
+  s["energy_first_ptp_j"] = ptp_first;
+  s["energy_last_ptp_j"] = ptp_last;
+  s["energy_growth_ratio"] = ratio;
+  s["stable"] = stable;
+  s["engage_time_s"] = engage_time;
+  s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
+  s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";
+  s["completed"] = ok;
+  s["link"] = {{"delay_s", rig.linkConfig().delay_s},
+               {"jitter_s", rig.linkConfig().jitter_s},
+               {"loss", rig.linkConfig().loss},
+               {"feedback_hz", rig.linkConfig().feedback_hz}};
+  const auto counters = [](const link::ChannelCounters& k) {
+    return nlohmann::json{{"sent", k.sent},
+                          {"delivered", k.delivered},
+                          {"lost", k.lost},
+                          {"dropped_rate_limit", k.dropped_rate_limit},
+                          {"dropped_overflow", k.dropped_overflow}};
+  };
+  s["command_link"] = counters(rig.commandWire().counters());
+  s["feedback_link"] = counters(rig.feedbackWire().counters());
+  s["gate_holds"] = rig.gateHolds();
+  s["master_feedback_messages"] = rig.master().counters().feedback_messages;
+  s["master_feedback_faults"] = rig.master().counters().feedback_faults;
+  s["master_lag_lookups_missed"] = rig.master().counters().lag_lookups_missed;
+  s["device_force_saturations"] = rig.device().counters().force_saturations;
+  s["qp_failures"] = rig.replica().output().ma.failures;
+  s["sim_seconds"] = t_end;
+  s["wall_seconds"] = wall;
+  s["realtime_factor"] = t_end / wall;
+  s["plot"] = plot_error.empty() ? png : "";
+  if (!plot_error.empty()) s["plot_error"] = plot_error;
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json runFreeSpace(const config::Config& c, const ScenarioContext& ctx) {
+  return runTeleop(c, ctx, "free-space");
+}
+
+nlohmann::json runContact(const config::Config& c, const ScenarioContext& ctx) {
+  return runTeleop(c, ctx, "contact");
+}
+
+}  // namespace fictel::scenarios
