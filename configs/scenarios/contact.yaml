@@ -15,7 +15,7 @@ link:
   seed: 1
   command_timeout_s: 0.1  # [s] replica watchdog: hold after this much silence
 teleop:
-  duration: 16.0       # [s] simulated
+  duration: 18.0       # [s] simulated; ≥ last keyframe + 2·delay + 3 s for the energy ratio
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]
   # buttons: 2 = engage. Stiff table top 2 cm under the tool at y < 0, soft block top 1 cm under
   # it at y > 0 (translation scale 1): the operator presses 3 cm into each, then lets go up.

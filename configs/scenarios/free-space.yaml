@@ -15,7 +15,7 @@ link:
   seed: 1
   command_timeout_s: 0.1  # [s] replica watchdog: hold after this much silence
 teleop:
-  duration: 15.0       # [s] simulated
+  duration: 16.0       # [s] simulated; ≥ last keyframe + 2·delay + 3 s for the energy ratio
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]
   # buttons: 2 = engage. The handle stays inside the 6 cm boundary onset of the device.
   keyframes:

@@ -125,7 +125,9 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
     feedback_.status |= link::kReplicaWatchdogHolding;
   }
   link::ArmFeedback& arm = feedback_.arms[0];
-  arm.h_e_W = link::toArray(before_.wrench_flange);
+  // The sensor reading after this step: the plant's state before its first step carries no F/T
+  // reading yet (−tool weight), which a 10 Hz link would hold for a whole period.
+  arm.h_e_W = link::toArray(replica_.state().wrench_flange);
   link::setMeasuredPose(arm, x_measured_);
   const replica::RetargetOutput& ma = replica_.output().ma;
   if (replica_.maEnabled() && (ma.active.any() || ma.status != replica::RetargetStatus::ok)) {

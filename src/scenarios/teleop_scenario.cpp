@@ -86,9 +86,9 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     const math::Pose& x_d = m.mapping().desired(0);
     const Vec3 p = rig.replicaPose().p;
     const double err = (x_d.p - p).norm();
-    const double h_e = rig.replicaStateBefore().wrench_flange.head<3>().norm();
+    const double h_e = rig.replica().state().wrench_flange.head<3>().norm();  // after the step
     const double dev_f = m.wrench().head<3>().norm();
-    if (k > 0) max_contact = std::max(max_contact, h_e);  // tick 0: sensor not yet read
+    max_contact = std::max(max_contact, h_e);
     max_dev_force = std::max(max_dev_force, dev_f);
     sum_dev_f2 += dev_f * dev_f;
     if (engage_time >= 0.0) {
@@ -134,11 +134,17 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const std::size_t e_col = rec.columnIndex("e_total");
   const double t_end = static_cast<double>(cycles) * dt;
   const double t_eng = engage_time < 0.0 ? 0.0 : engage_time;
-  const double ptp_first = peakToPeak(rec, e_col, t_eng, t_eng + kEnergyWindow_s);
+  // The first window starts when the engagement reaches the replica (one delay later).
+  const double t_first = t_eng + rig.linkConfig().delay_s;
+  const double ptp_first = peakToPeak(rec, e_col, t_first, t_first + kEnergyWindow_s);
   const double ptp_last = peakToPeak(rec, e_col, t_end - kEnergyWindow_s, t_end);
   const double ratio = ptp_last / std::max(ptp_first, 1e-6);
   const bool fault = rig.replica().plant().faulted();
-  const bool stable = engage_time >= 0.0 && ratio <= 1.0 && !fault &&
+  // The ratio only means "energy keeps oscillating with the operator at rest" when the last
+  // window starts after the last scripted move has gone to the replica and back (two delays).
+  const double t_rest = script.keyframes().back().time_s + 2.0 * rig.linkConfig().delay_s;
+  const bool window_valid = t_end - kEnergyWindow_s >= t_rest;
+  const bool stable = window_valid && engage_time >= 0.0 && ratio <= 1.0 && !fault &&
                       max_dev_force <= device_force_limit + 1e-9 && metrics.limitViolations() == 0;
 
   const std::filesystem::path dir(ctx.out_dir);
@@ -169,6 +175,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["energy_first_ptp_j"] = ptp_first;
   s["energy_last_ptp_j"] = ptp_last;
   s["energy_growth_ratio"] = ratio;
+  s["energy_window_after_rest"] = window_valid;
   s["stable"] = stable;
   s["engage_time_s"] = engage_time;
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
@@ -192,6 +199,9 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["master_feedback_faults"] = rig.master().counters().feedback_faults;
   s["master_lag_lookups_missed"] = rig.master().counters().lag_lookups_missed;
   s["device_force_saturations"] = rig.device().counters().force_saturations;
+  // Ticks on which C_M clipped the rendered wrench to the device limits (the device never sees
+  // more).
+  s["feedback_saturated_ticks"] = rig.master().virtualFeedback().counters().saturations;
   s["qp_failures"] = rig.replica().output().ma.failures;
   s["sim_seconds"] = t_end;
   s["wall_seconds"] = wall;
