@@ -1,11 +1,12 @@
 // The `fictel` command line: run scenarios and benchmarks on the embedded simulated setup.
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include <fictel/config/config.h>
+#include <fictel/scenarios/delay_sweep.h>
 #include <fictel/scenarios/scenario.h>
 
 #ifdef FICTEL_WITH_BENCH
@@ -24,6 +25,15 @@ int runCommand(const std::string& name, const std::string& out_dir,
   std::fprintf(stderr, "wrote %s/{log.csv,summary.json,config.yaml,%s.png}\n", ctx.out_dir.c_str(),
                name.c_str());
   return summary.value("completed", false) ? 0 : 3;
+}
+
+int sweepCommand(const fictel::scenarios::DelaySweepSpec& spec, const std::string& out_dir,
+                 bool quiet) {
+  const std::string dir = out_dir.empty() ? "runs/sweep-delay" : out_dir;
+  const nlohmann::json r = fictel::scenarios::runDelaySweep(spec, dir, !quiet);
+  std::fprintf(stderr, "wrote %s/{sweep.csv,sweep_by_delay.csv,sweep.json,sweep.png}\n",
+               dir.c_str());
+  return r.value("all_stable", false) ? 0 : 4;
 }
 
 #ifdef FICTEL_WITH_BENCH
@@ -64,6 +74,22 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "Override a config value: key=value (repeatable)");
   run->add_flag("--quiet", quiet, "No progress line");
 
+  auto* sweep = app.add_subcommand(
+      "sweep", "Run a teleoperation scenario over a grid of link delays, feedback rates, losses");
+  std::string sweep_what, sweep_out;
+  fictel::scenarios::DelaySweepSpec sweep_spec;
+  bool sweep_quiet = false;
+  sweep->add_option("what", sweep_what, "What to sweep: delay")
+      ->required()
+      ->check(CLI::IsMember({"delay"}));
+  sweep->add_option("--scenario", sweep_spec.scenario, "Scenario (default free-space)");
+  sweep->add_option("--delays", sweep_spec.delays_s, "One-way delays [s]")->delimiter(',');
+  sweep->add_option("--feedback", sweep_spec.feedback_hz, "Feedback rates [Hz]")->delimiter(',');
+  sweep->add_option("--loss", sweep_spec.loss, "Loss probabilities")->delimiter(',');
+  sweep->add_option("--set", sweep_spec.overrides, "Override a config value for every run");
+  sweep->add_option("--out", sweep_out, "Output directory (default runs/sweep-delay)");
+  sweep->add_flag("--quiet", sweep_quiet, "No progress lines");
+
 #ifdef FICTEL_WITH_BENCH
   auto* bench = app.add_subcommand("bench", "Run the latency benchmarks and print a table");
   std::string bench_group;
@@ -77,6 +103,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return runCommand(scenario, out_dir, overrides, quiet);
+    if (*sweep) return sweepCommand(sweep_spec, sweep_out, sweep_quiet);
 #ifdef FICTEL_WITH_BENCH
     if (*bench) printBench(bench_group, bench_json, bench_min_time);
 #endif
