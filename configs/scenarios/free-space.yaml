@@ -14,6 +14,12 @@ link:
   feedback_hz: 10.0    # [Hz] replica → master (commands go at 1 kHz)
   seed: 1
   command_timeout_s: 0.1  # [s] replica watchdog: hold after this much silence
+master:                # the master side (other fields: MasterParams defaults)
+  mapping:
+    translation_scale: 1.0   # handle displacement → replica displacement
+  feedback:
+    damping_linear: 0.0      # [N·s/m] always-on handle damping D_h
+    force_scale: 1.0         # S, force part, on K_H·h_e
 teleop:
   duration: 16.0       # [s] simulated; ≥ last keyframe + 2·delay + 3 s for the energy ratio
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]

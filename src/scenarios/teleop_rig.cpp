@@ -30,8 +30,14 @@ link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std
   return w;
 }
 
-master::MasterParams masterParams(const LinkConfig& l, const math::Pose& start) {
+master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
+                                  const math::Pose& start) {
   master::MasterParams p;
+  // Section `master`: the knobs worth exploring under delay; the rest are MasterParams' defaults.
+  // MasterController::configure names a bad value.
+  p.mapping.translation_scale = c.number("master.mapping.translation_scale");
+  p.feedback.damping_linear = c.number("master.feedback.damping_linear");
+  p.feedback.force_scale = c.number("master.feedback.force_scale");
   p.dt = kTick_s;
   p.mapping.q_handle_ee = master::alignedHandleOffset(p.mapping.q_W_D, start.q);
   // The echoed send time of a feedback is up to a round trip plus a feedback period old (more
@@ -74,7 +80,7 @@ TeleopRig::TeleopRig(const config::Config& c)
   } catch (const std::invalid_argument& e) {
     throw config::ConfigError(std::string("link: ") + e.what());
   }
-  const std::string err = master_.configure(masterParams(link_, replica_.startPose()));
+  const std::string err = master_.configure(masterParams(c, link_, replica_.startPose()));
   if (!err.empty()) throw config::ConfigError(err);
   master_.reset(replica_.startPose());
   try {
