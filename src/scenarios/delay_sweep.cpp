@@ -31,7 +31,8 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
   std::filesystem::create_directories(dir);
   std::ofstream runs_csv(dir / "sweep.csv");
   runs_csv << "delay_s,feedback_hz,loss,stable,energy_growth_ratio,tracking_rms_m,final_error_m,"
-              "max_device_force_n,force_feedback_rms_n,max_contact_force_n,limit_violations\n";
+              "max_device_force_n,force_feedback_rms_n,max_contact_force_n,contact_episodes,limit_"
+              "violations\n";
 
   // Wide table for the figure: one row per delay, a column per (metric, feedback, loss).
   std::vector<std::string> header{"delay_s"};
@@ -63,7 +64,8 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
                  << num(s["energy_growth_ratio"]) << ',' << num(s["tracking_rms_m"]) << ','
                  << num(s["final_error_m"]) << ',' << num(s["max_device_force_n"]) << ','
                  << num(s["force_feedback_rms_n"]) << ',' << num(s["max_contact_force_n"]) << ','
-                 << s["limit_violations"].get<int>() << '\n';
+                 << s["contact_episodes"].get<int>() << ',' << s["limit_violations"].get<int>()
+                 << '\n';
         row.push_back(s["energy_growth_ratio"]);
         row.push_back(1e3 * s["tracking_rms_m"].get<double>());
         out["runs"].push_back({{"delay_s", d},
@@ -74,7 +76,8 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
                                {"energy_growth_ratio", s["energy_growth_ratio"]},
                                {"tracking_rms_m", s["tracking_rms_m"]},
                                {"max_device_force_n", s["max_device_force_n"]},
-                               {"max_contact_force_n", s["max_contact_force_n"]}});
+                               {"max_contact_force_n", s["max_contact_force_n"]},
+                               {"contact_episodes", s["contact_episodes"]}});
         if (progress) {
           std::fprintf(stderr,
                        "[sweep] delay %5.3f s  feedback %6g Hz  loss %4.2f: %s ratio %.3g\n", d, fb,

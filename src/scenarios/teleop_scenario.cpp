@@ -19,6 +19,7 @@ namespace fictel::scenarios {
 namespace {
 
 constexpr double kEnergyWindow_s = 3.0;
+constexpr double kContactOn_N = 2.0, kContactOff_N = 1.0, kContactRelease_s = 0.05;
 
 std::vector<std::string> logColumns() {
   return {"time",     "x_d",        "y_d",  "z_d",  "x",        "y",         "z",      "err_norm",
@@ -73,7 +74,9 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   double engage_time = -1.0, max_contact = 0.0, max_dev_force = 0.0, sum_dev_f2 = 0.0;
   double sum_err2 = 0.0;
   long engaged_cycles = 0;
-  bool ok = true;
+  bool ok = true, in_contact = false;
+  int contact_episodes = 0;
+  double below_off_s = 0.0;
 
   const Vec3 p0 = rig.replica().startPose().p;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -89,6 +92,19 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     const double h_e = rig.replica().state().wrench_flange.head<3>().norm();  // after the step
     const double dev_f = m.wrench().head<3>().norm();
     max_contact = std::max(max_contact, h_e);
+    // Contact episodes with hysteresis: on above 2 N, off after 50 ms below 1 N (an impact's
+    // rebound of a few ms is not a new episode). Two presses give two; a tool bouncing on the
+    // surface (delay-driven) gives more.
+    if (h_e >= kContactOff_N)
+      below_off_s = 0.0;
+    else
+      below_off_s += dt;
+    if (!in_contact && h_e > kContactOn_N) {
+      in_contact = true;
+      ++contact_episodes;
+    } else if (in_contact && below_off_s >= kContactRelease_s) {
+      in_contact = false;
+    }
     max_dev_force = std::max(max_dev_force, dev_f);
     sum_dev_f2 += dev_f * dev_f;
     if (engage_time >= 0.0) {
@@ -172,6 +188,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
       std::sqrt(sum_dev_f2 / static_cast<double>(std::max<std::size_t>(cycles, 1)));
   s["max_device_force_n"] = max_dev_force;
   s["max_contact_force_n"] = max_contact;
+  s["contact_episodes"] = contact_episodes;
   s["energy_first_ptp_j"] = ptp_first;
   s["energy_last_ptp_j"] = ptp_last;
   s["energy_growth_ratio"] = ratio;

@@ -83,6 +83,7 @@ TEST_P(TeleopSweep, FreeSpaceIsStableWithinLimitsAndTheReplicaEndsAtTheTarget) {
   EXPECT_GT(s["tracking_rms_m"].get<double>(), 1e-3);
   EXPECT_LT(s["tracking_rms_m"].get<double>(), 0.04);
   EXPECT_EQ(s["qp_failures"], 0);
+  EXPECT_EQ(s["contact_episodes"], 0);  // free space
   EXPECT_GE(s["engage_time_s"].get<double>(), 0.0);
 
   // The link did what it was told: loss fraction within 5 σ of the binomial, feedback rate.
@@ -139,6 +140,9 @@ TEST_P(TeleopContact, PressingTheSurfaceAndTheBlockStaysBounded) {
   EXPECT_LT(s["max_contact_force_n"].get<double>(), 2.0 * kFicMaxForce_N);
   EXPECT_LE(s["max_device_force_n"].get<double>(), kDeviceForceLimit_N + 1e-9);  // C_M clips to it
   EXPECT_GT(s["force_feedback_rms_n"].get<double>(), 0.5);  // the operator felt it
+  // Two presses: at least two contact episodes (the tool may also re-touch on lift-off, and
+  // bounces on the stiff surface under delay; the sweep reports the count).
+  EXPECT_GE(s["contact_episodes"].get<int>(), 2);
   EXPECT_TRUE(s["energy_window_after_rest"].get<bool>());
   EXPECT_LE(s["energy_growth_ratio"].get<double>(), 1.0);
   EXPECT_TRUE(s["stable"].get<bool>());
