@@ -14,6 +14,8 @@
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/teleop_rig.h>
 
+#include "../robot/alloc_counter.h"
+
 namespace fictel::scenarios {
 namespace {
 
@@ -21,7 +23,7 @@ constexpr double kDeviceForceLimit_N = 12.0;  // Sigma.7 translational force
 constexpr double kFicMaxForce_N = 50.0;       // interaction.nlpd.linear.max_force (gains.yaml)
 
 std::string outDir(const std::string& tag) {
-  const std::filesystem::path p = std::filesystem::path(testing::TempDir()) / ("teleop_" + tag);
+  const std::filesystem::path p = std::filesystem::path(::testing::TempDir()) / ("teleop_" + tag);
   return p.string();
 }
 
@@ -60,7 +62,7 @@ std::vector<double> column(const std::string& csv, const std::string& name) {
 
 using SweepPoint = std::tuple<double, double, double>;  // delay [s], feedback [Hz], loss
 
-class TeleopSweep : public testing::TestWithParam<SweepPoint> {};
+class TeleopSweep : public ::testing::TestWithParam<SweepPoint> {};
 
 TEST_P(TeleopSweep, FreeSpaceIsStableWithinLimitsAndTheReplicaEndsAtTheTarget) {
   const auto [delay, fb, loss] = GetParam();
@@ -100,9 +102,9 @@ TEST_P(TeleopSweep, FreeSpaceIsStableWithinLimitsAndTheReplicaEndsAtTheTarget) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DelayFeedbackLoss, TeleopSweep,
-                         testing::Combine(testing::Values(0.0, 0.05, 0.25, 0.5, 1.0),
-                                          testing::Values(1000.0, 10.0),
-                                          testing::Values(0.0, 0.1)));
+                         ::testing::Combine(::testing::Values(0.0, 0.05, 0.25, 0.5, 1.0),
+                                            ::testing::Values(1000.0, 10.0),
+                                            ::testing::Values(0.0, 0.1)));
 
 TEST(TeleopDelay, TrackingErrorGrowsWithTheDelay) {
   // x_d is compared with the replica at the same instant: a longer delay must mean a larger RMS.
@@ -126,7 +128,7 @@ TEST(TeleopDelay, SameSeedSameRunDifferentSeedDifferentLosses) {
 
 // ---- Contact ----------------------------------------------------------------------------------
 
-class TeleopContact : public testing::TestWithParam<double> {};
+class TeleopContact : public ::testing::TestWithParam<double> {};
 
 TEST_P(TeleopContact, PressingTheSurfaceAndTheBlockStaysBounded) {
   const double delay = GetParam();
@@ -149,7 +151,7 @@ TEST_P(TeleopContact, PressingTheSurfaceAndTheBlockStaysBounded) {
   EXPECT_LT(s["final_error_m"].get<double>(), 1e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Delays, TeleopContact, testing::Values(0.0, 0.5));
+INSTANTIATE_TEST_SUITE_P(Delays, TeleopContact, ::testing::Values(0.0, 0.5));
 
 TEST(TeleopContact, WithoutDelayTheHandleRendersKhTimesTheReplicaForce) {
   // Steady press on the stiff surface (4.5–5.5 s of the script) at 1 kHz feedback, no delay: the
@@ -187,6 +189,28 @@ TEST(TeleopRigTest, ALinkThatLosesEverythingLeavesTheReplicaHolding) {
   EXPECT_EQ(rig.gate().reason, replica::HoldReason::kNoCommand);
   EXPECT_LT((rig.replicaPose().p - rig.replica().startPose().p).norm(), 1e-3);
   EXPECT_EQ(rig.master().counters().feedback_messages, 0u);
+}
+
+TEST(TeleopRigTest, TheTickDoesNotAllocateOnALossyDelayedLink) {
+  // Both sides' 1 kHz paths, the channels and the receivers: everything is sized at construction.
+  TeleopRig rig(loadScenarioConfig("free-space",
+                                   {"link.delay_s=0.25", "link.feedback_hz=10", "link.loss=0.1"}));
+  sim::KeyframeScript script({{0.0, {}, 1.0, 0},
+                              {0.3, {}, 1.0, master::kButtonEngage},
+                              {0.35, {}, 1.0, 0},
+                              {0.8, {}, 0.5, 0},
+                              {3.0, {Vec3(0.0, 0.03, -0.02), Quat::Identity()}, 0.5, 0}});
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(rig.tick(script.at(rig.time())));  // warm-up
+  std::size_t allocations = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const sim::OperatorIntent intent = script.at(rig.time());
+    fictel::testing::AllocationGuard guard;
+    ASSERT_TRUE(rig.tick(intent));
+    allocations += guard.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(rig.master().state(), link::OperatorState::kEnabled);
+  EXPECT_GT(rig.master().counters().feedback_messages, 30u);
 }
 
 TEST(TeleopRigTest, BadLinkFieldsAreRejectedByName) {
