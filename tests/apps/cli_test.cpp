@@ -1,13 +1,12 @@
 // The `fictel` command line as a user runs it: outputs, reproducibility, and errors that name the
 // offending key.
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -71,7 +70,8 @@ TEST(Cli, RunReachWritesLogSummaryAndPlotAndIsBitForBitReproducible) {
 
 TEST(Cli, UnknownKeyOrBadValueIsAnErrorNamingTheKey) {
   const fs::path d = tempDir("bad");
-  Result r = run("run reach --quiet --out " + d.string() + " --set interaction.nlpd.linear.stifness=1");
+  Result r =
+      run("run reach --quiet --out " + d.string() + " --set interaction.nlpd.linear.stifness=1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("interaction.nlpd.linear.stifness"), std::string::npos) << r.output;
 
@@ -86,6 +86,40 @@ TEST(Cli, UnknownKeyOrBadValueIsAnErrorNamingTheKey) {
   r = run("run nowhere --quiet --out " + d.string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("nowhere"), std::string::npos) << r.output;
+}
+
+TEST(Cli, TeleopLinkOverridesReachTheRunAndBadOnesAreNamed) {
+  const fs::path d = tempDir("teleop");
+  Result r = run("run free-space --quiet --out " + d.string() +
+                 " --set link.delay_s=0.25 --set link.feedback_hz=10 --set link.loss=0.1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_DOUBLE_EQ(s["link"]["delay_s"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(s["link"]["feedback_hz"].get<double>(), 10.0);
+  EXPECT_GT(s["command_link"]["lost"].get<int>(), 0);
+  EXPECT_TRUE(fs::exists(d / "free-space.png")) << s.dump();
+
+  r = run("run free-space --quiet --out " + d.string() + " --set link.delay_s=-0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("link.delay_s"), std::string::npos) << r.output;
+  r = run("run contact --quiet --out " + d.string() + " --set link.loss=2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("link.loss"), std::string::npos) << r.output;
+}
+
+TEST(Cli, SweepDelayWritesOneRowPerGridPoint) {
+  const fs::path d = tempDir("sweep");
+  const Result r =
+      run("sweep delay --quiet --delays 0,0.5 --feedback 10 --loss 0,0.1 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;  // 0: every run stable
+  std::ifstream in(d / "sweep.csv");
+  std::string line;
+  int rows = -1;  // header
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 4);
+  EXPECT_TRUE(fs::exists(d / "sweep_by_delay.csv"));
+  EXPECT_TRUE(fs::exists(d / "sweep.png"));
+  EXPECT_NE(run("sweep gain --quiet --out " + d.string()).code, 0);  // only delay is known
 }
 
 TEST(Cli, BenchJsonHasTheDocumentedShape) {
