@@ -11,6 +11,12 @@ constexpr std::array kScenarios{
     ScenarioInfo{"reach",
                  "one arm tracks a scripted Cartesian trajectory, is pushed with 30 N, returns",
                  &runReach},
+    ScenarioInfo{"free-space",
+                 "bilateral teleoperation in free space through a delayed, lossy link",
+                 &runFreeSpace},
+    ScenarioInfo{"contact",
+                 "bilateral teleoperation: press a stiff surface and a soft block, feel h_e",
+                 &runContact},
 };
 }  // namespace
 

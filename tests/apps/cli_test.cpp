@@ -88,6 +88,40 @@ TEST(Cli, UnknownKeyOrBadValueIsAnErrorNamingTheKey) {
   EXPECT_NE(r.output.find("nowhere"), std::string::npos) << r.output;
 }
 
+TEST(Cli, TeleopLinkOverridesReachTheRunAndBadOnesAreNamed) {
+  const fs::path d = tempDir("teleop");
+  Result r = run("run free-space --quiet --out " + d.string() +
+                 " --set link.delay_s=0.25 --set link.feedback_hz=10 --set link.loss=0.1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto s = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_DOUBLE_EQ(s["link"]["delay_s"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(s["link"]["feedback_hz"].get<double>(), 10.0);
+  EXPECT_GT(s["command_link"]["lost"].get<int>(), 0);
+  EXPECT_TRUE(fs::exists(d / "free-space.png")) << s.dump();
+
+  r = run("run free-space --quiet --out " + d.string() + " --set link.delay_s=-0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("link.delay_s"), std::string::npos) << r.output;
+  r = run("run contact --quiet --out " + d.string() + " --set link.loss=2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("link.loss"), std::string::npos) << r.output;
+}
+
+TEST(Cli, SweepDelayWritesOneRowPerGridPoint) {
+  const fs::path d = tempDir("sweep");
+  const Result r =
+      run("sweep delay --quiet --delays 0,0.5 --feedback 10 --loss 0,0.1 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;  // 0: every run stable
+  std::ifstream in(d / "sweep.csv");
+  std::string line;
+  int rows = -1;  // header
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 4);
+  EXPECT_TRUE(fs::exists(d / "sweep_by_delay.csv"));
+  EXPECT_TRUE(fs::exists(d / "sweep.png"));
+  EXPECT_NE(run("sweep gain --quiet --out " + d.string()).code, 0);  // only delay is known
+}
+
 TEST(Cli, BenchJsonHasTheDocumentedShape) {
   const Result r = run("bench ic_update_1arm --json --min-time 0.02");
   ASSERT_EQ(r.code, 0) << r.output;

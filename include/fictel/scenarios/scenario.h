@@ -39,5 +39,8 @@ nlohmann::json runScenario(const std::string& name, const std::vector<std::strin
 
 // The scenarios themselves.
 nlohmann::json runReach(const config::Config& config, const ScenarioContext& ctx);
+/// Bilateral teleoperation through a delayed link (teleop_scenario.cpp), free space / contact.
+nlohmann::json runFreeSpace(const config::Config& config, const ScenarioContext& ctx);
+nlohmann::json runContact(const config::Config& config, const ScenarioContext& ctx);
 
 }  // namespace fictel::scenarios
