@@ -1,4 +1,5 @@
 fictel_add_test(test_ic_closed_loop SOURCES ic_closed_loop_test.cpp LABELS integration TIMEOUT 600)
 fictel_add_test(test_ma_closed_loop SOURCES ma_closed_loop_test.cpp LIBS mujoco::mujoco
                 LABELS integration TIMEOUT 600)
-fictel_add_test(test_teleop_delay SOURCES teleop_delay_test.cpp ../robot/alloc_counter.cpp LABELS integration TIMEOUT 600)
+fictel_add_test(test_teleop_delay SOURCES teleop_delay_test.cpp LIBS fictel_test_alloc_counter
+                LABELS integration TIMEOUT 600)

@@ -14,7 +14,7 @@
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/teleop_rig.h>
 
-#include "../robot/alloc_counter.h"
+#include "alloc_counter.h"
 
 namespace fictel::scenarios {
 namespace {
