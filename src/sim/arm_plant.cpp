@@ -108,7 +108,18 @@ ArmPlant::ArmPlant(robot::MjModelPtr model, const ArmPlantConfig& config)
   pushes_.assign(static_cast<std::size_t>(model_->nsite), Vec6::Zero());
   push_sites_.reserve(static_cast<std::size_t>(model_->nsite));
 
-  // Fill every derived quantity (and the sensors) for the initial state.
+  // Fill every derived quantity (and the sensors) for the initial state, with the firmware's
+  // gravity compensation already acting: otherwise the F/T sensor's first reading is that of an
+  // arm in free fall (the tool's weight with the wrong sign) until the first step.
+  if (config_.gravity_compensation) {
+    computeGravity();
+    for (const Arm& arm : arms_) {
+      for (int i = 0; i < kArmDof; ++i) {
+        const int dof = arm.joints.dof_adr[i];
+        data_->qfrc_applied[dof] = gravity_data_->qfrc_bias[dof];
+      }
+    }
+  }
   mj_forward(model_.get(), data_.get());
   for (Arm& arm : arms_) {
     arm.state.time = data_->time;

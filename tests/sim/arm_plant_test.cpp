@@ -269,6 +269,13 @@ TEST(ArmPlant, ForceTorqueSensorReadsThePushOnTheTool) {
   EXPECT_LT(plant.state().wrench_flange.norm(), 1e-5);
 }
 
+TEST(ArmPlant, TheFirstSensorReadingIsThatOfAHeldArm) {
+  // Before any step the arm is held by the firmware's gravity compensation, so the F/T sensor
+  // reads no contact (not the tool's weight, as an arm in free fall would).
+  const ArmPlant plant(defaultConfig());
+  EXPECT_LT(plant.state().wrench_flange.norm(), 1e-9);
+}
+
 TEST(ArmPlant, RawSensorIsTheForceLink7ExertsOnTheTool) {
   // The documented sign: holding still, link 7 carries the tool's weight: R·F_s = −m_tool g⃗.
   ArmPlant plant(defaultConfig());
