@@ -132,8 +132,7 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
     feedback_.status |= link::kReplicaWatchdogHolding;
   }
   link::ArmFeedback& arm = feedback_.arms[0];
-  // The sensor reading after this step: the plant's state before its first step carries no F/T
-  // reading yet (−tool weight), which a 10 Hz link would hold for a whole period.
+  // The freshest sensor reading (after this step): a 10 Hz link holds it for a whole period.
   arm.h_e_W = link::toArray(replica_.state().wrench_flange);
   link::setMeasuredPose(arm, x_measured_);
   const replica::RetargetOutput& ma = replica_.output().ma;
