@@ -166,10 +166,12 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const std::filesystem::path dir(ctx.out_dir);
   rec.writeCsv((dir / "log.csv").string());
   PlotSpec spec;
-  spec.title = std::string("fictel ") + name + ": bilateral teleoperation, one-way delay " +
-               std::to_string(rig.linkConfig().delay_s).substr(0, 5) + " s, feedback " +
-               std::to_string(rig.linkConfig().feedback_hz).substr(0, 6) + " Hz, loss " +
-               std::to_string(rig.linkConfig().loss).substr(0, 4);
+  char title[160];
+  std::snprintf(title, sizeof title,
+                "fictel %s: bilateral teleoperation, one-way delay %g s, feedback %g Hz, loss %g",
+                name, rig.linkConfig().delay_s, rig.linkConfig().feedback_hz,
+                rig.linkConfig().loss);
+  spec.title = title;
   spec.panels = {
       {"master command x_d - x_0 [m]", {{"dx_d", "x_d"}, {"dy_d", "y_d"}, {"dz_d", "z_d"}}},
       {"replica position x - x_0 [m]", {{"dx", "x"}, {"dy", "y"}, {"dz", "z"}}},
