@@ -1,11 +1,11 @@
 #include "bench_runner.h"
 
-#include <benchmark/benchmark.h>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <string>
 #include <vector>
+
+#include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 namespace fictel::bench {
 namespace {
@@ -27,11 +27,11 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
         auto it = run.counters.find(key);
         return it == run.counters.end() ? fallback : static_cast<double>(it->second);
       };
-      const double mean_us = run.GetAdjustedRealTime() *
-                             (run.time_unit == benchmark::kNanosecond    ? 1e-3
-                              : run.time_unit == benchmark::kMicrosecond ? 1.0
-                              : run.time_unit == benchmark::kMillisecond ? 1e3
-                                                                         : 1e6);
+      const double mean_us =
+          run.GetAdjustedRealTime() * (run.time_unit == benchmark::kNanosecond    ? 1e-3
+                                       : run.time_unit == benchmark::kMicrosecond ? 1.0
+                                       : run.time_unit == benchmark::kMillisecond ? 1e3
+                                                                                  : 1e6);
       row.median_us = get("median_us", mean_us);
       row.p99_us = get("p99_us", mean_us);
       row.max_us = get("max_us", mean_us);

@@ -2,10 +2,10 @@
 // is judged by its tail, so every benchmark here times each call and reports median, p99 and max.
 #pragma once
 
-#include <benchmark/benchmark.h>
-
 #include <chrono>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 namespace fictel::bench {
 

@@ -1,9 +1,9 @@
 // The `fictel` command line: run scenarios and benchmarks on the embedded simulated setup.
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include <fictel/config/config.h>
 #include <fictel/scenarios/delay_sweep.h>

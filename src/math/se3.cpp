@@ -1,6 +1,6 @@
-#include <fictel/math/se3.h>
-
 #include <cmath>
+
+#include <fictel/math/se3.h>
 
 namespace fictel::math {
 
@@ -41,6 +41,8 @@ Vec3 clampNorm(const Vec3& v, double max_norm) {
   return v * (max_norm / n);
 }
 
-bool isFinite(const Pose& pose) { return pose.p.allFinite() && pose.q.coeffs().allFinite(); }
+bool isFinite(const Pose& pose) {
+  return pose.p.allFinite() && pose.q.coeffs().allFinite();
+}
 
 }  // namespace fictel::math

@@ -1,7 +1,7 @@
-#include <fictel/replica/joint_speed_guard.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <fictel/replica/joint_speed_guard.h>
 
 namespace fictel::replica {
 

@@ -20,8 +20,9 @@ std::vector<std::string> logColumns() {
   for (const char* prefix : {"q", "qd", "tau"}) {
     for (int i = 1; i <= kArmDof; ++i) cols.push_back(prefix + std::to_string(i));
   }
-  for (const char* c : {"x", "y", "z", "x_d", "y_d", "z_d", "rot_err", "fx", "fy", "fz", "mx", "my",
-                        "mz", "f_norm", "push_fx", "push_fy", "push_fz", "err_norm", "fic_f_norm"}) {
+  for (const char* c :
+       {"x", "y", "z", "x_d", "y_d", "z_d", "rot_err", "fx", "fy", "fz", "mx", "my", "mz", "f_norm",
+        "push_fx", "push_fy", "push_fz", "err_norm", "fic_f_norm"}) {
     cols.emplace_back(c);
   }
   return cols;
@@ -106,7 +107,8 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
       std::fprintf(stderr, "\r[reach] t = %5.1f / %.1f s  error %.1f mm", t, duration, 1e3 * err);
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (ctx.progress) std::fprintf(stderr, "\n");
 
   const std::filesystem::path dir(ctx.out_dir);

@@ -1,6 +1,6 @@
-#include <fictel/scenarios/replica_rig.h>
-
 #include <filesystem>
+
+#include <fictel/scenarios/replica_rig.h>
 
 namespace fictel::scenarios {
 

@@ -1,7 +1,7 @@
-#include <fictel/scenarios/run_metrics.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <fictel/scenarios/run_metrics.h>
 
 namespace fictel::scenarios {
 
@@ -21,8 +21,8 @@ void RunMetrics::addCycle(const robot::ArmState& state, const JointVec& tau, dou
     max_speed_ratio_ = std::max(max_speed_ratio_, std::abs(state.qd[i]) / limits_.qd_max[i]);
     max_torque_ratio_ = std::max(max_torque_ratio_, std::abs(tau[i]) / limits_.tau_max[i]);
     violated = violated || state.q[i] < limits_.q_min[i] || state.q[i] > limits_.q_max[i] ||
-               std::abs(state.qd[i]) > limits_.qd_max[i] ||
-               std::abs(tau[i]) > limits_.tau_max[i] || rate > limits_.tau_rate_max;
+               std::abs(state.qd[i]) > limits_.qd_max[i] || std::abs(tau[i]) > limits_.tau_max[i] ||
+               rate > limits_.tau_rate_max;
   }
   if (violated) ++violations_;
   last_tau_ = tau;

@@ -1,8 +1,8 @@
-#include <fictel/scenarios/scenario.h>
-
 #include <array>
 #include <filesystem>
 #include <fstream>
+
+#include <fictel/scenarios/scenario.h>
 
 namespace fictel::scenarios {
 
@@ -20,7 +20,9 @@ constexpr std::array kScenarios{
 };
 }  // namespace
 
-std::span<const ScenarioInfo> registeredScenarios() { return kScenarios; }
+std::span<const ScenarioInfo> registeredScenarios() {
+  return kScenarios;
+}
 
 const ScenarioInfo* findScenario(const std::string& name) {
   for (const ScenarioInfo& s : kScenarios) {

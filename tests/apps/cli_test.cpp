@@ -1,13 +1,12 @@
 // The `fictel` command line as a user runs it: outputs, reproducibility, and errors that name the
 // offending key.
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -71,7 +70,8 @@ TEST(Cli, RunReachWritesLogSummaryAndPlotAndIsBitForBitReproducible) {
 
 TEST(Cli, UnknownKeyOrBadValueIsAnErrorNamingTheKey) {
   const fs::path d = tempDir("bad");
-  Result r = run("run reach --quiet --out " + d.string() + " --set interaction.nlpd.linear.stifness=1");
+  Result r =
+      run("run reach --quiet --out " + d.string() + " --set interaction.nlpd.linear.stifness=1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("interaction.nlpd.linear.stifness"), std::string::npos) << r.output;
 

@@ -6,7 +6,9 @@
 namespace fictel::config {
 namespace {
 
-Config gains() { return Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"); }
+Config gains() {
+  return Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml");
+}
 
 std::string loadError(const std::string& key, const std::string& value) {
   Config c = gains();
@@ -44,8 +46,8 @@ TEST(Gains, BadValuesAreRejectedNamingTheField) {
 
 TEST(Gains, NanAndMissingFieldsAreRejected) {
   // set() refuses NaN outright; a NaN written in the file is caught when read.
-  Config c = Config::parse(
-      "interaction: {control_site: ee, flange_site: flange, switch_ramp_s: .nan}");
+  Config c =
+      Config::parse("interaction: {control_site: ee, flange_site: flange, switch_ramp_s: .nan}");
   try {
     readInteraction(c, 1e-3);
     FAIL() << "NaN accepted";

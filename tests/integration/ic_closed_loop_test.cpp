@@ -1,9 +1,9 @@
 // Closed loop in simulation: the interaction controller on the MuJoCo Panda, with the one gain set
 // of configs/gains.yaml. Each test states the property it checks.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include <fictel/scenarios/replica_rig.h>
 #include <fictel/scenarios/scenario.h>
@@ -12,7 +12,9 @@ namespace fictel::scenarios {
 namespace {
 
 // These tests are about the interaction controller: the motion adaptation is off.
-config::Config rigConfig() { return loadScenarioConfig("reach", {"retarget.enabled=false"}); }
+config::Config rigConfig() {
+  return loadScenarioConfig("reach", {"retarget.enabled=false"});
+}
 
 // Runs until `t_end` with a fixed target, calling `each(rig)` after every step.
 template <typename Fn>
@@ -24,7 +26,9 @@ void runFor(ReplicaRig& rig, replica::ArmCommand& in, double seconds, Fn&& each)
   }
 }
 
-replica::ArmCommand holdInput(const ReplicaRig& rig) { return rig.holdCommand(); }
+replica::ArmCommand holdInput(const ReplicaRig& rig) {
+  return rig.holdCommand();
+}
 
 TEST(IcClosedLoop, HoldsHomePoseUnderGravityWithinOneMillimetre) {
   ReplicaRig rig(rigConfig());
@@ -83,9 +87,9 @@ TEST(IcClosedLoop, ThirtyNewtonPushGivesBoundedDisplacementAndTheArmReturns) {
 // (the plant's firmware compensation knows only the mounted tool), and is declared to the IC.
 constexpr double kPayloadKg = 1.0;
 config::Config payloadConfig() {
-  return loadScenarioConfig("reach", {"retarget.enabled=false",
-                                      "interaction.load_compensation.payload_mass=1.0",
-                                      "interaction.load_compensation.payload_com=[0, 0, 0.1034]"});
+  return loadScenarioConfig(
+      "reach", {"retarget.enabled=false", "interaction.load_compensation.payload_mass=1.0",
+                "interaction.load_compensation.payload_com=[0, 0, 0.1034]"});
 }
 void hangPayload(ReplicaRig& rig) {
   Vec6 weight = Vec6::Zero();

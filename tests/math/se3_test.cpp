@@ -1,9 +1,9 @@
-#include <fictel/math/se3.h>
+#include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <random>
+#include <fictel/math/se3.h>
 
 namespace fictel::math {
 namespace {

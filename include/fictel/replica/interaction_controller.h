@@ -2,8 +2,8 @@
 //   τ = Jᵀ·h_NLPD(x_d ⊖ x) + w_load·τ_load + w_post·Nᵀτ_posture + w_dyn·C(q,q̇)q̇
 //       + τ_speed_guard(q̇) + τ_limit_guard(q, q̇)
 // then saturated and rate-limited. The NLPD (FIC spring + damping) and the two guards (passive
-// barriers before the robot's velocity and position reflexes) are always on; every other term can be switched online and is ramped
-// in or out so that switching never makes τ jump.
+// barriers before the robot's velocity and position reflexes) are always on; every other term can
+// be switched online and is ramped in or out so that switching never makes τ jump.
 #pragma once
 
 #include <string>
@@ -55,10 +55,10 @@ struct InteractionOutput {
   JointVec tau_nlpd = JointVec::Zero(), tau_load = JointVec::Zero();
   JointVec tau_posture = JointVec::Zero(), tau_dynamics = JointVec::Zero();
   JointVec tau_guard = JointVec::Zero();  ///< both guards
-  Vec6 wrench_nlpd = Vec6::Zero();  ///< NLPD wrench at the control site [N, Nm]
-  Vec6 pose_error = Vec6::Zero();   ///< x_d ⊖ x [m, rad]
-  math::Pose x;                     ///< measured pose of the control site
-  Vec6 twist = Vec6::Zero();        ///< measured twist of the control site
+  Vec6 wrench_nlpd = Vec6::Zero();        ///< NLPD wrench at the control site [N, Nm]
+  Vec6 pose_error = Vec6::Zero();         ///< x_d ⊖ x [m, rad]
+  math::Pose x;                           ///< measured pose of the control site
+  Vec6 twist = Vec6::Zero();              ///< measured twist of the control site
   double w_load = 0.0, w_posture = 0.0, w_dynamics = 0.0;  ///< current term weights
   TorqueShaperStatus shaper;
   bool input_rejected = false;  ///< non-finite input: the previous target was kept

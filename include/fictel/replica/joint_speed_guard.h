@@ -12,8 +12,8 @@
 namespace fictel::replica {
 
 struct JointSpeedGuardParams {
-  double onset_ratio = 0.4;  ///< |q̇|/q̇_max where the barrier starts
-  double full_ratio = 0.85;  ///< |q̇|/q̇_max where it reaches the full torque
+  double onset_ratio = 0.4;                     ///< |q̇|/q̇_max where the barrier starts
+  double full_ratio = 0.85;                     ///< |q̇|/q̇_max where it reaches the full torque
   JointVec qd_max = JointVec::Constant(2.175);  ///< [rad/s]
   JointVec tau_max = JointVec::Constant(12.0);  ///< [Nm] barrier torque at full_ratio
   std::string validate(const std::string& prefix) const;

@@ -6,10 +6,10 @@
 namespace fictel::robot {
 
 struct ArmState {
-  double time = 0.0;                    ///< [s] simulation (or robot) clock
-  JointVec q = JointVec::Zero();        ///< joint positions [rad]
-  JointVec qd = JointVec::Zero();       ///< joint velocities [rad/s]
-  JointVec tau_measured = JointVec::Zero();  ///< measured joint torques [Nm] (total, as sensed)
+  double time = 0.0;                          ///< [s] simulation (or robot) clock
+  JointVec q = JointVec::Zero();              ///< joint positions [rad]
+  JointVec qd = JointVec::Zero();             ///< joint velocities [rad/s]
+  JointVec tau_measured = JointVec::Zero();   ///< measured joint torques [Nm] (total, as sensed)
   JointVec tau_commanded = JointVec::Zero();  ///< last accepted command [Nm] (excluding gravity)
   Vec6 wrench_flange = Vec6::Zero();  ///< external wrench at the flange F/T site [N, Nm], world
 };

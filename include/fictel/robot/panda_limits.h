@@ -7,7 +7,8 @@
 namespace fictel::robot::panda {
 
 inline const JointVec kQMin = (JointVec() << -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175,
-                               -2.8973).finished();  // [rad]
+                               -2.8973)
+                                  .finished();  // [rad]
 inline const JointVec kQMax =
     (JointVec() << 2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973).finished();  // [rad]
 inline const JointVec kQdMax =
@@ -16,8 +17,8 @@ inline const JointVec kQddMax =
     (JointVec() << 15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0).finished();  // [rad/s²]
 inline const JointVec kTauMax =
     (JointVec() << 87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0).finished();  // [Nm]
-inline constexpr double kTauRateMax = 1000.0;  // [Nm/s], the one hard condition in torque mode
-inline constexpr double kControlPeriod = 1e-3;  // [s], 1 kHz
+inline constexpr double kTauRateMax = 1000.0;      // [Nm/s], the one hard condition in torque mode
+inline constexpr double kControlPeriod = 1e-3;     // [s], 1 kHz
 inline constexpr double kCartesianSpeedMax = 1.7;  // [m/s]
 inline constexpr double kCartesianAngularSpeedMax = 2.5;  // [rad/s]
 

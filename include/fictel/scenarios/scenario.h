@@ -1,5 +1,6 @@
 // The registry of runnable experiments (`fictel run <name>`), and how their configuration is
-// assembled: configs/gains.yaml (the one gain set) + configs/scenarios/<name>.yaml + --set overrides.
+// assembled: configs/gains.yaml (the one gain set) + configs/scenarios/<name>.yaml + --set
+// overrides.
 #pragma once
 
 #include <span>
@@ -13,8 +14,8 @@
 namespace fictel::scenarios {
 
 struct ScenarioContext {
-  std::string out_dir;    ///< where log.csv, summary.json, plots and config.yaml go
-  bool progress = true;   ///< print a progress line on stderr
+  std::string out_dir;   ///< where log.csv, summary.json, plots and config.yaml go
+  bool progress = true;  ///< print a progress line on stderr
 };
 
 /// Runs one experiment and returns its summary (also written to out_dir/summary.json).
@@ -31,7 +32,8 @@ const ScenarioInfo* findScenario(const std::string& name);
 
 /// Loads the gains and the scenario's file, then applies every "key=value" override in order.
 /// Throws config::ConfigError naming the key.
-config::Config loadScenarioConfig(const std::string& name, const std::vector<std::string>& overrides);
+config::Config loadScenarioConfig(const std::string& name,
+                                  const std::vector<std::string>& overrides);
 
 /// Runs a scenario end to end: writes out_dir/config.yaml, runs it, writes summary.json.
 nlohmann::json runScenario(const std::string& name, const std::vector<std::string>& overrides,
