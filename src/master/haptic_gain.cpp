@@ -3,13 +3,12 @@
 #include <numbers>
 
 #include <fictel/master/haptic_gain.h>
-
-#include "field_message.h"
+#include <fictel/math/param_check.h>
 
 namespace fictel::master {
 
 std::string HapticGainParams::validate(std::string_view prefix) const {
-  using detail::fieldMessage;
+  using params::fieldMessage;
   if (!std::isfinite(grasp_at_zero) || grasp_at_zero < 0.0 || grasp_at_zero >= 1.0) {
     return fieldMessage(prefix, "grasp_at_zero", grasp_at_zero, "must be in [0, 1)");
   }
@@ -37,10 +36,10 @@ double hapticGain(const HapticGainParams& p, double grasp) {
 }
 
 std::string FeedbackFadeParams::validate(std::string_view prefix) const {
-  if (auto e = detail::checkNonNegative(prefix, "timeout_s", timeout_s, true); !e.empty()) {
+  if (auto e = params::checkNonNegative(prefix, "timeout_s", timeout_s, true); !e.empty()) {
     return e;
   }
-  return detail::checkNonNegative(prefix, "fade_s", fade_s, true);
+  return params::checkNonNegative(prefix, "fade_s", fade_s, true);
 }
 
 double feedbackWeight(const FeedbackFadeParams& p, double age_s) {

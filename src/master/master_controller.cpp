@@ -5,8 +5,7 @@
 
 #include <fictel/link/message_conversions.h>
 #include <fictel/master/master_controller.h>
-
-#include "field_message.h"
+#include <fictel/math/param_check.h>
 
 namespace fictel::master {
 namespace {
@@ -35,17 +34,17 @@ int lowestArm(link::ArmMask mask) {
 
 std::string MasterSwitches::validate(std::string_view prefix) const {
   if (static_cast<std::uint8_t>(mode) >= link::kTeleopModeCount) {
-    return detail::join(prefix, "mode is not a known teleoperation mode");
+    return params::join(prefix, "mode is not a known teleoperation mode");
   }
   for (int i = 0; i < link::kMaxArms; ++i) {
     const auto& f = force[static_cast<std::size_t>(i)];
     char name[48];
     std::snprintf(name, sizeof name, "force[%d]", i);
     if ((f.axes & ~link::kAllAxes) != 0) {
-      return detail::join(prefix, name) + ".axes has bits beyond the 6 Cartesian axes";
+      return params::join(prefix, name) + ".axes has bits beyond the 6 Cartesian axes";
     }
     if (!finiteArray(f.h_d_W.data(), 6)) {
-      return detail::join(prefix, name) + ".h_d_W must be finite";
+      return params::join(prefix, name) + ".h_d_W must be finite";
     }
   }
   return {};
@@ -53,31 +52,31 @@ std::string MasterSwitches::validate(std::string_view prefix) const {
 
 std::string MasterParams::validate(const HapticDeviceLimits& limits,
                                    std::string_view prefix) const {
-  if (auto e = detail::checkNonNegative(prefix, "dt", dt, true); !e.empty()) return e;
+  if (auto e = params::checkNonNegative(prefix, "dt", dt, true); !e.empty()) return e;
   if (driven_arms == 0 || (driven_arms & ~link::kAllArms) != 0) {
-    return detail::fieldMessage(prefix, "driven_arms", driven_arms,
+    return params::fieldMessage(prefix, "driven_arms", driven_arms,
                                 "must select at least one arm and only existing arms");
   }
   TeleopMappingParams m = mapping;
   m.dt = dt;
-  if (auto e = m.validate(detail::join(prefix, "mapping")); !e.empty()) return e;
+  if (auto e = m.validate(params::join(prefix, "mapping")); !e.empty()) return e;
   VirtualFeedbackParams f = feedback;
   f.dt = dt;
-  if (auto e = f.validate(limits, detail::join(prefix, "feedback")); !e.empty()) return e;
-  if (auto e = operator_states.validate(detail::join(prefix, "operator_states")); !e.empty()) {
+  if (auto e = f.validate(limits, params::join(prefix, "feedback")); !e.empty()) return e;
+  if (auto e = operator_states.validate(params::join(prefix, "operator_states")); !e.empty()) {
     return e;
   }
-  if (auto e = initial_switches.validate(detail::join(prefix, "initial_switches")); !e.empty()) {
+  if (auto e = initial_switches.validate(params::join(prefix, "initial_switches")); !e.empty()) {
     return e;
   }
-  if (auto e = detail::checkNonNegative(prefix, "history_s", history_s, true); !e.empty()) {
+  if (auto e = params::checkNonNegative(prefix, "history_s", history_s, true); !e.empty()) {
     return e;
   }
   if (history_s / dt > 1e7) {
-    return detail::fieldMessage(prefix, "history_s", history_s, "is too long (> 1e7 ticks)");
+    return params::fieldMessage(prefix, "history_s", history_s, "is too long (> 1e7 ticks)");
   }
   if ((limit_status_mask & ~link::kKnownArmStatus) != 0) {
-    return detail::fieldMessage(prefix, "limit_status_mask", limit_status_mask,
+    return params::fieldMessage(prefix, "limit_status_mask", limit_status_mask,
                                 "has bits that are not link::ArmStatus flags");
   }
   return {};

@@ -2,17 +2,16 @@
 #include <numbers>
 
 #include <fictel/master/operator_state_machine.h>
-
-#include "field_message.h"
+#include <fictel/math/param_check.h>
 
 namespace fictel::master {
 
 std::string OperatorStateMachineParams::validate(std::string_view prefix) const {
-  using detail::fieldMessage;
-  if (engage_button == 0) return detail::join(prefix, "engage_button must name a button bit");
-  if (clutch_button == 0) return detail::join(prefix, "clutch_button must name a button bit");
+  using params::fieldMessage;
+  if (engage_button == 0) return params::join(prefix, "engage_button must name a button bit");
+  if (clutch_button == 0) return params::join(prefix, "clutch_button must name a button bit");
   if ((engage_button & clutch_button) != 0) {
-    return detail::join(prefix, "engage_button and clutch_button must not share bits");
+    return params::join(prefix, "engage_button and clutch_button must not share bits");
   }
   if (!std::isfinite(grasp_closed) || !(grasp_closed > 0.0) || grasp_closed > 1.0) {
     return fieldMessage(prefix, "grasp_closed", grasp_closed, "must be in (0, 1]");

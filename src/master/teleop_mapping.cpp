@@ -3,8 +3,7 @@
 
 #include <fictel/link/message_conversions.h>
 #include <fictel/master/teleop_mapping.h>
-
-#include "field_message.h"
+#include <fictel/math/param_check.h>
 
 namespace fictel::master {
 namespace {
@@ -23,8 +22,8 @@ Quat alignedHandleOffset(const Quat& q_W_D, const Quat& q_W_ee, const Quat& q_D_
 }
 
 std::string TeleopMappingParams::validate(std::string_view prefix) const {
-  if (auto e = detail::checkUnitQuaternion(prefix, "q_W_D", q_W_D); !e.empty()) return e;
-  if (auto e = detail::checkUnitQuaternion(prefix, "q_handle_ee", q_handle_ee); !e.empty()) {
+  if (auto e = params::checkUnitQuaternion(prefix, "q_W_D", q_W_D); !e.empty()) return e;
+  if (auto e = params::checkUnitQuaternion(prefix, "q_handle_ee", q_handle_ee); !e.empty()) {
     return e;
   }
   const struct {
@@ -40,7 +39,7 @@ std::string TeleopMappingParams::validate(std::string_view prefix) const {
                 {"max_speed_angular", max_speed_angular, true},
                 {"dt", dt, true}};
   for (const auto& f : fields) {
-    if (auto e = detail::checkNonNegative(prefix, f.name, f.value, f.strictly_positive);
+    if (auto e = params::checkNonNegative(prefix, f.name, f.value, f.strictly_positive);
         !e.empty()) {
       return e;
     }

@@ -2,8 +2,7 @@
 #include <cmath>
 
 #include <fictel/master/virtual_feedback.h>
-
-#include "field_message.h"
+#include <fictel/math/param_check.h>
 
 namespace fictel::master {
 namespace {
@@ -56,8 +55,8 @@ replica::NlpdParams publishedCentringGains() {
 
 std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
                                             std::string_view prefix) const {
-  using detail::checkNonNegative;
-  using detail::join;
+  using params::checkNonNegative;
+  using params::join;
   if (auto e = centring.validate(join(prefix, "centring")); !e.empty()) return e;
   if (auto e = boundary.validate(join(prefix, "boundary")); !e.empty()) return e;
   if (auto e = replica_limit_linear.validate(join(prefix, "replica_limit_linear")); !e.empty()) {
@@ -91,13 +90,13 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
     }
   }
   if (force_scale > 1.0) {
-    return detail::fieldMessage(prefix, "force_scale", force_scale, "must be in [0, 1]");
+    return params::fieldMessage(prefix, "force_scale", force_scale, "must be in [0, 1]");
   }
   if (torque_scale > 1.0) {
-    return detail::fieldMessage(prefix, "torque_scale", torque_scale, "must be in [0, 1]");
+    return params::fieldMessage(prefix, "torque_scale", torque_scale, "must be in [0, 1]");
   }
   if (!(boundary_onset_m < limits.workspace_radius_m)) {
-    return detail::fieldMessage(prefix, "boundary_onset_m", boundary_onset_m,
+    return params::fieldMessage(prefix, "boundary_onset_m", boundary_onset_m,
                                 "must be below the device workspace radius");
   }
   return {};
@@ -109,13 +108,13 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
   if (!(limits.max_force_N > 0.0) || !(limits.max_torque_Nm > 0.0) ||
       !(limits.workspace_radius_m > 0.0) || !std::isfinite(limits.max_force_N) ||
       !std::isfinite(limits.max_torque_Nm) || !std::isfinite(limits.workspace_radius_m)) {
-    return detail::join(prefix, "device limits must be finite and positive");
+    return params::join(prefix, "device limits must be finite and positive");
   }
   if (!R_WD.allFinite() || (R_WD * R_WD.transpose() - Mat3::Identity()).norm() > 1e-9 ||
       R_WD.determinant() < 0.0) {
-    return detail::join(prefix, "R_WD must be a rotation matrix");
+    return params::join(prefix, "R_WD must be a rotation matrix");
   }
-  if (auto e = detail::checkNonNegative(prefix, "translation_scale", translation_scale, true);
+  if (auto e = params::checkNonNegative(prefix, "translation_scale", translation_scale, true);
       !e.empty()) {
     return e;
   }
@@ -131,7 +130,7 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
   p.centring.sample_period = p.dt;
 
   replica::Nlpd centring;
-  if (std::string err = centring.configure(p.centring, detail::join(prefix, "centring"));
+  if (std::string err = centring.configure(p.centring, params::join(prefix, "centring"));
       !err.empty()) {
     return err;
   }
@@ -140,7 +139,7 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
   boundary_options.rate_deadband = p.boundary_rate_deadband;
   replica::FicSpring3 boundary;
   if (std::string err =
-          boundary.configure(p.boundary, boundary_options, detail::join(prefix, "boundary"));
+          boundary.configure(p.boundary, boundary_options, params::join(prefix, "boundary"));
       !err.empty()) {
     return err;
   }

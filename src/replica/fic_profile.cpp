@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <fictel/math/param_check.h>
 #include <fictel/replica/fic_profile.h>
 
 namespace fictel::replica {
@@ -12,13 +13,7 @@ constexpr double kDecayLengths = 20.0;
 // c = 1 − exp(−20): renormalises the exponential so that F(x̃b) = Fmax exactly.
 const double kRenorm = -std::expm1(-kDecayLengths);
 
-std::string fieldMessage(std::string_view prefix, const char* field, double value,
-                         const char* requirement) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%.*s.%s (%g) %s", static_cast<int>(prefix.size()), prefix.data(),
-                field, value, requirement);
-  return buf;
-}
+using params::fieldMessage;
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <fictel/math/param_check.h>
 #include <fictel/replica/fic_spring.h>
 
 namespace fictel::replica {
@@ -10,25 +11,17 @@ namespace {
 // Below this error norm [m] or [rad] the direction x̂ is meaningless; the force is zero there.
 constexpr double kTinyError = 1e-12;
 
-std::string optionMessage(std::string_view prefix, const char* field, double value,
-                          const char* requirement) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "%.*s.%s (%g) %s", static_cast<int>(prefix.size()), prefix.data(),
-                field, value, requirement);
-  return buf;
-}
-
 }  // namespace
 
 std::string FicSpringOptions::validate(std::string_view prefix) const {
   if (!std::isfinite(sample_period) || sample_period < 0.0) {
-    return optionMessage(prefix, "sample_period", sample_period, "must be finite and >= 0");
+    return params::fieldMessage(prefix, "sample_period", sample_period, "must be finite and >= 0");
   }
   if (!std::isfinite(rate_deadband) || rate_deadband < 0.0) {
-    return optionMessage(prefix, "rate_deadband", rate_deadband, "must be finite and >= 0");
+    return params::fieldMessage(prefix, "rate_deadband", rate_deadband, "must be finite and >= 0");
   }
   if (form != ConvergenceForm::kEnergy && form != ConvergenceForm::kPaper) {
-    return optionMessage(prefix, "form", static_cast<double>(form), "is not a known form");
+    return params::fieldMessage(prefix, "form", static_cast<double>(form), "is not a known form");
   }
   return {};
 }

@@ -5,17 +5,11 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <fictel/math/param_check.h>
 #include <fictel/sim/haptic_device_sim.h>
 
 namespace fictel::sim {
 namespace {
-
-std::string fieldMessage(const std::string& prefix, const char* field, double value,
-                         const char* requirement) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s.%s (%g) %s", prefix.c_str(), field, value, requirement);
-  return buf;
-}
 
 // Inward push of a one-sided spring-damper stop along the outward unit normal n, for a
 // penetration depth pen ≥ 0 and outward normal speed vn: never pulls.
@@ -26,55 +20,48 @@ double stopPush(double stiffness, double damping, double pen, double vn) {
 }  // namespace
 
 std::string HapticDeviceSimParams::validate(const std::string& prefix) const {
-  const struct {
-    const char* name;
-    double value;
-    bool strictly_positive;
-  } fields[] = {{"limits.workspace_radius_m", limits.workspace_radius_m, true},
-                {"limits.max_force_N", limits.max_force_N, true},
-                {"limits.max_torque_Nm", limits.max_torque_Nm, true},
-                {"limits.max_gripper_force_N", limits.max_gripper_force_N, false},
-                {"dt", dt, true},
-                {"mass_kg", mass_kg, true},
-                {"inertia_kgm2", inertia_kgm2, true},
-                {"damping_linear", damping_linear, false},
-                {"damping_angular", damping_angular, false},
-                {"stop_stiffness", stop_stiffness, true},
-                {"stop_damping", stop_damping, false},
-                {"rotation_limit_rad", rotation_limit_rad, true},
-                {"rotation_stop_stiffness", rotation_stop_stiffness, true},
-                {"rotation_stop_damping", rotation_stop_damping, false},
-                {"gripper_travel_m", gripper_travel_m, true},
-                {"gripper_mass_kg", gripper_mass_kg, true},
-                {"gripper_damping", gripper_damping, false}};
-  for (const auto& f : fields) {
-    if (!std::isfinite(f.value)) return fieldMessage(prefix, f.name, f.value, "must be finite");
-    if (f.strictly_positive && !(f.value > 0.0)) {
-      return fieldMessage(prefix, f.name, f.value, "must be positive");
-    }
-    if (!f.strictly_positive && f.value < 0.0) {
-      return fieldMessage(prefix, f.name, f.value, "must be >= 0");
-    }
+  if (auto err = params::checkFields(
+          prefix, {{"limits.workspace_radius_m", limits.workspace_radius_m, true},
+                   {"limits.max_force_N", limits.max_force_N, true},
+                   {"limits.max_torque_Nm", limits.max_torque_Nm, true},
+                   {"limits.max_gripper_force_N", limits.max_gripper_force_N, false},
+                   {"dt", dt, true},
+                   {"mass_kg", mass_kg, true},
+                   {"inertia_kgm2", inertia_kgm2, true},
+                   {"damping_linear", damping_linear, false},
+                   {"damping_angular", damping_angular, false},
+                   {"stop_stiffness", stop_stiffness, true},
+                   {"stop_damping", stop_damping, false},
+                   {"rotation_limit_rad", rotation_limit_rad, true},
+                   {"rotation_stop_stiffness", rotation_stop_stiffness, true},
+                   {"rotation_stop_damping", rotation_stop_damping, false},
+                   {"gripper_travel_m", gripper_travel_m, true},
+                   {"gripper_mass_kg", gripper_mass_kg, true},
+                   {"gripper_damping", gripper_damping, false}});
+      !err.empty()) {
+    return err;
   }
   if (substeps < 1) {
-    return fieldMessage(prefix, "substeps", static_cast<double>(substeps), "must be >= 1");
+    return params::fieldMessage(prefix, "substeps", static_cast<double>(substeps), "must be >= 1");
   }
   if (!(rotation_limit_rad < std::numbers::pi)) {
-    return fieldMessage(prefix, "rotation_limit_rad", rotation_limit_rad, "must be below pi");
+    return params::fieldMessage(prefix, "rotation_limit_rad", rotation_limit_rad,
+                                "must be below pi");
   }
   if (!math::isFinite(initial_pose_D) || std::abs(initial_pose_D.q.norm() - 1.0) > 1e-9) {
     return prefix + ".initial_pose_D must be finite with a unit quaternion";
   }
   if (initial_pose_D.p.norm() > limits.workspace_radius_m) {
-    return fieldMessage(prefix, "initial_pose_D.p (norm)", initial_pose_D.p.norm(),
-                        "must lie inside limits.workspace_radius_m");
+    return params::fieldMessage(prefix, "initial_pose_D.p (norm)", initial_pose_D.p.norm(),
+                                "must lie inside limits.workspace_radius_m");
   }
   if (math::quatLog(initial_pose_D.q).norm() > rotation_limit_rad) {
-    return fieldMessage(prefix, "initial_pose_D.q (angle)", math::quatLog(initial_pose_D.q).norm(),
-                        "must lie inside rotation_limit_rad");
+    return params::fieldMessage(prefix, "initial_pose_D.q (angle)",
+                                math::quatLog(initial_pose_D.q).norm(),
+                                "must lie inside rotation_limit_rad");
   }
   if (!(initial_grasp >= 0.0 && initial_grasp <= 1.0)) {
-    return fieldMessage(prefix, "initial_grasp", initial_grasp, "must be in [0, 1]");
+    return params::fieldMessage(prefix, "initial_grasp", initial_grasp, "must be in [0, 1]");
   }
   return {};
 }

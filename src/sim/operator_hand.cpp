@@ -4,17 +4,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fictel/math/param_check.h>
 #include <fictel/sim/operator_hand.h>
 
 namespace fictel::sim {
 namespace {
-
-std::string fieldMessage(const std::string& prefix, const char* field, double value,
-                         const char* requirement) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s.%s (%g) %s", prefix.c_str(), field, value, requirement);
-  return buf;
-}
 
 bool finiteIntent(const OperatorIntent& in) {
   return math::isFinite(in.pose_D) && in.twist_D.allFinite() && std::isfinite(in.grasp);
@@ -27,27 +21,17 @@ bool finiteState(const master::HapticDeviceState& s) {
 }  // namespace
 
 std::string OperatorHandParams::validate(const std::string& prefix) const {
-  const struct {
-    const char* name;
-    double value;
-    bool strictly_positive;
-  } fields[] = {{"stiffness_linear", stiffness_linear, true},
-                {"damping_linear", damping_linear, false},
-                {"stiffness_angular", stiffness_angular, true},
-                {"damping_angular", damping_angular, false},
-                {"grasp_stiffness", grasp_stiffness, true},
-                {"gripper_travel_m", gripper_travel_m, true},
-                {"max_force_N", max_force_N, true},
-                {"max_torque_Nm", max_torque_Nm, true},
-                {"max_grasp_force_N", max_grasp_force_N, true}};
-  for (const auto& f : fields) {
-    if (!std::isfinite(f.value)) return fieldMessage(prefix, f.name, f.value, "must be finite");
-    if (f.strictly_positive && !(f.value > 0.0)) {
-      return fieldMessage(prefix, f.name, f.value, "must be positive");
-    }
-    if (!f.strictly_positive && f.value < 0.0) {
-      return fieldMessage(prefix, f.name, f.value, "must be >= 0");
-    }
+  if (auto err = params::checkFields(prefix, {{"stiffness_linear", stiffness_linear, true},
+                                              {"damping_linear", damping_linear, false},
+                                              {"stiffness_angular", stiffness_angular, true},
+                                              {"damping_angular", damping_angular, false},
+                                              {"grasp_stiffness", grasp_stiffness, true},
+                                              {"gripper_travel_m", gripper_travel_m, true},
+                                              {"max_force_N", max_force_N, true},
+                                              {"max_torque_Nm", max_torque_Nm, true},
+                                              {"max_grasp_force_N", max_grasp_force_N, true}});
+      !err.empty()) {
+    return err;
   }
   return {};
 }

@@ -1,14 +1,17 @@
-// Validation messages of the master module: "<prefix>.<field> (<value>) <requirement>".
+// Parameter validation shared by every module's validate(): messages of the form
+// "<prefix>.<field> (<value>) <requirement>", so a bad value is always reported by name.
+// For configure time only (builds strings); never called on the 1 kHz path.
 #pragma once
 
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
 #include <fictel/math/types.h>
 
-namespace fictel::master::detail {
+namespace fictel::params {
 
 inline std::string join(std::string_view prefix, std::string_view child) {
   std::string s(prefix);
@@ -36,6 +39,23 @@ inline std::string checkNonNegative(std::string_view prefix, const char* field, 
   return {};
 }
 
+/// One scalar field for checkFields().
+struct Field {
+  const char* name;
+  double value;
+  bool strictly_positive;  ///< > 0 when true, ≥ 0 otherwise
+};
+
+/// The first failing field's message (checkNonNegative), or "" when all pass.
+inline std::string checkFields(std::string_view prefix, std::initializer_list<Field> fields) {
+  for (const Field& f : fields) {
+    if (auto err = checkNonNegative(prefix, f.name, f.value, f.strictly_positive); !err.empty()) {
+      return err;
+    }
+  }
+  return {};
+}
+
 /// "" when q is finite and unit within 1e-9.
 inline std::string checkUnitQuaternion(std::string_view prefix, const char* field, const Quat& q) {
   if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-9) {
@@ -44,4 +64,4 @@ inline std::string checkUnitQuaternion(std::string_view prefix, const char* fiel
   return {};
 }
 
-}  // namespace fictel::master::detail
+}  // namespace fictel::params
