@@ -16,11 +16,12 @@
 namespace {
 
 int runCommand(const std::string& name, const std::string& out_dir,
+               const std::vector<std::string>& config_files,
                const std::vector<std::string>& overrides, bool quiet) {
   fictel::scenarios::ScenarioContext ctx;
   ctx.out_dir = out_dir.empty() ? "runs/" + name : out_dir;
   ctx.progress = !quiet;
-  const nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx);
+  const nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx, config_files);
   std::printf("%s\n", summary.dump(2).c_str());
   std::fprintf(stderr, "wrote %s/{log.csv,summary.json,config.yaml,%s.png}\n", ctx.out_dir.c_str(),
                name.c_str());
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "Run a scenario on the simulated setup");
   std::string scenario, out_dir;
-  std::vector<std::string> overrides;
+  std::vector<std::string> overrides, config_files;
   bool quiet = false;
   std::string names;
   for (const auto& s : fictel::scenarios::registeredScenarios()) {
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
   }
   run->add_option("scenario", scenario, "Scenario: " + names)->required();
   run->add_option("--out", out_dir, "Output directory (default runs/<scenario>)");
+  run->add_option("--config", config_files,
+                  "A YAML file written over the scenario's config before --set (repeatable)")
+      ->check(CLI::ExistingFile);
   run->add_option("--set", overrides, "Override a config value: key=value (repeatable)");
   run->add_flag("--quiet", quiet, "No progress line");
 
@@ -86,6 +90,17 @@ int main(int argc, char** argv) {
   sweep->add_option("--delays", sweep_spec.delays_s, "One-way delays [s]")->delimiter(',');
   sweep->add_option("--feedback", sweep_spec.feedback_hz, "Feedback rates [Hz]")->delimiter(',');
   sweep->add_option("--loss", sweep_spec.loss, "Loss probabilities")->delimiter(',');
+  sweep->add_option("--kh", sweep_spec.k_h, "Fixed K_H values (default: the scenario's grasp)")
+      ->delimiter(',');
+  sweep
+      ->add_option("--methods", sweep_spec.methods,
+                   "Feedback methods: local-model, direct (default: the scenario's)")
+      ->delimiter(',');
+  sweep->add_option("--jobs", sweep_spec.jobs, "Parallel runs (default: one per core)");
+  sweep
+      ->add_option("--config", sweep_spec.config_files,
+                   "A YAML file written over the scenario's config in every run (repeatable)")
+      ->check(CLI::ExistingFile);
   sweep->add_option("--set", sweep_spec.overrides, "Override a config value for every run");
   sweep->add_option("--out", sweep_out, "Output directory (default runs/sweep-delay)");
   sweep->add_flag("--quiet", sweep_quiet, "No progress lines");
@@ -102,7 +117,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run) return runCommand(scenario, out_dir, overrides, quiet);
+    if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet);
     if (*sweep) return sweepCommand(sweep_spec, sweep_out, sweep_quiet);
 #ifdef FICTEL_WITH_BENCH
     if (*bench) printBench(bench_group, bench_json, bench_min_time);

@@ -7,6 +7,23 @@ plant:
   initial_q: [0.0, 0.0, 0.0, -1.5707963, 0.0, 1.5707963, 0.7853982]  # [rad] home
   gravity_compensation: true
   friction: true
+  # Realistic conditions: the controller's model is not the plant, sensors are noisy and biased,
+  # and the Panda's collision reflex stops the arm on a hard impact.
+  model_mismatch:      # the controller's arm model: masses/inertias and CoMs off by up to ±10 %
+    mass: 0.1
+    com: 0.1
+    seed: 3
+  sensors:
+    qd_std: 0.002      # [rad/s] joint velocity noise σ
+    tau_std: 0.05      # [Nm] joint torque sensor noise σ
+    ft_force_std: 0.2  # [N] F/T force noise σ, per axis
+    ft_torque_std: 0.01  # [Nm] F/T moment noise σ
+    ft_force_bias: [0.4, -0.3, 0.6]      # [N] F/T force bias (world axes)
+    ft_torque_bias: [0.02, -0.01, 0.015] # [Nm]
+    seed: 11
+  collision:           # Cartesian collision reflex (fault, brakes) like the Panda's
+    force_limit_n: 100.0  # [N] on the filtered true contact force
+    filter_s: 0.005       # [s]
 link:
   delay_s: 0.05        # [s] one way, each direction
   jitter_s: 0.002      # [s] uniform bound (capped at delay_s)
@@ -20,6 +37,20 @@ master:                # the master side (other fields: MasterParams defaults)
   feedback:
     damping_linear: 0.0      # [N·s/m] always-on handle damping D_h
     force_scale: 1.0         # S, force part, on K_H·h_e
+    k_h:                     # K_H: from the grasp DoF (the paper), or fixed
+      from_grasp: true
+      fixed: 0.5
+    method: local-model      # local-model (default, docs/held_contact.md) | direct (K_H·h_e as received)
+    local_model:             # contact model anchored at the command the replica followed
+      stiffness: 500.0       # k̂ [N/m]: the replica's command stiffness bound (its FIC K0)
+      contact_onset_n: 1.5   # [N] below this |h_e| the replica is not in contact
+      contact_full_n: 3.0    # [N] a contact this firm creates the surface plane
+      update_filter_s: 0.05  # [s] low-pass of the model's updates
+      forget_distance_m: 0.02  # [m] the plane is dropped this far from its last contact
+      normal_filter_s: 0.5   # [s] low-pass of the normal (friction tilts the force)
+      model_radius_m: 0.04   # [m] the plane is dropped once the command is this far across it
+      friction_limit: 1.0    # tangential feedback ≤ this × normal feedback
+      bound_margin_n: 3.0    # [N] force beyond the replica's linear spring taken as sensor bias
 teleop:
   duration: 16.0       # [s] simulated; ≥ last keyframe + 2·delay + 3 s for the energy ratio
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]

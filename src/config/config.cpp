@@ -214,6 +214,76 @@ JointVec Config::joints(const std::string& key) const {
   return q;
 }
 
+namespace {
+
+// The type rule shared by --set and --config: a number stays a finite number, a boolean a
+// boolean, a scalar a scalar, a sequence a sequence (of the same length when `same_length`).
+void checkReplacement(const std::string& key, const YAML::Node& old, const YAML::Node& value,
+                      bool same_length, const std::string& shown) {
+  double d = 0.0;
+  if (old.IsMap()) {
+    throw ConfigError("config key '" + key + "' is a section; set one of its fields instead");
+  }
+  if (old.IsScalar() && parsesAsNumber(old, d)) {
+    if (!parsesAsNumber(value, d) || !std::isfinite(d)) {
+      throw ConfigError("config key '" + key + "' needs a finite number, got '" + shown + "'");
+    }
+  } else if (old.IsScalar() && isBoolText(old.Scalar())) {
+    if (!value.IsScalar() || !isBoolText(value.Scalar())) {
+      throw ConfigError("config key '" + key + "' needs true or false, got '" + shown + "'");
+    }
+  } else if (old.IsSequence()) {
+    if (!value.IsSequence()) {
+      throw ConfigError("config key '" + key + "' needs a list, got '" + shown + "'");
+    }
+    if (same_length && value.size() != old.size()) {
+      throw ConfigError("config key '" + key + "' needs a list of " + std::to_string(old.size()) +
+                        " values, got '" + shown + "'");
+    }
+  } else if (!value.IsScalar()) {
+    throw ConfigError("config key '" + key + "' needs a single value, got '" + shown + "'");
+  }
+}
+
+std::string shownValue(const YAML::Node& n) {
+  YAML::Emitter em;
+  em << YAML::Flow << n;
+  return em.c_str();
+}
+
+// Writes `over` into `base` key by key; every key must already exist in `base`.
+void overlayNode(YAML::Node base, const YAML::Node& over, const std::string& prefix,
+                 const std::string& source) {
+  for (const auto& kv : over) {
+    const std::string k = kv.first.as<std::string>();
+    const std::string key = prefix.empty() ? k : prefix + "." + k;
+    const YAML::Node& cur = base;
+    if (!cur[k]) throw ConfigError(source + ": unknown config key '" + key + "'");
+    YAML::Node old;
+    old.reset(cur[k]);
+    if (old.IsMap()) {
+      if (!kv.second.IsMap()) {
+        throw ConfigError(source + ": config key '" + key + "' is a section, not a value");
+      }
+      overlayNode(old, kv.second, key, source);
+      continue;
+    }
+    try {
+      checkReplacement(key, old, kv.second, false, shownValue(kv.second));
+    } catch (const ConfigError& e) {
+      throw ConfigError(source + ": " + e.what());
+    }
+    base[k] = YAML::Clone(kv.second);
+  }
+}
+
+}  // namespace
+
+void Config::overlay(const Config& other) {
+  overlayNode(root_, other.root_, "", other.source_);
+  source_ += " + " + other.source_;
+}
+
 void Config::set(const std::string& key, const std::string& value_text) {
   const auto parts = splitKey(key);
   YAML::Node walk;
@@ -224,32 +294,13 @@ void Config::set(const std::string& key, const std::string& value_text) {
     if (&part != &parts.back()) walk.reset(cur[part]);
   }
   YAML::Node old = walk[parts.back()];
-  if (old.IsMap()) {
-    throw ConfigError("config key '" + key + "' is a section; set one of its fields instead");
-  }
   YAML::Node value;
   try {
     value = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
     throw ConfigError("bad value for config key '" + key + "': " + e.what());
   }
-  double d = 0.0;
-  if (old.IsScalar() && parsesAsNumber(old, d)) {
-    if (!parsesAsNumber(value, d) || !std::isfinite(d)) {
-      throw ConfigError("config key '" + key + "' needs a finite number, got '" + value_text + "'");
-    }
-  } else if (old.IsScalar() && isBoolText(old.Scalar())) {
-    if (!value.IsScalar() || !isBoolText(value.Scalar())) {
-      throw ConfigError("config key '" + key + "' needs true or false, got '" + value_text + "'");
-    }
-  } else if (old.IsSequence()) {
-    if (!value.IsSequence() || value.size() != old.size()) {
-      throw ConfigError("config key '" + key + "' needs a list of " + std::to_string(old.size()) +
-                        " values, got '" + value_text + "'");
-    }
-  } else if (!value.IsScalar()) {
-    throw ConfigError("config key '" + key + "' needs a single value, got '" + value_text + "'");
-  }
+  checkReplacement(key, old, value, true, value_text);
   walk[parts.back()] = value;
 }
 

@@ -203,6 +203,7 @@ void MasterController::computeLag() {
   diag_.replica_at_limit = false;
   diag_.lag_p_W.setZero();
   diag_.lag_r_W.setZero();
+  diag_.anchor_valid = false;
   const link::Feedback& fb = held_feedback_;
   if ((fb.status & link::kReplicaCommandReceived) == 0) return;
   DesiredPoseHistory::Poses sent;
@@ -210,6 +211,9 @@ void MasterController::computeLag() {
     ++counters_.lag_lookups_missed;
     return;
   }
+  // The command the primary arm was following when it measured: the local contact model's anchor.
+  diag_.anchor_valid = true;
+  diag_.anchor_p_W = sent[static_cast<std::size_t>(primary_arm_)].p;
   for (int i = 0; i < link::kMaxArms; ++i) {
     if (!link::armSelected(params_.driven_arms, i) || !link::armSelected(fb.active_arms, i)) {
       continue;
@@ -300,7 +304,12 @@ MasterStatus MasterController::update(const link::Feedback* feedback, double fee
     cm_in.replica_at_limit = diag_.replica_at_limit;
     cm_in.lag_p_W = diag_.lag_p_W;
     cm_in.lag_r_W = diag_.lag_r_W;
+    cm_in.anchor_valid = diag_.anchor_valid;
+    cm_in.anchor_p_W = diag_.anchor_p_W;
+    cm_in.measured_p_W =
+        link::toVec3(held_feedback_.arms[static_cast<std::size_t>(primary_arm_)].p_W_ee);
   }
+  cm_in.command_p_W = mapping_.desired(primary_arm_).p;
   cm_.update(cm_in, diag_.feedback);
   written_.wrench_D = diag_.feedback.wrench_D;
   written_.gripper_force_N = 0.0;

@@ -42,6 +42,28 @@ Vec3 lagForce(const replica::FicProfile& profile, const Vec3& lag, double k, dou
 
 }  // namespace
 
+bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out) {
+  if (name == "direct") {
+    out = FeedbackMethod::kDirect;
+    return true;
+  }
+  if (name == "local-model") {
+    out = FeedbackMethod::kLocalModel;
+    return true;
+  }
+  return false;
+}
+
+const char* feedbackMethodName(FeedbackMethod m) {
+  switch (m) {
+    case FeedbackMethod::kDirect:
+      return "direct";
+    case FeedbackMethod::kLocalModel:
+      return "local-model";
+  }
+  return "?";
+}
+
 replica::NlpdParams publishedCentringGains() {
   replica::NlpdParams p;
   p.linear = {.k0 = 100.0, .linear_limit = 0.04, .saturation = 0.05, .max_force = 17.5};
@@ -67,6 +89,10 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
   }
   if (auto e = k_h.validate(join(prefix, "k_h")); !e.empty()) return e;
   if (auto e = fade.validate(join(prefix, "fade")); !e.empty()) return e;
+  if (auto e = local_model.validate(join(prefix, "local_model")); !e.empty()) return e;
+  if (method != FeedbackMethod::kDirect && method != FeedbackMethod::kLocalModel) {
+    return join(prefix, "method is not a known feedback method");
+  }
   const struct {
     const char* name;
     double value;
@@ -143,9 +169,16 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
       !err.empty()) {
     return err;
   }
+  LocalModelFeedback local_model;
+  if (std::string err =
+          local_model.configure(p.local_model, p.dt, params::join(prefix, "local_model"));
+      !err.empty()) {
+    return err;
+  }
   params_ = p;
   limits_ = limits;
   R_WD_ = R_WD;
+  local_model_ = local_model;
   scale_ = translation_scale;
   centring_ = centring;
   boundary_ = boundary;
@@ -162,6 +195,7 @@ void VirtualFeedback::reset(link::TeleopMode mode) {
   centring_switch_.reset(mode == link::TeleopMode::kVelocity);
   centring_live_ = mode == link::TeleopMode::kVelocity;
   haptic_switch_.reset(false);
+  local_model_.reset();
   h_e_filtered_D_.setZero();
   limit_filtered_D_.setZero();
   has_prev_twist_ = false;
@@ -231,7 +265,8 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
   haptic_switch_.request(in.teleoperating);
   out.haptic_ramp = haptic_switch_.update();
   bool feedback_ok = in.h_e_W.allFinite() && in.lag_p_W.allFinite() && in.lag_r_W.allFinite() &&
-                     !std::isnan(in.feedback_age_s);
+                     in.anchor_p_W.allFinite() && in.command_p_W.allFinite() &&
+                     in.measured_p_W.allFinite() && !std::isnan(in.feedback_age_s);
   if (in.has_feedback && !feedback_ok) ++counters_.feedback_faults;
   feedback_ok = feedback_ok && in.has_feedback;
   out.feedback_weight = feedback_ok ? feedbackWeight(params_.fade, in.feedback_age_s) : 0.0;
@@ -242,6 +277,10 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
   Vec6 limit_D = Vec6::Zero();
   if (feedback_ok) {
     h_e_D << R_DW * in.h_e_W.head<3>(), R_DW * in.h_e_W.tail<3>();
+    if (params_.method == FeedbackMethod::kLocalModel) {
+      out.local_model = local_model_.update(in.h_e_W.head<3>(), in.measured_p_W, in.anchor_valid,
+                                            in.anchor_p_W, in.command_p_W);
+    }
     if (in.replica_at_limit && in.replica_limit_feedback) {
       limit_D << R_DW * lagForce(params_.replica_limit_linear, in.lag_p_W, 1.0 / scale_,
                                  params_.replica_limit_deadzone_m),
@@ -249,12 +288,18 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
                           params_.replica_limit_deadzone_rad);
     }
   }
+  if (!feedback_ok) local_model_.reset();
   h_e_filtered_D_ += lowPassAlpha(params_.h_e_filter_s, params_.dt) * (h_e_D - h_e_filtered_D_);
   limit_filtered_D_ +=
       lowPassAlpha(params_.replica_limit_filter_s, params_.dt) * (limit_D - limit_filtered_D_);
   const double w = out.haptic_ramp * out.feedback_weight;
   out.replica_limit_D = w * limit_filtered_D_;
-  out.haptic_D << (w * out.k_h * params_.force_scale) * h_e_filtered_D_.head<3>(),
+  // The model's spring must act without lag: it bypasses the h_e filter (its own update filter
+  // smooths the plane instead).
+  const Vec3 force_D = params_.method == FeedbackMethod::kLocalModel && feedback_ok
+                           ? Vec3(R_DW * out.local_model.force_W)
+                           : Vec3(h_e_filtered_D_.head<3>());
+  out.haptic_D << (w * out.k_h * params_.force_scale) * force_D,
       (w * out.k_h * params_.torque_scale) * h_e_filtered_D_.tail<3>();
 
   const Vec6 sum =

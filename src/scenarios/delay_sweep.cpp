@@ -1,6 +1,11 @@
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <thread>
 
 #include <fictel/config/config.h>
 #include <fictel/scenarios/delay_sweep.h>
@@ -16,9 +21,37 @@ std::string num(double v) {
   return buf;
 }
 
-std::string comboName(double fb, double loss) {
-  return "fb" + num(fb) + "_loss" + num(loss);
+struct GridPoint {
+  std::string method;  // "" = the scenario's
+  double k_h = -1.0;   // < 0 = the scenario's
+  double delay_s = 0.0, feedback_hz = 0.0, loss = 0.0;
+
+  std::string combo() const {
+    std::string s = method.empty() ? "" : method + "_";
+    if (k_h >= 0.0) s += "kh" + num(k_h) + "_";
+    return s + "fb" + num(feedback_hz) + "_loss" + num(loss);
+  }
+  std::string tag() const {
+    std::string s = method.empty() ? "" : method + "_";
+    if (k_h >= 0.0) s += "kh" + num(k_h) + "_";
+    return s + "d" + num(1e3 * delay_s) + "_f" + num(feedback_hz) + "_l" + num(100.0 * loss);
+  }
+};
+
+double get(const nlohmann::json& s, const char* key) {
+  return s.contains(key) && s[key].is_number() ? s[key].get<double>() : 0.0;
 }
+
+// The per-run columns of sweep.csv, in order, read from each run's summary.
+constexpr const char* kMetrics[] = {"energy_growth_ratio",      "tracking_rms_m",
+                                    "tracking_rms_undelayed_m", "final_error_m",
+                                    "max_device_force_n",       "force_feedback_rms_n",
+                                    "max_contact_force_n",      "max_contact_force_after_impact_n",
+                                    "contact_episodes",         "holds",
+                                    "bounces_during_hold",      "oscillation_index",
+                                    "hold_min_within_band",     "steady_force_error_n",
+                                    "steady_force_error_rel",   "still_speed_rms_m_s",
+                                    "limit_violations"};
 
 }  // namespace
 
@@ -27,74 +60,128 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
   if (spec.delays_s.empty() || spec.feedback_hz.empty() || spec.loss.empty()) {
     throw config::ConfigError("sweep: every axis (delays, feedback, loss) needs a value");
   }
-  const std::filesystem::path dir(out_dir);
-  std::filesystem::create_directories(dir);
-  std::ofstream runs_csv(dir / "sweep.csv");
-  runs_csv << "delay_s,feedback_hz,loss,stable,energy_growth_ratio,tracking_rms_m,final_error_m,"
-              "max_device_force_n,force_feedback_rms_n,max_contact_force_n,contact_episodes,limit_"
-              "violations\n";
-
-  // Wide table for the figure: one row per delay, a column per (metric, feedback, loss).
-  std::vector<std::string> header{"delay_s"};
-  for (double fb : spec.feedback_hz) {
-    for (double l : spec.loss) {
-      header.push_back("ratio_" + comboName(fb, l));
-      header.push_back("tracking_mm_" + comboName(fb, l));
-    }
+  for (double k : spec.k_h) {
+    if (!(k >= 0.0 && k <= 1.0)) throw config::ConfigError("sweep: every K_H must be in [0, 1]");
   }
-  std::vector<std::vector<double>> wide;
-
-  nlohmann::json out;
-  out["runs"] = nlohmann::json::array();
-  bool all_stable = true;
-  for (double d : spec.delays_s) {
-    std::vector<double> row{d};
-    for (double fb : spec.feedback_hz) {
-      for (double l : spec.loss) {
-        std::vector<std::string> o = spec.overrides;
-        o.push_back("link.delay_s=" + num(d));
-        o.push_back("link.feedback_hz=" + num(fb));
-        o.push_back("link.loss=" + num(l));
-        const std::string tag = "d" + num(1e3 * d) + "_f" + num(fb) + "_l" + num(100.0 * l);
-        const nlohmann::json s =
-            runScenario(spec.scenario, o, {.out_dir = (dir / tag).string(), .progress = false});
-        const bool stable = s.value("stable", false);
-        all_stable = all_stable && stable;
-        runs_csv << num(d) << ',' << num(fb) << ',' << num(l) << ',' << (stable ? 1 : 0) << ','
-                 << num(s["energy_growth_ratio"]) << ',' << num(s["tracking_rms_m"]) << ','
-                 << num(s["final_error_m"]) << ',' << num(s["max_device_force_n"]) << ','
-                 << num(s["force_feedback_rms_n"]) << ',' << num(s["max_contact_force_n"]) << ','
-                 << s["contact_episodes"].get<int>() << ',' << s["limit_violations"].get<int>()
-                 << '\n';
-        row.push_back(s["energy_growth_ratio"]);
-        row.push_back(1e3 * s["tracking_rms_m"].get<double>());
-        out["runs"].push_back({{"delay_s", d},
-                               {"feedback_hz", fb},
-                               {"loss", l},
-                               {"dir", tag},
-                               {"stable", stable},
-                               {"energy_growth_ratio", s["energy_growth_ratio"]},
-                               {"tracking_rms_m", s["tracking_rms_m"]},
-                               {"max_device_force_n", s["max_device_force_n"]},
-                               {"max_contact_force_n", s["max_contact_force_n"]},
-                               {"contact_episodes", s["contact_episodes"]}});
-        if (progress) {
-          std::fprintf(stderr,
-                       "[sweep] delay %5.3f s  feedback %6g Hz  loss %4.2f: %s ratio %.3g\n", d, fb,
-                       l, stable ? "stable  " : "UNSTABLE", s["energy_growth_ratio"].get<double>());
+  std::vector<GridPoint> grid;
+  const std::vector<std::string> methods =
+      spec.methods.empty() ? std::vector<std::string>{""} : spec.methods;
+  const std::vector<double> khs = spec.k_h.empty() ? std::vector<double>{-1.0} : spec.k_h;
+  for (const std::string& m : methods) {
+    for (double k : khs) {
+      for (double d : spec.delays_s) {
+        for (double fb : spec.feedback_hz) {
+          for (double l : spec.loss) grid.push_back({m, k, d, fb, l});
         }
       }
     }
-    wide.push_back(std::move(row));
+  }
+  const std::filesystem::path dir(out_dir);
+  std::filesystem::create_directories(dir);
+  // A bad scenario or value fails here, once, before any thread starts.
+  loadScenarioConfig(spec.scenario, spec.overrides, spec.config_files);
+
+  std::vector<nlohmann::json> summaries(grid.size());
+  std::vector<std::string> errors(grid.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < grid.size(); i = next++) {
+      const GridPoint& g = grid[i];
+      std::vector<std::string> o = spec.overrides;
+      if (!g.method.empty()) o.push_back("master.feedback.method=" + g.method);
+      if (g.k_h >= 0.0) {
+        o.push_back("master.feedback.k_h.from_grasp=false");
+        o.push_back("master.feedback.k_h.fixed=" + num(g.k_h));
+      }
+      o.push_back("link.delay_s=" + num(g.delay_s));
+      o.push_back("link.feedback_hz=" + num(g.feedback_hz));
+      o.push_back("link.loss=" + num(g.loss));
+      try {
+        summaries[i] =
+            runScenario(spec.scenario, o, {.out_dir = (dir / g.tag()).string(), .progress = false},
+                        spec.config_files);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(print);
+        const nlohmann::json& s = summaries[i];
+        std::fprintf(
+            stderr, "[sweep %zu/%zu] %s: %s\n", i + 1, grid.size(), g.tag().c_str(),
+            errors[i].empty() ? s.value("verdict", std::string("?")).c_str() : errors[i].c_str());
+      }
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const auto jobs = static_cast<std::size_t>(spec.jobs > 0 ? spec.jobs : static_cast<int>(cores));
+  std::vector<std::thread> pool;
+  for (std::size_t j = 0; j < std::min(jobs, grid.size()); ++j) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    if (!errors[i].empty())
+      throw config::ConfigError("sweep run " + grid[i].tag() + ": " + errors[i]);
   }
 
+  std::ofstream runs_csv(dir / "sweep.csv");
+  runs_csv << "method,k_h,delay_s,feedback_hz,loss,verdict,stable";
+  for (const char* m : kMetrics) runs_csv << ',' << m;
+  runs_csv << '\n';
+  nlohmann::json out;
+  out["runs"] = nlohmann::json::array();
+  bool all_stable = true;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const GridPoint& g = grid[i];
+    const nlohmann::json& s = summaries[i];
+    const bool stable = s.value("stable", false);
+    all_stable = all_stable && stable;
+    const std::string method = s.value("feedback_method", g.method);
+    runs_csv << method << ',' << (g.k_h >= 0.0 ? num(g.k_h) : "grasp") << ',' << num(g.delay_s)
+             << ',' << num(g.feedback_hz) << ',' << num(g.loss) << ','
+             << s.value("verdict", std::string("?")) << ',' << (stable ? 1 : 0);
+    for (const char* m : kMetrics) runs_csv << ',' << num(get(s, m));
+    runs_csv << '\n';
+    nlohmann::json r{{"method", method},
+                     {"k_h", g.k_h},
+                     {"delay_s", g.delay_s},
+                     {"feedback_hz", g.feedback_hz},
+                     {"loss", g.loss},
+                     {"dir", g.tag()},
+                     {"verdict", s.value("verdict", std::string("?"))},
+                     {"stable", stable}};
+    for (const char* m : kMetrics) r[m] = get(s, m);
+    out["runs"].push_back(r);
+  }
+
+  // Wide table for the figure: one row per delay, a column per (metric, combination).
+  std::vector<std::string> combos;
+  for (const GridPoint& g : grid) {
+    if (std::find(combos.begin(), combos.end(), g.combo()) == combos.end()) {
+      combos.push_back(g.combo());
+    }
+  }
+  std::vector<std::string> header{"delay_s"};
+  for (const std::string& c : combos) {
+    header.push_back("stable_" + c);
+    header.push_back("peak_n_" + c);
+    header.push_back("tracking_mm_" + c);
+  }
   const std::string wide_path = (dir / "sweep_by_delay.csv").string();
   {
     std::ofstream w(wide_path);
     for (std::size_t i = 0; i < header.size(); ++i) w << (i ? "," : "") << header[i];
     w << '\n';
-    for (const auto& r : wide) {
-      for (std::size_t i = 0; i < r.size(); ++i) w << (i ? "," : "") << num(r[i]);
+    for (double d : spec.delays_s) {
+      w << num(d);
+      for (const std::string& c : combos) {
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+          if (grid[i].delay_s != d || grid[i].combo() != c) continue;
+          const nlohmann::json& s = summaries[i];
+          w << ',' << (s.value("stable", false) ? 1 : 0) << ','
+            << num(get(s, "max_contact_force_after_impact_n")) << ','
+            << num(1e3 * get(s, "tracking_rms_m"));
+        }
+      }
       w << '\n';
     }
   }
@@ -102,15 +189,14 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
   p.title = "fictel sweep delay (" + spec.scenario + ")";
   p.x_column = "delay_s";
   p.x_label = "one-way delay [s]";
-  PlotPanel ratio{"energy growth ratio (≤ 1 stable)", {}}, track{"tracking RMS [mm]", {}};
-  for (double fb : spec.feedback_hz) {
-    for (double l : spec.loss) {
-      const std::string label = num(fb) + " Hz, loss " + num(l);
-      ratio.series.push_back({"ratio_" + comboName(fb, l), label});
-      track.series.push_back({"tracking_mm_" + comboName(fb, l), label});
-    }
+  PlotPanel stable{"stable (1) / not (0)", {}}, peak{"contact force peak after impact [N]", {}},
+      track{"tracking RMS vs the delayed command [mm]", {}};
+  for (const std::string& c : combos) {
+    stable.series.push_back({"stable_" + c, c});
+    peak.series.push_back({"peak_n_" + c, c});
+    track.series.push_back({"tracking_mm_" + c, c});
   }
-  p.panels = {ratio, track};
+  p.panels = {stable, peak, track};
   const std::string err = plotCsv(wide_path, header, (dir / "sweep.png").string(), p);
   out["all_stable"] = all_stable;
   out["plot"] = err.empty() ? "sweep.png" : "";

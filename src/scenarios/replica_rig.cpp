@@ -1,5 +1,6 @@
 #include <filesystem>
 
+#include <fictel/robot/model_mismatch.h>
 #include <fictel/scenarios/replica_rig.h>
 
 namespace fictel::scenarios {
@@ -17,16 +18,54 @@ sim::ArmPlantConfig readPlantConfig(const config::Config& c) {
   pc.arms.at(0).initial_q = c.joints("plant.initial_q");
   pc.gravity_compensation = c.flag("plant.gravity_compensation");
   pc.friction = c.flag("plant.friction");
+  // Realistic sensing (optional sections: absent means ideal sensors, no reflex).
+  if (c.has("plant.sensors")) {
+    sim::SensorNoise& n = pc.sensor_noise;
+    n.qd_std = c.nonNegative("plant.sensors.qd_std");
+    n.tau_std = c.nonNegative("plant.sensors.tau_std");
+    n.ft_force_std = c.nonNegative("plant.sensors.ft_force_std");
+    n.ft_torque_std = c.nonNegative("plant.sensors.ft_torque_std");
+    n.ft_force_bias = c.vec3("plant.sensors.ft_force_bias");
+    n.ft_torque_bias = c.vec3("plant.sensors.ft_torque_bias");
+    const int seed = c.integer("plant.sensors.seed");
+    if (seed < 0) throw config::ConfigError("config field 'plant.sensors.seed' must be >= 0");
+    n.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (c.has("plant.collision")) {
+    pc.collision.force_limit_n = c.nonNegative("plant.collision.force_limit_n");
+    pc.collision.filter_s = c.nonNegative("plant.collision.filter_s");
+  }
   return pc;
+}
+
+robot::InertiaMismatch readModelMismatch(const config::Config& c) {
+  robot::InertiaMismatch m;
+  if (!c.has("plant.model_mismatch")) return m;
+  m.mass = c.number("plant.model_mismatch.mass");
+  m.com = c.number("plant.model_mismatch.com");
+  const int seed = c.integer("plant.model_mismatch.seed");
+  if (seed < 0) throw config::ConfigError("config field 'plant.model_mismatch.seed' must be >= 0");
+  m.seed = static_cast<std::uint64_t>(seed);
+  if (const std::string e = m.validate("plant.model_mismatch"); !e.empty()) {
+    throw config::ConfigError(e);
+  }
+  return m;
 }
 
 ReplicaRig::ReplicaRig(const config::Config& c) {
   const sim::ArmPlantConfig pc = readPlantConfig(c);
+  const robot::InertiaMismatch mismatch = readModelMismatch(c);
   try {
     plant_ = std::make_unique<sim::ArmPlant>(pc);
-    // The controller's models are copies of the plant's: a perfectly identified robot.
-    ma_model_ = std::make_unique<robot::MujocoArmModel>(plant_->model());
-    ic_model_ = std::make_unique<robot::MujocoArmModel>(plant_->model());
+    // The controller's models: the plant's kinematics with the masses and CoMs an imperfect
+    // identification would give (plant.model_mismatch; none: a perfectly identified robot).
+    // Neither models friction.
+    robot::MjModelPtr identified = robot::copyMjModel(plant_->model());
+    const mjModel& m = plant_->model();
+    const int root = m.body_rootid[m.jnt_bodyid[plant_->joints().joint_id[0]]];
+    robot::perturbArmInertia(*identified, root, mismatch);
+    ma_model_ = std::make_unique<robot::MujocoArmModel>(*identified);
+    ic_model_ = std::make_unique<robot::MujocoArmModel>(*identified);
   } catch (const std::runtime_error& e) {
     throw config::ConfigError(std::string("plant: ") + e.what());
   }

@@ -17,6 +17,10 @@ constexpr std::array kScenarios{
     ScenarioInfo{"contact",
                  "bilateral teleoperation: press a stiff surface and a soft block, feel h_e",
                  &runContact},
+    ScenarioInfo{"contact-hold",
+                 "bilateral teleoperation: hold the tool 10 s on a stiff table, 10 s in a soft "
+                 "block, under delay",
+                 &runContactHold},
 };
 }  // namespace
 
@@ -32,19 +36,22 @@ const ScenarioInfo* findScenario(const std::string& name) {
 }
 
 config::Config loadScenarioConfig(const std::string& name,
-                                  const std::vector<std::string>& overrides) {
+                                  const std::vector<std::string>& overrides,
+                                  const std::vector<std::string>& config_files) {
   const std::filesystem::path root(FICTEL_SOURCE_DIR);
   config::Config c = config::Config::loadFile((root / "configs" / "gains.yaml").string());
   c.merge(config::Config::loadFile((root / "configs" / "scenarios" / (name + ".yaml")).string()));
+  for (const std::string& f : config_files) c.overlay(config::Config::loadFile(f));
   for (const std::string& o : overrides) c.setAssignment(o);
   return c;
 }
 
 nlohmann::json runScenario(const std::string& name, const std::vector<std::string>& overrides,
-                           const ScenarioContext& ctx) {
+                           const ScenarioContext& ctx,
+                           const std::vector<std::string>& config_files) {
   const ScenarioInfo* info = findScenario(name);
   if (!info) throw config::ConfigError("unknown scenario '" + name + "'");
-  const config::Config c = loadScenarioConfig(name, overrides);
+  const config::Config c = loadScenarioConfig(name, overrides, config_files);
   std::filesystem::create_directories(ctx.out_dir);
   std::ofstream(std::filesystem::path(ctx.out_dir) / "config.yaml") << c.dump();
   nlohmann::json summary = info->run(c, ctx);

@@ -39,6 +39,34 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
   p.mapping.translation_scale = c.number("master.mapping.translation_scale");
   p.feedback.damping_linear = c.number("master.feedback.damping_linear");
   p.feedback.force_scale = c.number("master.feedback.force_scale");
+  if (c.has("master.feedback.k_h")) {
+    p.feedback.k_h.from_grasp = c.flag("master.feedback.k_h.from_grasp");
+    p.feedback.k_h.fixed = c.inRange("master.feedback.k_h.fixed", 0.0, 1.0);
+  }
+  if (c.has("master.feedback.method")) {
+    const std::string method = c.text("master.feedback.method");
+    if (!master::parseFeedbackMethod(method, p.feedback.method)) {
+      throw config::ConfigError(
+          "config field 'master.feedback.method' must be direct or "
+          "local-model, got '" +
+          method + "'");
+    }
+  }
+  if (c.has("master.feedback.local_model")) {
+    p.feedback.local_model.stiffness = c.number("master.feedback.local_model.stiffness");
+    p.feedback.local_model.contact_onset_n =
+        c.number("master.feedback.local_model.contact_onset_n");
+    p.feedback.local_model.contact_full_n = c.number("master.feedback.local_model.contact_full_n");
+    p.feedback.local_model.update_filter_s =
+        c.number("master.feedback.local_model.update_filter_s");
+    p.feedback.local_model.forget_distance_m =
+        c.number("master.feedback.local_model.forget_distance_m");
+    p.feedback.local_model.normal_filter_s =
+        c.number("master.feedback.local_model.normal_filter_s");
+    p.feedback.local_model.model_radius_m = c.number("master.feedback.local_model.model_radius_m");
+    p.feedback.local_model.friction_limit = c.number("master.feedback.local_model.friction_limit");
+    p.feedback.local_model.bound_margin_n = c.number("master.feedback.local_model.bound_margin_n");
+  }
   p.dt = kTick_s;
   p.mapping.q_handle_ee = master::alignedHandleOffset(p.mapping.q_W_D, start.q);
   // The echoed send time of a feedback is up to a round trip plus a feedback period old (more

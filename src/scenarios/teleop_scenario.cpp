@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 
+#include <fictel/scenarios/hold_metrics.h>
 #include <fictel/scenarios/plot.h>
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
@@ -21,10 +22,27 @@ namespace {
 constexpr double kEnergyWindow_s = 3.0;
 constexpr double kContactOn_N = 2.0, kContactOff_N = 1.0, kContactRelease_s = 0.05;
 
+// The teleop log (docs/teleop_log.md): all numeric, one row per 1 ms cycle.
 std::vector<std::string> logColumns() {
-  return {"time",     "x_d",        "y_d",  "z_d",  "x",        "y",         "z",      "err_norm",
-          "h_e_norm", "dev_f_norm", "k_h",  "gate", "op_state", "e_replica", "e_nlpd", "e_device",
-          "e_total",  "fb_age",     "dx_d", "dy_d", "dz_d",     "dx",        "dy",     "dz"};
+  std::vector<std::string> c{"time",     "contact_force_n",
+                             "h_e_norm", "device_force_n",
+                             "x",        "y",
+                             "z",        "x_d",
+                             "y_d",      "z_d",
+                             "x_r",      "y_r",
+                             "z_r"};
+  for (const char* stem : {"q", "tau_cmd", "tau_meas"}) {
+    for (int i = 1; i <= kArmDof; ++i) c.push_back(stem + std::to_string(i));
+  }
+  for (const char* n : {"ft_fx",    "ft_fy",         "ft_fz",     "ft_mx",       "ft_my",
+                        "ft_mz",    "k_h",           "kh_h_e_n",  "gate",        "op_state",
+                        "err_norm", "err_undelayed", "tcp_speed", "e_replica",   "e_nlpd",
+                        "e_device", "e_total",       "fb_age",    "model_plane", "model_depth_m",
+                        "dx_d",     "dy_d",          "dz_d",      "dx",          "dy",
+                        "dz"}) {
+    c.emplace_back(n);
+  }
+  return c;
 }
 
 /// Rows [time s, x, y, z (handle position in the device frame, m), grasp 0…1, buttons bits].
@@ -61,45 +79,64 @@ double peakToPeak(const sim::Recorder& rec, std::size_t col, double t0, double t
   return hi >= lo ? hi - lo : 0.0;
 }
 
+std::vector<double> column(const sim::Recorder& rec, const char* name) {
+  const std::size_t c = rec.columnIndex(name);
+  std::vector<double> v(rec.rows());
+  for (std::size_t r = 0; r < rec.rows(); ++r) v[r] = rec.at(r, c);
+  return v;
+}
+
 nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name) {
   TeleopRig rig(c);
   const double duration = c.positive("teleop.duration");
   const sim::KeyframeScript script = readScript(c);
   const double device_force_limit = rig.device().limits().max_force_N;
+  const double f_max = c.positive("interaction.nlpd.linear.max_force");
 
   const double dt = 1e-3;
   const auto cycles = static_cast<std::size_t>(std::ceil(duration / dt));
   sim::Recorder rec(logColumns(), cycles + 1);
   RunMetrics metrics(rig.replica().plant().limits(), dt, cycles);
   double engage_time = -1.0, max_contact = 0.0, max_dev_force = 0.0, sum_dev_f2 = 0.0;
-  double sum_err2 = 0.0;
-  long engaged_cycles = 0;
+  double sum_err2 = 0.0, sum_err2_undelayed = 0.0, first_contact_s = -1.0, fault_s = -1.0;
+  long engaged_cycles = 0, followed_cycles = 0;
   bool ok = true, in_contact = false;
   int contact_episodes = 0;
   double below_off_s = 0.0;
 
   const Vec3 p0 = rig.replica().startPose().p;
+  Vec3 p_prev = p0;
   const auto wall0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < cycles; ++k) {
     const double t = rig.time();
     ok = rig.tick(script.at(t)) && ok;
+    if (fault_s < 0.0 && rig.replica().plant().faulted()) fault_s = t;
     const master::MasterController& m = rig.master();
     if (engage_time < 0.0 && m.state() == link::OperatorState::kEnabled) engage_time = t;
 
     const math::Pose& x_d = m.mapping().desired(0);
+    const math::Pose& x_r = rig.gate().x_d;  // the command as the replica has it: delayed
+    const bool following = rig.gate().state == replica::GateState::kFollowing;
     const Vec3 p = rig.replicaPose().p;
-    const double err = (x_d.p - p).norm();
-    const double h_e = rig.replica().state().wrench_flange.head<3>().norm();  // after the step
+    const double err = (x_r.p - p).norm();
+    const double err_undelayed = (x_d.p - p).norm();
+    const robot::ArmState& st = rig.replica().state();  // after the step
+    const double h_e = st.wrench_flange.head<3>().norm();
+    const double contact = rig.replica().plant().contactForce().norm();  // ground truth
     const double dev_f = m.wrench().head<3>().norm();
-    max_contact = std::max(max_contact, h_e);
+    const double k_h = m.diagnostics().feedback.k_h;
+    const double speed = (p - p_prev).norm() / dt;
+    p_prev = p;
+    max_contact = std::max(max_contact, contact);
+    if (first_contact_s < 0.0 && contact > kContactOn_N) first_contact_s = t;
     // Contact episodes with hysteresis: on above 2 N, off after 50 ms below 1 N (an impact's
     // rebound of a few ms is not a new episode). Two presses give two; a tool bouncing on the
     // surface (delay-driven) gives more.
-    if (h_e >= kContactOff_N)
+    if (contact >= kContactOff_N)
       below_off_s = 0.0;
     else
       below_off_s += dt;
-    if (!in_contact && h_e > kContactOn_N) {
+    if (!in_contact && contact > kContactOn_N) {
       in_contact = true;
       ++contact_episodes;
     } else if (in_contact && below_off_s >= kContactRelease_s) {
@@ -108,36 +145,52 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     max_dev_force = std::max(max_dev_force, dev_f);
     sum_dev_f2 += dev_f * dev_f;
     if (engage_time >= 0.0) {
-      sum_err2 += err * err;
+      sum_err2_undelayed += err_undelayed * err_undelayed;
       ++engaged_cycles;
+    }
+    if (following) {
+      sum_err2 += err * err;
+      ++followed_cycles;
     }
     metrics.addCycle(rig.replicaStateBefore(), rig.replica().output().tau, err,
                      rig.replica().lastCycleUs(), rig.replica().output().ma_cost_us);
 
     const double e_rep = rig.replicaKineticEnergy(), e_nlpd = rig.nlpdEnergy();
     const double e_dev = rig.deviceKineticEnergy();
+    const master::LocalModelState& lm = m.diagnostics().feedback.local_model;
     rec.beginRow();
     rec.push(t);
-    rec.pushAll(x_d.p);
-    rec.pushAll(p);
-    rec.push(err);
+    rec.push(contact);
     rec.push(h_e);
     rec.push(dev_f);
-    rec.push(m.diagnostics().feedback.k_h);
-    rec.push(rig.gate().state == replica::GateState::kFollowing ? 1.0 : 0.0);
+    rec.pushAll(p);
+    rec.pushAll(x_d.p);
+    rec.pushAll(x_r.p);
+    rec.pushAll(st.q);
+    rec.pushAll(rig.replica().output().tau);
+    rec.pushAll(st.tau_measured);
+    rec.pushAll(st.wrench_flange);
+    rec.push(k_h);
+    rec.push(k_h * h_e);
+    rec.push(following ? 1.0 : 0.0);
     rec.push(static_cast<double>(m.state()));
+    rec.push(err);
+    rec.push(err_undelayed);
+    rec.push(speed);
     rec.push(e_rep);
     rec.push(e_nlpd);
     rec.push(e_dev);
     rec.push(e_rep + e_nlpd + e_dev);
     rec.push(m.diagnostics().feedback_age_s);
+    rec.push(lm.has_plane ? 1.0 : 0.0);
+    rec.push(lm.penetration_m);
     rec.pushAll(Vec3(x_d.p - p0));  // relative to the start pose, for the figure
     rec.pushAll(Vec3(p - p0));
     rec.endRow();
 
     if (ctx.progress && k % 1000 == 0) {
-      std::fprintf(stderr, "\r[%s] t = %5.1f / %.1f s  error %.1f mm  |h_e| %.1f N", name, t,
-                   duration, 1e3 * err, h_e);
+      std::fprintf(stderr, "\r[%s] t = %5.1f / %.1f s  error %.1f mm  |F contact| %.1f N", name, t,
+                   duration, 1e3 * err, contact);
     }
   }
   const double wall =
@@ -150,32 +203,89 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const std::size_t e_col = rec.columnIndex("e_total");
   const double t_end = static_cast<double>(cycles) * dt;
   const double t_eng = engage_time < 0.0 ? 0.0 : engage_time;
+  const double delay = rig.linkConfig().delay_s;
   // The first window starts when the engagement reaches the replica (one delay later).
-  const double t_first = t_eng + rig.linkConfig().delay_s;
+  const double t_first = t_eng + delay;
   const double ptp_first = peakToPeak(rec, e_col, t_first, t_first + kEnergyWindow_s);
   const double ptp_last = peakToPeak(rec, e_col, t_end - kEnergyWindow_s, t_end);
   const double ratio = ptp_last / std::max(ptp_first, 1e-6);
   const bool fault = rig.replica().plant().faulted();
   // The ratio only means "energy keeps oscillating with the operator at rest" when the last
   // window starts after the last scripted move has gone to the replica and back (two delays).
-  const double t_rest = script.keyframes().back().time_s + 2.0 * rig.linkConfig().delay_s;
+  const double t_rest = script.keyframes().back().time_s + 2.0 * delay;
   const bool window_valid = t_end - kEnergyWindow_s >= t_rest;
-  const bool stable = window_valid && engage_time >= 0.0 && ratio <= 1.0 && !fault &&
-                      max_dev_force <= device_force_limit + 1e-9 && metrics.limitViolations() == 0;
+
+  // Holds and still windows from the script, on the true contact force.
+  std::vector<double> kt, kx, ky, kz;
+  for (const sim::IntentKeyframe& f : script.keyframes()) {
+    kt.push_back(f.time_s);
+    kx.push_back(f.pose_D.p.x());
+    ky.push_back(f.pose_D.p.y());
+    kz.push_back(f.pose_D.p.z());
+  }
+  const HoldCriteria criteria;
+  const std::vector<double> time = column(rec, "time"), contact_f = column(rec, "contact_force_n"),
+                            felt = column(rec, "device_force_n"), kh_he = column(rec, "kh_h_e_n"),
+                            speed = column(rec, "tcp_speed");
+  const HoldReport holds =
+      evaluateHolds({time, contact_f, felt, kh_he, speed},
+                    stillIntervals(kt, kx, ky, kz, criteria.min_still_s), delay, criteria);
+  // Peak after the first impact: from 0.5 s after the first contact on, until a fault (braked, the
+  // arm is no longer controlled: the fault is the verdict).
+  double peak_after_impact = 0.0;
+  if (first_contact_s >= 0.0) {
+    for (std::size_t r = 0; r < rec.rows(); ++r) {
+      if (fault_s >= 0.0 && time[r] >= fault_s) break;
+      if (time[r] >= first_contact_s + 0.5) {
+        peak_after_impact = std::max(peak_after_impact, contact_f[r]);
+      }
+    }
+  }
+  const double peak_limit = std::min(1.2 * f_max, 70.0);
+
+  std::vector<std::string> reasons;
+  if (followed_cycles == 0) reasons.emplace_back("no command reached the replica");
+  if (fault) reasons.emplace_back("plant fault");
+  if (!(ratio <= 1.0)) reasons.emplace_back("energy still oscillating at the end");
+  if (max_dev_force > device_force_limit + 1e-9) reasons.emplace_back("device force limit");
+  if (metrics.limitViolations() > 0) reasons.emplace_back("joint limit violations");
+  if (holds.bounces_during_hold > 0) reasons.emplace_back("bounces during a hold");
+  if (holds.min_within_band < criteria.min_within_band) {
+    reasons.emplace_back("hold force outside ±30 % of its median");
+  }
+  if (holds.oscillation_index > criteria.max_oscillation) reasons.emplace_back("force oscillation");
+  if (holds.still_speed_rms_m_s > criteria.max_still_speed) {
+    reasons.emplace_back("tool moving while the operator is still");
+  }
+  if (peak_after_impact > peak_limit) reasons.emplace_back("contact force peak after impact");
+  std::string verdict;
+  if (followed_cycles == 0) {
+    verdict = "no teleoperation";
+  } else if (!reasons.empty()) {
+    verdict = "unstable";
+  } else if (!window_valid || holds.skipped_too_short > 0 || engage_time < 0.0) {
+    verdict = "too short";
+  } else {
+    verdict = "stable";
+  }
+  const bool stable = verdict == "stable";
 
   const std::filesystem::path dir(ctx.out_dir);
   rec.writeCsv((dir / "log.csv").string());
   PlotSpec spec;
-  char title[160];
+  char title[200];
   std::snprintf(title, sizeof title,
-                "fictel %s: bilateral teleoperation, one-way delay %g s, feedback %g Hz, loss %g",
-                name, rig.linkConfig().delay_s, rig.linkConfig().feedback_hz,
-                rig.linkConfig().loss);
+                "fictel %s: one-way delay %g s, feedback %g Hz, loss %g, %s feedback: %s", name,
+                delay, rig.linkConfig().feedback_hz, rig.linkConfig().loss,
+                master::feedbackMethodName(rig.master().params().feedback.method), verdict.c_str());
   spec.title = title;
   spec.panels = {
       {"master command x_d - x_0 [m]", {{"dx_d", "x_d"}, {"dy_d", "y_d"}, {"dz_d", "z_d"}}},
       {"replica position x - x_0 [m]", {{"dx", "x"}, {"dy", "y"}, {"dz", "z"}}},
-      {"force [N]", {{"h_e_norm", "|h_e| replica"}, {"dev_f_norm", "|f| device"}}},
+      {"force [N]",
+       {{"contact_force_n", "|F| contact (true)"},
+        {"kh_h_e_n", "K_H |h_e|"},
+        {"device_force_n", "|f| device (felt)"}}},
       {"energy [J]", {{"e_total", "E total"}, {"e_nlpd", "E NLPD"}}},
   };
   const std::string png = std::string(name) + ".png";
@@ -184,23 +294,33 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
 
   nlohmann::json s;
   metrics.writeTo(s);
+  s["verdict"] = verdict;
+  s["stable"] = stable;
+  s["unstable_reasons"] = reasons;
+  s["feedback_method"] = master::feedbackMethodName(rig.master().params().feedback.method);
+  // Against the command the replica had (delayed by the link), while it followed commands.
   s["tracking_rms_m"] =
-      engaged_cycles > 0 ? std::sqrt(sum_err2 / static_cast<double>(engaged_cycles)) : 0.0;
+      followed_cycles > 0 ? std::sqrt(sum_err2 / static_cast<double>(followed_cycles)) : 0.0;
+  s["tracking_rms_undelayed_m"] =
+      engaged_cycles > 0 ? std::sqrt(sum_err2_undelayed / static_cast<double>(engaged_cycles))
+                         : 0.0;
   s["force_feedback_rms_n"] =
       std::sqrt(sum_dev_f2 / static_cast<double>(std::max<std::size_t>(cycles, 1)));
   s["max_device_force_n"] = max_dev_force;
   s["max_contact_force_n"] = max_contact;
+  s["max_contact_force_after_impact_n"] = peak_after_impact;
+  s["contact_force_peak_limit_n"] = peak_limit;
   s["contact_episodes"] = contact_episodes;
+  holds.writeTo(s);
   s["energy_first_ptp_j"] = ptp_first;
   s["energy_last_ptp_j"] = ptp_last;
   s["energy_growth_ratio"] = ratio;
   s["energy_window_after_rest"] = window_valid;
-  s["stable"] = stable;
   s["engage_time_s"] = engage_time;
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
   s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";
   s["completed"] = ok;
-  s["link"] = {{"delay_s", rig.linkConfig().delay_s},
+  s["link"] = {{"delay_s", delay},
                {"jitter_s", rig.linkConfig().jitter_s},
                {"loss", rig.linkConfig().loss},
                {"feedback_hz", rig.linkConfig().feedback_hz}};
@@ -238,6 +358,10 @@ nlohmann::json runFreeSpace(const config::Config& c, const ScenarioContext& ctx)
 
 nlohmann::json runContact(const config::Config& c, const ScenarioContext& ctx) {
   return runTeleop(c, ctx, "contact");
+}
+
+nlohmann::json runContactHold(const config::Config& c, const ScenarioContext& ctx) {
+  return runTeleop(c, ctx, "contact-hold");
 }
 
 }  // namespace fictel::scenarios

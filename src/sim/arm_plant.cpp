@@ -56,6 +56,18 @@ ArmPlant::ArmPlant(robot::MjModelPtr model, const ArmPlantConfig& config)
     fail("friction_model." + e);
   }
 
+  const SensorNoise& sn = config_.sensor_noise;
+  if (!(sn.qd_std >= 0.0) || !(sn.tau_std >= 0.0) || !(sn.ft_force_std >= 0.0) ||
+      !(sn.ft_torque_std >= 0.0) ||
+      !std::isfinite(sn.qd_std + sn.tau_std + sn.ft_force_std + sn.ft_torque_std) ||
+      !sn.ft_force_bias.allFinite() || !sn.ft_torque_bias.allFinite()) {
+    fail("sensor_noise: every σ must be finite and >= 0, every bias finite");
+  }
+  if (!(config_.collision.force_limit_n >= 0.0) || !(config_.collision.filter_s >= 0.0) ||
+      !std::isfinite(config_.collision.force_limit_n + config_.collision.filter_s)) {
+    fail("collision.force_limit_n and collision.filter_s must be finite and >= 0");
+  }
+
   arms_.resize(config_.arms.size());
   for (std::size_t a = 0; a < arms_.size(); ++a) {
     Arm& arm = arms_[a];
@@ -64,6 +76,8 @@ ArmPlant::ArmPlant(robot::MjModelPtr model, const ArmPlantConfig& config)
       if (arms_[b].prefix == arm.prefix) fail(indexed("arms", a) + " repeats a prefix");
     }
     arm.joints = robot::MujocoArmJoints::resolve(*model_, arm.prefix);
+    arm.root_body = model_->body_rootid[model_->jnt_bodyid[arm.joints.joint_id[0]]];
+    arm.noise_rng.seed(config_.sensor_noise.seed + 7919u * a);
     arm.ft_site = mj_name2id(model_.get(), mjOBJ_SITE, (arm.prefix + "ft_sensor").c_str());
     const int fs = mj_name2id(model_.get(), mjOBJ_SENSOR, (arm.prefix + "ft_force").c_str());
     const int ts = mj_name2id(model_.get(), mjOBJ_SENSOR, (arm.prefix + "ft_torque").c_str());
@@ -174,6 +188,10 @@ void ArmPlant::latchFault(Arm& arm, FaultKind kind, int joint, double value, dou
       break;
     case FaultKind::kCommandCount:
       std::snprintf(out, n, "%sexpected %g torque commands, got %g", who, limit, value);
+      break;
+    case FaultKind::kCollision:
+      std::snprintf(out, n, "%scollision reflex: contact force %.4g N exceeds %.4g N", who, value,
+                    limit);
       break;
     case FaultKind::kNone:
       break;
@@ -345,13 +363,59 @@ bool ArmPlant::step(std::span<const JointVec> tau_cmd) {
   bool ok = true;
   for (Arm& arm : arms_) {
     readSensors(arm);
+    readContactForce(arm);
     if (!arm.fault.active()) checkReflexes(arm);
     arm.state.time = d->time;
     arm.state.q = armPositions(arm);
     arm.state.qd = armVelocities(arm);
+    addSensorNoise(arm);
     ok = ok && !arm.fault.active();
   }
   return ok;
+}
+
+void ArmPlant::readContactForce(Arm& arm) {
+  // Contacts of this step (found by mj_step1 at the start-of-step positions, forces solved by
+  // mj_step2) between a world geom and one of this arm's geoms. MuJoCo's contact frame has its
+  // first axis along the normal from geom1 to geom2; the solved force acts on geom2 along it.
+  Vec3 f = Vec3::Zero();
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int r1 = model_->body_rootid[model_->geom_bodyid[c.geom1]];
+    const int r2 = model_->body_rootid[model_->geom_bodyid[c.geom2]];
+    double sign = 0.0;
+    if (r1 == 0 && r2 == arm.root_body) sign = 1.0;
+    if (r2 == 0 && r1 == arm.root_body) sign = -1.0;
+    if (sign == 0.0) continue;
+    mjtNum local[6];
+    mj_contactForce(model_.get(), data_.get(), i, local);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> frame(c.frame);
+    f += sign * (frame.transpose() * Eigen::Map<const Vec3>(local));
+  }
+  arm.contact_force = f;
+  const double dt = model_->opt.timestep;
+  const double tau = config_.collision.filter_s;
+  const double alpha = tau > 0.0 ? dt / (tau + dt) : 1.0;
+  arm.contact_filtered += alpha * (f.norm() - arm.contact_filtered);
+  const double limit = config_.collision.force_limit_n;
+  if (limit > 0.0 && !arm.fault.active() && arm.contact_filtered > limit) {
+    latchFault(arm, FaultKind::kCollision, 0, arm.contact_filtered, limit);
+  }
+}
+
+void ArmPlant::addSensorNoise(Arm& arm) {
+  const SensorNoise& n = config_.sensor_noise;
+  if (!n.any()) return;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < kArmDof; ++i) {
+    if (n.qd_std > 0.0) arm.state.qd[i] += n.qd_std * unit(arm.noise_rng);
+    if (n.tau_std > 0.0) arm.state.tau_measured[i] += n.tau_std * unit(arm.noise_rng);
+  }
+  if (arm.ft_site < 0) return;
+  for (int i = 0; i < 3; ++i) {
+    arm.state.wrench_flange[i] += n.ft_force_bias[i] + n.ft_force_std * unit(arm.noise_rng);
+    arm.state.wrench_flange[3 + i] += n.ft_torque_bias[i] + n.ft_torque_std * unit(arm.noise_rng);
+  }
 }
 
 }  // namespace fictel::sim

@@ -158,7 +158,7 @@ TEST(TeleopContact, WithoutDelayTheHandleRendersKhTimesTheReplicaForce) {
   // device force is K_H·|h_e| (K_H = 0.5 at grasp 0.5; centring and limit terms are small).
   const nlohmann::json s = run("contact", 0.0, 1000.0, 0.0, "kh");
   const std::string csv = (std::filesystem::path(outDir("kh")) / "log.csv").string();
-  const auto t = column(csv, "time"), h = column(csv, "h_e_norm"), f = column(csv, "dev_f_norm"),
+  const auto t = column(csv, "time"), h = column(csv, "h_e_norm"), f = column(csv, "device_force_n"),
              kh = column(csv, "k_h");
   ASSERT_EQ(t.size(), h.size());
   int n = 0;

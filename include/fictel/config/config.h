@@ -30,6 +30,11 @@ class Config {
   /// Adds the top-level sections of `other`; a section present in both is an error.
   void merge(const Config& other);
 
+  /// Writes every value of `other` over this tree (a user's file over a scenario): every key of
+  /// `other` must already exist here, numbers stay numbers and booleans booleans, and a list
+  /// replaces a list whole, at any length. Errors name the file and the key.
+  void overlay(const Config& other);
+
   /// Overrides an existing scalar or sequence value from text, keeping its type: a number stays a
   /// finite number, a boolean a boolean, a sequence a sequence of the same length.
   void set(const std::string& key, const std::string& value_text);

@@ -85,8 +85,10 @@ struct MasterDiagnostics {
   bool has_feedback = false;         ///< a valid feedback message is held
   double feedback_age_s = 0.0;       ///< its age [s]
   bool replica_at_limit = false;
-  Vec3 lag_p_W = Vec3::Zero();  ///< x_d(echo) − x_measured of the most lagging arm [m]
-  Vec3 lag_r_W = Vec3::Zero();  ///< [rad]
+  Vec3 lag_p_W = Vec3::Zero();     ///< x_d(echo) − x_measured of the most lagging arm [m]
+  Vec3 lag_r_W = Vec3::Zero();     ///< [rad]
+  bool anchor_valid = false;       ///< the latest feedback's command was found in the history
+  Vec3 anchor_p_W = Vec3::Zero();  ///< its position for the primary arm [m]
   MasterStatus status = MasterStatus::kNotConfigured;
 };
 

@@ -15,8 +15,11 @@
 //     scale), low-passed over replica_limit_filter_s because it arrives at the feedback rate.
 //     It is an exogenous bounded force (≤ its Fmax), not a passive element.
 // (c) h_e: the replica's measured wrench (environment on the end-effector, W), rotated into D
-//     and scaled by K_H (haptic_gain.h) times S = diag(force_scale·I, torque_scale·I), after a
-//     first-order filter of h_e_filter_s.
+//     and scaled by K_H (haptic_gain.h) times S = diag(force_scale·I, torque_scale·I). How its
+//     force part becomes a force on the handle is the feedback method: kDirect renders it after a
+//     first-order filter of h_e_filter_s; kLocalModel renders a contact model anchored at the
+//     command the replica followed when it measured h_e (local_model_feedback.h), robust to
+//     delay. The moment part is always direct.
 // w is the feedback freshness weight (haptic_gain.h: stale feedback fades to zero), r a ramp
 // (haptic_ramp_s) that fades h_limit and h_e in when teleoperation starts and out when it stops.
 // sat clips |f| and |τ| to the device limits (counted).
@@ -35,6 +38,7 @@
 #include <fictel/link/messages.h>
 #include <fictel/master/haptic_device.h>
 #include <fictel/master/haptic_gain.h>
+#include <fictel/master/local_model_feedback.h>
 #include <fictel/math/se3.h>
 #include <fictel/replica/fic_spring.h>
 #include <fictel/replica/nlpd.h>
@@ -55,6 +59,15 @@ namespace fictel::master {
 /// Sigma.7-like handle, keeps such a handle in divergence (a conservative spring, plus damping);
 /// the convergence law then acts on deliberate returns faster than that. We use 0.04 m/s, 1 rad/s.
 replica::NlpdParams publishedCentringGains();
+
+/// How the replica's force reaches the handle (term (c)).
+enum class FeedbackMethod : std::uint8_t {
+  kDirect,      ///< K_H·h_e as received (filtered)
+  kLocalModel,  ///< K_H·(local contact model of h_e, evaluated at today's command)
+};
+/// "direct" / "local-model"; false for anything else.
+bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out);
+const char* feedbackMethodName(FeedbackMethod m);
 
 struct VirtualFeedbackParams {
   replica::NlpdParams centring = publishedCentringGains();  ///< (a), device frame
@@ -79,9 +92,11 @@ struct VirtualFeedbackParams {
   HapticGainParams k_h;         ///< grasp → K_H
   double force_scale = 1.0;     ///< S force part, in [0, 1] (the public FIC code used 0.5)
   double torque_scale = 0.015;  ///< S torque part, in [0, 1] (public FIC code)
-  double h_e_filter_s = 0.01;   ///< [s] ≥ 0, 0 = no filter
-  FeedbackFadeParams fade;      ///< staleness of the feedback
-  double haptic_ramp_s = 0.1;   ///< [s] ≥ 0
+  double h_e_filter_s = 0.01;   ///< [s] ≥ 0, 0 = no filter (direct method)
+  FeedbackMethod method = FeedbackMethod::kDirect;
+  LocalModelParams local_model;  ///< kLocalModel
+  FeedbackFadeParams fade;       ///< staleness of the feedback
+  double haptic_ramp_s = 0.1;    ///< [s] ≥ 0
 
   double damping_linear = 0.0;   ///< D_h, always-on handle damping [N·s/m] ≥ 0
   double damping_angular = 0.0;  ///< [N·m·s/rad] ≥ 0
@@ -107,6 +122,12 @@ struct VirtualFeedbackInput {
   bool replica_at_limit = false;  ///< the replica reports it is at its limits
   Vec3 lag_p_W = Vec3::Zero();    ///< x_d − x_reached, position [m] in W
   Vec3 lag_r_W = Vec3::Zero();    ///< x_d − x_reached, rotation vector [rad] in W
+  /// The command position the replica followed when it measured h_e (echoed send time), and the
+  /// command position now, both [m] in W (kLocalModel).
+  bool anchor_valid = false;
+  Vec3 anchor_p_W = Vec3::Zero();
+  Vec3 measured_p_W = Vec3::Zero();  ///< the replica's tool position with h_e [m] in W
+  Vec3 command_p_W = Vec3::Zero();
 };
 
 struct VirtualFeedbackOutput {
@@ -114,7 +135,8 @@ struct VirtualFeedbackOutput {
   Vec6 centring_D = Vec6::Zero();  ///< w_c·h_centre
   Vec6 boundary_D = Vec6::Zero();
   Vec6 replica_limit_D = Vec6::Zero();  ///< r·w·h_limit
-  Vec6 haptic_D = Vec6::Zero();         ///< r·w·K_H·S·R_DW·h_e
+  Vec6 haptic_D = Vec6::Zero();         ///< r·w·K_H·S·R_DW·(h_e or its model)
+  LocalModelState local_model;          ///< kLocalModel: the model's state this tick
   Vec6 damping_D = Vec6::Zero();
   double k_h = 0.0;              ///< K_H in effect (0 with the switch off)
   double feedback_weight = 0.0;  ///< w
@@ -160,6 +182,7 @@ class VirtualFeedback {
   replica::FicSpring3 boundary_;
   replica::TermSwitch centring_switch_;
   replica::TermSwitch haptic_switch_;
+  LocalModelFeedback local_model_;
   bool centring_live_ = false;  // the NLPD has state worth keeping (weight > 0)
   Vec6 h_e_filtered_D_ = Vec6::Zero();
   Vec6 limit_filtered_D_ = Vec6::Zero();

@@ -1,5 +1,6 @@
-// `fictel sweep delay`: runs a teleoperation scenario over a grid of one-way delay × feedback
-// rate × loss and tabulates stability and tracking, like the robustness-to-delay experiments.
+// `fictel sweep delay`: runs a teleoperation scenario over a grid of feedback method × K_H ×
+// one-way delay × feedback rate × loss and tabulates the verdicts (stable, bounces, peak force,
+// transparency, tracking), like the robustness-to-delay experiments.
 #pragma once
 
 #include <string>
@@ -14,13 +15,19 @@ struct DelaySweepSpec {
   std::vector<double> delays_s{0.0, 0.05, 0.25, 0.5, 1.0};  ///< one way [s]
   std::vector<double> feedback_hz{1000.0, 10.0};
   std::vector<double> loss{0.0, 0.1};
-  std::vector<std::string> overrides;  ///< applied to every run before the grid values
+  /// Fixed K_H values (master.feedback.k_h.fixed); empty: the scenario's (from the grasp).
+  std::vector<double> k_h;
+  /// Feedback methods (master.feedback.method); empty: the scenario's.
+  std::vector<std::string> methods;
+  std::vector<std::string> config_files;  ///< written over the scenario in every run
+  std::vector<std::string> overrides;     ///< applied to every run before the grid values
+  int jobs = 0;                           ///< parallel runs; 0 = one per core
 };
 
-/// Runs every grid point into out_dir/d<ms>_f<Hz>_l<%>/ and writes out_dir/sweep.csv (one row per
-/// run), out_dir/sweep_by_delay.csv (one row per delay, one column per metric and combination)
-/// and out_dir/sweep.png. Returns {"runs": [...], "all_stable": bool, "plot": ...}. Throws
-/// config::ConfigError for an unknown scenario or a bad value.
+/// Runs every grid point into out_dir/<method>_kh<K_H>_d<ms>_f<Hz>_l<%>/ and writes
+/// out_dir/sweep.csv (one row per run), out_dir/sweep_by_delay.csv (one row per delay, one column
+/// per metric and combination) and out_dir/sweep.png. Returns {"runs": [...], "all_stable": bool,
+/// "plot": ...}. Throws config::ConfigError for an unknown scenario or a bad value.
 nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_dir, bool progress);
 
 }  // namespace fictel::scenarios

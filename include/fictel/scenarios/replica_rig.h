@@ -9,13 +9,18 @@
 #include <fictel/config/config.h>
 #include <fictel/config/gains.h>
 #include <fictel/replica/arm_controller.h>
+#include <fictel/robot/model_mismatch.h>
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/sim/arm_plant.h>
 
 namespace fictel::scenarios {
 
-/// Reads section `plant` (model, initial_q, gravity_compensation, friction).
+/// Reads section `plant` (model, initial_q, gravity_compensation, friction, and the optional
+/// `sensors` noise and `collision` reflex).
 sim::ArmPlantConfig readPlantConfig(const config::Config& c);
+/// Reads the optional `plant.model_mismatch` (mass, com, seed): how far the controller's model is
+/// from the plant's. Absent: an exact copy.
+robot::InertiaMismatch readModelMismatch(const config::Config& c);
 
 class ReplicaRig {
  public:

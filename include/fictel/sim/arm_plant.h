@@ -26,12 +26,22 @@
 //     f = −R F_s − m_tool g⃗,  m = −R M_s − (c_tool − p_site) × m_tool g⃗.
 //   The tool's inertial forces are not removed (a real F/T sensor sees them too).
 //
+// Sensor imperfections (SensorNoise, off by default): zero-mean Gaussian noise on q̇ and τ_J, and on
+// the F/T wrench a constant bias plus noise, all seeded, so runs stay reproducible bit for bit.
+// The reflexes and the true contact force (contactForce()) see the true state.
+//
+// Cartesian collision reflex (CollisionReflex), like the Panda's: the true contact force the
+// environment applies to the arm, low-passed as the robot's estimate is, above force_limit_n
+// latches a kCollision fault (brakes). contactForce() is for metrics and tests: controllers never
+// read it (real hardware has no such sensor).
+//
 // Ownership: the plant owns its mjModel copy and mjData. It writes ctrl of the arms' motors, the
 // arms' rows of qfrc_applied and all of xfrc_applied every step; environments add their own
 // forces through setExternalWrench() or on their own coordinates.
 #pragma once
 
 #include <optional>
+#include <random>
 #include <span>
 #include <string>
 #include <string_view>
@@ -52,12 +62,36 @@ struct ArmSetup {
   JointVec initial_qd = JointVec::Zero();    ///< [rad/s]
 };
 
+/// Sensor imperfections of one arm's readings [SI units]. All zero: ideal sensors.
+struct SensorNoise {
+  double qd_std = 0.0;                 ///< q̇ noise σ [rad/s]
+  double tau_std = 0.0;                ///< τ_J noise σ [Nm]
+  double ft_force_std = 0.0;           ///< F/T force noise σ [N], per axis
+  double ft_torque_std = 0.0;          ///< F/T moment noise σ [Nm], per axis
+  Vec3 ft_force_bias = Vec3::Zero();   ///< constant F/T force bias [N], world axes
+  Vec3 ft_torque_bias = Vec3::Zero();  ///< constant F/T moment bias [Nm]
+  std::uint64_t seed = 1;              ///< noise stream seed
+
+  bool any() const {
+    return qd_std > 0.0 || tau_std > 0.0 || ft_force_std > 0.0 || ft_torque_std > 0.0 ||
+           !ft_force_bias.isZero() || !ft_torque_bias.isZero();
+  }
+};
+
+/// The Cartesian collision reflex. force_limit_n = 0 turns it off.
+struct CollisionReflex {
+  double force_limit_n = 0.0;  ///< [N] ≥ 0, on the filtered contact force
+  double filter_s = 0.005;     ///< [s] ≥ 0, first-order filter of the contact force (0 = none)
+};
+
 struct ArmPlantConfig {
   std::string model_path = FICTEL_SOURCE_DIR "/models/panda.xml";
   std::vector<ArmSetup> arms{ArmSetup{}};
   bool gravity_compensation = true;  ///< the firmware adds g(q): commands exclude gravity
   bool friction = true;              ///< apply the Gaz sigmoid joint friction
   SigmoidFriction friction_model = SigmoidFriction::pandaGaz();
+  SensorNoise sensor_noise;   ///< applied to every arm's readings (each its own stream)
+  CollisionReflex collision;  ///< off by default
   /// Safety limits; empty = the model's (jnt_range, motor ctrlrange) with the datasheet rates.
   std::optional<robot::JointLimits> limits;
 };
@@ -93,6 +127,11 @@ class ArmPlant {
   const AppliedTorques& appliedTorques(int arm = 0) const { return arms_[arm].torques; }
   const robot::JointLimits& limits() const { return limits_; }
   const robot::MujocoArmJoints& joints(int arm = 0) const { return arms_[arm].joints; }
+  /// True force the environment (geoms of the world body) applied to the arm in the last step
+  /// [N], world frame: ground truth for metrics, never a controller input.
+  const Vec3& contactForce(int arm = 0) const { return arms_[arm].contact_force; }
+  /// The collision reflex's filtered contact force magnitude [N].
+  double filteredContactForce(int arm = 0) const { return arms_[arm].contact_filtered; }
 
   /// Id of a named site, −1 if none.
   int siteId(std::string_view name) const;
@@ -123,6 +162,10 @@ class ArmPlant {
     PlantFault fault;
     JointVec q_hold = JointVec::Zero();
     int ft_site = -1, ft_force_adr = -1, ft_torque_adr = -1, tool_body = -1;
+    int root_body = -1;  // the arm's base body (body_rootid of its joints' bodies)
+    Vec3 contact_force = Vec3::Zero();
+    double contact_filtered = 0.0;
+    std::mt19937_64 noise_rng;
   };
 
   ArmPlant(robot::MjModelPtr model, const ArmPlantConfig& config);
@@ -132,6 +175,8 @@ class ArmPlant {
   void computeGravity();
   void applyExternalWrenches();
   void readSensors(Arm& arm);
+  void readContactForce(Arm& arm);
+  void addSensorNoise(Arm& arm);
   JointVec armPositions(const Arm& arm) const;
   JointVec armVelocities(const Arm& arm) const;
 

@@ -15,6 +15,7 @@ enum class FaultKind {
   kPositionLimit,    ///< q_i outside [q_min,i, q_max,i] (reflex)
   kVelocityLimit,    ///< |q̇_i| > q̇_max,i (reflex)
   kCommandCount,     ///< step() got a different number of commands than the plant has arms
+  kCollision,        ///< the (filtered) contact force on the arm exceeds its threshold (reflex)
 };
 
 /// Latched at the first violation; stays until the plant is rebuilt, like a real robot's error
