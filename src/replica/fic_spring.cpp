@@ -88,7 +88,14 @@ Vec3 FicSpring3::update(const Vec3& error, const Vec3& error_rate) {
   // is predicted: h = G·(x̃ + x̃₁)/(r + r₁) with G = (Φ(r₁) − Φ(r))/(r₁ − r), Φ the active
   // potential. Then h·(x̃₁ − x̃) = Φ(r₁) − Φ(r) exactly: the held force does the work the storage
   // books, whatever the step (even across the steep exponential), and none on a tangential chord.
-  const Vec3 e_next = error + options_.sample_period * error_rate;
+  Vec3 e_next = error + options_.sample_period * error_rate;
+  // A step predicted to pass the target: the chord's direction (x̃ + x̃₁) would reverse the held
+  // force for that tick (a braking force becoming a push). Predict only to the closest approach,
+  // where x̃₁·x̃ ≥ 0: the force keeps the law's sign, and the next sample books the rest.
+  if (e_next.dot(error) < 0.0) {
+    const Vec3 step = options_.sample_period * error_rate;
+    e_next = error + std::clamp(-error.dot(step) / step.squaredNorm(), 0.0, 1.0) * step;
+  }
   const double r_next = e_next.norm();
   const double r_sum = r + r_next;
   if (r_sum <= kTinyError) return Vec3::Zero();

@@ -246,7 +246,8 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   std::vector<std::string> reasons;
   if (followed_cycles == 0) reasons.emplace_back("no command reached the replica");
   if (fault) reasons.emplace_back("plant fault");
-  if (!(ratio <= 1.0)) reasons.emplace_back("energy still oscillating at the end");
+  // The energy ratio means something only with the end window after the operator came to rest.
+  if (window_valid && !(ratio <= 1.0)) reasons.emplace_back("energy still oscillating at the end");
   if (max_dev_force > device_force_limit + 1e-9) reasons.emplace_back("device force limit");
   if (metrics.limitViolations() > 0) reasons.emplace_back("joint limit violations");
   if (holds.bounces_during_hold > 0) reasons.emplace_back("bounces during a hold");

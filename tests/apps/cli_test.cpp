@@ -1,6 +1,7 @@
 // The `fictel` command line as a user runs it: outputs, reproducibility, and errors that name the
 // offending key.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -120,6 +121,75 @@ TEST(Cli, SweepDelayWritesOneRowPerGridPoint) {
   EXPECT_TRUE(fs::exists(d / "sweep_by_delay.csv"));
   EXPECT_TRUE(fs::exists(d / "sweep.png"));
   EXPECT_NE(run("sweep gain --quiet --out " + d.string()).code, 0);  // only delay is known
+}
+
+// A path as the shell must see it: single-quoted, with embedded single quotes escaped.
+std::string quoted(const fs::path& p) {
+  std::string out = "'";
+  for (char ch : p.string()) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
+TEST(Cli, ConfigFilesWriteAnOperatorScriptOverTheScenarioFromAnyPath) {
+  // A directory with a space and a quote in its name, as users have.
+  const fs::path d = tempDir("config dir 'q'");
+  fs::create_directories(d);
+  const fs::path script = d / "my script.yaml";
+  std::ofstream(script) << "teleop:\n  duration: 3.0\n  keyframes:\n"
+                           "    - [0.0, 0, 0, 0, 1.0, 0]\n    - [0.3, 0, 0, 0, 1.0, 2]\n"
+                           "    - [0.35, 0, 0, 0, 1.0, 0]\n    - [2.0, 0, 0, -0.01, 0.5, 0]\n";
+  const fs::path link = d / "link.yaml";
+  std::ofstream(link) << "link:\n  delay_s: 0.25\n";
+  const fs::path out = d / "out";
+  Result r = run("run contact-hold --quiet --out " + quoted(out) + " --config " + quoted(script) +
+                 " --config " + quoted(link) + " --set link.loss=0.1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto s = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_NEAR(s["sim_seconds"].get<double>(), 3.0, 1e-6);
+  EXPECT_DOUBLE_EQ(s["link"]["delay_s"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(s["link"]["loss"].get<double>(), 0.1);
+  // 3 s cannot show an end window after the last move came back: not a bare false.
+  EXPECT_EQ(s["verdict"], "too short") << s.dump();
+  EXPECT_FALSE(s["stable"].get<bool>());
+  // The config written next to the run is what ran: four keyframes.
+  EXPECT_NE(slurp(out / "config.yaml").find("-0.01"), std::string::npos);
+
+  // A typo in the user's file: exit code 2, and the message names the file and the key.
+  const fs::path bad = d / "bad.yaml";
+  std::ofstream(bad) << "link:\n  dealy_s: 0.5\n";
+  r = run("run contact-hold --quiet --out " + quoted(out) + " --config " + quoted(bad));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("link.dealy_s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml"), std::string::npos) << r.output;
+  // A missing file is refused before anything runs.
+  EXPECT_NE(run("run contact-hold --quiet --config " + quoted(d / "none.yaml")).code, 0);
+}
+
+TEST(Cli, TheTeleopLogIsAllNumericWithTheDocumentedColumns) {
+  const fs::path d = tempDir("teleop_log");
+  const Result r = run("run contact-hold --quiet --out " + quoted(d) + " --set teleop.duration=1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(d / "log.csv");
+  std::string header, line;
+  std::getline(in, header);
+  for (const char* col :
+       {"time,", ",contact_force_n,", ",h_e_norm,", ",device_force_n,", ",x,", ",y,", ",z,", ",q1,",
+        ",q7,", ",tau_cmd1,", ",tau_cmd7,", ",tau_meas1,", ",tau_meas7,", ",ft_fx,", ",ft_mz,",
+        ",kh_h_e_n,", ",err_norm,", ",err_undelayed,"}) {
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  }
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) {
+      char* end = nullptr;
+      std::strtod(cell.c_str(), &end);
+      ASSERT_TRUE(end != cell.c_str() && *end == '\0') << "row " << rows << ": '" << cell << "'";
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 1000);
 }
 
 TEST(Cli, BenchJsonHasTheDocumentedShape) {

@@ -92,5 +92,47 @@ TEST(Config, MergeRejectsDuplicateSections) {
             std::string::npos);
 }
 
+TEST(Config, OverlayWritesAUsersFileOverTheScenarioListsAtAnyLength) {
+  Config c = Config::parse(R"(
+teleop:
+  duration: 18
+  keyframes: [[0, 0, 0, 0, 1, 0], [1, 0, 0, 0, 0.5, 0]]
+link: {delay_s: 0.05, loss: 0.0}
+)",
+                           "scenario.yaml");
+  c.overlay(Config::parse(R"(
+teleop:
+  duration: 40
+  keyframes: [[0, 0, 0, 0, 1, 0], [1, 0, 0, 0, 0.5, 0], [5, 0, 0, -0.03, 0.5, 0]]
+link: {delay_s: 1.0}
+)",
+                          "my_script.yaml"));
+  EXPECT_DOUBLE_EQ(c.number("teleop.duration"), 40.0);
+  EXPECT_EQ(c.rows("teleop.keyframes", 6).size(), 3u);
+  EXPECT_DOUBLE_EQ(c.number("link.delay_s"), 1.0);
+  EXPECT_DOUBLE_EQ(c.number("link.loss"), 0.0);  // untouched keys stay
+  // --set after the overlay still keeps lengths (of the new list).
+  c.set("teleop.keyframes", "[[0, 0, 0, 0, 1, 0], [1, 0, 0, 0, 0.5, 0], [6, 0, 0, -0.03, 0.5, 0]]");
+  EXPECT_DOUBLE_EQ(c.rows("teleop.keyframes", 6)[2][0], 6.0);
+}
+
+TEST(Config, OverlayErrorsNameTheFileAndTheKey) {
+  const Config base = Config::parse("link: {delay_s: 0.05, robust: true}\nteleop: {keys: [1, 2]}");
+  const auto overlayError = [&](const std::string& text) {
+    Config c = base;
+    return errorOf([&] { c.overlay(Config::parse(text, "user.yaml")); });
+  };
+  std::string e = overlayError("link: {dealy_s: 1}");
+  EXPECT_NE(e.find("user.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("link.dealy_s"), std::string::npos) << e;
+  e = overlayError("link: {delay_s: fast}");
+  EXPECT_NE(e.find("link.delay_s"), std::string::npos) << e;
+  EXPECT_NE(e.find("number"), std::string::npos) << e;
+  EXPECT_NE(overlayError("link: {robust: 3}").find("true or false"), std::string::npos);
+  EXPECT_NE(overlayError("link: 4").find("section"), std::string::npos);
+  EXPECT_NE(overlayError("teleop: {keys: 3}").find("list"), std::string::npos);
+  EXPECT_NE(overlayError("link: {delay_s: .nan}").find("finite"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace fictel::config

@@ -3,3 +3,5 @@ fictel_add_test(test_ma_closed_loop SOURCES ma_closed_loop_test.cpp LIBS mujoco:
                 LABELS integration TIMEOUT 600)
 fictel_add_test(test_teleop_delay SOURCES teleop_delay_test.cpp LIBS fictel_test_alloc_counter
                 LABELS integration TIMEOUT 600)
+fictel_add_test(test_held_contact SOURCES held_contact_test.cpp LIBS fictel_test_alloc_counter
+                LABELS integration TIMEOUT 600)

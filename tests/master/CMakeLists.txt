@@ -7,5 +7,6 @@ fictel_add_test(test_master
     master_controller_test.cpp
     master_loop_test.cpp
     master_link_test.cpp
+    local_model_feedback_test.cpp
   LIBS fictel_test_alloc_counter
   LABELS unit master)

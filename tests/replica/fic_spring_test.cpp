@@ -355,6 +355,25 @@ TEST(FicSpring3, HoldCompensationRemovesTheTangentialDrift) {
       drift_held, drift_held / p.storedEnergy(radius), drift_comp);
 }
 
+TEST(FicSpring3, AStepPredictedToCrossTheTargetKeepsBraking) {
+  // Converging fast (1.9 m/s): below x̃_M/2 the law brakes. The sample whose predicted step ends
+  // beyond the target used to give the hold-interval force the crossing chord's direction, which
+  // flipped the braking force into a push for that tick (−100 N → +30 N seen in 3-D).
+  FicSpring3 s = makeSpring(test::replicaLinear(), ConvergenceForm::kEnergy);
+  const double rate = -1.9;
+  s.update(Vec3(0.04, 0.0, 0.0), Vec3::Zero());
+  double last = 0.0;
+  for (int k = 1; k <= 21; ++k) {
+    const double e = 0.04 + rate * kDt * k;
+    last = s.update(Vec3(e, 0.0, 0.0), Vec3(rate, 0.0, 0.0)).x();
+    ASSERT_TRUE(s.converging());
+    if (e < 0.5 * 0.04) {
+      EXPECT_LE(last, 0.0) << "step " << k << ", error " << e;
+    }
+  }
+  EXPECT_LT(last, 0.0);  // the crossing step (error 0.1 mm, predicted −1.8 mm) still brakes
+}
+
 TEST(FicSpring3, PhaseFollowsTheRadialRateWithHysteresis) {
   FicSpring3 s = makeSpring(test::replicaLinear(), ConvergenceForm::kEnergy);
   const Vec3 e(0.03, 0.01, 0.0);

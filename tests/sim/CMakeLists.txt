@@ -1,5 +1,5 @@
 fictel_add_test(test_sim
-                SOURCES arm_plant_test.cpp joint_friction_test.cpp
+                SOURCES arm_plant_test.cpp joint_friction_test.cpp realistic_sensing_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter
                 LABELS unit sim)
 # Own executable: no MuJoCo needed, and it counts allocations of the device loop.
