@@ -14,13 +14,16 @@ namespace {
 // wrench → command) while teleoperating in position mode with every C_M term live: the hand
 // traces a circle that reaches into the workspace boundary, and a 10 Hz feedback carries a replica
 // wrench and an "at its limits" flag (so the echoed-target lookup runs too). The device step and
-// the hand are outside the timed call.
-void runMasterUpdate(benchmark::State& state, link::TeleopMode mode) {
+// the hand are outside the timed call. The replica wrench (≈ 6 N) is a contact: with the
+// local-model method the contact plane is live.
+void runMasterUpdate(benchmark::State& state, link::TeleopMode mode,
+                     master::FeedbackMethod method) {
   sim::HapticDeviceSim device;
   sim::OperatorHand hand;
   master::MasterController master(device);
   master::MasterParams params;
   params.initial_switches.mode = mode;
+  params.feedback.method = method;
   if (!master.configure(params).empty()) {
     state.SkipWithError("bad master parameters");
     return;
@@ -70,14 +73,19 @@ void runMasterUpdate(benchmark::State& state, link::TeleopMode mode) {
     state.SkipWithError("teleoperation stopped during the benchmark");
   }
 }
+// The scenarios' feedback method (local-model), and direct feedback for comparison.
 void BM_MasterUpdate(benchmark::State& state) {
-  runMasterUpdate(state, link::TeleopMode::kPosition);
+  runMasterUpdate(state, link::TeleopMode::kPosition, master::FeedbackMethod::kLocalModel);
 }
 BENCHMARK(BM_MasterUpdate)->Name("master_update");
+void BM_MasterUpdateDirect(benchmark::State& state) {
+  runMasterUpdate(state, link::TeleopMode::kPosition, master::FeedbackMethod::kDirect);
+}
+BENCHMARK(BM_MasterUpdateDirect)->Name("master_update_direct");
 
 // The same in velocity mode: the centring NLPD runs as well.
 void BM_MasterUpdateVelocity(benchmark::State& state) {
-  runMasterUpdate(state, link::TeleopMode::kVelocity);
+  runMasterUpdate(state, link::TeleopMode::kVelocity, master::FeedbackMethod::kLocalModel);
 }
 BENCHMARK(BM_MasterUpdateVelocity)->Name("master_update_velocity");
 

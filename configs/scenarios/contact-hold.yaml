@@ -26,7 +26,7 @@ plant:
     force_limit_n: 100.0  # [N] on the filtered true contact force
     filter_s: 0.005       # [s]
 link:
-  delay_s: 0.1         # [s] one way, each direction
+  delay_s: 0.25        # [s] one way, each direction
   jitter_s: 0.002      # [s] uniform bound (capped at delay_s)
   loss: 0.0            # probability per datagram, each direction
   feedback_hz: 10.0    # [Hz] replica → master (commands go at 1 kHz)

@@ -26,10 +26,9 @@ struct GridPoint {
   double k_h = -1.0;   // < 0 = the scenario's
   double delay_s = 0.0, feedback_hz = 0.0, loss = 0.0;
 
-  std::string combo() const {
-    std::string s = method.empty() ? "" : method + "_";
-    if (k_h >= 0.0) s += "kh" + num(k_h) + "_";
-    return s + "fb" + num(feedback_hz) + "_loss" + num(loss);
+  std::string group() const {  // method and gain: one line of the figure
+    std::string s = method.empty() ? "scenario" : method;
+    return k_h >= 0.0 ? s + "_kh" + num(k_h) : s;
   }
   std::string tag() const {
     std::string s = method.empty() ? "" : method + "_";
@@ -153,18 +152,21 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
     out["runs"].push_back(r);
   }
 
-  // Wide table for the figure: one row per delay, a column per (metric, combination).
-  std::vector<std::string> combos;
+  // Wide table for the figure: one row per delay; per (method, K_H) the share of stable runs and
+  // the worst of each metric over the feedback rates and losses (a line per method and gain stays
+  // readable; sweep.csv has every run).
+  std::vector<std::string> groups;
   for (const GridPoint& g : grid) {
-    if (std::find(combos.begin(), combos.end(), g.combo()) == combos.end()) {
-      combos.push_back(g.combo());
+    if (std::find(groups.begin(), groups.end(), g.group()) == groups.end()) {
+      groups.push_back(g.group());
     }
   }
   std::vector<std::string> header{"delay_s"};
-  for (const std::string& c : combos) {
-    header.push_back("stable_" + c);
-    header.push_back("peak_n_" + c);
-    header.push_back("tracking_mm_" + c);
+  for (const std::string& c : groups) {
+    for (const char* m :
+         {"stable_share_", "worst_peak_n_", "worst_felt_error_pct_", "worst_tracking_mm_"}) {
+      header.push_back(m + c);
+    }
   }
   const std::string wide_path = (dir / "sweep_by_delay.csv").string();
   {
@@ -173,30 +175,36 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
     w << '\n';
     for (double d : spec.delays_s) {
       w << num(d);
-      for (const std::string& c : combos) {
+      for (const std::string& c : groups) {
+        double stable = 0.0, n = 0.0, peak = 0.0, felt = 0.0, track = 0.0;
         for (std::size_t i = 0; i < grid.size(); ++i) {
-          if (grid[i].delay_s != d || grid[i].combo() != c) continue;
+          if (grid[i].delay_s != d || grid[i].group() != c) continue;
           const nlohmann::json& s = summaries[i];
-          w << ',' << (s.value("stable", false) ? 1 : 0) << ','
-            << num(get(s, "max_contact_force_after_impact_n")) << ','
-            << num(1e3 * get(s, "tracking_rms_m"));
+          stable += s.value("stable", false) ? 1.0 : 0.0;
+          n += 1.0;
+          peak = std::max(peak, get(s, "max_contact_force_after_impact_n"));
+          felt = std::max(felt, 100.0 * get(s, "steady_force_error_rel"));
+          track = std::max(track, 1e3 * get(s, "tracking_rms_m"));
         }
+        w << ',' << num(n > 0.0 ? stable / n : 0.0) << ',' << num(peak) << ',' << num(felt) << ','
+          << num(track);
       }
       w << '\n';
     }
   }
   PlotSpec p;
-  p.title = "fictel sweep delay (" + spec.scenario + ")";
+  p.title = "fictel sweep delay (" + spec.scenario + "): worst case over feedback rates and losses";
   p.x_column = "delay_s";
   p.x_label = "one-way delay [s]";
-  PlotPanel stable{"stable (1) / not (0)", {}}, peak{"contact force peak after impact [N]", {}},
-      track{"tracking RMS vs the delayed command [mm]", {}};
-  for (const std::string& c : combos) {
-    stable.series.push_back({"stable_" + c, c});
-    peak.series.push_back({"peak_n_" + c, c});
-    track.series.push_back({"tracking_mm_" + c, c});
+  PlotPanel stable{"share of stable runs", {}}, peak{"contact force peak after impact [N]", {}},
+      felt{"felt vs K_H|h_e| in holds [%]", {}}, track{"tracking RMS (delayed command) [mm]", {}};
+  for (const std::string& c : groups) {
+    stable.series.push_back({"stable_share_" + c, c});
+    peak.series.push_back({"worst_peak_n_" + c, c});
+    felt.series.push_back({"worst_felt_error_pct_" + c, c});
+    track.series.push_back({"worst_tracking_mm_" + c, c});
   }
-  p.panels = {stable, peak, track};
+  p.panels = {stable, peak, felt, track};
   const std::string err = plotCsv(wide_path, header, (dir / "sweep.png").string(), p);
   out["all_stable"] = all_stable;
   out["plot"] = err.empty() ? "sweep.png" : "";
