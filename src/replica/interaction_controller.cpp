@@ -47,6 +47,7 @@ void InteractionController::reset(const robot::ArmState& state, const robot::Arm
                                   const InteractionSwitches& switches) {
   nlpd_.reset();
   shaper_.reset(JointVec::Zero());
+  has_mass_prev_ = false;
   last_x_d_ = model.sitePose(control_site_);
   last_twist_d_.setZero();
   last_q_ref_ = state.q.allFinite() ? state.q : JointVec::Zero();
@@ -98,7 +99,16 @@ void InteractionController::update(const robot::ArmState& state, const robot::Ar
           ? JointVec(out.w_posture * posturalTorque(params_.posture, state.q, state.qd, last_q_ref_,
                                                     jac_, model.massMatrix()))
           : JointVec::Zero();
-  out.tau_dynamics = out.w_dynamics * (model.bias() - model.gravity());
+  // Workless part of C(q,q̇)q̇: (C − ½Ṁ)q̇, with Ṁ from M's change over the period.
+  const JointMat& mass = model.massMatrix();
+  const JointVec coriolis = model.bias() - model.gravity();
+  if (!has_mass_prev_) {
+    mass_prev_ = mass;
+    has_mass_prev_ = true;
+  }
+  out.tau_dynamics =
+      out.w_dynamics * (coriolis - (0.5 / params_.dt) * ((mass - mass_prev_) * state.qd));
+  mass_prev_ = mass;
 
   out.tau_guard = jointSpeedGuardTorque(params_.speed_guard, state.qd) +
                   jointLimitGuardTorque(params_.limit_guard, state.q, state.qd);

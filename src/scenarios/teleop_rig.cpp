@@ -67,6 +67,13 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
     p.feedback.local_model.friction_limit = c.number("master.feedback.local_model.friction_limit");
     p.feedback.local_model.bound_margin_n = c.number("master.feedback.local_model.bound_margin_n");
   }
+  // The operator's IC switches start as configured (gains.yaml `interaction.*.enabled`), so a
+  // term switched off there stays off when the master takes over.
+  for (link::InteractionTerms& terms : p.initial_switches.interaction) {
+    terms.load_compensation = c.flag("interaction.load_compensation.enabled");
+    terms.postural_pd = c.flag("interaction.postural.enabled");
+    terms.dynamics_compensation = c.flag("interaction.dynamics_compensation.enabled");
+  }
   p.dt = kTick_s;
   p.mapping.q_handle_ee = master::alignedHandleOffset(p.mapping.q_W_D, start.q);
   // The echoed send time of a feedback is up to a round trip plus a feedback period old (more

@@ -5,3 +5,5 @@ fictel_add_test(test_teleop_delay SOURCES teleop_delay_test.cpp LIBS fictel_test
                 LABELS integration TIMEOUT 600)
 fictel_add_test(test_held_contact SOURCES held_contact_test.cpp LIBS fictel_test_alloc_counter
                 LABELS integration TIMEOUT 600)
+fictel_add_test(test_ic_passivity_audit SOURCES ic_passivity_audit_test.cpp LABELS integration
+                TIMEOUT 600)

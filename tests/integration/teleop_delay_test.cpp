@@ -213,6 +213,22 @@ TEST(TeleopRigTest, TheTickDoesNotAllocateOnALossyDelayedLink) {
   EXPECT_GT(rig.master().counters().feedback_messages, 30u);
 }
 
+TEST(TeleopRigTest, TheOperatorsSwitchesStartAsTheGainsFileSays) {
+  // interaction.*.enabled = false must reach the replica through the master's commands.
+  TeleopRig rig(loadScenarioConfig("free-space", {"interaction.postural.enabled=false",
+                                                  "interaction.dynamics_compensation.enabled=false",
+                                                  "link.delay_s=0.05"}));
+  sim::KeyframeScript script({{0.0, {}, 1.0, 0},
+                              {0.3, {}, 1.0, master::kButtonEngage},
+                              {0.35, {}, 1.0, 0},
+                              {0.8, {}, 0.5, 0}});
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(rig.tick(script.at(rig.time())));
+  ASSERT_EQ(rig.gate().state, replica::GateState::kFollowing);
+  EXPECT_TRUE(rig.gate().switches.load_compensation);
+  EXPECT_FALSE(rig.gate().switches.postural);
+  EXPECT_FALSE(rig.gate().switches.dynamics_compensation);
+}
+
 TEST(TeleopRigTest, BadLinkFieldsAreRejectedByName) {
   for (const auto& [assignment, field] : std::vector<std::pair<std::string, std::string>>{
            {"link.delay_s=-0.1", "link.delay_s"},

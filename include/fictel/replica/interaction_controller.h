@@ -1,6 +1,10 @@
 // The interaction controller (IC) of one arm: a superimposition of passive terms,
-//   τ = Jᵀ·h_NLPD(x_d ⊖ x) + w_load·τ_load + w_post·Nᵀτ_posture + w_dyn·C(q,q̇)q̇
+//   τ = Jᵀ·h_NLPD(x_d ⊖ x) + w_load·τ_load + w_post·Nᵀτ_posture + w_dyn·(C − ½Ṁ)q̇
 //       + τ_speed_guard(q̇) + τ_limit_guard(q, q̇)
+// The dynamics term keeps only the workless (gyroscopic) part of the Coriolis/centrifugal
+// torque: Ṁ − 2C is skew-symmetric, so q̇ᵀ(C − ½Ṁ)q̇ = 0 and the term never adds energy, where
+// the full C(q,q̇)q̇ feed-forward delivers ½q̇ᵀṀq̇ (measured in ic_passivity_audit_test.cpp). Ṁ is
+// the change of M over the last control period.
 // then saturated and rate-limited. The NLPD (FIC spring + damping) and the two guards (passive
 // barriers before the robot's velocity and position reflexes) are always on; every other term can
 // be switched online and is ramped in or out so that switching never makes τ jump.
@@ -92,6 +96,8 @@ class InteractionController {
   JointVec last_q_ref_ = JointVec::Zero();
   Jacobian jac_ = Jacobian::Zero();
   Jacobian jac_flange_ = Jacobian::Zero();
+  JointMat mass_prev_ = JointMat::Zero();  // M at the previous update (for Ṁ)
+  bool has_mass_prev_ = false;
 };
 
 }  // namespace fictel::replica

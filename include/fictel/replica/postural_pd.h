@@ -17,8 +17,10 @@ struct PosturalParams {
   std::string validate(const std::string& prefix) const;
 };
 
-/// τ = Nᵀ·(K(q_ref − q) − D q̇) with the dynamically consistent projector
-/// Nᵀ = I − Jᵀ J̄ᵀ, J̄ = M⁻¹Jᵀ(J M⁻¹ Jᵀ)⁻¹. Allocation-free.
+/// τ = Nᵀ·(K(q_ref − q) − D N q̇) with the dynamically consistent projector
+/// N = I − J̄ J, J̄ = M⁻¹Jᵀ(J M⁻¹ Jᵀ)⁻¹. The damping's power −(Nq̇)ᵀD(Nq̇) ≤ 0: it only
+/// dissipates. The projected spring exchanges ẋᵀJ̄ᵀK(q_ref − q) with the task (a bounded exchange:
+/// tests/integration/ic_passivity_audit_test.cpp measures it). Allocation-free.
 JointVec posturalTorque(const PosturalParams& params, const JointVec& q, const JointVec& qd,
                         const JointVec& q_ref, const Jacobian& jac, const JointMat& mass);
 
