@@ -37,6 +37,32 @@ int sweepCommand(const fictel::scenarios::DelaySweepSpec& spec, const std::strin
   return r.value("all_stable", false) ? 0 : 4;
 }
 
+// `fictel sweep peers`: every feedback method on free space and held contact, on a grid sized to
+// run in minutes (any axis can be given explicitly).
+int peersCommand(fictel::scenarios::DelaySweepSpec spec, bool scenario_given, bool grid_given,
+                 const std::string& out_dir, bool quiet) {
+  if (spec.methods.empty()) spec.methods = {"local-model", "direct", "tdpa", "tank"};
+  if (!grid_given) {
+    spec.delays_s = {0.0, 0.1, 0.5, 1.0, 2.0};
+    spec.feedback_hz = {10.0};
+    spec.loss = {0.0, 0.2};
+    if (spec.k_h.empty()) spec.k_h = {0.5, 1.0};
+  }
+  const std::vector<std::string> scenarios =
+      scenario_given ? std::vector<std::string>{spec.scenario}
+                     : std::vector<std::string>{"free-space", "contact-hold"};
+  const std::string dir = out_dir.empty() ? "runs/sweep-peers" : out_dir;
+  bool all_stable = true;
+  for (const std::string& s : scenarios) {
+    spec.scenario = s;
+    const nlohmann::json r = fictel::scenarios::runDelaySweep(spec, dir + "/" + s, !quiet);
+    all_stable = all_stable && r.value("all_stable", false);
+    std::fprintf(stderr, "wrote %s/%s/{sweep.csv,sweep_by_delay.csv,sweep.json,sweep.png}\n",
+                 dir.c_str(), s.c_str());
+  }
+  return all_stable ? 0 : 4;
+}
+
 #ifdef FICTEL_WITH_BENCH
 void printBench(const std::string& group, bool json, double min_time) {
   const auto rows = fictel::bench::runBenchmarks(group, min_time);
@@ -83,18 +109,26 @@ int main(int argc, char** argv) {
   std::string sweep_what, sweep_out;
   fictel::scenarios::DelaySweepSpec sweep_spec;
   bool sweep_quiet = false;
-  sweep->add_option("what", sweep_what, "What to sweep: delay")
+  sweep
+      ->add_option("what", sweep_what,
+                   "What to sweep: delay (one scenario), peers (every feedback method on "
+                   "free-space and contact-hold)")
       ->required()
-      ->check(CLI::IsMember({"delay"}));
-  sweep->add_option("--scenario", sweep_spec.scenario, "Scenario (default free-space)");
-  sweep->add_option("--delays", sweep_spec.delays_s, "One-way delays [s]")->delimiter(',');
-  sweep->add_option("--feedback", sweep_spec.feedback_hz, "Feedback rates [Hz]")->delimiter(',');
-  sweep->add_option("--loss", sweep_spec.loss, "Loss probabilities")->delimiter(',');
+      ->check(CLI::IsMember({"delay", "peers"}));
+  auto* scenario_opt =
+      sweep->add_option("--scenario", sweep_spec.scenario, "Scenario (default free-space)");
+  auto* delays_opt =
+      sweep->add_option("--delays", sweep_spec.delays_s, "One-way delays [s]")->delimiter(',');
+  auto* feedback_opt =
+      sweep->add_option("--feedback", sweep_spec.feedback_hz, "Feedback rates [Hz]")
+          ->delimiter(',');
+  auto* loss_opt =
+      sweep->add_option("--loss", sweep_spec.loss, "Loss probabilities")->delimiter(',');
   sweep->add_option("--kh", sweep_spec.k_h, "Fixed K_H values (default: the scenario's grasp)")
       ->delimiter(',');
   sweep
       ->add_option("--methods", sweep_spec.methods,
-                   "Feedback methods: local-model, direct (default: the scenario's)")
+                   "Feedback methods: local-model, direct, tdpa, tank (default: the scenario's)")
       ->delimiter(',');
   sweep->add_option("--jobs", sweep_spec.jobs, "Parallel runs (default: one per core)");
   sweep
@@ -118,6 +152,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet);
+    if (*sweep && sweep_what == "peers") {
+      return peersCommand(sweep_spec, scenario_opt->count() > 0,
+                          delays_opt->count() + feedback_opt->count() + loss_opt->count() > 0,
+                          sweep_out, sweep_quiet);
+    }
     if (*sweep) return sweepCommand(sweep_spec, sweep_out, sweep_quiet);
 #ifdef FICTEL_WITH_BENCH
     if (*bench) printBench(bench_group, bench_json, bench_min_time);

@@ -41,7 +41,13 @@ master:                # the master side (other fields: MasterParams defaults)
     k_h:                     # K_H: from the grasp DoF (the paper), or fixed
       from_grasp: true
       fixed: 0.5
-    method: local-model      # local-model (default, docs/held_contact.md) | direct (K_H·h_e as received)
+    method: local-model      # local-model (default, docs/held_contact.md) | direct (K_H·h_e as
+                             # received) | tdpa | tank (direct through a passivity layer)
+    passivity:               # tdpa / tank: the layer on the handle port (master/passivity_layer.h)
+      tank_initial_j: 0.05   # [J] tank at start
+      tank_max_j: 0.2        # [J] tank capacity: no energy banked beyond it
+      tank_floor_j: 0.0      # [J] the tank never drops below
+      max_damping: 30.0      # [N·s/m] largest damper the layer adds (Sigma.7: 30)
     local_model:             # contact model anchored at the command the replica followed
       stiffness: 500.0       # k̂ [N/m]: the replica's command stiffness bound (its FIC K0)
       contact_onset_n: 1.5   # [N] below this |h_e| the replica is not in contact

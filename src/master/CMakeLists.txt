@@ -2,4 +2,5 @@ fictel_add_module(master
                   SOURCES haptic_gain.cpp teleop_mapping.cpp virtual_feedback.cpp
                           operator_state_machine.cpp desired_pose_history.cpp
                           master_controller.cpp local_model_feedback.cpp
+                          passivity_layer.cpp
                   DEPS fictel_math fictel_replica Eigen3::Eigen)

@@ -51,6 +51,14 @@ bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out) {
     out = FeedbackMethod::kLocalModel;
     return true;
   }
+  if (name == "tdpa") {
+    out = FeedbackMethod::kTdpa;
+    return true;
+  }
+  if (name == "tank") {
+    out = FeedbackMethod::kTank;
+    return true;
+  }
   return false;
 }
 
@@ -60,6 +68,10 @@ const char* feedbackMethodName(FeedbackMethod m) {
       return "direct";
     case FeedbackMethod::kLocalModel:
       return "local-model";
+    case FeedbackMethod::kTdpa:
+      return "tdpa";
+    case FeedbackMethod::kTank:
+      return "tank";
   }
   return "?";
 }
@@ -90,9 +102,10 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
   if (auto e = k_h.validate(join(prefix, "k_h")); !e.empty()) return e;
   if (auto e = fade.validate(join(prefix, "fade")); !e.empty()) return e;
   if (auto e = local_model.validate(join(prefix, "local_model")); !e.empty()) return e;
-  if (method != FeedbackMethod::kDirect && method != FeedbackMethod::kLocalModel) {
+  if (static_cast<std::uint8_t>(method) > static_cast<std::uint8_t>(FeedbackMethod::kTank)) {
     return join(prefix, "method is not a known feedback method");
   }
+  if (auto e = passivity.validate(join(prefix, "passivity")); !e.empty()) return e;
   const struct {
     const char* name;
     double value;
@@ -175,10 +188,18 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
       !err.empty()) {
     return err;
   }
+  PassivityLayer passivity;
+  if (std::string err = passivity.configure(
+          p.method == FeedbackMethod::kTank ? PassivityLayerKind::kTank : PassivityLayerKind::kTdpa,
+          p.passivity, p.dt, params::join(prefix, "passivity"));
+      !err.empty()) {
+    return err;
+  }
   params_ = p;
   limits_ = limits;
   R_WD_ = R_WD;
   local_model_ = local_model;
+  passivity_ = passivity;
   scale_ = translation_scale;
   centring_ = centring;
   boundary_ = boundary;
@@ -196,6 +217,7 @@ void VirtualFeedback::reset(link::TeleopMode mode) {
   centring_live_ = mode == link::TeleopMode::kVelocity;
   haptic_switch_.reset(false);
   local_model_.reset();
+  passivity_.reset();
   h_e_filtered_D_.setZero();
   limit_filtered_D_.setZero();
   has_prev_twist_ = false;
@@ -301,6 +323,10 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
                            : Vec3(h_e_filtered_D_.head<3>());
   out.haptic_D << (w * out.k_h * params_.force_scale) * force_D,
       (w * out.k_h * params_.torque_scale) * h_e_filtered_D_.tail<3>();
+  if (params_.method == FeedbackMethod::kTdpa || params_.method == FeedbackMethod::kTank) {
+    // The passivity layer watches the force it renders against the handle's velocity.
+    out.haptic_D.head<3>() = passivity_.update(out.haptic_D.head<3>(), in.twist_D.head<3>());
+  }
 
   const Vec6 sum =
       out.centring_D + out.boundary_D + out.damping_D + out.replica_limit_D + out.haptic_D;

@@ -47,10 +47,15 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
     const std::string method = c.text("master.feedback.method");
     if (!master::parseFeedbackMethod(method, p.feedback.method)) {
       throw config::ConfigError(
-          "config field 'master.feedback.method' must be direct or "
-          "local-model, got '" +
+          "config field 'master.feedback.method' must be local-model, direct, tdpa or tank, got '" +
           method + "'");
     }
+  }
+  if (c.has("master.feedback.passivity")) {
+    p.feedback.passivity.tank_initial_j = c.number("master.feedback.passivity.tank_initial_j");
+    p.feedback.passivity.tank_max_j = c.number("master.feedback.passivity.tank_max_j");
+    p.feedback.passivity.tank_floor_j = c.number("master.feedback.passivity.tank_floor_j");
+    p.feedback.passivity.max_damping = c.number("master.feedback.passivity.max_damping");
   }
   if (c.has("master.feedback.local_model")) {
     p.feedback.local_model.stiffness = c.number("master.feedback.local_model.stiffness");

@@ -192,6 +192,24 @@ TEST(Cli, TheTeleopLogIsAllNumericWithTheDocumentedColumns) {
   EXPECT_EQ(rows, 1000);
 }
 
+TEST(Cli, SweepPeersRunsEveryFeedbackMethodOnTheSameGrid) {
+  const fs::path d = tempDir("peers");
+  const Result r = run("sweep peers --quiet --scenario free-space --delays 0.1 --feedback 10 "
+                       "--loss 0 --kh 0.5 --set teleop.duration=2 --out " +
+                       d.string());
+  EXPECT_NE(r.code, 2) << r.output;  // ran (2 s is too short for a verdict: exit code 4)
+  std::ifstream in(d / "free-space" / "sweep.csv");
+  std::string line, methods;
+  std::getline(in, line);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    methods += line.substr(0, line.find(',')) + " ";
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(methods, "local-model direct tdpa tank ");
+}
+
 TEST(Cli, BenchJsonHasTheDocumentedShape) {
   const Result r = run("bench ic_update_1arm --json --min-time 0.02");
   ASSERT_EQ(r.code, 0) << r.output;

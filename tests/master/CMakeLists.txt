@@ -8,5 +8,6 @@ fictel_add_test(test_master
     master_loop_test.cpp
     master_link_test.cpp
     local_model_feedback_test.cpp
+    passivity_layer_test.cpp
   LIBS fictel_test_alloc_counter
   LABELS unit master)

@@ -19,7 +19,8 @@
 //     force part becomes a force on the handle is the feedback method: kDirect renders it after a
 //     first-order filter of h_e_filter_s; kLocalModel renders a contact model anchored at the
 //     command the replica followed when it measured h_e (local_model_feedback.h), robust to
-//     delay. The moment part is always direct.
+//     delay; kTdpa and kTank render the direct force through a passivity layer on the handle port
+//     (passivity_layer.h). The moment part is always direct.
 // w is the feedback freshness weight (haptic_gain.h: stale feedback fades to zero), r a ramp
 // (haptic_ramp_s) that fades h_limit and h_e in when teleoperation starts and out when it stops.
 // sat clips |f| and |τ| to the device limits (counted).
@@ -39,6 +40,7 @@
 #include <fictel/master/haptic_device.h>
 #include <fictel/master/haptic_gain.h>
 #include <fictel/master/local_model_feedback.h>
+#include <fictel/master/passivity_layer.h>
 #include <fictel/math/se3.h>
 #include <fictel/replica/fic_spring.h>
 #include <fictel/replica/nlpd.h>
@@ -64,8 +66,10 @@ replica::NlpdParams publishedCentringGains();
 enum class FeedbackMethod : std::uint8_t {
   kDirect,      ///< K_H·h_e as received (filtered)
   kLocalModel,  ///< K_H·(local contact model of h_e, evaluated at today's command)
+  kTdpa,        ///< direct, through a time-domain passivity observer/controller (passivity_layer.h)
+  kTank,        ///< direct, through an energy tank (passivity_layer.h)
 };
-/// "direct" / "local-model"; false for anything else.
+/// "direct" / "local-model" / "tdpa" / "tank"; false for anything else.
 bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out);
 const char* feedbackMethodName(FeedbackMethod m);
 
@@ -94,9 +98,10 @@ struct VirtualFeedbackParams {
   double torque_scale = 0.015;  ///< S torque part, in [0, 1] (public FIC code)
   double h_e_filter_s = 0.01;   ///< [s] ≥ 0, 0 = no filter (direct method)
   FeedbackMethod method = FeedbackMethod::kDirect;
-  LocalModelParams local_model;  ///< kLocalModel
-  FeedbackFadeParams fade;       ///< staleness of the feedback
-  double haptic_ramp_s = 0.1;    ///< [s] ≥ 0
+  LocalModelParams local_model;    ///< kLocalModel
+  PassivityLayerParams passivity;  ///< kTdpa, kTank
+  FeedbackFadeParams fade;         ///< staleness of the feedback
+  double haptic_ramp_s = 0.1;      ///< [s] ≥ 0
 
   double damping_linear = 0.0;   ///< D_h, always-on handle damping [N·s/m] ≥ 0
   double damping_angular = 0.0;  ///< [N·m·s/rad] ≥ 0
@@ -169,6 +174,7 @@ class VirtualFeedback {
   double storedEnergy() const;
   const replica::Nlpd& centring() const { return centring_; }
   const VirtualFeedbackCounters& counters() const { return counters_; }
+  const PassivityLayer& passivityLayer() const { return passivity_; }
   const VirtualFeedbackParams& params() const { return params_; }
   const HapticDeviceLimits& limits() const { return limits_; }
 
@@ -183,6 +189,7 @@ class VirtualFeedback {
   replica::TermSwitch centring_switch_;
   replica::TermSwitch haptic_switch_;
   LocalModelFeedback local_model_;
+  PassivityLayer passivity_;
   bool centring_live_ = false;  // the NLPD has state worth keeping (weight > 0)
   Vec6 h_e_filtered_D_ = Vec6::Zero();
   Vec6 limit_filtered_D_ = Vec6::Zero();
