@@ -40,38 +40,28 @@ Vec3 lagForce(const replica::FicProfile& profile, const Vec3& lag, double k, dou
   return -profile.force(e) * (lag / n);
 }
 
+constexpr struct {
+  const char* name;
+  FeedbackMethod method;
+} kFeedbackMethods[] = {{"direct", FeedbackMethod::kDirect},
+                        {"local-model", FeedbackMethod::kLocalModel},
+                        {"tdpa", FeedbackMethod::kTdpa},
+                        {"tank", FeedbackMethod::kTank}};
 }  // namespace
 
 bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out) {
-  if (name == "direct") {
-    out = FeedbackMethod::kDirect;
-    return true;
-  }
-  if (name == "local-model") {
-    out = FeedbackMethod::kLocalModel;
-    return true;
-  }
-  if (name == "tdpa") {
-    out = FeedbackMethod::kTdpa;
-    return true;
-  }
-  if (name == "tank") {
-    out = FeedbackMethod::kTank;
-    return true;
+  for (const auto& m : kFeedbackMethods) {
+    if (name == m.name) {
+      out = m.method;
+      return true;
+    }
   }
   return false;
 }
 
-const char* feedbackMethodName(FeedbackMethod m) {
-  switch (m) {
-    case FeedbackMethod::kDirect:
-      return "direct";
-    case FeedbackMethod::kLocalModel:
-      return "local-model";
-    case FeedbackMethod::kTdpa:
-      return "tdpa";
-    case FeedbackMethod::kTank:
-      return "tank";
+const char* feedbackMethodName(FeedbackMethod method) {
+  for (const auto& m : kFeedbackMethods) {
+    if (m.method == method) return m.name;
   }
   return "?";
 }
