@@ -58,7 +58,7 @@ master:                # the master side (other fields: MasterParams defaults)
       friction_limit: 1.0    # tangential feedback ≤ this × normal feedback
       bound_margin_n: 3.0    # [N] force beyond the replica's linear spring taken as sensor bias
 teleop:
-  duration: 16.0       # [s] simulated; ≥ last keyframe + 2·delay + 3 s for the energy ratio
+  duration: 18.5       # [s] simulated; ≥ last keyframe + 2·delay + 3 s (fits 2 s one way)
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]
   # buttons: 2 = engage. The handle stays inside the 6 cm boundary onset of the device.
   keyframes:
