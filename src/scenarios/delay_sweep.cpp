@@ -206,6 +206,61 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
   }
   p.panels = {stable, peak, felt, track};
   const std::string err = plotCsv(wide_path, header, (dir / "sweep.png").string(), p);
+  // Per-cell heat maps, one map per (method, K_H), rows (feedback, loss), columns delay.
+  const auto matrix = [&](const std::string& group, auto value) {
+    HeatMap m;
+    m.title = group;
+    for (double d : spec.delays_s) m.cols.push_back(num(d));
+    for (double fb : spec.feedback_hz) {
+      for (double l : spec.loss) {
+        m.rows.push_back(num(fb) + " Hz, " + num(100.0 * l) + " %");
+        for (double d : spec.delays_s) {
+          for (std::size_t i = 0; i < grid.size(); ++i) {
+            const GridPoint& g = grid[i];
+            if (g.group() == group && g.delay_s == d && g.feedback_hz == fb && g.loss == l) {
+              m.values.push_back(value(summaries[i]));
+            }
+          }
+        }
+      }
+    }
+    return m;
+  };
+  const auto verdict_colour = [](const nlohmann::json& s) {
+    const std::string v = s.value("verdict", std::string("?"));
+    return v == "stable" ? 1.0 : v == "too short" ? 0.5 : 0.0;
+  };
+  const auto peak_force = [](const nlohmann::json& s) {
+    return get(s, "max_contact_force_after_impact_n");
+  };
+  const auto felt_pct = [](const nlohmann::json& s) {
+    return 100.0 * get(s, "steady_force_error_rel");
+  };
+  const auto felt_colour = [&](const nlohmann::json& s) {  // blue at ≤ 20 %, red at 100 %
+    return std::clamp(1.0 - (felt_pct(s) - 20.0) / 80.0, 0.0, 1.0);
+  };
+  HeatMapSpec cells, felt_cells;
+  cells.title = "fictel sweep " + spec.scenario +
+                ": verdict per cell (blue stable, red not), number = peak contact force after the "
+                "first impact [N]";
+  felt_cells.title =
+      "fictel sweep " + spec.scenario + ": felt vs K_H|h_e| in holds [%] (blue <= 20 %, red 100 %)";
+  for (HeatMapSpec* h : {&cells, &felt_cells}) {
+    h->x_label = "one-way delay [s]";
+    h->y_label = "feedback, loss";
+  }
+  for (const std::string& group : groups) {
+    cells.maps.push_back(matrix(group, verdict_colour));
+    cells.labels.push_back(matrix(group, peak_force).values);
+    felt_cells.maps.push_back(matrix(group, felt_colour));
+    felt_cells.labels.push_back(matrix(group, felt_pct).values);
+  }
+  if (auto e = plotHeatMaps((dir / "cells_verdict.png").string(), cells); !e.empty()) {
+    out["cells_plot_error"] = e;
+  }
+  if (auto e = plotHeatMaps((dir / "cells_felt_error.png").string(), felt_cells); !e.empty()) {
+    out["felt_plot_error"] = e;
+  }
   out["all_stable"] = all_stable;
   out["plot"] = err.empty() ? "sweep.png" : "";
   if (!err.empty()) out["plot_error"] = err;

@@ -22,6 +22,35 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+// Tic labels are format strings to gnuplot: a literal '%' must be doubled.
+std::string ticLabel(const std::string& s) {
+  std::string out;
+  for (char c : escape(s)) {
+    out += c;
+    if (c == '%') out += '%';
+  }
+  return out;
+}
+
+std::string scriptPathFor(const std::string& png_path) {
+  std::string script_path = png_path;
+  if (script_path.size() > 4 && script_path.substr(script_path.size() - 4) == ".png") {
+    script_path.resize(script_path.size() - 4);
+  }
+  return script_path + ".gp";
+}
+
+std::string runGnuplot(const std::string& script_path) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    return "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox); script left at " +
+           script_path;
+  }
+  const std::string cmd = "gnuplot \"" + script_path + "\" 2> \"" + script_path + ".log\"";
+  if (std::system(cmd.c_str()) != 0) return "gnuplot failed, see " + script_path + ".log";
+  std::remove((script_path + ".log").c_str());
+  return {};
+}
+
 }  // namespace
 
 std::string plotCsv(const std::string& csv_path, const std::vector<std::string>& header,
@@ -29,12 +58,7 @@ std::string plotCsv(const std::string& csv_path, const std::vector<std::string>&
   if (spec.panels.empty()) return "plot has no panels";
   const int xcol = columnNumber(header, spec.x_column);
   if (xcol < 0) return "plot: no column '" + spec.x_column + "'";
-  std::string script_path = png_path;
-  if (script_path.size() > 4 && script_path.substr(script_path.size() - 4) == ".png") {
-    script_path.resize(script_path.size() - 4);
-  }
-  script_path += ".gp";
-
+  const std::string script_path = scriptPathFor(png_path);
   std::ofstream gp(script_path);
   if (!gp) return "cannot write '" + script_path + "'";
   const int height = 260 * static_cast<int>(spec.panels.size()) + 60;
@@ -61,15 +85,65 @@ std::string plotCsv(const std::string& csv_path, const std::vector<std::string>&
   }
   gp << "unset multiplot\n";
   gp.close();
+  return runGnuplot(script_path);
+}
 
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    return "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox); script left at " +
-           script_path;
+std::string plotHeatMaps(const std::string& png_path, const HeatMapSpec& spec) {
+  if (spec.maps.empty()) return "heat map has no maps";
+  for (const HeatMap& m : spec.maps) {
+    if (m.rows.empty() || m.cols.empty() || m.values.size() != m.rows.size() * m.cols.size()) {
+      return "heat map '" + m.title + "': values do not match its rows and columns";
+    }
   }
-  const std::string cmd = "gnuplot \"" + script_path + "\" 2> \"" + script_path + ".log\"";
-  if (std::system(cmd.c_str()) != 0) return "gnuplot failed, see " + script_path + ".log";
-  std::remove((script_path + ".log").c_str());
-  return {};
+  const std::string script_path = scriptPathFor(png_path);
+  std::ofstream gp(script_path);
+  if (!gp) return "cannot write '" + script_path + "'";
+  const std::size_t layout_rows = (spec.maps.size() + 1) / 2;
+  gp << "set terminal pngcairo size 1200," << 300 * layout_rows + 60 << " font 'Sans,9'\n";
+  gp << "set termoption noenhanced\n";
+  gp << "set output \"" << png_path << "\"\n";
+  gp << "set cbrange [" << spec.lo << ":" << spec.hi << "]\n";
+  gp << "set palette defined (0 '#b2182b', 0.5 '#fddbc7', 1 '#2166ac')\n";
+  gp << "set multiplot layout " << layout_rows << ",2 title \"" << escape(spec.title) << "\"\n";
+  for (std::size_t i = 0; i < spec.maps.size(); ++i) {
+    const HeatMap& m = spec.maps[i];
+    const std::vector<double>& text =
+        i < spec.labels.size() && spec.labels[i].size() == m.values.size() ? spec.labels[i]
+                                                                           : m.values;
+    gp << "$M" << i << " << EOD\n";
+    for (std::size_t r = 0; r < m.rows.size(); ++r) {
+      for (std::size_t c = 0; c < m.cols.size(); ++c) {
+        gp << (c ? " " : "") << m.values[r * m.cols.size() + c];
+      }
+      gp << "\n";
+    }
+    gp << "EOD\n$L" << i << " << EOD\n";
+    for (std::size_t r = 0; r < m.rows.size(); ++r) {
+      for (std::size_t c = 0; c < m.cols.size(); ++c) {
+        gp << (c ? " " : "") << text[r * m.cols.size() + c];
+      }
+      gp << "\n";
+    }
+    gp << "EOD\n";
+    gp << "set title \"" << escape(m.title) << "\"\nset xlabel \"" << escape(spec.x_label)
+       << "\"\nset ylabel \"" << escape(spec.y_label) << "\"\n";
+    gp << "set xtics (";
+    for (std::size_t c = 0; c < m.cols.size(); ++c) {
+      gp << (c ? ", " : "") << "\"" << ticLabel(m.cols[c]) << "\" " << c;
+    }
+    gp << ")\nset ytics (";
+    for (std::size_t r = 0; r < m.rows.size(); ++r) {
+      gp << (r ? ", " : "") << "\"" << ticLabel(m.rows[r]) << "\" " << r;
+    }
+    gp << ")\n";
+    gp << "set xrange [-0.5:" << m.cols.size() - 0.5
+       << "]\nset yrange [-0.5:" << m.rows.size() - 0.5 << "]\n";
+    gp << "plot $M" << i << " matrix with image notitle, $L" << i << " matrix using 1:2:(sprintf('"
+       << spec.cell_format << "', $3)) with labels notitle\n";
+  }
+  gp << "unset multiplot\n";
+  gp.close();
+  return runGnuplot(script_path);
 }
 
 }  // namespace fictel::scenarios

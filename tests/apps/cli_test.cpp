@@ -208,6 +208,9 @@ TEST(Cli, SweepPeersRunsEveryFeedbackMethodOnTheSameGrid) {
   }
   EXPECT_EQ(rows, 4);
   EXPECT_EQ(methods, "local-model direct tdpa tank ");
+  // Per-cell heat maps (verdict with the peak force, felt error), one map per method and K_H.
+  EXPECT_TRUE(fs::exists(d / "free-space" / "cells_verdict.png"));
+  EXPECT_TRUE(fs::exists(d / "free-space" / "cells_felt_error.png"));
 }
 
 TEST(Cli, BenchJsonHasTheDocumentedShape) {

@@ -29,8 +29,8 @@ struct PerAxisVelocityFic {
     Vec3 h;
     for (int i = 0; i < 3; ++i) {
       const double s = e[i] >= 0.0 ? 1.0 : -1.0;
-      const bool diverging = s == -(robot_velocity[i] >= 0.0 ? 1.0 : -1.0) ||
-                             std::abs(robot_velocity[i]) < 1e-2;
+      const bool diverging =
+          s == -(robot_velocity[i] >= 0.0 ? 1.0 : -1.0) || std::abs(robot_velocity[i]) < 1e-2;
       if (diverging) {
         converging[i] = false;
         x_max[i] = std::abs(e[i]);
@@ -92,10 +92,11 @@ TEST(FicLawVariants, APerAxisLawDissipatesOnTangentialMotion) {
     absorbed_ours += radial.update(e, rate(t)).dot(e1 - e);
   }
   const double per_cycle = absorbed_axis / t_end;
-  std::printf("[measured] 1.5 cm tangential circle at 1 Hz: per-axis law absorbs %.4f J per turn "
-              "(%.0f %% of its storage %.4f J), radial %.2g J over 5 turns\n",
-              per_cycle, 100.0 * per_cycle / kReplica.storedEnergy(r), kReplica.storedEnergy(r),
-              absorbed_ours);
+  std::printf(
+      "[measured] 1.5 cm tangential circle at 1 Hz: per-axis law absorbs %.4f J per turn "
+      "(%.0f %% of its storage %.4f J), radial %.2g J over 5 turns\n",
+      per_cycle, 100.0 * per_cycle / kReplica.storedEnergy(r), kReplica.storedEnergy(r),
+      absorbed_ours);
   EXPECT_GT(per_cycle, 0.1 * kReplica.storedEnergy(r));
   EXPECT_LT(std::abs(absorbed_ours), 1e-3 * kReplica.storedEnergy(r));
 }
@@ -125,17 +126,18 @@ TEST(FicLawVariants, VelocitySwitchingCallsAGrowingErrorConvergence) {
     }
     x += v * kDt;
   }
-  std::printf("[measured] error growing behind a target moving at 5 cm/s: velocity rule in "
-              "convergence %d/%d ticks; at 15 mm %.2f N vs error-rate rule %.2f N (profile %.2f N); "
-              "at %.1f mm %.2f N vs %.2f N (profile %.2f N)\n",
-              per_axis.converging_ticks, ticks, axis_at_15mm, ours_at_15mm, kReplica.force(0.015),
-              1e3 * e, h_axis.x(), h_ours.x(), kReplica.force(e));
+  std::printf(
+      "[measured] error growing behind a target moving at 5 cm/s: velocity rule in "
+      "convergence %d/%d ticks; at 15 mm %.2f N vs error-rate rule %.2f N (profile %.2f N); "
+      "at %.1f mm %.2f N vs %.2f N (profile %.2f N)\n",
+      per_axis.converging_ticks, ticks, axis_at_15mm, ours_at_15mm, kReplica.force(0.015), 1e3 * e,
+      h_axis.x(), h_ours.x(), kReplica.force(e));
   EXPECT_GT(per_axis.converging_ticks, ticks * 8 / 10);
   EXPECT_EQ(ours_converging, 0);
   EXPECT_NEAR(ours_at_15mm, kReplica.force(0.015), 0.05);
   EXPECT_NEAR(h_ours.x(), kReplica.force(e), 0.05);
   EXPECT_GT(axis_at_15mm, 1.5 * kReplica.force(0.015));  // stiffer in the linear range
-  EXPECT_LT(h_axis.x(), 0.6 * kReplica.force(e));         // weaker where the profile steepens
+  EXPECT_LT(h_axis.x(), 0.6 * kReplica.force(e));        // weaker where the profile steepens
 }
 
 }  // namespace

@@ -30,4 +30,24 @@ struct PlotSpec {
 std::string plotCsv(const std::string& csv_path, const std::vector<std::string>& header,
                     const std::string& png_path, const PlotSpec& spec);
 
+/// One heat map: values[r * cols.size() + c] for row r, column c.
+struct HeatMap {
+  std::string title;
+  std::vector<std::string> rows, cols;
+  std::vector<double> values;
+};
+
+struct HeatMapSpec {
+  std::string title;
+  std::string x_label, y_label;
+  double lo = 0.0, hi = 1.0;         ///< colour range
+  const char* cell_format = "%.0f";  ///< gnuplot sprintf format of the number printed in a cell
+  std::vector<HeatMap> maps;         ///< laid out two per row
+  /// Optional: per map, the numbers printed in the cells (default: the values that set the colour).
+  std::vector<std::vector<double>> labels;
+};
+
+/// Writes `<png_path minus .png>.gp` (the data inline) and runs gnuplot on it; "" on success.
+std::string plotHeatMaps(const std::string& png_path, const HeatMapSpec& spec);
+
 }  // namespace fictel::scenarios
