@@ -41,17 +41,9 @@ HoldResult evaluateWindow(const HoldSeries& s, std::size_t i0, std::size_t i1,
   r.within_band = static_cast<double>(inside) / static_cast<double>(n);
 
   // Contact breaks, with hysteresis: on above contact_on_n, off after release_s below off.
-  bool on = f.front() >= c.contact_off_n;
-  double below = 0.0;
-  for (double v : f) {
-    below = v < c.contact_off_n ? below + dt : 0.0;
-    if (on && below >= c.release_s) {
-      on = false;
-      ++r.bounces;
-    } else if (!on && v > c.contact_on_n) {
-      on = true;
-    }
-  }
+  ContactHysteresis contact{c.contact_on_n, c.contact_off_n, c.release_s,
+                            f.front() >= c.contact_off_n};
+  for (double v : f) r.bounces += contact.step(v, dt) == ContactHysteresis::Event::kBroken;
 
   // Band energy: the force minus its 0.5 s centred moving mean (prefix sums).
   const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.25 / dt)));

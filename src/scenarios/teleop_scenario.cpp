@@ -100,9 +100,9 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   double engage_time = -1.0, max_contact = 0.0, max_dev_force = 0.0, sum_dev_f2 = 0.0;
   double sum_err2 = 0.0, sum_err2_undelayed = 0.0, first_contact_s = -1.0, fault_s = -1.0;
   long engaged_cycles = 0, followed_cycles = 0;
-  bool ok = true, in_contact = false;
+  bool ok = true;
   int contact_episodes = 0;
-  double below_off_s = 0.0;
+  ContactHysteresis episodes{kContactOn_N, kContactOff_N, kContactRelease_s};
 
   const Vec3 p0 = rig.replica().startPose().p;
   Vec3 p_prev = p0;
@@ -132,16 +132,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     // Contact episodes with hysteresis: on above 2 N, off after 50 ms below 1 N (an impact's
     // rebound of a few ms is not a new episode). Two presses give two; a tool bouncing on the
     // surface (delay-driven) gives more.
-    if (contact >= kContactOff_N)
-      below_off_s = 0.0;
-    else
-      below_off_s += dt;
-    if (!in_contact && contact > kContactOn_N) {
-      in_contact = true;
-      ++contact_episodes;
-    } else if (in_contact && below_off_s >= kContactRelease_s) {
-      in_contact = false;
-    }
+    contact_episodes += episodes.step(contact, dt) == ContactHysteresis::Event::kMade;
     max_dev_force = std::max(max_dev_force, dev_f);
     sum_dev_f2 += dev_f * dev_f;
     if (engage_time >= 0.0) {
@@ -313,6 +304,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["contact_force_peak_limit_n"] = peak_limit;
   s["contact_episodes"] = contact_episodes;
   holds.writeTo(s);
+  s["transparent"] = holds.transparent(criteria);
   s["energy_first_ptp_j"] = ptp_first;
   s["energy_last_ptp_j"] = ptp_last;
   s["energy_growth_ratio"] = ratio;

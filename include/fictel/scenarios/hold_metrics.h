@@ -23,6 +23,28 @@
 
 namespace fictel::scenarios {
 
+/// Contact with hysteresis: made when the force exceeds on_n, broken once it has stayed below
+/// off_n for release_s (an impact's rebound shorter than that is not a break).
+struct ContactHysteresis {
+  double on_n = 2.0, off_n = 1.0, release_s = 0.005;
+  bool in_contact = false;
+  double below_s = 0.0;
+
+  enum class Event { kNone, kMade, kBroken };
+  Event step(double force_n, double dt) {
+    below_s = force_n < off_n ? below_s + dt : 0.0;
+    if (!in_contact && force_n > on_n) {
+      in_contact = true;
+      return Event::kMade;
+    }
+    if (in_contact && below_s >= release_s) {
+      in_contact = false;
+      return Event::kBroken;
+    }
+    return Event::kNone;
+  }
+};
+
 struct StillInterval {
   double start_s = 0.0;  ///< operator time the pose is reached
   double end_s = 0.0;    ///< operator time it is left
@@ -75,6 +97,11 @@ struct HoldReport {
 
   /// Every hold and still window within the criteria (ignores the transparency error).
   bool calm(const HoldCriteria& c) const;
+  /// In every hold the felt force is within max_felt_error of K_H·|h_e| (reported, not part of
+  /// the stability verdict: it is what a method may trade).
+  bool transparent(const HoldCriteria& c) const {
+    return steady_force_error_rel <= c.max_felt_error;
+  }
   void writeTo(nlohmann::json& summary) const;
 };
 
