@@ -152,7 +152,7 @@ void DenseQpSolver::closedFormPrimalDual(const QpProblem& p) {
     for (int m = 0; m < i; ++m) s -= ri[m] * z_(m);
     z_(i) = s * inv_diag_(i);
   }
-  tmp_.noalias() = J_.transpose() * p.g;
+  tmp_.noalias() = J_.transpose() * g_;
   x_.noalias() = J_.leftCols(q) * z_.head(q);
   x_.noalias() -= J_.rightCols(n_ - q) * tmp_.tail(n_ - q);
   for (int i = 0; i < q; ++i) d_(i) = z_(i) + tmp_(i);

@@ -17,6 +17,23 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// y = Hx with H symmetric and only its lower triangle read: column j adds H(j:n, j)·x_j to y(j:n)
+// and H(j+1:n, j)ᵀx(j+1:n) to y_j.
+void lowerSymmetricTimes(const Eigen::MatrixXd& h, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  const auto n = static_cast<int>(x.size());
+  y.setZero();
+  for (int j = 0; j < n; ++j) {
+    const double* col = &h(0, j);
+    const double xj = x(j);
+    double dot = 0.0;
+    for (int i = j + 1; i < n; ++i) {
+      y(i) += col[i] * xj;
+      dot += col[i] * x(i);
+    }
+    y(j) += col[j] * xj + dot;
+  }
+}
+
 bool nonNegativeFinite(double v) {
   return std::isfinite(v) && v >= 0.0;
 }
@@ -42,6 +59,11 @@ bool sidesValid(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
 // constraint that could give way; an exact zero would turn rounding into huge dual steps.
 constexpr double kRatioTestRelTol = 1e-12;
 
+// Rows per variable from which a violated bound is chosen before the rows are scanned (see
+// selectViolated): measured on the Maros–Meszaros set, the DUALC family (25–60 rows per
+// variable) gains 2×, problems with about one row per variable lose 30–50 % in extra iterations.
+constexpr int kBoundsFirstRowsPerVariable = 8;
+
 }  // namespace
 
 const char* toString(SolveStatus status) {
@@ -56,6 +78,8 @@ const char* toString(SolveStatus status) {
       return "non_convex";
     case SolveStatus::invalid_input:
       return "invalid_input";
+    case SolveStatus::inaccurate:
+      return "inaccurate";
   }
   return "unknown";
 }
@@ -74,8 +98,14 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   if (!nonNegativeFinite(settings.dependency_tol)) {
     throw std::invalid_argument("qp: Settings.dependency_tol must be finite and >= 0");
   }
-  if (!nonNegativeFinite(settings.hessian_regularization)) {
-    throw std::invalid_argument("qp: Settings.hessian_regularization must be finite and >= 0");
+  if (!nonNegativeFinite(settings.optimality_tol)) {
+    throw std::invalid_argument("qp: Settings.optimality_tol must be finite and >= 0");
+  }
+  if (!nonNegativeFinite(settings.proximal_rho)) {
+    throw std::invalid_argument("qp: Settings.proximal_rho must be finite and >= 0");
+  }
+  if (settings.max_proximal_iterations < 0) {
+    throw std::invalid_argument("qp: Settings.max_proximal_iterations < 0");
   }
   settings_ = settings;
   n_ = n_vars;
@@ -83,6 +113,9 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   n_ineq_ = n_ineq;
   max_iter_ =
       settings.max_iterations > 0 ? settings.max_iterations : 10 * (2 * n_vars + n_eq + n_ineq);
+  max_prox_ =
+      settings.max_proximal_iterations > 0 ? settings.max_proximal_iterations : 200 + 10 * n_vars;
+  bounds_first_ = n_ineq >= kBoundsFirstRowsPerVariable * n_vars;
   const int m = n_eq + n_ineq + n_vars;
   J_.setZero(n_, n_);
   R_.setZero(n_, n_);
@@ -94,8 +127,11 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   tmp_.setZero(n_);
   x_.setZero(n_);
   kkt_scratch_.setZero(n_);
+  g_.setZero(n_);
+  centre_.setZero(n_);
+  restart_id_.assign(static_cast<std::size_t>(n_), -1);
+  restart_side_.assign(static_cast<std::size_t>(n_), 0);
   cx_.setZero(n_ineq_);
-  viol_.setZero(n_ineq_ + n_);
   inv_norm_.setOnes(n_eq_ + n_ineq_);
   y_eq_.setZero(n_eq_);
   y_in_.setZero(n_ineq_);
@@ -146,32 +182,62 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
   return true;
 }
 
+void DenseQpSolver::computeEqualityNorms(const QpProblem& p) {
+  for (int i = 0; i < n_eq_; ++i) {
+    const double nrm = p.A.row(i).norm();
+    inv_norm_(i) = nrm > 0.0 ? 1.0 / nrm : 1.0;
+  }
+  // Rows of C get theirs when first needed (rowInvNorm): most rows are never violated, and with
+  // many more rows than variables computing all norms would cost as much as two scans.
+  inv_norm_.tail(n_ineq_).setConstant(-1.0);
+}
+
+double DenseQpSolver::rowInvNorm(const QpProblem& p, int id) {
+  double& w = inv_norm_(id);
+  if (w < 0.0) {
+    const double nrm = p.C.row(id - n_eq_).norm();
+    w = nrm > 0.0 ? 1.0 / nrm : 1.0;
+  }
+  return w;
+}
+
 int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) {
-  // Scaled violations of both sides of every row and bound in one vectorised pass (open sides give
-  // −∞), the active constraints masked out, then the arg-max: no data-dependent branches per row.
-  const int mi = n_ineq_;
-  const int bound0 = n_eq_ + n_ineq_;
-  if (mi > 0) {
-    cx_.noalias() = p.C * x_;
-    viol_.head(mi) = (p.l - cx_).cwiseMax(cx_ - p.u).cwiseProduct(inv_norm_.tail(mi));
-  }
-  viol_.tail(n_) = (p.lb - x_).cwiseMax(x_ - p.ub);
-  for (int j = q_eq_; j < q_; ++j) viol_(act_id_[static_cast<std::size_t>(j)] - n_eq_) = -kInf;
-  Eigen::Index best = 0;
-  const double worst = viol_.maxCoeff(&best);
+  // The most violated constraint along its unit normal; active ones are skipped. With many more
+  // rows than variables the product C·x costs more than the rest of an iteration (O(n·m) against
+  // O(n²)), so there a violated bound is taken first, without the product, even if a row is worse
+  // (more, cheaper iterations); otherwise the choice over all constraints saves iterations.
   const double tol = settings_.primal_tol * (1.0 + x_.lpNorm<Eigen::Infinity>());
-  if (!(worst > tol)) return -1;
-  const int id = n_eq_ + static_cast<int>(best);
-  if (id < bound0) {
-    const int j = id - n_eq_;
-    side = p.l(j) - cx_(j) >= cx_(j) - p.u(j) ? 1 : -1;
-    slack = -worst / inv_norm_(id);  // unnormalised nᵀx − β < 0 of that side
-  } else {
-    const int k = id - bound0;
-    side = p.lb(k) - x_(k) >= x_(k) - p.ub(k) ? 1 : -1;
-    slack = -worst;
+  const int bound0 = n_eq_ + n_ineq_;
+  double worst = tol;
+  int best = -1, best_side = 0;
+  const std::int8_t* active = side_.data();
+  for (int k = 0; k < n_; ++k) {
+    const double below = p.lb(k) - x_(k), above = x_(k) - p.ub(k);
+    const double v = std::max(below, above);
+    if (v > worst && active[bound0 + k] == 0) {
+      worst = v;
+      best = bound0 + k;
+      best_side = below >= above ? 1 : -1;
+    }
   }
-  return id;
+  if ((best < 0 || !bounds_first_) && n_ineq_ > 0) {
+    cx_.noalias() = p.C * x_;
+    for (int j = 0; j < n_ineq_; ++j) {
+      const double below = p.l(j) - cx_(j), above = cx_(j) - p.u(j);
+      const double v = std::max(below, above);
+      if (!(v > 0.0) || active[n_eq_ + j] != 0) continue;  // the common case: satisfied
+      const double scaled = v * rowInvNorm(p, n_eq_ + j);
+      if (scaled > worst) {
+        worst = scaled;
+        best = n_eq_ + j;
+        best_side = below >= above ? 1 : -1;
+      }
+    }
+  }
+  if (best < 0) return -1;
+  side = best_side;
+  slack = best < bound0 ? -worst / inv_norm_(best) : -worst;  // unnormalised nᵀx − β < 0
+  return best;
 }
 
 void DenseQpSolver::writeDuals() {
@@ -227,9 +293,10 @@ void DenseQpSolver::writeCertificate(int violated_id, int violated_side) {
   }
 }
 
-bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report) {
+bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report, const int* ids,
+                                        const std::int8_t* sides, int count) {
   // Unconstrained minimum x = −JJᵀg.
-  tmp_.noalias() = J_.transpose() * p.g;
+  tmp_.noalias() = J_.transpose() * g_;
   x_.noalias() = -J_ * tmp_;
 
   // Equalities first, each with the full step that puts x on it; a dependent one must already
@@ -256,14 +323,12 @@ bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report)
     ++report.factor_updates;
   }
 
-  if (!settings_.warm_start || warm_count_ == 0) return true;
-  // Warm start: put the previous active inequalities in the factorisation without moving x,
-  // then take the minimiser on their intersection in closed form.
+  // A remembered active set (warm start, refinement): put it in the factorisation without moving
+  // x, then take the minimiser on its intersection in closed form.
   bool added = false;
-  for (int w = 0; w < warm_count_; ++w) {
-    const auto k = static_cast<std::size_t>(w);
-    const int id = warm_id_[k];
-    const int side = warm_side_[k];
+  for (int w = 0; w < count; ++w) {
+    const int id = ids[w];
+    const int side = sides[w];
     if (q_ == n_) break;
     if (side_[static_cast<std::size_t>(id)] != 0) continue;
     if (!std::isfinite(sideBound(p, id, side))) continue;  // that side was opened since
@@ -275,8 +340,13 @@ bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report)
   }
   if (!added) return true;
   closedFormPrimalDual(p);
-  // The guess may hold constraints whose multipliers are now negative: drop the worst one and
-  // recompute until the pair is dual feasible, which the dual method requires.
+  dropNegativeMultipliers(p, report);
+  return true;
+}
+
+void DenseQpSolver::dropNegativeMultipliers(const QpProblem& p, SolveReport& report) {
+  // The dual method needs a dual-feasible start: drop the most negative inequality multiplier and
+  // recompute the closed-form pair until none is left.
   for (;;) {
     int worst = -1;
     double most_negative = 0.0;
@@ -286,7 +356,7 @@ bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report)
         worst = j;
       }
     }
-    if (worst < 0) return true;
+    if (worst < 0) return;
     dropFromFactor(worst);
     ++report.iterations;
     ++report.factor_updates;
@@ -294,60 +364,146 @@ bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report)
   }
 }
 
-void DenseQpSolver::fillQuality(const QpProblem& p, SolveReport& report) {
-  report.objective = p.objective(x_);
-  if (!settings_.compute_kkt_residuals) return;
-  const KktResiduals res = computeKktResiduals(p, x_, y_eq_, y_in_, y_bd_, kkt_scratch_);
-  report.stationarity = res.stationarity;
-  report.primal_feasibility = res.primal_feasibility;
-  report.dual_feasibility = res.dual_feasibility;
-  report.complementarity = res.complementarity;
+DenseQpSolver::Check DenseQpSolver::checkOptimality(const QpProblem& p) {
+  const double tol = settings_.optimality_tol;
+  const double x_norm = x_.lpNorm<Eigen::Infinity>();
+  if (!std::isfinite(x_norm)) return Check::active_drift;
+  // Active constraints on their sides: the dual loop never re-scans them, so drift of the
+  // factorisation would go unseen otherwise.
+  const double primal_tol = tol * (1.0 + x_norm);
+  checked_active_residual_ = 0.0;
+  checked_complementarity_ = 0.0;
+  checked_stationarity_ = kInf;
+  tmp_.setZero();  // Nᵀy
+  for (int j = 0; j < q_; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const int id = act_id_[k];
+    const int side = act_side_[k];
+    const double y = -side * u_(j);
+    double value = 0.0, inv_norm = 1.0;
+    switch (kindOf(id)) {
+      case Kind::eq:
+        value = p.A.row(id).dot(x_);
+        tmp_.noalias() += y * p.A.row(id).transpose();
+        inv_norm = inv_norm_(id);
+        break;
+      case Kind::row:
+        value = p.C.row(id - n_eq_).dot(x_);
+        tmp_.noalias() += y * p.C.row(id - n_eq_).transpose();
+        inv_norm = rowInvNorm(p, id);  // a warm-started row may not have it yet
+        break;
+      case Kind::bound: {
+        const int b = id - n_eq_ - n_ineq_;
+        value = x_(b);
+        tmp_(b) += y;
+        break;
+      }
+    }
+    const double residual = std::abs(side * value - sideBound(p, id, side));
+    checked_active_residual_ = std::max(checked_active_residual_, residual);
+    checked_complementarity_ = std::max(checked_complementarity_, std::abs(y) * residual);
+    if (!(residual * inv_norm <= primal_tol)) return Check::active_drift;
+  }
+  // Stationarity of the original problem (in proximal mode it includes ρ(x_c − x)). Hx from the
+  // lower triangle by columns (contiguous), which also gives the objective.
+  lowerSymmetricTimes(p.H, x_, kkt_scratch_);
+  checked_objective_ = 0.5 * x_.dot(kkt_scratch_) + p.g.dot(x_);
+  const double scale =
+      1.0 + std::max({kkt_scratch_.lpNorm<Eigen::Infinity>(), p.g.lpNorm<Eigen::Infinity>(),
+                      tmp_.lpNorm<Eigen::Infinity>()});
+  kkt_scratch_ += p.g + tmp_;
+  checked_stationarity_ = kkt_scratch_.lpNorm<Eigen::Infinity>();
+  if (!(checked_stationarity_ <= tol * scale)) return Check::stationarity;
+  return Check::passed;
 }
 
-SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x,
-                                 SolveReport& report) {
-  report = SolveReport{};
-  auto finish = [&](SolveStatus status) {
-    report.status = status;
-    report.active_set_size = q_;
-    if (x.size() == x_.size()) x = x_;
-    return status;
+bool DenseQpSolver::certificateHolds(const QpProblem& p) const {
+  // For any feasible x: rᵀx = y_eqᵀAx + Σ y_in_j (Cx)_j + Σ y_bd_k x_k ≤ gap with
+  // r = Aᵀy_eq + Cᵀy_in + y_bd and gap = bᵀy_eq + Σ σ(y). So gap < 0 excludes every feasible x
+  // with ‖x‖∞ < −gap/‖r‖₁; require that reach to be far beyond the iterate's size.
+  constexpr double kReach = 1e6;
+  constexpr double kGapRel = 1e-10;  // the gap must stand above the rounding of its own sum
+  double gap = 0.0, magnitude = 0.0;
+  auto support = [&](double y, double lo, double hi) {
+    if (y == 0.0) return true;
+    const double side = y > 0.0 ? hi : lo;
+    if (!std::isfinite(side)) return false;  // σ = +∞: proves nothing
+    gap += y * side;
+    magnitude += std::abs(y * side);
+    return true;
   };
-  if (!validate(p, report) || x.size() != n_) {
-    if (report.message[0] == '\0') report.message = "x has the wrong size";
-    report.status = SolveStatus::invalid_input;
-    return SolveStatus::invalid_input;
+  for (int i = 0; i < n_eq_; ++i) {
+    gap += y_eq_(i) * p.b(i);
+    magnitude += std::abs(y_eq_(i) * p.b(i));
+  }
+  for (int j = 0; j < n_ineq_; ++j) {
+    if (!support(y_in_(j), p.l(j), p.u(j))) return false;
+  }
+  for (int k = 0; k < n_; ++k) {
+    if (!support(y_bd_(k), p.lb(k), p.ub(k))) return false;
+  }
+  if (!(gap < -kGapRel * (1.0 + magnitude))) return false;
+  // Residual r, accumulated without allocation (cold path: plain loops).
+  double r1 = 0.0;
+  for (int c = 0; c < n_; ++c) {
+    double r = y_bd_(c);
+    for (int i = 0; i < n_eq_; ++i) r += p.A(i, c) * y_eq_(i);
+    for (int j = 0; j < n_ineq_; ++j) r += p.C(j, c) * y_in_(j);
+    r1 += std::abs(r);
+  }
+  return r1 * kReach * (1.0 + x_.lpNorm<Eigen::Infinity>()) <= -gap;
+}
+
+DenseQpSolver::Refactored DenseQpSolver::refactor(const QpProblem& p, SolveReport& report) {
+  int count = 0;
+  for (int j = q_eq_; j < q_; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    restart_id_[static_cast<std::size_t>(count)] = act_id_[k];
+    restart_side_[static_cast<std::size_t>(count)] = act_side_[k];
+    ++count;
   }
   q_ = 0;
   q_eq_ = 0;
   std::fill(side_.begin(), side_.end(), std::int8_t{0});
-  if (!factorHessian(p)) {
-    x_.setZero();
-    report.message = "H + regularisation is not positive definite";
-    return finish(SolveStatus::non_convex);
-  }
-  for (int i = 0; i < n_eq_; ++i) {
-    const double nrm = p.A.row(i).norm();
-    inv_norm_(i) = nrm > 0.0 ? 1.0 / nrm : 1.0;
-  }
-  for (int j = 0; j < n_ineq_; ++j) {
-    const double nrm = p.C.row(j).norm();
-    inv_norm_(n_eq_ + j) = nrm > 0.0 ? 1.0 / nrm : 1.0;
-  }
+  const bool factored = rho_ > 0.0 ? factorShifted(p, rho_) : factorHessian(p);
+  if (!factored) return Refactored::factor_failed;
+  return initialiseActiveSet(p, report, restart_id_.data(), restart_side_.data(), count)
+             ? Refactored::ok
+             : Refactored::equalities_inconsistent;
+}
 
-  if (!initialiseActiveSet(p, report)) return finish(SolveStatus::infeasible);
+void DenseQpSolver::fillQuality(const QpProblem& p, SolveReport& report, bool checked) {
+  report.objective = checked ? checked_objective_ : p.objective(x_);
+  if (!checked || settings_.compute_kkt_residuals) {
+    const KktResiduals res = computeKktResiduals(p, x_, y_eq_, y_in_, y_bd_, kkt_scratch_);
+    report.stationarity = res.stationarity;
+    report.primal_feasibility = res.primal_feasibility;
+    report.dual_feasibility = res.dual_feasibility;
+    report.complementarity = res.complementarity;
+    return;
+  }
+  // After a passed check the residuals are at hand: stationarity and the active constraints from
+  // checkOptimality(), the inactive ones from the final scan's C·x (x has not moved since). Only
+  // finite sides are ever made active, so no dual pushes against an infinite one.
+  double inactive = n_ineq_ > 0 ? (p.l - cx_).cwiseMax(cx_ - p.u).maxCoeff() : 0.0;
+  inactive = std::max(inactive, (p.lb - x_).cwiseMax(x_ - p.ub).maxCoeff());
+  report.stationarity = checked_stationarity_;
+  report.primal_feasibility = std::max({0.0, inactive, checked_active_residual_});
+  report.dual_feasibility = 0.0;
+  report.complementarity = checked_complementarity_;
+}
 
+DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveReport& report) {
   for (;;) {
     int side = 0;
     double slack = 0.0;
     const int p_id = selectViolated(p, side, slack);
-    if (p_id < 0) break;
+    if (p_id < 0) return Inner::optimal;
     double u_plus = 0.0;  // multiplier of the entering constraint
     for (;;) {
       if (report.iterations >= max_iter_) {
         writeDuals();
-        fillQuality(p, report);
-        return finish(SolveStatus::iteration_limit);
+        return Inner::iteration_limit;
       }
       ++report.iterations;
       computeStepVectors(p, p_id, side);
@@ -371,7 +527,7 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
       const double t2 = dependent ? kInf : -slack / d_tail_sq_;
       if (block < 0 && dependent) {
         writeCertificate(p_id, side);
-        return finish(SolveStatus::infeasible);
+        return Inner::infeasible;
       }
       if (dependent) {  // pure dual step, then let the blocking constraint go
         u_.head(q) -= t1 * r_.head(q);
@@ -397,19 +553,103 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
       dropFromFactor(block);
     }
   }
+}
 
-  writeDuals();
-  fillQuality(p, report);
-  if (settings_.warm_start) {
-    warm_count_ = 0;
-    for (int j = q_eq_; j < q_; ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      warm_id_[static_cast<std::size_t>(warm_count_)] = act_id_[k];
-      warm_side_[static_cast<std::size_t>(warm_count_)] = act_side_[k];
-      ++warm_count_;
-    }
+void DenseQpSolver::storeWarmStart() {
+  warm_count_ = 0;
+  for (int j = q_eq_; j < q_; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    warm_id_[static_cast<std::size_t>(warm_count_)] = act_id_[k];
+    warm_side_[static_cast<std::size_t>(warm_count_)] = act_side_[k];
+    ++warm_count_;
   }
-  return finish(SolveStatus::optimal);
+}
+
+SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x,
+                                 SolveReport& report) {
+  // A refinement rebuilds the factorisation; the last one allowed switches a definite H to
+  // proximal mode, whose better-conditioned inner problems are the remaining remedy.
+  constexpr int kMaxRefinements = 2;
+  report = SolveReport{};
+  auto finish = [&](SolveStatus status) {
+    report.status = status;
+    report.active_set_size = q_;
+    if (x.size() == x_.size()) x = x_;
+    return status;
+  };
+  auto giveUp = [&](SolveStatus status, const char* why) {
+    report.message = why;
+    fillQuality(p, report, false);
+    return finish(status);
+  };
+  if (!validate(p, report) || x.size() != n_) {
+    if (report.message[0] == '\0') report.message = "x has the wrong size";
+    report.status = SolveStatus::invalid_input;
+    return SolveStatus::invalid_input;
+  }
+  q_ = 0;
+  q_eq_ = 0;
+  std::fill(side_.begin(), side_.end(), std::int8_t{0});
+  if (!factorHessian(p)) {
+    x_.setZero();
+    report.message = "H is not positive semidefinite";
+    return finish(SolveStatus::non_convex);
+  }
+  computeEqualityNorms(p);
+  g_ = p.g;  // proximal mode starts centred at x_c = 0
+  centre_.setZero();
+
+  const int warm = settings_.warm_start ? warm_count_ : 0;
+  bool consistent = initialiseActiveSet(p, report, warm_id_.data(), warm_side_.data(), warm);
+  for (;;) {
+    const Inner inner = consistent ? runDualIterations(p, report) : Inner::infeasible;
+    consistent = true;
+    if (inner == Inner::iteration_limit) {
+      return giveUp(SolveStatus::iteration_limit, "max_iterations reached");
+    }
+    if (inner == Inner::infeasible) {
+      if (certificateHolds(p)) return finish(SolveStatus::infeasible);
+      if (report.refinements == kMaxRefinements) {
+        return giveUp(SolveStatus::inaccurate, "infeasibility certificate failed its check");
+      }
+    } else {
+      writeDuals();
+      const Check check = checkOptimality(p);
+      if (check == Check::passed) {
+        fillQuality(p, report, true);
+        if (settings_.warm_start) storeWarmStart();
+        return finish(SolveStatus::optimal);
+      }
+      if (rho_ > 0.0 && check == Check::stationarity) {
+        if (report.proximal_iterations == max_prox_) {
+          return giveUp(SolveStatus::iteration_limit, "max_proximal_iterations reached");
+        }
+        // Re-centre: the inner problem's g becomes g − ρ·x, the factorisation and active set stay.
+        ++report.proximal_iterations;
+        centre_ = x_;
+        g_ = p.g - rho_ * centre_;
+        closedFormPrimalDual(p);
+        dropNegativeMultipliers(p, report);
+        continue;
+      }
+      if (report.refinements == kMaxRefinements) {
+        return giveUp(SolveStatus::inaccurate, check == Check::active_drift
+                                                   ? "active constraints drifted off their sides"
+                                                   : "stationarity residual above optimality_tol");
+      }
+    }
+    ++report.refinements;
+    if (report.refinements == kMaxRefinements && rho_ == 0.0 && settings_.proximal_rho > 0.0) {
+      centre_ = x_;
+      rho_ = settings_.proximal_rho * max_diag_;
+      g_ = p.g - rho_ * centre_;
+    }
+    const Refactored refactored = refactor(p, report);
+    if (refactored == Refactored::factor_failed) {
+      return giveUp(SolveStatus::inaccurate, "H + rho*I lost definiteness on refactorisation");
+    }
+    consistent = refactored == Refactored::ok;  // else a certificate for the check above
+  }
 }
 
 }  // namespace fictel::qp

@@ -1,4 +1,5 @@
-// Cholesky H + δI = LLᵀ and the starting basis J = L⁻ᵀ of the Goldfarb–Idnani method.
+// Cholesky H = LLᵀ (or H + ρI in proximal mode), the semidefiniteness test that decides between
+// the two, and the starting basis J = L⁻ᵀ of the Goldfarb–Idnani method.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,6 +9,12 @@
 namespace fictel::qp {
 
 namespace {
+
+// H is factored as is when every pivot exceeds this fraction of max_i H_ii.
+constexpr double kDefinitePivotRel = 1e-12;
+// Schur-complement pivots down to −kSemidefiniteTolRel·max_i H_ii count as rounding of a zero
+// eigenvalue (the MM set's semidefinite Hessians leave pivots of ~1e-13 relative).
+constexpr double kSemidefiniteTolRel = 1e-9;
 
 // Left-looking column Cholesky of H + δI into the lower triangle of L (column-major, contiguous
 // axpys). False when a pivot is not above min_pivot (NaN included).
@@ -31,27 +38,41 @@ bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, Eigen::M
   return true;
 }
 
-}  // namespace
-
-bool DenseQpSolver::factorHessian(const QpProblem& p) {
-  const int n = n_;
-  double max_diag = 0.0;
-  for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(p.H(i, i)));
-  const double delta = settings_.hessian_regularization * max_diag;
-  const double eps_floor = n * std::numeric_limits<double>::epsilon() * max_diag;
-  // R_ is free until a constraint is added: it holds L. H itself is used when every pivot is
-  // above δ; otherwise H is numerically semidefinite (or worse) and H + δI is factored, whose
-  // pivots are all ≥ δ when H ⪰ 0 (δ/2 leaves room for rounding).
-  Eigen::MatrixXd& L = R_;
-  if (!cholesky(p.H, 0.0, std::max(delta, eps_floor), L)) {
-    if (delta <= 0.0 || !cholesky(p.H, delta, 0.5 * delta, L)) return false;
+// Right-looking elimination on the lower triangle of H (in S) that treats a pivot within ±tol as
+// a zero eigenvalue: in a positive semidefinite matrix a zero diagonal entry of a Schur complement
+// has a zero row and column (|S_ij|² ≤ S_ii·S_jj), so the column is checked and skipped. False on
+// a pivot below −tol or a column that proves a negative eigenvalue.
+bool semidefinite(const Eigen::MatrixXd& h, double tol, Eigen::MatrixXd& S) {
+  const auto n = static_cast<int>(h.rows());
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) S(i, j) = h(i, j);
   }
+  for (int j = 0; j < n; ++j) {
+    const double d = S(j, j);
+    if (!(d >= -tol)) return false;
+    if (d <= tol) {
+      for (int i = j + 1; i < n; ++i) {
+        const double sij = S(i, j);
+        if (sij * sij > 4.0 * tol * std::max(S(i, i), tol)) return false;
+      }
+      continue;
+    }
+    const double inv_sqrt = 1.0 / std::sqrt(d);
+    for (int i = j + 1; i < n; ++i) S(i, j) *= inv_sqrt;
+    for (int k = j + 1; k < n; ++k) {
+      const double f = S(k, j);
+      if (f == 0.0) continue;
+      for (int i = k; i < n; ++i) S(i, k) -= f * S(i, j);
+    }
+  }
+  return true;
+}
 
-  // J = L⁻ᵀ: column k of L⁻¹ by forward substitution in axpy form (contiguous columns of L, no
-  // reductions, so it vectorises), stored as row k of J. J is upper triangular.
-  J_.setZero();
-  double* x = tmp_.data();
-  double* inv_diag = d_.data();  // free scratch before the first step
+// J = L⁻ᵀ: column k of L⁻¹ by forward substitution in axpy form (contiguous columns of L, no
+// reductions, so it vectorises), stored as row k of J. J is upper triangular.
+void invertTransposed(const Eigen::MatrixXd& L, Eigen::MatrixXd& J, double* x, double* inv_diag) {
+  const auto n = static_cast<int>(L.rows());
+  J.setZero();
   for (int j = 0; j < n; ++j) inv_diag[j] = 1.0 / L(j, j);
   for (int k = 0; k < n; ++k) {
     for (int i = k; i < n; ++i) x[i] = 0.0;
@@ -62,8 +83,34 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
       x[j] = v;
       for (int i = j + 1; i < n; ++i) x[i] -= v * lj[i];
     }
-    for (int i = k; i < n; ++i) J_(k, i) = x[i];
+    for (int i = k; i < n; ++i) J(k, i) = x[i];
   }
+}
+
+}  // namespace
+
+bool DenseQpSolver::factorHessian(const QpProblem& p) {
+  const int n = n_;
+  max_diag_ = 0.0;
+  for (int i = 0; i < n; ++i) max_diag_ = std::max(max_diag_, std::abs(p.H(i, i)));
+  rho_ = 0.0;
+  const double floor =
+      std::max(kDefinitePivotRel, n * std::numeric_limits<double>::epsilon()) * max_diag_;
+  // R_ is free until a constraint is added: it holds L.
+  if (max_diag_ > 0.0 && cholesky(p.H, 0.0, floor, R_)) {
+    invertTransposed(R_, J_, tmp_.data(), d_.data());  // d_ is free scratch before the first step
+    return true;
+  }
+  if (!(settings_.proximal_rho > 0.0) || !(max_diag_ > 0.0)) return false;
+  if (!semidefinite(p.H, kSemidefiniteTolRel * max_diag_, J_)) return false;
+  return factorShifted(p, settings_.proximal_rho * max_diag_);
+}
+
+bool DenseQpSolver::factorShifted(const QpProblem& p, double rho) {
+  rho_ = rho;
+  // For H ⪰ 0 every pivot of H + ρI is ≥ ρ; ρ/2 leaves room for rounding.
+  if (!cholesky(p.H, rho, 0.5 * rho, R_)) return false;
+  invertTransposed(R_, J_, tmp_.data(), d_.data());
   return true;
 }
 

@@ -6,3 +6,7 @@ if(TARGET fictel_alglib)
   fictel_add_test(test_qp_random SOURCES dense_qp_random_test.cpp random_qp.cpp alglib_reference.cpp
                   LIBS fictel_alglib LABELS property)
 endif()
+# The Maros–Meszaros small set (public data converted into data/maros_meszaros/).
+fictel_add_test(test_qp_maros SOURCES maros_meszaros_test.cpp maros_meszaros.cpp LABELS maros)
+fictel_add_test(test_qp_truthful_status SOURCES dense_qp_truthful_status_test.cpp random_qp.cpp
+                LABELS property)

@@ -1,6 +1,7 @@
 // solve() must not touch the heap: tests/support/alloc_counter.h counts operator new and the C
 // allocator (Eigen allocates with std::malloc) while a solve runs, over all code paths (optimal,
-// degenerate, infeasible, warm start, iteration limit, non-convex and invalid input).
+// degenerate, infeasible, warm start, iteration limit, semidefinite H (proximal iterations),
+// inaccurate, non-convex and invalid input).
 #include <atomic>
 #include <cmath>
 #include <cstddef>
@@ -51,7 +52,7 @@ TEST(DenseQpNoAlloc, CounterSeesAllocations) {
 }
 
 TEST(DenseQpNoAlloc, SolveNeverAllocates) {
-  int seen[5] = {0, 0, 0, 0, 0};
+  int seen[kNumSolveStatuses] = {};
   for (int i = 0; i < 600; ++i) {
     std::mt19937 rng(77 + i);
     const auto fam = static_cast<Family>(i % 3);
@@ -71,6 +72,23 @@ TEST(DenseQpNoAlloc, SolveNeverAllocates) {
     c = countedSolve(solver, p, x);
     EXPECT_EQ(c.allocations, 0) << "problem " << i << " (second) " << toString(c.status);
     ++seen[static_cast<int>(c.status)];
+    if (i % 10 == 5) {  // semidefinite H (a zeroed row and column): the proximal path
+      QpProblem psd = p;
+      psd.H.row(0).setZero();
+      psd.H.col(0).setZero();
+      c = countedSolve(solver, psd, x);
+      EXPECT_EQ(c.allocations, 0) << "problem " << i << " (semidefinite) " << toString(c.status);
+      ++seen[static_cast<int>(c.status)];
+    }
+    if (i % 20 == 9) {  // an unreachable optimality tolerance: refinements, then inaccurate
+      Settings exact = s;
+      exact.optimality_tol = 0.0;
+      DenseQpSolver strict;
+      strict.configure(p.numVars(), p.numEq(), p.numIneq(), exact);
+      c = countedSolve(strict, p, x);
+      EXPECT_EQ(c.allocations, 0) << "problem " << i << " (strict) " << toString(c.status);
+      ++seen[static_cast<int>(c.status)];
+    }
     if (i % 40 == 3) {  // non-convex and invalid input paths
       p.H(0, 0) = -1.0;
       c = countedSolve(solver, p, x);
@@ -84,7 +102,7 @@ TEST(DenseQpNoAlloc, SolveNeverAllocates) {
       ++seen[static_cast<int>(c.status)];
     }
   }
-  for (int k = 0; k < 5; ++k) {
+  for (int k = 0; k < kNumSolveStatuses; ++k) {
     EXPECT_GT(seen[k], 0) << "status " << toString(static_cast<SolveStatus>(k)) << " never hit";
   }
 }

@@ -280,7 +280,7 @@ TEST(DenseQp, ConfigureRejectsBadSettingsByName) {
     EXPECT_NE(std::string(e.what()).find("primal_tol"), std::string::npos);
   }
   s = Settings{};
-  s.hessian_regularization = std::numeric_limits<double>::quiet_NaN();
+  s.proximal_rho = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(solver.configure(3, 0, 0, s), std::invalid_argument);
 }
 
@@ -294,13 +294,13 @@ TEST(DenseQp, NonConvexHessianIsReported) {
   EXPECT_EQ(solver.solve(p, x, rep), SolveStatus::non_convex);
   p.H.setZero();  // no curvature at all: δ = 0 regularises nothing
   EXPECT_EQ(solver.solve(p, x, rep), SolveStatus::non_convex);
-  // Semidefinite (rank 2) but bounded by the box: the regularisation makes it solvable.
+  // Semidefinite (rank 2) but bounded by the box: proximal iterations solve it.
   p.H = Eigen::Vector3d(2.0, 1.0, 0.0).asDiagonal();
   ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
   EXPECT_LE(rep.stationarity, 1e-9);
-  // Without regularisation the same H is rejected.
+  // With proximal iterations refused the same H is rejected.
   Settings s;
-  s.hessian_regularization = 0.0;
+  s.proximal_rho = 0.0;
   solver.configure(3, 1, 2, s);
   EXPECT_EQ(solver.solve(p, x, rep), SolveStatus::non_convex);
 }
@@ -327,14 +327,26 @@ TEST(DenseQp, IterationLimitIsReported) {
 }
 
 TEST(DenseQp, ReportResidualsMatchTheLibraryFunction) {
-  DenseQpSolver solver;
-  solver.configure(3, 1, 2);
   const QpProblem p = smallValidProblem();
   Eigen::VectorXd x(3), scratch;
   SolveReport rep;
+  // Default: the residuals the check before `optimal` measured, equal to a recomputation up to
+  // the rounding of the different summation order.
+  DenseQpSolver solver;
+  solver.configure(3, 1, 2);
   ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
-  const KktResiduals res =
+  KktResiduals res =
       computeKktResiduals(p, x, solver.dualEq(), solver.dualIneq(), solver.dualBounds(), scratch);
+  EXPECT_NEAR(rep.stationarity, res.stationarity, 1e-14);
+  EXPECT_NEAR(rep.primal_feasibility, res.primal_feasibility, 1e-14);
+  EXPECT_EQ(rep.dual_feasibility, res.dual_feasibility);
+  EXPECT_NEAR(rep.complementarity, res.complementarity, 1e-14);
+  // compute_kkt_residuals: the library function's numbers exactly.
+  Settings s;
+  s.compute_kkt_residuals = true;
+  solver.configure(3, 1, 2, s);
+  ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
+  res = computeKktResiduals(p, x, solver.dualEq(), solver.dualIneq(), solver.dualBounds(), scratch);
   EXPECT_EQ(rep.stationarity, res.stationarity);
   EXPECT_EQ(rep.primal_feasibility, res.primal_feasibility);
   EXPECT_EQ(rep.dual_feasibility, res.dual_feasibility);

@@ -13,6 +13,15 @@
 // and each variable bound is ONE constraint that can be active at its lower or its upper side;
 // bound normals are unit vectors, so Jᵀe_k is just row k of J (O(n) instead of O(n²)).
 //
+// Truthful status: before `optimal` the residuals of the returned point are measured (active
+// constraints, stationarity); a failed check triggers a refinement — the factorisation rebuilt
+// from H and the active set re-added, so drifted constraints are put back — and, when that is not
+// enough, proximal-point iterations; `inaccurate` if the point still fails. A Farkas certificate
+// is verified (residual and gap sign) before `infeasible`.
+//
+// Semidefinite H: proximal-point iterations on H + ρI (see Settings::proximal_rho), each inner
+// problem warm-started from the previous active set and factorisation (only g changes).
+//
 // Real time: configure() allocates everything; solve() performs no heap allocation, throws nothing
 // and does no I/O.
 #pragma once
@@ -28,15 +37,16 @@ namespace fictel::qp {
 class DenseQpSolver {
  public:
   /// Sizes the workspace. Throws std::invalid_argument naming the bad field (n_vars ≥ 1,
-  /// n_eq ≥ 0, n_ineq ≥ 0, tolerances ≥ 0 and finite, max_iterations ≥ 0). Clears the warm start.
+  /// n_eq ≥ 0, n_ineq ≥ 0, tolerances ≥ 0 and finite, iteration caps ≥ 0). Clears the warm start.
   void configure(int n_vars, int n_eq, int n_ineq, const Settings& settings = {});
 
   /// Solves `problem` (sizes as configured) into x (size n_vars). On optimal, x is the minimiser
   /// and dualEq()/dualIneq()/dualBounds() its multipliers. On infeasible, the duals hold a Farkas
   /// certificate y (max |y| = 1): Aᵀy_eq + Cᵀy_in + y_bd = 0 while
   /// bᵀy_eq + Σ σ_[l_j,u_j](y_in_j) + Σ σ_[lb_k,ub_k](y_bd_k) < 0, with σ_[l,u](y) = max(y·l, y·u);
-  /// x is the last iterate. On iteration_limit x is the last iterate (it may be infeasible) with
-  /// its current duals. On non_convex x is zero; on invalid_input x and the duals are untouched.
+  /// x is the last iterate. On iteration_limit and inaccurate x is the last iterate (it may be
+  /// infeasible) with its current duals, the residuals in the report. On non_convex x is zero; on
+  /// invalid_input x and the duals are untouched.
   ///
   /// With Settings::warm_start, the inequality constraints active at the previous optimum (same
   /// side) are put in the factorisation first, x and the duals are computed in closed form, and
@@ -80,12 +90,33 @@ class DenseQpSolver {
   void solveR(int q);  // r_ ← R⁻¹ d_[0:q)
   void closedFormPrimalDual(const QpProblem& p);
   int selectViolated(const QpProblem& p, int& side, double& slack);
-  bool initialiseActiveSet(const QpProblem& p, SolveReport& report);
+  void computeEqualityNorms(const QpProblem& p);  // and marks C's rows as not yet computed
+  double rowInvNorm(const QpProblem& p, int id);  // 1/‖C row‖ of constraint id, cached
+  // Equalities with full steps, then the `count` listed inequalities into the factorisation and
+  // the closed-form point of that active set. False (certificate written) if the equalities
+  // contradict each other.
+  bool initialiseActiveSet(const QpProblem& p, SolveReport& report, const int* ids,
+                           const std::int8_t* sides, int count);
+  void dropNegativeMultipliers(const QpProblem& p, SolveReport& report);
+  enum class Inner : std::uint8_t { optimal, infeasible, iteration_limit };
+  // The Goldfarb–Idnani iterations from the current dual-feasible pair until nothing is violated.
+  Inner runDualIterations(const QpProblem& p, SolveReport& report);
+  // Rebuilds J and R from H (+ρI) and re-adds the current active set; see initialiseActiveSet.
+  enum class Refactored : std::uint8_t { ok, equalities_inconsistent, factor_failed };
+  Refactored refactor(const QpProblem& p, SolveReport& report);
+  enum class Check : std::uint8_t { passed, active_drift, stationarity };
+  Check checkOptimality(const QpProblem& p);        // on the written duals
+  bool certificateHolds(const QpProblem& p) const;  // on the written duals
   void writeCertificate(int violated_id, int violated_side);
   void writeDuals();
-  void fillQuality(const QpProblem& p, SolveReport& report);  // objective and KKT residuals
+  // Objective and KKT residuals; `checked`: reuse what a passed checkOptimality() measured.
+  void fillQuality(const QpProblem& p, SolveReport& report, bool checked);
   bool validate(const QpProblem& p, SolveReport& report) const;
+  // Factors H (definite: rho_ = 0) or, when H is numerically singular but semidefinite and
+  // proximal_rho > 0, H + ρI (rho_ = ρ). False when H is not positive semidefinite.
   bool factorHessian(const QpProblem& p);
+  bool factorShifted(const QpProblem& p, double rho);  // H + ρI, ρ > 0
+  void storeWarmStart();
 
   Settings settings_;
   int n_ = 0, n_eq_ = 0, n_ineq_ = 0, max_iter_ = 0;
@@ -96,8 +127,17 @@ class DenseQpSolver {
   Eigen::VectorXd d_, z_, r_, u_, tmp_, x_;
   Eigen::VectorXd inv_diag_;       // 1/R(j,j): the triangular solves multiply instead of divide
   Eigen::VectorXd cx_, inv_norm_;  // C·x; 1/‖row‖ for equalities and rows
-  Eigen::VectorXd viol_;           // scaled violation of each row, then each bound
   Eigen::VectorXd y_eq_, y_in_, y_bd_, kkt_scratch_;
+  Eigen::VectorXd g_;       // the linear term in use: g, or g − ρ·x_c in proximal mode
+  Eigen::VectorXd centre_;  // x_c, the proximal centre
+  double rho_ = 0.0;        // 0: H factored as is
+  double max_diag_ = 0.0;   // max_i |H_ii| of the problem being solved
+  int max_prox_ = 0;
+  bool bounds_first_ = false;       // see selectViolated()
+  double checked_objective_ = 0.0;  // measured by the last checkOptimality()
+  double checked_stationarity_ = 0.0;
+  double checked_active_residual_ = 0.0;  // largest |nᵀx − β| over the active set
+  double checked_complementarity_ = 0.0;
   double d_tail_sq_ = 0.0, d_sq_ = 0.0;  // ‖d[q:n)‖², ‖d‖²
   int q_ = 0;                            // active constraints
   int q_eq_ = 0;  // active equalities: always positions [0, q_eq_) since they come first and stay
@@ -107,6 +147,8 @@ class DenseQpSolver {
   std::vector<int> warm_id_;
   std::vector<std::int8_t> warm_side_;
   int warm_count_ = 0;
+  std::vector<int> restart_id_;  // the active set kept across a refactor()
+  std::vector<std::int8_t> restart_side_;
 };
 
 }  // namespace fictel::qp

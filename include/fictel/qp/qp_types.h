@@ -3,13 +3,21 @@
 
 namespace fictel::qp {
 
+/// What a solve found. Only `optimal` and `infeasible` are claims, and both are checked before they
+/// are returned: `optimal` after the KKT residuals of the returned point were measured within
+/// Settings::optimality_tol, `infeasible` after the Farkas certificate was verified.
 enum class SolveStatus {
-  optimal,          ///< KKT point found within the tolerances.
-  infeasible,       ///< The constraints admit no point; the duals hold a Farkas certificate.
-  iteration_limit,  ///< Settings::max_iterations active-set changes were not enough.
-  non_convex,       ///< H (plus the regularisation) is not positive definite.
+  optimal,          ///< Verified KKT point: a minimiser.
+  infeasible,       ///< Verified Farkas certificate in the duals: no point meets the constraints.
+  iteration_limit,  ///< Settings::max_iterations (or max_proximal_iterations) were not enough.
+  non_convex,       ///< H is not positive semidefinite (or semidefinite with proximal_rho = 0).
   invalid_input,    ///< Wrong sizes, NaN/Inf in the data, l > u, lb > ub, or not configured.
+  inaccurate,       ///< A point was found but, after refinement, its residuals (in the report)
+                    ///< still exceed the tolerances, or an infeasibility certificate failed its
+                    ///< check. No claim is made.
 };
+
+inline constexpr int kNumSolveStatuses = 6;
 
 const char* toString(SolveStatus status);
 
@@ -24,30 +32,41 @@ struct Settings {
   /// A constraint is linearly dependent on the active set when the part of its normal outside the
   /// active span, in the H⁻¹ metric, is below dependency_tol times its full H⁻¹-norm.
   double dependency_tol = 1e-10;
-  /// With δ = hessian_regularization·max_i H_ii: H is factored as is when every Cholesky pivot is
-  /// above δ (and above n·ε·max_i H_ii); otherwise H + δI is factored instead, which makes a
-  /// positive semidefinite H definite (the solution then minimises the objective plus ½δ‖x‖²). A
-  /// pivot of H + δI below δ/2, or any failure when δ = 0, returns non_convex.
-  double hessian_regularization = 1e-12;
-  /// Compute the KKT residuals of the report after an optimal or iteration_limit solve
-  /// (O(n² + n·m), well under 1 µs at n = 14).
-  bool compute_kkt_residuals = true;
+  /// The check before `optimal`: every active constraint within optimality_tol·(1 + ‖x‖∞) of its
+  /// side (unit normals), and ‖Hx + g + Aᵀy_eq + Cᵀy_in + y_bd‖∞ ≤ optimality_tol·(1 + s) with s
+  /// the largest of ‖Hx‖∞, ‖g‖∞ and ‖Nᵀy‖∞. (Inactive constraints are held to primal_tol.)
+  double optimality_tol = 1e-9;
+  /// Semidefinite H: when a Cholesky pivot of H is not above 1e-12·max_i H_ii (H numerically
+  /// singular), the solver checks that H is positive semidefinite and runs proximal-point
+  /// iterations on H + ρI, ρ = proximal_rho·max_i H_ii, re-centring the proximal term on each
+  /// iterate: they converge to a minimiser of the original problem (not of a regularised one).
+  /// 0 refuses semidefinite H with non_convex. H = 0 (a linear program) is always refused.
+  double proximal_rho = 1e-6;
+  /// Cap on proximal re-centrings per solve; 0 picks 200 + 10·n_vars.
+  int max_proximal_iterations = 0;
+  /// Recompute the report's KKT residuals from scratch with computeKktResiduals() after an optimal
+  /// solve (O(n² + n·m)) instead of reusing what the check before `optimal` measured: the
+  /// stationarity and active-set residuals exactly, the inactive rows from the final scan.
+  bool compute_kkt_residuals = false;
 };
 
-/// What one solve did and how good its answer is. Objective and residuals are filled on optimal
-/// and iteration_limit; residuals are absolute ∞-norms (see computeKktResiduals()) computed from
-/// the returned x and duals after the solve.
+/// What one solve did and how good its answer is. Objective and residuals are filled whenever a
+/// point is returned (optimal, iteration_limit, inaccurate); residuals are absolute ∞-norms (see
+/// computeKktResiduals()) of the returned x and duals, measured after the solve.
 struct SolveReport {
   SolveStatus status = SolveStatus::invalid_input;
-  int iterations = 0;       ///< Active-set changes chosen by the dual method (adds + drops).
-  int factor_updates = 0;   ///< Givens updates of the factorisation, warm-start adds included.
-  int active_set_size = 0;  ///< Active constraints at the end (equalities included).
-  double objective = 0.0;   ///< ½xᵀHx + gᵀx at the returned x (original H, no regularisation).
-  double stationarity = 0.0;        ///< ‖Hx + g + Aᵀy_eq + Cᵀy_in + y_bd‖∞
+  int iterations = 0;           ///< Active-set changes chosen by the dual method (adds + drops).
+  int factor_updates = 0;       ///< Givens updates of the factorisation, warm-start adds included.
+  int active_set_size = 0;      ///< Active constraints at the end (equalities included).
+  int proximal_iterations = 0;  ///< Re-centrings of the proximal term (0: H was definite).
+  int refinements = 0;          ///< Re-factorisations after a failed check (0 on a clean solve).
+  double objective = 0.0;       ///< ½xᵀHx + gᵀx at the returned x (original H).
+  double stationarity = 0.0;    ///< ‖Hx + g + Aᵀy_eq + Cᵀy_in + y_bd‖∞
   double primal_feasibility = 0.0;  ///< largest violation of A x = b, l ≤ Cx ≤ u, lb ≤ x ≤ ub
   double dual_feasibility = 0.0;    ///< largest dual on a side that is infinite (wrong sign)
   double complementarity = 0.0;     ///< largest |y_j|·(distance of row j to the side y_j pushes)
-  const char* message = "";         ///< Static text naming the offending field on invalid_input.
+  const char* message = "";  ///< Static text: the offending field on invalid_input, the failed
+                             ///< check on inaccurate.
 };
 
 }  // namespace fictel::qp
