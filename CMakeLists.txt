@@ -43,24 +43,35 @@ if(ALGLIB_FOUND)
   target_link_libraries(fictel_alglib INTERFACE ${ALGLIB_LIB})
 endif()
 
-# Every block of the paper's Fig. 1 is one module (one folder). Modules are OBJECT libraries so
-# their dependencies are enforced (math/qp/replica/master/link see Eigen only); libfictel bundles
-# them all. A module folder without CMakeLists.txt is simply not built yet.
-set(FICTEL_MODULES math config robot qp replica master link sim scenarios)
+# Every block of the paper's Fig. 1 is one module (one folder), an OBJECT library. Two libraries
+# bundle them: fictel_core — math, qp, the FIC law, link, replica, master and robot's interface
+# (header-only): Eigen only, what an application on real hardware (libfranka, a haptic SDK)
+# links — and fictel, the core plus the MuJoCo robot model, config (YAML), the simulated plant
+# and devices and the scenarios. The allowed includes between modules are checked by
+# tests/layers (CTest label `layers`).
+set(FICTEL_CORE_MODULES math qp fic link replica master)
+set(FICTEL_MODULES ${FICTEL_CORE_MODULES} robot config sim scenarios)
 foreach(mod IN LISTS FICTEL_MODULES)
   if(EXISTS ${CMAKE_SOURCE_DIR}/src/${mod}/CMakeLists.txt)
     add_subdirectory(src/${mod})
   endif()
 endforeach()
 
+add_library(fictel_core STATIC)
+set_target_properties(fictel_core PROPERTIES OUTPUT_NAME fictel_core LINKER_LANGUAGE CXX)
+foreach(mod IN LISTS FICTEL_CORE_MODULES)
+  target_link_libraries(fictel_core PUBLIC fictel_${mod})
+endforeach()
+target_link_libraries(fictel_core PUBLIC fictel_headers Eigen3::Eigen)
+
 add_library(fictel STATIC)
 set_target_properties(fictel PROPERTIES OUTPUT_NAME fictel LINKER_LANGUAGE CXX)
 foreach(mod IN LISTS FICTEL_MODULES)
-  if(TARGET fictel_${mod})
+  if(TARGET fictel_${mod} AND NOT mod IN_LIST FICTEL_CORE_MODULES)
     target_link_libraries(fictel PUBLIC fictel_${mod})
   endif()
 endforeach()
-target_link_libraries(fictel PUBLIC fictel_headers)
+target_link_libraries(fictel PUBLIC fictel_core fictel_headers)
 
 if(FICTEL_BUILD_BENCH)
   add_subdirectory(bench)
@@ -72,7 +83,7 @@ if(FICTEL_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
   add_subdirectory(tests/support)
-  foreach(mod IN LISTS FICTEL_MODULES ITEMS apps integration)
+  foreach(mod IN LISTS FICTEL_MODULES ITEMS apps integration layers)
     if(EXISTS ${CMAKE_SOURCE_DIR}/tests/${mod}/CMakeLists.txt)
       add_subdirectory(tests/${mod})
     endif()

@@ -1,21 +1,21 @@
 #include <cmath>
 
-#include <fictel/replica/nlpd.h>
+#include <fictel/fic/nlpd.h>
 
 #include "latency_stats.h"
 
 namespace fictel::bench {
 namespace {
 
-// One Nlpd::update with the published replica gains, on an error that keeps moving so both
+// One fic::Nlpd::update with the published replica gains, on an error that keeps moving so both
 // springs pass through divergence and convergence.
 void BM_NlpdUpdate(benchmark::State& state) {
-  replica::NlpdParams params;
+  fic::NlpdParams params;
   params.linear = {100.0, 0.05, 0.06, 17.5};
   params.angular = {5.0, 0.6, 0.785, 20.0};
   params.damping_linear = 2.5;
   params.damping_angular = 1.25;
-  replica::Nlpd nlpd;
+  fic::Nlpd nlpd;
   if (!nlpd.configure(params).empty()) {
     state.SkipWithError("bad NLPD parameters");
     return;

@@ -28,12 +28,18 @@ function(fictel_add_module name)
   set_target_properties(fictel_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-# fictel_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...])
-# One GoogleTest executable linked against libfictel; each TEST() becomes a CTest test.
+# fictel_add_test(<name> SOURCES ... [CORE] [LIBS ...] [LABELS ...] [TIMEOUT s])
+# One GoogleTest executable; each TEST() becomes a CTest test. It links libfictel, or with CORE
+# only libfictel_core (no MuJoCo, YAML or JSON): a test of the core proves that it links alone.
 function(fictel_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "CORE" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE fictel ${ARG_LIBS} GTest::gtest GTest::gtest_main
+  if(ARG_CORE)
+    set(lib fictel_core)
+  else()
+    set(lib fictel)
+  endif()
+  target_link_libraries(${name} PRIVATE ${lib} ${ARG_LIBS} GTest::gtest GTest::gtest_main
                         fictel_warnings)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)

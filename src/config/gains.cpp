@@ -4,8 +4,8 @@
 namespace fictel::config {
 namespace {
 
-replica::FicProfile readProfile(const Config& c, const std::string& key) {
-  replica::FicProfile p;
+fic::FicProfile readProfile(const Config& c, const std::string& key) {
+  fic::FicProfile p;
   p.k0 = c.positive(key + ".stiffness");
   p.linear_limit = c.positive(key + ".linear_limit");
   p.saturation = c.positive(key + ".saturation");

@@ -3,4 +3,4 @@ fictel_add_module(master
                           operator_state_machine.cpp desired_pose_history.cpp
                           master_controller.cpp local_model_feedback.cpp
                           passivity_layer.cpp
-                  DEPS fictel_math fictel_replica Eigen3::Eigen)
+                  DEPS fictel_math fictel_fic fictel_link Eigen3::Eigen)

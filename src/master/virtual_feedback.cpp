@@ -33,7 +33,7 @@ double lowPassAlpha(double tau, double dt) {
 }
 
 // Resistive force against a lag: −F(max(0, |lag|·k − deadzone))·laĝ.
-Vec3 lagForce(const replica::FicProfile& profile, const Vec3& lag, double k, double deadzone) {
+Vec3 lagForce(const fic::FicProfile& profile, const Vec3& lag, double k, double deadzone) {
   const double n = lag.norm();
   if (!(n > 0.0)) return Vec3::Zero();
   const double e = std::max(0.0, n * k - deadzone);
@@ -66,8 +66,8 @@ const char* feedbackMethodName(FeedbackMethod method) {
   return "?";
 }
 
-replica::NlpdParams publishedCentringGains() {
-  replica::NlpdParams p;
+fic::NlpdParams publishedCentringGains() {
+  fic::NlpdParams p;
   p.linear = {.k0 = 100.0, .linear_limit = 0.04, .saturation = 0.05, .max_force = 17.5};
   p.angular = {.k0 = 0.25, .linear_limit = 0.6, .saturation = 0.785, .max_force = 0.3};
   p.damping_linear = 2.5;
@@ -151,22 +151,22 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
 
   VirtualFeedbackParams p = params;
   // The centring spring never asks for more than the device renders (see header).
-  const auto lower = [](replica::FicProfile& prof, double limit) {
+  const auto lower = [](fic::FicProfile& prof, double limit) {
     if (prof.max_force > limit && limit > prof.k0 * prof.linear_limit) prof.max_force = limit;
   };
   lower(p.centring.linear, limits.max_force_N);
   lower(p.centring.angular, limits.max_torque_Nm);
   p.centring.sample_period = p.dt;
 
-  replica::Nlpd centring;
+  fic::Nlpd centring;
   if (std::string err = centring.configure(p.centring, params::join(prefix, "centring"));
       !err.empty()) {
     return err;
   }
-  replica::FicSpringOptions boundary_options;
+  fic::FicSpringOptions boundary_options;
   boundary_options.sample_period = p.dt;
   boundary_options.rate_deadband = p.boundary_rate_deadband;
-  replica::FicSpring3 boundary;
+  fic::FicSpring3 boundary;
   if (std::string err =
           boundary.configure(p.boundary, boundary_options, params::join(prefix, "boundary"));
       !err.empty()) {

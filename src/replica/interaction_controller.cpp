@@ -39,7 +39,7 @@ void InteractionController::configure(const InteractionParams& params,
     throw std::invalid_argument(err);
   }
   shaper_.configure(params.shaper);
-  for (TermSwitch* s : {&load_, &posture_, &dynamics_})
+  for (fic::TermSwitch* s : {&load_, &posture_, &dynamics_})
     s->configure(params.switch_ramp_s, params.dt);
 }
 

@@ -1,6 +1,6 @@
 #include <filesystem>
 
-#include <fictel/robot/model_mismatch.h>
+#include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/scenarios/replica_rig.h>
 
 namespace fictel::scenarios {

@@ -6,10 +6,10 @@ fictel_add_test(test_link
     simulated_channel_test.cpp
     freshness_monitor_test.cpp
     link_endpoint_test.cpp
-  LABELS unit)
+  CORE LABELS unit)
 
 # Own executable: it links the allocation counter, which interposes the heap functions.
-fictel_add_test(test_link_alloc SOURCES allocation_test.cpp LIBS fictel_test_alloc_counter LABELS unit)
+fictel_add_test(test_link_alloc SOURCES allocation_test.cpp CORE LIBS fictel_test_alloc_counter LABELS unit)
 
 # libFuzzer target for the decoder; needs Clang. Off by default:
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DFICTEL_LINK_FUZZ=ON

@@ -1,1 +1,1 @@
-fictel_add_test(test_math SOURCES se3_test.cpp LABELS unit)
+fictel_add_test(test_math SOURCES se3_test.cpp CORE LABELS unit)

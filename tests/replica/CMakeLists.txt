@@ -1,8 +1,3 @@
-fictel_add_test(test_replica_fic
-  SOURCES fic_profile_test.cpp fic_spring_test.cpp fic_passivity_test.cpp nlpd_test.cpp
-          fic_law_variants_test.cpp
-  LIBS fictel_test_alloc_counter
-  LABELS unit)
 fictel_add_test(test_interaction_terms SOURCES interaction_terms_test.cpp LABELS unit)
 fictel_add_test(test_interaction_controller SOURCES interaction_controller_test.cpp LABELS unit)
 fictel_add_test(test_retarget SOURCES retarget_test.cpp LIBS mujoco::mujoco LABELS unit)

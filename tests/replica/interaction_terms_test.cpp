@@ -10,7 +10,7 @@
 #include <fictel/replica/joint_speed_guard.h>
 #include <fictel/replica/load_compensation.h>
 #include <fictel/replica/postural_pd.h>
-#include <fictel/replica/term_switch.h>
+#include <fictel/fic/term_switch.h>
 #include <fictel/replica/torque_shaper.h>
 #include <fictel/robot/panda_limits.h>
 
@@ -72,7 +72,7 @@ TEST(TorqueShaper, RejectsBadParametersByName) {
 }
 
 TEST(TermSwitch, RampsMonotonicallyWithinTheRampTime) {
-  TermSwitch sw;
+  fic::TermSwitch sw;
   sw.configure(0.5, 1e-3);
   sw.reset(false);
   sw.request(true);

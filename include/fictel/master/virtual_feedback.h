@@ -6,7 +6,7 @@
 //     + damping, replica/nlpd.h) pulling the handle to the device centre, so the operator feels
 //     the rate command. Its Fmax/τmax are lowered to the device limits at configure, so the
 //     spring's energy bookkeeping matches what is actually rendered.
-// (b) h_boundary: an FIC spring (FicSpring3) on the penetration of the handle beyond
+// (b) h_boundary: an FIC spring (fic::FicSpring3) on the penetration of the handle beyond
 //     boundary_onset_m, pushing it back toward the centre before it meets the mechanical stop.
 //     h_limit: the replica's residual range of motion. When the replica reports that it is at its
 //     limits, the lag between the pose it was asked for and the pose it reached (lag_p_W,
@@ -42,9 +42,9 @@
 #include <fictel/master/local_model_feedback.h>
 #include <fictel/master/passivity_layer.h>
 #include <fictel/math/se3.h>
-#include <fictel/replica/fic_spring.h>
-#include <fictel/replica/nlpd.h>
-#include <fictel/replica/term_switch.h>
+#include <fictel/fic/fic_spring.h>
+#include <fictel/fic/nlpd.h>
+#include <fictel/fic/term_switch.h>
 
 namespace fictel::master {
 
@@ -60,7 +60,7 @@ namespace fictel::master {
 /// rate, ≈ Fmax·T/(2m) = 12 N·1 ms/(2·0.2 kg) = 0.03 m/s and τmax·T/(2I) = 1 rad/s for a
 /// Sigma.7-like handle, keeps such a handle in divergence (a conservative spring, plus damping);
 /// the convergence law then acts on deliberate returns faster than that. We use 0.04 m/s, 1 rad/s.
-replica::NlpdParams publishedCentringGains();
+fic::NlpdParams publishedCentringGains();
 
 /// How the replica's force reaches the handle (term (c)).
 enum class FeedbackMethod : std::uint8_t {
@@ -74,20 +74,20 @@ bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out);
 const char* feedbackMethodName(FeedbackMethod m);
 
 struct VirtualFeedbackParams {
-  replica::NlpdParams centring = publishedCentringGains();  ///< (a), device frame
+  fic::NlpdParams centring = publishedCentringGains();  ///< (a), device frame
   double centring_ramp_s = 0.2;  ///< [s] ≥ 0, fade of (a) when the mode changes
 
   bool boundary_enabled = true;
   double boundary_onset_m = 0.06;        ///< [m], in (0, workspace radius)
   double boundary_rate_deadband = 0.04;  ///< [m/s] ≥ 0, see publishedCentringGains()
   /// (b) on the penetration beyond the onset: [N/m], [m], [m], [N].
-  replica::FicProfile boundary{
+  fic::FicProfile boundary{
       .k0 = 400.0, .linear_limit = 0.01, .saturation = 0.015, .max_force = 8.0};
 
   /// (b) replica at its limits, on the lag in handle units beyond the deadzone.
-  replica::FicProfile replica_limit_linear{
+  fic::FicProfile replica_limit_linear{
       .k0 = 150.0, .linear_limit = 0.02, .saturation = 0.03, .max_force = 4.0};
-  replica::FicProfile replica_limit_angular{
+  fic::FicProfile replica_limit_angular{
       .k0 = 0.1, .linear_limit = 0.3, .saturation = 0.5, .max_force = 0.08};
   double replica_limit_deadzone_m = 0.005;   ///< [m] ≥ 0 (handle units)
   double replica_limit_deadzone_rad = 0.05;  ///< [rad] ≥ 0
@@ -172,7 +172,7 @@ class VirtualFeedback {
 
   /// Energy held by the centring NLPD and the boundary spring [J] (for passivity checks).
   double storedEnergy() const;
-  const replica::Nlpd& centring() const { return centring_; }
+  const fic::Nlpd& centring() const { return centring_; }
   const VirtualFeedbackCounters& counters() const { return counters_; }
   const PassivityLayer& passivityLayer() const { return passivity_; }
   const VirtualFeedbackParams& params() const { return params_; }
@@ -184,10 +184,10 @@ class VirtualFeedback {
   Mat3 R_WD_ = Mat3::Identity();
   double scale_ = 1.0;
   bool configured_ = false;
-  replica::Nlpd centring_;
-  replica::FicSpring3 boundary_;
-  replica::TermSwitch centring_switch_;
-  replica::TermSwitch haptic_switch_;
+  fic::Nlpd centring_;
+  fic::FicSpring3 boundary_;
+  fic::TermSwitch centring_switch_;
+  fic::TermSwitch haptic_switch_;
   LocalModelFeedback local_model_;
   PassivityLayer passivity_;
   bool centring_live_ = false;  // the NLPD has state worth keeping (weight > 0)

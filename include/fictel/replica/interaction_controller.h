@@ -16,16 +16,16 @@
 #include <fictel/replica/joint_limit_guard.h>
 #include <fictel/replica/joint_speed_guard.h>
 #include <fictel/replica/load_compensation.h>
-#include <fictel/replica/nlpd.h>
+#include <fictel/fic/nlpd.h>
 #include <fictel/replica/postural_pd.h>
-#include <fictel/replica/term_switch.h>
+#include <fictel/fic/term_switch.h>
 #include <fictel/replica/torque_shaper.h>
 #include <fictel/robot/arm_model.h>
 
 namespace fictel::replica {
 
 struct InteractionParams {
-  NlpdParams nlpd;
+  fic::NlpdParams nlpd;
   LoadParams load;
   PosturalParams posture;
   TorqueShaperParams shaper;
@@ -82,15 +82,15 @@ class InteractionController {
 
   const InteractionParams& params() const { return params_; }
   int controlSite() const { return control_site_; }
-  const Nlpd& nlpd() const { return nlpd_; }
+  const fic::Nlpd& nlpd() const { return nlpd_; }
 
  private:
   InteractionParams params_;
   int control_site_ = -1;
   int flange_site_ = -1;
-  Nlpd nlpd_;
+  fic::Nlpd nlpd_;
   TorqueShaper shaper_;
-  TermSwitch load_, posture_, dynamics_;
+  fic::TermSwitch load_, posture_, dynamics_;
   math::Pose last_x_d_;
   Vec6 last_twist_d_ = Vec6::Zero();
   JointVec last_q_ref_ = JointVec::Zero();

@@ -9,7 +9,7 @@
 #include <fictel/config/config.h>
 #include <fictel/config/gains.h>
 #include <fictel/replica/arm_controller.h>
-#include <fictel/robot/model_mismatch.h>
+#include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/sim/arm_plant.h>
 

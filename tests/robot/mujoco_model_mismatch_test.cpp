@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <fictel/robot/model_mismatch.h>
+#include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/robot/mujoco_arm_joints.h>
 
 namespace fictel::robot {

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-namespace fictel::replica {
+namespace fictel::fic {
 
 class TermSwitch {
  public:
@@ -30,4 +30,4 @@ class TermSwitch {
   bool on_ = false;
 };
 
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -15,10 +15,10 @@
 #include <string_view>
 
 #include <fictel/math/types.h>
-#include <fictel/replica/fic_profile.h>
-#include <fictel/replica/fic_spring.h>
+#include <fictel/fic/fic_profile.h>
+#include <fictel/fic/fic_spring.h>
 
-namespace fictel::replica {
+namespace fictel::fic {
 
 struct NlpdParams {
   FicProfile linear;             ///< translation: [N/m], [m], [m], [N]
@@ -61,4 +61,4 @@ class Nlpd {
   std::uint64_t faults_ = 0;
 };
 
-}  // namespace fictel::replica
+}  // namespace fictel::fic

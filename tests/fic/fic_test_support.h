@@ -6,10 +6,10 @@
 #include <random>
 
 #include <fictel/math/types.h>
-#include <fictel/replica/fic_profile.h>
-#include <fictel/replica/fic_spring.h>
+#include <fictel/fic/fic_profile.h>
+#include <fictel/fic/fic_spring.h>
 
-namespace fictel::replica::test {
+namespace fictel::fic::test {
 
 /// Three draws in a fixed order (the order of evaluation of constructor arguments is unspecified).
 template <typename Dist>
@@ -71,4 +71,4 @@ struct UnitMass3 {
   double kinetic() const { return 0.5 * v.squaredNorm(); }
 };
 
-}  // namespace fictel::replica::test
+}  // namespace fictel::fic::test

@@ -2,9 +2,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include <fictel/replica/nlpd.h>
+#include <fictel/fic/nlpd.h>
 
-namespace fictel::replica {
+namespace fictel::fic {
 namespace {
 
 FicSpringOptions springOptions(const NlpdParams& p, double deadband) {
@@ -100,4 +100,4 @@ Vec6 Nlpd::update(const Vec6& pose_error, const Vec6& error_rate, const Vec6& tw
   return wrench;
 }
 
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -7,12 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <fictel/math/se3.h>
-#include <fictel/replica/nlpd.h>
+#include <fictel/fic/nlpd.h>
 
 #include "alloc_counter.h"
 #include "fic_test_support.h"
 
-namespace fictel::replica {
+namespace fictel::fic {
 namespace {
 
 constexpr double kDt = 1e-3;
@@ -255,4 +255,4 @@ TEST(Nlpd, TotalEnergyNeverRisesWithAStillTarget) {
 }
 
 }  // namespace
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include <fictel/replica/fic_profile.h>
+#include <fictel/fic/fic_profile.h>
 
 #include "fic_test_support.h"
 
-namespace fictel::replica {
+namespace fictel::fic {
 namespace {
 
 using test::randomProfile;
@@ -186,4 +186,4 @@ TEST(FicProfile, StiffnessIsTheSecant) {
 }
 
 }  // namespace
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include <fictel/replica/fic_spring.h>
+#include <fictel/fic/fic_spring.h>
 
 #include "fic_test_support.h"
 
-namespace fictel::replica {
+namespace fictel::fic {
 namespace {
 
 constexpr double kDt = 1e-3;
@@ -209,4 +209,4 @@ TEST(FicPassivity, PaperFormNeverReturnsMoreThanItAbsorbed) {
 }
 
 }  // namespace
-}  // namespace fictel::replica
+}  // namespace fictel::fic

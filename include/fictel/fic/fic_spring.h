@@ -57,9 +57,9 @@
 #include <string_view>
 
 #include <fictel/math/types.h>
-#include <fictel/replica/fic_profile.h>
+#include <fictel/fic/fic_profile.h>
 
-namespace fictel::replica {
+namespace fictel::fic {
 
 enum class ConvergenceForm {
   kEnergy,  ///< K_c = S/(x̃_M/2)², clamped to ±Fmax (public code of the superimposition paper)
@@ -136,4 +136,4 @@ class FicSpring3 {
   std::uint64_t faults_ = 0;
 };
 
-}  // namespace fictel::replica
+}  // namespace fictel::fic

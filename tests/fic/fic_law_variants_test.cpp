@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include <fictel/replica/fic_spring.h>
+#include <fictel/fic/fic_spring.h>
 
-namespace fictel::replica {
+namespace fictel::fic {
 namespace {
 
 constexpr double kDt = 1e-3;
@@ -141,4 +141,4 @@ TEST(FicLawVariants, VelocitySwitchingCallsAGrowingErrorConvergence) {
 }
 
 }  // namespace
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-namespace fictel::replica {
+namespace fictel::fic {
 
 struct FicProfile {
   double k0 = 0.0;            ///< K0, stiffness of the linear range [N/m] or [Nm/rad]
@@ -40,4 +40,4 @@ struct FicProfile {
   double maxSlope() const;
 };
 
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -3,9 +3,9 @@
 #include <cstdio>
 
 #include <fictel/math/param_check.h>
-#include <fictel/replica/fic_spring.h>
+#include <fictel/fic/fic_spring.h>
 
-namespace fictel::replica {
+namespace fictel::fic {
 namespace {
 
 // Below this error norm [m] or [rad] the direction x̂ is meaningless; the force is zero there.
@@ -180,4 +180,4 @@ double FicSpring3::effectiveStiffness() const {
   return converging_ ? k_conv_ : profile_.stiffness(r_);
 }
 
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include <fictel/replica/fic_spring.h>
+#include <fictel/fic/fic_spring.h>
 
 #include "fic_test_support.h"
 
-namespace fictel::replica {
+namespace fictel::fic {
 namespace {
 
 constexpr double kDt = 1e-3;
@@ -465,4 +465,4 @@ TEST(FicSpring3, OnlineProfileChangeNeverRaisesTheStoredEnergy) {
 }
 
 }  // namespace
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <random>
 
-#include <fictel/robot/model_mismatch.h>
+#include <fictel/robot/mujoco_model_mismatch.h>
 
 namespace fictel::robot {
 

@@ -3,9 +3,9 @@
 #include <cstdio>
 
 #include <fictel/math/param_check.h>
-#include <fictel/replica/fic_profile.h>
+#include <fictel/fic/fic_profile.h>
 
-namespace fictel::replica {
+namespace fictel::fic {
 namespace {
 
 // The exponential covers 20 length constants between x̃0 and x̃b (published choice).
@@ -99,4 +99,4 @@ double FicProfile::maxSlope() const {
   return std::max(k0, (max_force - k0 * linear_limit) / (b * kRenorm));
 }
 
-}  // namespace fictel::replica
+}  // namespace fictel::fic

@@ -1,0 +1,22 @@
+# The layers: the include table over the sources, and every public header of the core compiled
+# on its own with Eigen as the only third-party include path.
+fictel_add_test(test_layers SOURCES layers_test.cpp CORE LABELS layers)
+
+set(core_headers "")
+foreach(mod IN ITEMS math qp fic link replica master)
+  file(GLOB headers RELATIVE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/include/fictel/${mod}/*.h)
+  list(APPEND core_headers ${headers})
+endforeach()
+foreach(h IN ITEMS arm_model.h arm_state.h panda_limits.h)
+  list(APPEND core_headers fictel/robot/${h})
+endforeach()
+set(check_sources "")
+foreach(h IN LISTS core_headers)
+  string(REPLACE "/" "__" stem ${h})
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${stem}.cpp)
+  file(CONFIGURE OUTPUT ${src} CONTENT "#include <${h}>\n")
+  list(APPEND check_sources ${src})
+endforeach()
+add_library(fictel_core_header_check OBJECT ${check_sources})
+target_include_directories(fictel_core_header_check PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(fictel_core_header_check PRIVATE Eigen3::Eigen fictel_warnings)
