@@ -70,7 +70,7 @@ BENCHMARK(BM_ReplicaCycle1Arm)->Name("replica_cycle_1arm");
 void BM_MaUpdate(benchmark::State& state) {
   robot::MujocoArmModel model(kModel);
   replica::MotionAdaptation ma;
-  ma.configure(replica::RetargetParams{}, model.limits(), model);
+  ma.configure(replica::MotionAdaptationParams{}, model.limits(), model);
   ma.reset(model, robot::panda::kHome);
   const math::Pose start = ma.output().x_adapted;
   replica::LoadParams payload;

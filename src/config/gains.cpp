@@ -80,9 +80,10 @@ InteractionConfig readInteraction(const Config& c, double dt) {
   return out;
 }
 
-replica::RetargetParams readRetarget(const Config& c, const replica::InteractionParams& ic) {
+replica::MotionAdaptationParams readMotionAdaptation(const Config& c,
+                                                     const replica::InteractionParams& ic) {
   const std::string s = "retarget";
-  replica::RetargetParams p;
+  replica::MotionAdaptationParams p;
   p.dt = ic.dt;
   p.control_site = ic.control_site;
   p.flange_site = ic.flange_site;
@@ -109,7 +110,7 @@ ArmControllerConfig readArmController(const Config& c, double dt) {
   const InteractionConfig ic = readInteraction(c, dt);
   ArmControllerConfig out;
   out.params.ic = ic.params;
-  out.params.ma = readRetarget(c, ic.params);
+  out.params.ma = readMotionAdaptation(c, ic.params);
   out.params.ma_enabled = c.flag("retarget.enabled");
   out.initial_switches = ic.initial_switches;
   if (auto err = out.params.validate(); !err.empty()) throw ConfigError("config: " + err);

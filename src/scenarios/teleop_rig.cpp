@@ -175,8 +175,9 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   // The freshest sensor reading (after this step): a 10 Hz link holds it for a whole period.
   arm.h_e_W = link::toArray(replica_.state().wrench_flange);
   link::setMeasuredPose(arm, x_measured_);
-  const replica::RetargetOutput& ma = replica_.output().ma;
-  if (replica_.maEnabled() && (ma.active.any() || ma.status != replica::RetargetStatus::ok)) {
+  const replica::MotionAdaptationOutput& ma = replica_.output().ma;
+  if (replica_.maEnabled() &&
+      (ma.active.any() || ma.status != replica::MotionAdaptationStatus::ok)) {
     arm.status |= link::kArmMaInfeasible;
   }
   if (replica_.plant().faulted()) arm.status |= link::kArmPlantFault;

@@ -126,7 +126,7 @@ TEST(MaClosedLoop, UnreachableTargetsStopTheArmAtTheClosestReachablePose) {
         dir.x(), dir.y(), dir.z(), distance, gap_to_adapted, hand_speed, joint_speed, loop.q_margin,
         loop.speed_ratio, loop.torque_ratio, loop.torque_rate);
     loop.expectWithinLimits("far target");
-    EXPECT_EQ(o.ma.status, RetargetStatus::ok);
+    EXPECT_EQ(o.ma.status, MotionAdaptationStatus::ok);
     EXPECT_LT(gap_to_adapted, 5e-3) << "the arm did not settle on the adapted pose";
     EXPECT_LT(hand_speed, 5e-3) << "the hand did not come to rest";
     EXPECT_LT(joint_speed, 0.05);

@@ -1,8 +1,8 @@
 fictel_add_test(test_interaction_terms SOURCES interaction_terms_test.cpp LABELS unit)
 fictel_add_test(test_interaction_controller SOURCES interaction_controller_test.cpp LABELS unit)
-fictel_add_test(test_retarget SOURCES retarget_test.cpp LIBS mujoco::mujoco LABELS unit)
+fictel_add_test(test_motion_adaptation SOURCES motion_adaptation_test.cpp LIBS mujoco::mujoco LABELS unit)
 fictel_add_test(test_arm_controller SOURCES arm_controller_test.cpp LIBS mujoco::mujoco LABELS unit)
 # Allocation counting interposes the heap functions, so it lives in its own executable.
-fictel_add_test(test_retarget_alloc SOURCES retarget_alloc_test.cpp
+fictel_add_test(test_motion_adaptation_alloc SOURCES motion_adaptation_alloc_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit)
 fictel_add_test(test_command_gate SOURCES command_gate_test.cpp LABELS unit)

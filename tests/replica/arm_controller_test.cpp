@@ -11,7 +11,7 @@
 #include <fictel/config/gains.h>
 #include <fictel/replica/arm_controller.h>
 
-#include "retarget_test_support.h"
+#include "motion_adaptation_test_support.h"
 
 namespace fictel::replica {
 namespace {
@@ -132,7 +132,7 @@ TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
     check.siteJacobian(ee, jac);
     c.update(s, cmd, out);
     ASSERT_LE((out.ic_input.twist_d - jac * out.ma.qd_adapted).cwiseAbs().maxCoeff(), 1e-12);
-    const RetargetOutput& ma = ref_ma.update(ref_ma_model, cmd.x_d, &params.ic.load);
+    const MotionAdaptationOutput& ma = ref_ma.update(ref_ma_model, cmd.x_d, &params.ic.load);
     InteractionInput in;
     in.x_d = ma.x_adapted;
     in.twist_d = ma.twist_adapted;
@@ -141,7 +141,7 @@ TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
     ref_ic_model.update(s.q, s.qd);
     ref_ic.update(s, ref_ic_model, in, ref_out);
 
-    ASSERT_EQ(out.ma.status, RetargetStatus::ok);
+    ASSERT_EQ(out.ma.status, MotionAdaptationStatus::ok);
     ASSERT_EQ(out.ic_input.x_d.p, out.ma.x_adapted.p);
     ASSERT_EQ(out.ic_input.q_ref, out.ma.q_adapted);
     ASSERT_EQ(out.ic_input.twist_d, out.ma.twist_adapted);
@@ -209,13 +209,13 @@ TEST(ArmController, AFailingMaLeavesTheIcOnTheLastFeasibleState) {
   cmd.x_d.p.z() -= 0.05;
   ArmControllerOutput out;
   for (int k = 0; k < 10; ++k) c.update(driftingState(k), cmd, out);
-  ASSERT_EQ(out.ma.status, RetargetStatus::ok);
+  ASSERT_EQ(out.ma.status, MotionAdaptationStatus::ok);
   const math::Pose last_feasible = out.ma.x_adapted;
   const JointVec q_feasible = out.ma.q_adapted;
   ma_model.corrupt = true;
   for (int k = 10; k < 60; ++k) {
     c.update(driftingState(k), cmd, out);
-    ASSERT_EQ(out.ma.status, RetargetStatus::qp_failed);
+    ASSERT_EQ(out.ma.status, MotionAdaptationStatus::qp_failed);
     ASSERT_EQ(out.ma.failures, k - 9);
     ASSERT_EQ(out.ic_input.x_d.p, last_feasible.p);
     ASSERT_EQ(out.ic_input.q_ref, q_feasible);
@@ -224,7 +224,7 @@ TEST(ArmController, AFailingMaLeavesTheIcOnTheLastFeasibleState) {
   }
   ma_model.corrupt = false;
   c.update(driftingState(60), cmd, out);
-  EXPECT_EQ(out.ma.status, RetargetStatus::ok);
+  EXPECT_EQ(out.ma.status, MotionAdaptationStatus::ok);
   EXPECT_NE(out.ic_input.x_d.p, last_feasible.p);
 }
 

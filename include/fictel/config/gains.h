@@ -17,7 +17,8 @@ struct InteractionConfig {
 InteractionConfig readInteraction(const Config& c, double dt);
 
 /// Reads section `retarget` (motion adaptation) for the IC's sites and period. Throws ConfigError.
-replica::RetargetParams readRetarget(const Config& c, const replica::InteractionParams& ic);
+replica::MotionAdaptationParams readMotionAdaptation(const Config& c,
+                                                     const replica::InteractionParams& ic);
 
 struct ArmControllerConfig {
   replica::ArmControllerParams params;

@@ -13,13 +13,13 @@
 #include <string>
 
 #include <fictel/replica/interaction_controller.h>
-#include <fictel/replica/retarget.h>
+#include <fictel/replica/motion_adaptation.h>
 
 namespace fictel::replica {
 
 struct ArmControllerParams {
   InteractionParams ic;
-  RetargetParams ma;
+  MotionAdaptationParams ma;
   bool ma_enabled = true;
   /// Feed J(q_a)·q̇_a forward to the IC as twist_d (else 0). Helps the arm follow moving targets;
   /// on a 10 cm step it raises the overshoot from 3 % to 6 % (tests/integration).
@@ -41,9 +41,9 @@ struct ArmControllerOutput {
   JointVec tau = JointVec::Zero();  ///< the command to send [Nm] (excluding arm gravity)
   InteractionInput ic_input;        ///< what the IC was asked to track this cycle
   InteractionOutput ic;
-  RetargetOutput ma;        ///< meaningful when the MA is enabled
-  double ma_cost_us = 0.0;  ///< [µs] wall time of the MA (its model evaluation included)
-  double ic_cost_us = 0.0;  ///< [µs] wall time of the IC model evaluation + IC
+  MotionAdaptationOutput ma;  ///< meaningful when the MA is enabled
+  double ma_cost_us = 0.0;    ///< [µs] wall time of the MA (its model evaluation included)
+  double ic_cost_us = 0.0;    ///< [µs] wall time of the IC model evaluation + IC
 };
 
 class ArmController {

@@ -9,7 +9,7 @@
 #include <fictel/replica/arm_controller.h>
 
 #include "alloc_counter.h"
-#include "retarget_test_support.h"
+#include "motion_adaptation_test_support.h"
 
 namespace {
 using HeapGuard = fictel::testing::AllocationGuard;
@@ -19,7 +19,7 @@ namespace fictel::replica {
 namespace {
 
 // The counter is live: an Eigen dynamic vector and a std::vector are both seen.
-TEST(RetargetAllocation, TheCounterSeesEigenAndOperatorNew) {
+TEST(MotionAdaptationAllocation, TheCounterSeesEigenAndOperatorNew) {
   HeapGuard guard;
   Eigen::VectorXd v(100);
   v.setZero();
@@ -27,10 +27,10 @@ TEST(RetargetAllocation, TheCounterSeesEigenAndOperatorNew) {
   EXPECT_GE(static_cast<long>(guard.count()), 2) << v.sum() << w.size();
 }
 
-TEST(RetargetAllocation, MotionAdaptationUpdateDoesNotAllocate) {
+TEST(MotionAdaptationAllocation, MotionAdaptationUpdateDoesNotAllocate) {
   test::CorruptibleModel model(test::pandaPath());
   MotionAdaptation ma;
-  ma.configure(RetargetParams{}, model.limits(), model);
+  ma.configure(MotionAdaptationParams{}, model.limits(), model);
   std::mt19937 rng(1);
   const LoadParams heavy = test::payloadOf(8.0);
   long calls = 0;
@@ -53,11 +53,11 @@ TEST(RetargetAllocation, MotionAdaptationUpdateDoesNotAllocate) {
       }
       if (k % 97 == 0) target.p.x() = std::numeric_limits<double>::quiet_NaN();
       model.corrupt = k % 500 == 250;
-      const RetargetOutput& out = ma.update(model, target, k % 2 ? &heavy : nullptr);
+      const MotionAdaptationOutput& out = ma.update(model, target, k % 2 ? &heavy : nullptr);
       limit += out.active.joint_limit != 0;
       speed += out.active.velocity != 0;
       torque += out.active.torque != 0;
-      failed += out.status == RetargetStatus::qp_failed;
+      failed += out.status == MotionAdaptationStatus::qp_failed;
     }
     calls = static_cast<long>(guard.count());
   }
@@ -69,7 +69,7 @@ TEST(RetargetAllocation, MotionAdaptationUpdateDoesNotAllocate) {
   EXPECT_GT(failed, 0);
 }
 
-TEST(RetargetAllocation, ArmControllerUpdateDoesNotAllocate) {
+TEST(MotionAdaptationAllocation, ArmControllerUpdateDoesNotAllocate) {
   const auto cfg = config::readInteraction(
       config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
   for (bool ma_on : {true, false}) {

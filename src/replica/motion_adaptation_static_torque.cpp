@@ -1,4 +1,4 @@
-#include <fictel/replica/retarget_static_torque.h>
+#include <fictel/replica/motion_adaptation_static_torque.h>
 
 namespace fictel::replica {
 

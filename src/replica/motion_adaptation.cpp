@@ -4,26 +4,26 @@
 
 #include <Eigen/Cholesky>
 
-#include <fictel/replica/retarget.h>
+#include <fictel/replica/motion_adaptation.h>
 
 namespace fictel::replica {
 
-const char* toString(RetargetStatus status) {
+const char* toString(MotionAdaptationStatus status) {
   switch (status) {
-    case RetargetStatus::ok:
+    case MotionAdaptationStatus::ok:
       return "ok";
-    case RetargetStatus::qp_failed:
+    case MotionAdaptationStatus::qp_failed:
       return "qp_failed";
-    case RetargetStatus::not_reset:
+    case MotionAdaptationStatus::not_reset:
       return "not_reset";
   }
   return "unknown";
 }
 
-void MotionAdaptation::configure(const RetargetParams& params, const robot::JointLimits& limits,
-                                 const robot::ArmModel& model) {
+void MotionAdaptation::configure(const MotionAdaptationParams& params,
+                                 const robot::JointLimits& limits, const robot::ArmModel& model) {
   if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
-  if (auto err = validateRetargetLimits(limits, params.joint_limit_margin); !err.empty()) {
+  if (auto err = validateMotionAdaptationLimits(limits, params.joint_limit_margin); !err.empty()) {
     throw std::invalid_argument(err);
   }
   const int control = model.siteId(params.control_site);
@@ -51,13 +51,13 @@ void MotionAdaptation::configure(const RetargetParams& params, const robot::Join
   dq_ = Eigen::VectorXd::Zero(kArmDof);
   configured_ = true;
   reset_ = false;
-  out_ = RetargetOutput{};
+  out_ = MotionAdaptationOutput{};
 }
 
 bool MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measured) {
   if (!configured_ || !q_measured.allFinite()) {
     reset_ = false;
-    out_.status = RetargetStatus::not_reset;
+    out_.status = MotionAdaptationStatus::not_reset;
     return false;
   }
   q_a_ = q_measured;
@@ -67,12 +67,12 @@ bool MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measured)
   q_posture_ = params_.posture_from_reset ? q_measured : params_.q_posture;
   allowance_set_ = false;  // the first update() sets it, with that tick's payload
   solver_.resetWarmStart();
-  out_ = RetargetOutput{};
+  out_ = MotionAdaptationOutput{};
   out_.q_adapted = q_a_;
   out_.x_adapted = x_a_;
   out_.x_reference = x_a_;
   out_.tau_static = model.gravity();
-  out_.status = RetargetStatus::ok;
+  out_.status = MotionAdaptationStatus::ok;
   reset_ = true;
   return true;
 }
@@ -81,10 +81,11 @@ void MotionAdaptation::setPosture(const JointVec& q_posture) {
   if (q_posture.allFinite()) q_posture_ = q_posture;
 }
 
-const RetargetOutput& MotionAdaptation::update(robot::ArmModel& model, const math::Pose& x_target,
-                                               const LoadParams* payload) {
+const MotionAdaptationOutput& MotionAdaptation::update(robot::ArmModel& model,
+                                                       const math::Pose& x_target,
+                                                       const LoadParams* payload) {
   if (!reset_) {
-    out_.status = RetargetStatus::not_reset;
+    out_.status = MotionAdaptationStatus::not_reset;
     return out_;
   }
   out_.target_rejected = !math::isFinite(x_target) || x_target.q.norm() < 1e-6;
@@ -104,7 +105,7 @@ const RetargetOutput& MotionAdaptation::update(robot::ArmModel& model, const mat
 
   // The solver meets the bounds to its tolerance; clamping makes them exact.
   JointVec dq;
-  RetargetActiveSet active;
+  MotionAdaptationActiveSet active;
   for (int i = 0; i < kArmDof; ++i) {
     dq[i] = std::clamp(dq_[i], problem_.lb[i], problem_.ub[i]);
     const auto bit = static_cast<std::uint8_t>(1u << i);
@@ -119,7 +120,7 @@ const RetargetOutput& MotionAdaptation::update(robot::ArmModel& model, const mat
   model.update(q_a_, qd);
   x_a_ = model.sitePose(control_site_);
 
-  out_.status = RetargetStatus::ok;
+  out_.status = MotionAdaptationStatus::ok;
   out_.active = active;
   out_.q_adapted = q_a_;
   out_.qd_adapted = qd;
@@ -130,7 +131,7 @@ const RetargetOutput& MotionAdaptation::update(robot::ArmModel& model, const mat
 }
 
 void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& target) {
-  const RetargetParams& p = params_;
+  const MotionAdaptationParams& p = params_;
   // Target error, then the reference re-projected into the sphere around x_a, then the clamp.
   const Vec6 error = math::poseError(target, x_a);
   const Vec3 dp = math::clampNorm(error.head<3>(), p.reference_radius_position);
@@ -212,7 +213,7 @@ void MotionAdaptation::failTick() {
   solver_.resetWarmStart();
   if (static_.tau.allFinite()) tau_allowance_ = tau_allowance_.cwiseMax(static_.tau.cwiseAbs());
   ++out_.failures;
-  out_.status = RetargetStatus::qp_failed;
+  out_.status = MotionAdaptationStatus::qp_failed;
   out_.active = {};
   out_.q_adapted = q_a_;
   out_.qd_adapted.setZero();

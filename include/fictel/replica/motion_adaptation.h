@@ -38,29 +38,29 @@
 #include <fictel/math/se3.h>
 #include <fictel/qp/dense_qp_solver.h>
 #include <fictel/replica/load_compensation.h>
-#include <fictel/replica/retarget_params.h>
-#include <fictel/replica/retarget_static_torque.h>
+#include <fictel/replica/motion_adaptation_params.h>
+#include <fictel/replica/motion_adaptation_static_torque.h>
 #include <fictel/robot/arm_model.h>
 
 namespace fictel::replica {
 
-enum class RetargetStatus : std::uint8_t {
+enum class MotionAdaptationStatus : std::uint8_t {
   ok,         ///< the QP was solved and q_a moved by its Δq
   qp_failed,  ///< no QP solution: q_a kept (the last feasible state), failure counted
   not_reset,  ///< update() before a successful reset(): nothing was done
 };
 
-const char* toString(RetargetStatus status);
+const char* toString(MotionAdaptationStatus status);
 
 /// Which hard constraints bind at the QP solution; bit i is joint i.
-struct RetargetActiveSet {
+struct MotionAdaptationActiveSet {
   std::uint8_t joint_limit = 0;  ///< Δq on its joint-limit bound
   std::uint8_t velocity = 0;     ///< Δq on its speed bound
   std::uint8_t torque = 0;       ///< static torque on its limit
   bool any() const { return (joint_limit | velocity | torque) != 0; }
 };
 
-struct RetargetOutput {
+struct MotionAdaptationOutput {
   JointVec q_adapted = JointVec::Zero();   ///< [rad] adapted state q_a after this tick
   JointVec qd_adapted = JointVec::Zero();  ///< [rad/s] Δq/dt (0 when the QP failed)
   math::Pose x_adapted;                    ///< FK of q_adapted at the control site, world
@@ -69,10 +69,10 @@ struct RetargetOutput {
   math::Pose x_reference;                  ///< target re-projected around the pre-step pose
   Vec6 target_error = Vec6::Zero();        ///< target ⊖ pre-step adapted pose [m, rad]
   JointVec tau_static = JointVec::Zero();  ///< [Nm] τ₀ + T·Δq: linearised static torque at q_a
-  RetargetStatus status = RetargetStatus::not_reset;
+  MotionAdaptationStatus status = MotionAdaptationStatus::not_reset;
   qp::SolveStatus qp_status = qp::SolveStatus::invalid_input;
   int qp_iterations = 0;
-  RetargetActiveSet active;
+  MotionAdaptationActiveSet active;
   long failures = 0;             ///< QP failures since reset()
   bool target_rejected = false;  ///< non-finite target: the last valid one was used
 };
@@ -81,7 +81,7 @@ class MotionAdaptation {
  public:
   /// Validates params and limits, resolves the sites in `model`, sizes the QP workspace.
   /// Throws std::invalid_argument naming the bad field. The MA then needs a reset().
-  void configure(const RetargetParams& params, const robot::JointLimits& limits,
+  void configure(const MotionAdaptationParams& params, const robot::JointLimits& limits,
                  const robot::ArmModel& model);
   /// Starts the adapted state at the measured q (evaluates `model` there). Returns false (and
   /// stays not reset) when q is not finite or configure() was not called. No allocation.
@@ -89,15 +89,15 @@ class MotionAdaptation {
   /// One tick towards `x_target` (control site, world). `payload` (may be null) is the declared
   /// payload whose weight the motors must hold. `model` must be the one given to reset(), left
   /// untouched in between. No allocation, no throw.
-  const RetargetOutput& update(robot::ArmModel& model, const math::Pose& x_target,
-                               const LoadParams* payload = nullptr);
+  const MotionAdaptationOutput& update(robot::ArmModel& model, const math::Pose& x_target,
+                                       const LoadParams* payload = nullptr);
 
   /// Changes the posture reference (finite values only; others are ignored).
   void setPosture(const JointVec& q_posture);
 
-  const RetargetOutput& output() const { return out_; }
+  const MotionAdaptationOutput& output() const { return out_; }
   const JointVec& posture() const { return q_posture_; }
-  const RetargetParams& params() const { return params_; }
+  const MotionAdaptationParams& params() const { return params_; }
   const robot::JointLimits& limits() const { return limits_; }
   int controlSite() const { return control_site_; }
   int flangeSite() const { return flange_site_; }
@@ -108,7 +108,7 @@ class MotionAdaptation {
   void buildProblem(const math::Pose& x_a, const math::Pose& target);
   void failTick();
 
-  RetargetParams params_;
+  MotionAdaptationParams params_;
   robot::JointLimits limits_;
   bool configured_ = false, reset_ = false;
   int control_site_ = -1, flange_site_ = -1;
@@ -131,7 +131,7 @@ class MotionAdaptation {
   qp::QpProblem problem_;
   qp::SolveReport report_;
   Eigen::VectorXd dq_;
-  RetargetOutput out_;
+  MotionAdaptationOutput out_;
 };
 
 }  // namespace fictel::replica

@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include <fictel/replica/retarget_params.h>
+#include <fictel/replica/motion_adaptation_params.h>
 
 namespace fictel::replica {
 
@@ -22,7 +22,7 @@ std::string at(const std::string& field, int i) {
 
 }  // namespace
 
-std::string RetargetParams::validate(const std::string& prefix) const {
+std::string MotionAdaptationParams::validate(const std::string& prefix) const {
   const std::string p = prefix + ".";
   if (!positiveFinite(dt)) return p + "dt must be finite and > 0";
   if (control_site.empty()) return p + "control_site must name a site";
@@ -62,8 +62,8 @@ std::string RetargetParams::validate(const std::string& prefix) const {
   return {};
 }
 
-std::string validateRetargetLimits(const robot::JointLimits& limits, double margin,
-                                   const std::string& prefix) {
+std::string validateMotionAdaptationLimits(const robot::JointLimits& limits, double margin,
+                                           const std::string& prefix) {
   const std::string p = prefix + ".";
   for (int i = 0; i < kArmDof; ++i) {
     if (!std::isfinite(limits.q_min[i])) return at(p + "q_min", i) + " must be finite";

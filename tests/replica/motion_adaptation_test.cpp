@@ -15,9 +15,9 @@
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
 
-#include <fictel/replica/retarget.h>
+#include <fictel/replica/motion_adaptation.h>
 
-#include "retarget_test_support.h"
+#include "motion_adaptation_test_support.h"
 
 namespace fictel::replica {
 namespace {
@@ -32,11 +32,12 @@ struct Rig {
   robot::MujocoArmModel model{pandaPath()};  // the MA's own model (at q_a)
   robot::MujocoArmModel check{pandaPath()};  // independent evaluations for the assertions
   MotionAdaptation ma;
-  explicit Rig(const RetargetParams& p = {}) { ma.configure(p, model.limits(), model); }
+  explicit Rig(const MotionAdaptationParams& p = {}) { ma.configure(p, model.limits(), model); }
   const robot::JointLimits& lim() const { return model.limits(); }
 };
 
-std::string configureError(const RetargetParams& p, const robot::JointLimits* limits = nullptr) {
+std::string configureError(const MotionAdaptationParams& p,
+                           const robot::JointLimits* limits = nullptr) {
   robot::MujocoArmModel model(pandaPath());
   MotionAdaptation ma;
   try {
@@ -47,48 +48,51 @@ std::string configureError(const RetargetParams& p, const robot::JointLimits* li
   return {};
 }
 
-TEST(RetargetParams, DefaultsAreValid) {
-  EXPECT_EQ(RetargetParams{}.validate(), "");
-  EXPECT_EQ(configureError(RetargetParams{}), "");
+TEST(MotionAdaptationParams, DefaultsAreValid) {
+  EXPECT_EQ(MotionAdaptationParams{}.validate(), "");
+  EXPECT_EQ(configureError(MotionAdaptationParams{}), "");
 }
 
-TEST(RetargetParams, EveryBadFieldIsNamed) {
+TEST(MotionAdaptationParams, EveryBadFieldIsNamed) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<std::pair<std::string, std::function<void(RetargetParams&)>>> cases = {
-      {"retarget.dt", [](RetargetParams& p) { p.dt = 0.0; }},
-      {"retarget.control_site", [](RetargetParams& p) { p.control_site.clear(); }},
-      {"retarget.flange_site", [](RetargetParams& p) { p.flange_site.clear(); }},
-      {"retarget.position_weight", [](RetargetParams& p) { p.position_weight = -1.0; }},
-      {"retarget.rotation_weight", [&](RetargetParams& p) { p.rotation_weight = nan; }},
-      {"retarget.position_clamp", [](RetargetParams& p) { p.position_clamp = 0.0; }},
-      {"retarget.rotation_clamp", [](RetargetParams& p) { p.rotation_clamp = -0.1; }},
-      {"retarget.posture_weight", [](RetargetParams& p) { p.posture_weight = -2.5; }},
-      {"retarget.posture_clamp", [](RetargetParams& p) { p.posture_clamp = 0.0; }},
-      {"retarget.step_weight", [](RetargetParams& p) { p.step_weight = 0.0; }},
-      {"retarget.torque_weight", [&](RetargetParams& p) { p.torque_weight = nan; }},
-      {"retarget.null_space_damping", [](RetargetParams& p) { p.null_space_damping = -1.0; }},
+  const std::vector<std::pair<std::string, std::function<void(MotionAdaptationParams&)>>> cases = {
+      {"retarget.dt", [](MotionAdaptationParams& p) { p.dt = 0.0; }},
+      {"retarget.control_site", [](MotionAdaptationParams& p) { p.control_site.clear(); }},
+      {"retarget.flange_site", [](MotionAdaptationParams& p) { p.flange_site.clear(); }},
+      {"retarget.position_weight", [](MotionAdaptationParams& p) { p.position_weight = -1.0; }},
+      {"retarget.rotation_weight", [&](MotionAdaptationParams& p) { p.rotation_weight = nan; }},
+      {"retarget.position_clamp", [](MotionAdaptationParams& p) { p.position_clamp = 0.0; }},
+      {"retarget.rotation_clamp", [](MotionAdaptationParams& p) { p.rotation_clamp = -0.1; }},
+      {"retarget.posture_weight", [](MotionAdaptationParams& p) { p.posture_weight = -2.5; }},
+      {"retarget.posture_clamp", [](MotionAdaptationParams& p) { p.posture_clamp = 0.0; }},
+      {"retarget.step_weight", [](MotionAdaptationParams& p) { p.step_weight = 0.0; }},
+      {"retarget.torque_weight", [&](MotionAdaptationParams& p) { p.torque_weight = nan; }},
+      {"retarget.null_space_damping",
+       [](MotionAdaptationParams& p) { p.null_space_damping = -1.0; }},
       {"retarget.reference_radius_position",
-       [](RetargetParams& p) { p.reference_radius_position = 0.0; }},
+       [](MotionAdaptationParams& p) { p.reference_radius_position = 0.0; }},
       {"retarget.reference_radius_rotation",
-       [](RetargetParams& p) { p.reference_radius_rotation = -1.0; }},
-      {"retarget.joint_limit_fraction", [](RetargetParams& p) { p.joint_limit_fraction = 1.5; }},
-      {"retarget.joint_limit_margin", [](RetargetParams& p) { p.joint_limit_margin = -0.01; }},
-      {"retarget.velocity_factor", [](RetargetParams& p) { p.velocity_factor = 0.0; }},
-      {"retarget.torque_factor", [](RetargetParams& p) { p.torque_factor = 1.1; }},
+       [](MotionAdaptationParams& p) { p.reference_radius_rotation = -1.0; }},
+      {"retarget.joint_limit_fraction",
+       [](MotionAdaptationParams& p) { p.joint_limit_fraction = 1.5; }},
+      {"retarget.joint_limit_margin",
+       [](MotionAdaptationParams& p) { p.joint_limit_margin = -0.01; }},
+      {"retarget.velocity_factor", [](MotionAdaptationParams& p) { p.velocity_factor = 0.0; }},
+      {"retarget.torque_factor", [](MotionAdaptationParams& p) { p.torque_factor = 1.1; }},
       {"retarget.q_posture",
-       [&](RetargetParams& p) {
+       [&](MotionAdaptationParams& p) {
          p.posture_from_reset = false;
          p.q_posture[2] = nan;
        }},
       {"retarget.control_site: the model has no site 'nowhere'",
-       [](RetargetParams& p) { p.control_site = "nowhere"; }},
+       [](MotionAdaptationParams& p) { p.control_site = "nowhere"; }},
       {"retarget.flange_site: the model has no site 'nowhere'",
-       [](RetargetParams& p) { p.flange_site = "nowhere"; }},
+       [](MotionAdaptationParams& p) { p.flange_site = "nowhere"; }},
       // A margin that leaves no room inside joint 4's range [−3.07, −0.07] rad.
-      {"limits.q_max[3]", [](RetargetParams& p) { p.joint_limit_margin = 1.6; }},
+      {"limits.q_max[3]", [](MotionAdaptationParams& p) { p.joint_limit_margin = 1.6; }},
   };
   for (const auto& [field, mutate] : cases) {
-    RetargetParams p;
+    MotionAdaptationParams p;
     mutate(p);
     const std::string err = configureError(p);
     EXPECT_NE(err.find(field), std::string::npos)
@@ -96,7 +100,7 @@ TEST(RetargetParams, EveryBadFieldIsNamed) {
   }
 }
 
-TEST(RetargetParams, BadLimitsAreNamed) {
+TEST(MotionAdaptationParams, BadLimitsAreNamed) {
   const robot::MujocoArmModel model(pandaPath());
   const std::vector<std::pair<std::string, std::function<void(robot::JointLimits&)>>> cases = {
       {"limits.q_min[0]", [](robot::JointLimits& l) { l.q_min[0] = -INFINITY; }},
@@ -107,7 +111,7 @@ TEST(RetargetParams, BadLimitsAreNamed) {
   for (const auto& [field, mutate] : cases) {
     robot::JointLimits lim = model.limits();
     mutate(lim);
-    const std::string err = configureError(RetargetParams{}, &lim);
+    const std::string err = configureError(MotionAdaptationParams{}, &lim);
     EXPECT_NE(err.find(field), std::string::npos)
         << "expected '" << field << "', got '" << err << "'";
   }
@@ -116,13 +120,13 @@ TEST(RetargetParams, BadLimitsAreNamed) {
 TEST(MotionAdaptation, NeedsAFiniteResetBeforeItMoves) {
   Rig rig;
   const math::Pose target;
-  EXPECT_EQ(rig.ma.update(rig.model, target).status, RetargetStatus::not_reset);
+  EXPECT_EQ(rig.ma.update(rig.model, target).status, MotionAdaptationStatus::not_reset);
   JointVec bad = robot::panda::kHome;
   bad[3] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(rig.ma.reset(rig.model, bad));
-  EXPECT_EQ(rig.ma.update(rig.model, target).status, RetargetStatus::not_reset);
+  EXPECT_EQ(rig.ma.update(rig.model, target).status, MotionAdaptationStatus::not_reset);
   ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
-  const RetargetOutput& out = rig.ma.output();
+  const MotionAdaptationOutput& out = rig.ma.output();
   EXPECT_EQ(out.q_adapted, robot::panda::kHome);
   rig.check.update(robot::panda::kHome, JointVec::Zero());
   EXPECT_LT((out.x_adapted.p - rig.check.sitePose(rig.check.siteId("ee")).p).norm(), 1e-15);
@@ -138,8 +142,8 @@ TEST(MotionAdaptation, HoldsItsOwnPoseAndRejectsNonFiniteTargets) {
   for (int k = 0; k < 600; ++k) {
     math::Pose target = x0;
     if (k % 2) target.p.x() = std::numeric_limits<double>::quiet_NaN();
-    const RetargetOutput& out = rig.ma.update(rig.model, target);
-    ASSERT_EQ(out.status, RetargetStatus::ok);
+    const MotionAdaptationOutput& out = rig.ma.update(rig.model, target);
+    ASSERT_EQ(out.status, MotionAdaptationStatus::ok);
     EXPECT_EQ(out.target_rejected, k % 2 == 1);
     const Vec6 dev = math::poseError(x0, out.x_adapted);
     max_dev = std::max(max_dev, std::max(dev.head<3>().norm(), dev.tail<3>().norm()));
@@ -161,7 +165,7 @@ TEST(MotionAdaptation, HoldsItsOwnPoseAndRejectsNonFiniteTargets) {
 TEST(MotionAdaptation, ReachableTargetsAreReachedWithoutPostureBias) {
   double worst[2] = {0.0, 0.0}, worst_rot[2] = {0.0, 0.0};
   for (int projected = 0; projected < 2; ++projected) {
-    RetargetParams params;
+    MotionAdaptationParams params;
     if (!projected) params.null_space_damping = 0.0;
     Rig rig(params);
     std::mt19937 rng(17);
@@ -193,7 +197,7 @@ TEST(MotionAdaptation, ReachableTargetsAreReachedWithoutPostureBias) {
 
 // The MA's static torque against loadCompensationTorque, and its derivative against central
 // differences of that independent torque.
-TEST(RetargetStaticTorque, MatchesLoadCompensationAndFiniteDifferences) {
+TEST(MotionAdaptationStaticTorque, MatchesLoadCompensationAndFiniteDifferences) {
   robot::MujocoArmModel model(pandaPath()), fd(pandaPath());
   std::mt19937 rng(3);
   const int flange = model.siteId("flange");
@@ -227,7 +231,7 @@ TEST(RetargetStaticTorque, MatchesLoadCompensationAndFiniteDifferences) {
 // payloads: every accepted step keeps the joints inside their limits, moves no joint faster than
 // dt·q̇_max·factor, and ends at a static torque within the limit (exactly evaluated).
 TEST(MotionAdaptation, EveryStepMeetsEveryHardConstraint) {
-  RetargetParams params;
+  MotionAdaptationParams params;
   Rig rig(params);
   const auto& lim = rig.lim();
   const JointVec step_max = params.dt * params.velocity_factor * lim.qd_max;
@@ -248,8 +252,8 @@ TEST(MotionAdaptation, EveryStepMeetsEveryHardConstraint) {
     for (int k = 0; k < 12; ++k, ++steps) {
       const JointVec q_before = rig.ma.output().q_adapted;
       const JointVec tau_before = exactStaticTorque(rig.check, q_before, &payload);
-      const RetargetOutput& out = rig.ma.update(rig.model, target, &payload);
-      ASSERT_EQ(out.status, RetargetStatus::ok) << "episode " << episode << " tick " << k;
+      const MotionAdaptationOutput& out = rig.ma.update(rig.model, target, &payload);
+      ASSERT_EQ(out.status, MotionAdaptationStatus::ok) << "episode " << episode << " tick " << k;
       const JointVec dq = out.q_adapted - q_before;
       const JointVec tau = exactStaticTorque(rig.check, out.q_adapted, &payload);
       for (int i = 0; i < kArmDof; ++i) {
@@ -343,7 +347,7 @@ double minSingularValue(const robot::MujocoArmModel& model, int site) {
 // the elbow is nearly straight the position gradient through q4 vanishes and the posture term
 // (with the torque term) holds the elbow bent, a few centimetres short of full reach.
 TEST(MotionAdaptation, UnreachableTargetsEndAtTheClosestReachablePoseAndStayThere) {
-  RetargetParams params;
+  MotionAdaptationParams params;
   Rig rig(params);
   const auto& lim = rig.lim();
   std::mt19937 rng(5);
@@ -359,8 +363,8 @@ TEST(MotionAdaptation, UnreachableTargetsEndAtTheClosestReachablePoseAndStayTher
     const int n = 4000;
     JointVec q_late = JointVec::Zero();
     for (int k = 0; k < n; ++k) {
-      const RetargetOutput& out = rig.ma.update(rig.model, target);
-      ASSERT_EQ(out.status, RetargetStatus::ok);
+      const MotionAdaptationOutput& out = rig.ma.update(rig.model, target);
+      ASSERT_EQ(out.status, MotionAdaptationStatus::ok);
       ASSERT_TRUE(out.q_adapted.allFinite() && math::isFinite(out.x_adapted));
       for (int i = 0; i < kArmDof; ++i) {
         ASSERT_GE(out.q_adapted[i], lim.q_min[i] + params.joint_limit_margin - 1e-12);
@@ -416,8 +420,8 @@ PathFigures followJointPath(Rig& rig, const std::function<JointVec(double)>& q_p
   for (int k = 1; k <= n; ++k) {
     rig.check.update(q_path(k * dt), JointVec::Zero());
     const math::Pose target = rig.check.sitePose(ee);
-    const RetargetOutput& out = rig.ma.update(rig.model, target);
-    EXPECT_EQ(out.status, RetargetStatus::ok);
+    const MotionAdaptationOutput& out = rig.ma.update(rig.model, target);
+    EXPECT_EQ(out.status, MotionAdaptationStatus::ok);
     for (int i = 0; i < kArmDof; ++i) {
       f.max_speed_ratio = std::max(f.max_speed_ratio, std::abs(out.qd_adapted[i]) / lim.qd_max[i]);
       f.max_qd_change = std::max(f.max_qd_change, std::abs(out.qd_adapted[i] - last_qd[i]));
@@ -460,7 +464,7 @@ TEST(MotionAdaptation, SingularConfigurationsOfThePandaModel) {
 // 1.7 m/s Cartesian limit), it stays clear of the singular configuration, and it is back on the
 // target when the path returns to its start.
 TEST(MotionAdaptation, SingularPathsGiveBoundedContinuousMotion) {
-  RetargetParams params;
+  MotionAdaptationParams params;
   Rig rig(params);
   const double w = 2.0 * M_PI / 4.0;  // one 4 s cycle
   const auto wrist = [&](double t) {
@@ -496,7 +500,7 @@ TEST(MotionAdaptation, SingularPathsGiveBoundedContinuousMotion) {
 // reaches its limit, short of where it goes without the payload; the motors' static torque stays
 // within τ_max·factor (plus the linearisation error) all the way.
 TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
-  RetargetParams params;
+  MotionAdaptationParams params;
   Rig rig(params);
   const auto& lim = rig.lim();
   const LoadParams heavy = payloadOf(10.0, Vec3(0.0, 0.0, 0.05));
@@ -521,8 +525,8 @@ TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
     math::Pose target = start;
     target.p += Vec3(1.5, 0.0, 0.0);  // far out in front, at the same height
     for (int k = 0; k < 4000; ++k) {
-      const RetargetOutput& out = rig.ma.update(rig.model, target, payload);
-      ASSERT_EQ(out.status, RetargetStatus::ok);
+      const MotionAdaptationOutput& out = rig.ma.update(rig.model, target, payload);
+      ASSERT_EQ(out.status, MotionAdaptationStatus::ok);
       if (loaded) {
         const JointVec tau = exactStaticTorque(rig.check, out.q_adapted, payload);
         for (int i = 0; i < kArmDof; ++i) {
@@ -551,7 +555,7 @@ TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
 // keeps moving where the torque allows (bringing the load in lowers the overload, and the lower
 // allowance then holds), and reports at most one failed tick.
 TEST(MotionAdaptation, APayloadDeclaredAtAHeavyPoseNeverFreezesTheMa) {
-  RetargetParams params;
+  MotionAdaptationParams params;
   Rig rig(params);
   const auto& lim = rig.lim();
   ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
@@ -570,7 +574,7 @@ TEST(MotionAdaptation, APayloadDeclaredAtAHeavyPoseNeverFreezesTheMa) {
   double moved = 0.0;
   const JointVec q_declared = rig.ma.output().q_adapted;
   for (int k = 0; k < 3000; ++k) {
-    const RetargetOutput& out = rig.ma.update(rig.model, k < 1000 ? far : back, &heavy);
+    const MotionAdaptationOutput& out = rig.ma.update(rig.model, k < 1000 ? far : back, &heavy);
     failures = out.failures;
     const JointVec tau = exactStaticTorque(rig.check, out.q_adapted, &heavy);
     for (int i = 0; i < kArmDof; ++i) ASSERT_LE(std::abs(tau[i]), allowed[i] + 1e-3) << i;
@@ -584,7 +588,7 @@ TEST(MotionAdaptation, APayloadDeclaredAtAHeavyPoseNeverFreezesTheMa) {
       "%.3f after bringing it in; %ld failed tick(s), joints moved up to %.3f rad\n",
       overload, end_ratio, failures, moved);
   EXPECT_LE(failures, 1);
-  EXPECT_EQ(rig.ma.output().status, RetargetStatus::ok);
+  EXPECT_EQ(rig.ma.output().status, MotionAdaptationStatus::ok);
   EXPECT_GT(moved, 0.05);
   // The hand-down orientation of the target keeps the wrist loaded (at the home pose alone 10 kg
   // needs 11 of joint 6's 10.8 Nm allowance), so the overload shrinks but need not vanish.
@@ -603,8 +607,8 @@ TEST(MotionAdaptation, QpFailureKeepsTheLastFeasibleStateAndCountsIt) {
   math::Pose target = x0;
   target.p.z() -= 0.1;
   for (long k = 1; k <= 3; ++k) {
-    const RetargetOutput& out = rig.ma.update(rig.model, target);
-    EXPECT_EQ(out.status, RetargetStatus::qp_failed);
+    const MotionAdaptationOutput& out = rig.ma.update(rig.model, target);
+    EXPECT_EQ(out.status, MotionAdaptationStatus::qp_failed);
     EXPECT_NE(out.qp_status, qp::SolveStatus::optimal);
     EXPECT_EQ(out.failures, k);
     EXPECT_EQ(out.q_adapted, bad);
@@ -614,21 +618,21 @@ TEST(MotionAdaptation, QpFailureKeepsTheLastFeasibleStateAndCountsIt) {
 
   test::CorruptibleModel model(pandaPath());
   MotionAdaptation ma;
-  ma.configure(RetargetParams{}, model.limits(), model);
+  ma.configure(MotionAdaptationParams{}, model.limits(), model);
   ASSERT_TRUE(ma.reset(model, robot::panda::kHome));
   for (int k = 0; k < 20; ++k) ma.update(model, target);  // a feasible motion first
-  ASSERT_EQ(ma.output().status, RetargetStatus::ok);
+  ASSERT_EQ(ma.output().status, MotionAdaptationStatus::ok);
   const JointVec q_good = ma.output().q_adapted;
   const math::Pose x_good = ma.output().x_adapted;
   model.corrupt = true;
-  const RetargetOutput& out = ma.update(model, target);
-  EXPECT_EQ(out.status, RetargetStatus::qp_failed);
+  const MotionAdaptationOutput& out = ma.update(model, target);
+  EXPECT_EQ(out.status, MotionAdaptationStatus::qp_failed);
   EXPECT_EQ(out.qp_status, qp::SolveStatus::invalid_input);
   EXPECT_EQ(out.failures, 1);
   EXPECT_EQ(out.q_adapted, q_good);
   EXPECT_EQ(out.x_adapted.p, x_good.p);
   model.corrupt = false;
-  EXPECT_EQ(ma.update(model, target).status, RetargetStatus::ok);
+  EXPECT_EQ(ma.update(model, target).status, MotionAdaptationStatus::ok);
   EXPECT_EQ(ma.output().failures, 1);
 }
 
@@ -640,8 +644,8 @@ TEST(MotionAdaptation, IsDeterministic) {
   const LoadParams payload = payloadOf(2.0);
   for (int k = 0; k < 500; ++k) {
     const math::Pose target = randomNearbyPose(rng, a.ma.output().x_adapted, 0.05, 0.2);
-    const RetargetOutput& oa = a.ma.update(a.model, target, &payload);
-    const RetargetOutput& ob = b.ma.update(b.model, target, &payload);
+    const MotionAdaptationOutput& oa = a.ma.update(a.model, target, &payload);
+    const MotionAdaptationOutput& ob = b.ma.update(b.model, target, &payload);
     ASSERT_EQ(oa.q_adapted, ob.q_adapted);
     ASSERT_EQ(oa.qd_adapted, ob.qd_adapted);
   }

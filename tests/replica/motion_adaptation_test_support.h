@@ -5,7 +5,7 @@
 #include <random>
 
 #include <fictel/replica/load_compensation.h>
-#include <fictel/replica/retarget.h>
+#include <fictel/replica/motion_adaptation.h>
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/robot/panda_limits.h>
 

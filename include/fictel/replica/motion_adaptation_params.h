@@ -1,6 +1,6 @@
-// Parameters of the motion adaptation (MA, replica/retarget.h): the weights, clamps and safety
-// fractions of its one-QP-per-tick retargeting. Defaults follow SEIKO (Rouxel et al., TMECH 2022;
-// REFERENCE.md §3) at the Panda's 1 kHz.
+// Parameters of the motion adaptation (MA, replica/motion_adaptation.h): the weights, clamps and
+// safety fractions of its one-QP-per-tick retargeting. Defaults follow SEIKO (Rouxel et al., TMECH
+// 2022; REFERENCE.md §3) at the Panda's 1 kHz.
 #pragma once
 
 #include <string>
@@ -10,7 +10,7 @@
 
 namespace fictel::replica {
 
-struct RetargetParams {
+struct MotionAdaptationParams {
   double dt = 1e-3;                    ///< [s] control period (one QP per period)
   std::string control_site = "ee";     ///< frame whose pose is adapted (the IC's control site)
   std::string flange_site = "flange";  ///< frame a declared payload is given in
@@ -32,8 +32,9 @@ struct RetargetParams {
   double null_space_damping = 0.1;
 
   // Anti-wind-up: the target is re-projected into this sphere around the current adapted pose
-  // (reported as RetargetOutput::x_reference). With the clamps below the radii, as by default,
-  // the QP sees the same clamped error either way; the sphere bounds what a larger clamp passes.
+  // (reported as MotionAdaptationOutput::x_reference). With the clamps below the radii, as by
+  // default, the QP sees the same clamped error either way; the sphere bounds what a larger clamp
+  // passes.
   double reference_radius_position = 0.03;  ///< [m]
   double reference_radius_rotation = 0.2;   ///< [rad]
 
@@ -56,7 +57,7 @@ struct RetargetParams {
 
 /// Empty when `limits` are usable by the MA with `margin` [rad] inside the position range;
 /// otherwise a message naming the first bad field (e.g. "limits.q_max[3] ...").
-std::string validateRetargetLimits(const robot::JointLimits& limits, double margin,
-                                   const std::string& prefix = "limits");
+std::string validateMotionAdaptationLimits(const robot::JointLimits& limits, double margin,
+                                           const std::string& prefix = "limits");
 
 }  // namespace fictel::replica
