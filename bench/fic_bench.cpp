@@ -16,7 +16,7 @@ void BM_NlpdUpdate(benchmark::State& state) {
   params.damping_linear = 2.5;
   params.damping_angular = 1.25;
   fic::Nlpd nlpd;
-  if (!nlpd.configure(params).empty()) {
+  if (!nlpd.configure(params).ok()) {
     state.SkipWithError("bad NLPD parameters");
     return;
   }

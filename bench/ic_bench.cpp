@@ -6,6 +6,7 @@
 #include <fictel/robot/panda_limits.h>
 
 #include "latency_stats.h"
+#include "must_succeed.h"
 
 namespace fictel::bench {
 namespace {
@@ -15,11 +16,11 @@ void BM_IcUpdate1Arm(benchmark::State& state) {
   const auto cfg = config::readInteraction(
       config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
   replica::InteractionController ic;
-  ic.configure(cfg.params, model);
+  mustSucceed(ic.configure(cfg.params, model));
   robot::ArmState s;
   s.q = robot::panda::kHome;
   model.update(s.q, s.qd);
-  ic.reset(s, model, cfg.initial_switches);
+  mustSucceed(ic.reset(s, model, cfg.initial_switches));
   replica::InteractionInput in;
   in.x_d = model.sitePose(ic.controlSite());
   in.x_d.p.x() += 0.02;

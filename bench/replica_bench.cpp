@@ -11,6 +11,7 @@
 #include <fictel/robot/panda_limits.h>
 
 #include "latency_stats.h"
+#include "must_succeed.h"
 
 namespace fictel::bench {
 namespace {
@@ -38,17 +39,16 @@ void BM_ReplicaCycle1Arm(benchmark::State& state) {
   params.ic = cfg.params;
   params.ic.load.payload_mass = 1.0;  // a declared tool: the payload terms are evaluated too
   replica::ArmController controller(ma_model, ic_model);
-  controller.configure(params);
+  mustSucceed(controller.configure(params));
   robot::ArmState s;
   s.q = robot::panda::kHome;
-  controller.reset(s, cfg.initial_switches);
+  mustSucceed(controller.reset(s, cfg.initial_switches));
   replica::ArmCommand cmd;
   cmd.switches = cfg.initial_switches;
   const math::Pose start = controller.startPose();
   replica::ArmControllerOutput out;
   LatencyStats stats;
-  double t = 0.0, ma_sum_us = 0.0;
-  long ticks = 0;
+  double t = 0.0;
   for (auto _ : state) {
     t += 1e-3;
     cmd.x_d = movingTarget(start, t);
@@ -57,21 +57,17 @@ void BM_ReplicaCycle1Arm(benchmark::State& state) {
     s.qd = out.ma.qd_adapted;
     if (t < 2e-3) s.q = robot::panda::kHome;
     stats.add(timeUs([&] { controller.update(s, cmd, out); }));
-    ma_sum_us += out.ma_cost_us;
-    ++ticks;
     benchmark::DoNotOptimize(out.tau);
   }
-  stats.report(state);
-  // The MA's part of the same cycles, from the controller's own per-cycle record.
-  state.counters["ma_mean_us"] = ticks > 0 ? ma_sum_us / static_cast<double>(ticks) : 0.0;
+  stats.report(state);  // the MA's own cost: ma_update
 }
 BENCHMARK(BM_ReplicaCycle1Arm)->Name("replica_cycle_1arm");
 
 void BM_MaUpdate(benchmark::State& state) {
   robot::MujocoArmModel model(kModel);
   replica::MotionAdaptation ma;
-  ma.configure(replica::MotionAdaptationParams{}, model.limits(), model);
-  ma.reset(model, robot::panda::kHome);
+  mustSucceed(ma.configure(replica::MotionAdaptationParams{}, model.limits(), model));
+  mustSucceed(ma.reset(model, robot::panda::kHome));
   const math::Pose start = ma.output().x_adapted;
   replica::LoadParams payload;
   payload.payload_mass = 1.0;

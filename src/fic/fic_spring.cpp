@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <fictel/math/param_check.h>
 #include <fictel/fic/fic_spring.h>
+#include <fictel/math/param_check.h>
 
 namespace fictel::fic {
 namespace {
@@ -26,10 +26,10 @@ std::string FicSpringOptions::validate(std::string_view prefix) const {
   return {};
 }
 
-std::string FicSpring3::configure(const FicProfile& profile, const FicSpringOptions& options,
-                                  std::string_view prefix) {
-  if (std::string err = profile.validate(prefix); !err.empty()) return err;
-  if (std::string err = options.validate(prefix); !err.empty()) return err;
+Status FicSpring3::configure(const FicProfile& profile, const FicSpringOptions& options,
+                             std::string_view prefix) {
+  if (std::string err = profile.validate(prefix); !err.empty()) return Status::invalid(err);
+  if (std::string err = options.validate(prefix); !err.empty()) return Status::invalid(err);
   if (!configured_) {
     profile_ = profile;
     options_ = options;

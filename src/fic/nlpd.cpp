@@ -65,16 +65,16 @@ std::string NlpdParams::validate(std::string_view prefix) const {
   return {};
 }
 
-std::string Nlpd::configure(const NlpdParams& params, std::string_view prefix) {
-  if (std::string err = params.validate(prefix); !err.empty()) return err;
+Status Nlpd::configure(const NlpdParams& params, std::string_view prefix) {
+  if (std::string err = params.validate(prefix); !err.empty()) return Status::invalid(err);
   // Both validated: neither configure can fail now, so the two springs change together.
-  std::string err = linear_.configure(params.linear, springOptions(params, params.deadband_linear),
-                                      join(prefix, "linear"));
-  if (err.empty()) {
-    err = angular_.configure(params.angular, springOptions(params, params.deadband_angular),
-                             join(prefix, "angular"));
+  Status s = linear_.configure(params.linear, springOptions(params, params.deadband_linear),
+                               join(prefix, "linear"));
+  if (s.ok()) {
+    s = angular_.configure(params.angular, springOptions(params, params.deadband_angular),
+                           join(prefix, "angular"));
   }
-  if (!err.empty()) return err;
+  if (!s.ok()) return s;
   params_ = params;
   configured_ = true;
   return {};

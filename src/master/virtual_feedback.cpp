@@ -159,18 +159,16 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
   p.centring.sample_period = p.dt;
 
   fic::Nlpd centring;
-  if (std::string err = centring.configure(p.centring, params::join(prefix, "centring"));
-      !err.empty()) {
-    return err;
+  if (Status s = centring.configure(p.centring, params::join(prefix, "centring")); !s.ok()) {
+    return s.message();
   }
   fic::FicSpringOptions boundary_options;
   boundary_options.sample_period = p.dt;
   boundary_options.rate_deadband = p.boundary_rate_deadband;
   fic::FicSpring3 boundary;
-  if (std::string err =
-          boundary.configure(p.boundary, boundary_options, params::join(prefix, "boundary"));
-      !err.empty()) {
-    return err;
+  if (Status s = boundary.configure(p.boundary, boundary_options, params::join(prefix, "boundary"));
+      !s.ok()) {
+    return s.message();
   }
   LocalModelFeedback local_model;
   if (std::string err =

@@ -1,16 +1,6 @@
-#include <chrono>
-#include <stdexcept>
-
 #include <fictel/replica/arm_controller.h>
 
 namespace fictel::replica {
-
-namespace {
-double microsecondsBetween(std::chrono::steady_clock::time_point a,
-                           std::chrono::steady_clock::time_point b) {
-  return std::chrono::duration<double, std::micro>(b - a).count();
-}
-}  // namespace
 
 std::string ArmControllerParams::validate() const {
   if (auto err = ic.validate("interaction"); !err.empty()) return err;
@@ -28,29 +18,37 @@ std::string ArmControllerParams::validate() const {
 ArmController::ArmController(robot::ArmModel& ma_model, robot::ArmModel& ic_model)
     : ma_model_(ma_model), ic_model_(ic_model) {}
 
-void ArmController::configure(const ArmControllerParams& params) {
+Status ArmController::configure(const ArmControllerParams& params) {
   if (&ma_model_ == &ic_model_) {
-    throw std::invalid_argument(
+    return Status::invalid(
         "arm_controller: the MA and the IC need two distinct models (q_a vs measured q)");
   }
-  if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
-  ic_.configure(params.ic, ic_model_);
-  ma_.configure(params.ma, ma_model_.limits(), ma_model_);
+  if (auto err = params.validate(); !err.empty()) return Status::invalid(err);
+  configured_ = false;  // both are validated: neither configure below can fail
+  reset_ = false;
+  if (Status s = ic_.configure(params.ic, ic_model_); !s.ok()) return s;
+  if (Status s = ma_.configure(params.ma, ma_model_.limits(), ma_model_); !s.ok()) return s;
   params_ = params;
   configured_ = true;
-  reset_ = false;
+  return {};
 }
 
-bool ArmController::reset(const robot::ArmState& state, const InteractionSwitches& switches) {
+Status ArmController::reset(const robot::ArmState& state, const InteractionSwitches& switches) {
   reset_ = false;
-  if (!configured_ || !state.q.allFinite() || !state.qd.allFinite()) return false;
+  if (!configured_)
+    return Status::invalid("arm_controller: reset() before a successful configure()");
+  if (!state.q.allFinite() || !state.qd.allFinite()) {
+    return Status::invalid("arm_controller: reset() with a non-finite measured q or qd");
+  }
   ic_model_.update(state.q, state.qd);
-  ic_.reset(state, ic_model_, switches);
-  if (params_.ma_enabled && !ma_.reset(ma_model_, state.q)) return false;
+  if (Status s = ic_.reset(state, ic_model_, switches); !s.ok()) return s;
+  if (params_.ma_enabled) {
+    if (Status s = ma_.reset(ma_model_, state.q); !s.ok()) return s;
+  }
   start_q_ = state.q;
   start_pose_ = ic_model_.sitePose(ic_.controlSite());
   reset_ = true;
-  return true;
+  return {};
 }
 
 const JointVec& ArmController::update(const robot::ArmState& state, const ArmCommand& command,
@@ -63,7 +61,6 @@ const JointVec& ArmController::update(const robot::ArmState& state, const ArmCom
   in.switches = command.switches;
   in.wrench_extra = command.wrench_extra;
 
-  const auto t0 = std::chrono::steady_clock::now();
   if (params_.ma_enabled) {
     // The declared payload weighs on the motors whether or not the IC compensates it now.
     out.ma = ma_.update(ma_model_, command.x_d, &params_.ic.load);
@@ -75,13 +72,8 @@ const JointVec& ArmController::update(const robot::ArmState& state, const ArmCom
     in.twist_d = command.twist_d;
     in.q_ref = start_q_;
   }
-  const auto t1 = std::chrono::steady_clock::now();
   ic_model_.update(state.q, state.qd);
   ic_.update(state, ic_model_, in, out.ic);
-  const auto t2 = std::chrono::steady_clock::now();
-
-  out.ma_cost_us = params_.ma_enabled ? microsecondsBetween(t0, t1) : 0.0;
-  out.ic_cost_us = microsecondsBetween(t1, t2);
   out.tau = out.ic.tau;
   return out.tau;
 }

@@ -21,36 +21,49 @@ std::string InteractionParams::validate(const std::string& prefix) const {
   return {};
 }
 
-void InteractionController::configure(const InteractionParams& params,
-                                      const robot::ArmModel& model) {
-  if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
-  control_site_ = model.siteId(params.control_site);
-  if (control_site_ < 0) {
-    throw std::invalid_argument("interaction.control_site: the model has no site '" +
-                                params.control_site + "'");
+Status InteractionController::configure(const InteractionParams& params,
+                                        const robot::ArmModel& model) {
+  // Every check before anything is applied.
+  if (auto err = params.validate(); !err.empty()) return Status::invalid(err);
+  const int control = model.siteId(params.control_site);
+  if (control < 0) {
+    return Status::invalid("interaction.control_site: the model has no site '" +
+                           params.control_site + "'");
   }
-  flange_site_ = model.siteId(params.flange_site);
-  if (flange_site_ < 0) {
-    throw std::invalid_argument("interaction.flange_site: the model has no site '" +
-                                params.flange_site + "'");
+  const int flange = model.siteId(params.flange_site);
+  if (flange < 0) {
+    return Status::invalid("interaction.flange_site: the model has no site '" + params.flange_site +
+                           "'");
   }
+  if (auto err = params.nlpd.validate("interaction.nlpd"); !err.empty())
+    return Status::invalid(err);
+  // Validated: the NLPD's configure cannot fail now; on a running IC it changes the springs
+  // online, keeping their stored energy.
+  if (Status s = nlpd_.configure(params.nlpd, "interaction.nlpd"); !s.ok()) return s;
+  control_site_ = control;
+  flange_site_ = flange;
   params_ = params;
-  if (auto err = nlpd_.configure(params.nlpd, "interaction.nlpd"); !err.empty()) {
-    throw std::invalid_argument(err);
-  }
   shaper_.configure(params.shaper);
   for (fic::TermSwitch* s : {&load_, &posture_, &dynamics_})
     s->configure(params.switch_ramp_s, params.dt);
+  configured_ = true;
+  reset_ = false;
+  return {};
 }
 
-void InteractionController::reset(const robot::ArmState& state, const robot::ArmModel& model,
-                                  const InteractionSwitches& switches) {
+Status InteractionController::reset(const robot::ArmState& state, const robot::ArmModel& model,
+                                    const InteractionSwitches& switches) {
+  reset_ = false;
+  if (!configured_) return Status::invalid("interaction: reset() before a successful configure()");
+  if (!state.q.allFinite() || !state.qd.allFinite()) {
+    return Status::invalid("interaction: reset() with a non-finite measured q or qd");
+  }
   nlpd_.reset();
   shaper_.reset(JointVec::Zero());
   has_mass_prev_ = false;
   last_x_d_ = model.sitePose(control_site_);
   last_twist_d_.setZero();
-  last_q_ref_ = state.q.allFinite() ? state.q : JointVec::Zero();
+  last_q_ref_ = state.q;
   // Terms that start on are ramped in from zero like any other switch: τ starts at 0.
   load_.reset(false);
   posture_.reset(false);
@@ -58,10 +71,17 @@ void InteractionController::reset(const robot::ArmState& state, const robot::Arm
   load_.request(switches.load_compensation);
   posture_.request(switches.postural);
   dynamics_.request(switches.dynamics_compensation);
+  reset_ = true;
+  return {};
 }
 
 void InteractionController::update(const robot::ArmState& state, const robot::ArmModel& model,
                                    const InteractionInput& input, InteractionOutput& out) {
+  out.active = reset_;
+  if (!reset_) {  // never configured or reset: command nothing
+    out.tau.setZero();
+    return;
+  }
   // A non-finite target is never tracked: keep the last valid one (the arm holds).
   out.input_rejected = !(math::isFinite(input.x_d) && input.twist_d.allFinite() &&
                          input.q_ref.allFinite() && input.wrench_extra.allFinite());

@@ -20,21 +20,21 @@ const char* toString(MotionAdaptationStatus status) {
   return "unknown";
 }
 
-void MotionAdaptation::configure(const MotionAdaptationParams& params,
-                                 const robot::JointLimits& limits, const robot::ArmModel& model) {
-  if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
+Status MotionAdaptation::configure(const MotionAdaptationParams& params,
+                                   const robot::JointLimits& limits, const robot::ArmModel& model) {
+  if (auto err = params.validate(); !err.empty()) return Status::invalid(err);
   if (auto err = validateMotionAdaptationLimits(limits, params.joint_limit_margin); !err.empty()) {
-    throw std::invalid_argument(err);
+    return Status::invalid(err);
   }
   const int control = model.siteId(params.control_site);
   if (control < 0) {
-    throw std::invalid_argument("retarget.control_site: the model has no site '" +
-                                params.control_site + "'");
+    return Status::invalid("retarget.control_site: the model has no site '" + params.control_site +
+                           "'");
   }
   const int flange = model.siteId(params.flange_site);
   if (flange < 0) {
-    throw std::invalid_argument("retarget.flange_site: the model has no site '" +
-                                params.flange_site + "'");
+    return Status::invalid("retarget.flange_site: the model has no site '" + params.flange_site +
+                           "'");
   }
   params_ = params;
   limits_ = limits;
@@ -52,13 +52,15 @@ void MotionAdaptation::configure(const MotionAdaptationParams& params,
   configured_ = true;
   reset_ = false;
   out_ = MotionAdaptationOutput{};
+  return {};
 }
 
-bool MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measured) {
+Status MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measured) {
   if (!configured_ || !q_measured.allFinite()) {
     reset_ = false;
     out_.status = MotionAdaptationStatus::not_reset;
-    return false;
+    return Status::invalid(configured_ ? "retarget: reset() with a non-finite measured q"
+                                       : "retarget: reset() before a successful configure()");
   }
   q_a_ = q_measured;
   model.update(q_a_, JointVec::Zero());
@@ -74,7 +76,7 @@ bool MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measured)
   out_.tau_static = model.gravity();
   out_.status = MotionAdaptationStatus::ok;
   reset_ = true;
-  return true;
+  return {};
 }
 
 void MotionAdaptation::setPosture(const JointVec& q_posture) {

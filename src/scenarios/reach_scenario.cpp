@@ -86,7 +86,7 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
     if (t >= push_start && t < push_end + 1.0) {
       max_push_displacement = std::max(max_push_displacement, err);
     }
-    metrics.addCycle(before, o.tau, err, rig.lastCycleUs(), rig.output().ma_cost_us);
+    metrics.addCycle(before, o.tau, err, rig.lastCycleUs());
 
     rec.beginRow();
     rec.push(t);

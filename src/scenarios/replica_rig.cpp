@@ -1,3 +1,4 @@
+#include <chrono>
 #include <filesystem>
 
 #include <fictel/robot/mujoco_model_mismatch.h>
@@ -73,13 +74,10 @@ ReplicaRig::ReplicaRig(const config::Config& c) {
   params_ = ac.params;
   initial_switches_ = ac.initial_switches;
   controller_ = std::make_unique<replica::ArmController>(*ma_model_, *ic_model_);
-  try {
-    controller_->configure(params_);
-  } catch (const std::invalid_argument& e) {
-    throw config::ConfigError(e.what());
-  }
-  if (!controller_->reset(plant_->state(), initial_switches_)) {
-    throw config::ConfigError("plant.initial_q: the start state is not usable");
+  if (Status s = controller_->configure(params_); !s.ok()) throw config::ConfigError(s.message());
+  if (Status s = controller_->reset(plant_->state(), initial_switches_); !s.ok()) {
+    throw config::ConfigError("plant.initial_q: the start state is not usable (" + s.message() +
+                              ")");
   }
   start_pose_ = controller_->startPose();
   start_q_ = plant_->state().q;
@@ -93,7 +91,10 @@ replica::ArmCommand ReplicaRig::holdCommand() const {
 }
 
 bool ReplicaRig::step(const replica::ArmCommand& command) {
+  const auto t0 = std::chrono::steady_clock::now();
   controller_->update(plant_->state(), command, out_);
+  last_cycle_us_ =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   return plant_->step(out_.tau);
 }
 

@@ -8,11 +8,10 @@ namespace fictel::scenarios {
 RunMetrics::RunMetrics(const robot::JointLimits& limits, double dt, std::size_t expected_cycles)
     : limits_(limits), dt_(dt) {
   cost_us_.reserve(expected_cycles);
-  ma_us_.reserve(expected_cycles);
 }
 
 void RunMetrics::addCycle(const robot::ArmState& state, const JointVec& tau, double position_error,
-                          double cycle_us, double ma_us) {
+                          double cycle_us) {
   sum_sq_ += position_error * position_error;
   bool violated = false;
   for (int i = 0; i < kArmDof; ++i) {
@@ -28,7 +27,6 @@ void RunMetrics::addCycle(const robot::ArmState& state, const JointVec& tau, dou
   last_tau_ = tau;
   ++cycles_;
   if (cost_us_.size() < cost_us_.capacity()) cost_us_.push_back(cycle_us);
-  if (ma_us > 0.0 && ma_us_.size() < ma_us_.capacity()) ma_us_.push_back(ma_us);
 }
 
 double RunMetrics::trackingRms() const {
@@ -53,7 +51,6 @@ void RunMetrics::writeTo(nlohmann::json& summary) const {
     summary[prefix + "_max_us"] = s.back();
   };
   percentiles(cost_us_, "controller");
-  percentiles(ma_us_, "ma");
 }
 
 }  // namespace fictel::scenarios

@@ -144,7 +144,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
       ++followed_cycles;
     }
     metrics.addCycle(rig.replicaStateBefore(), rig.replica().output().tau, err,
-                     rig.replica().lastCycleUs(), rig.replica().output().ma_cost_us);
+                     rig.replica().lastCycleUs());
 
     const double e_rep = rig.replicaKineticEnergy(), e_nlpd = rig.nlpdEnergy();
     const double e_dev = rig.deviceKineticEnergy();

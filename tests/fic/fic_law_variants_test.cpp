@@ -55,7 +55,7 @@ FicSpring3 ours() {
   FicSpringOptions o;
   o.sample_period = kDt;
   o.rate_deadband = 0.03;  // gains.yaml
-  EXPECT_EQ(s.configure(kReplica, o), "");
+  EXPECT_TRUE(s.configure(kReplica, o).ok());
   return s;
 }
 

@@ -120,7 +120,7 @@ RunResult runOne(const FicProfile& profile, ConvergenceForm form, TargetPath::Ki
   FicSpring3 spring;
   FicSpringOptions options;
   options.form = form;
-  EXPECT_EQ(spring.configure(profile, options), "");
+  EXPECT_TRUE(spring.configure(profile, options).ok());
   const TargetPath path(kind, profile.saturation, t_end, /*v_max=*/2.0, rng);
   test::UnitMass3 mass;
   RunResult r;
@@ -139,7 +139,7 @@ RunResult runOne(const FicProfile& profile, ConvergenceForm form, TargetPath::Ki
       FicProfile p = profile;
       p.k0 *= 0.5 + std::uniform_real_distribution<double>(0.0, 1.0)(rng);
       p.max_force = std::max(p.max_force, 1.01 * p.k0 * p.linear_limit);
-      EXPECT_EQ(spring.configure(p, options), "");
+      EXPECT_TRUE(spring.configure(p, options).ok());
     }
     xd = xd_next;
     vd = vd_next;

@@ -19,7 +19,7 @@ FicSpring3 makeSpring(const FicProfile& p, ConvergenceForm form, double period =
   FicSpringOptions o;
   o.form = form;
   o.sample_period = period;
-  EXPECT_EQ(s.configure(p, o), "");
+  EXPECT_TRUE(s.configure(p, o).ok());
   return s;
 }
 
@@ -65,18 +65,19 @@ struct NaiveFic {
 
 TEST(FicSpring3, ConfigureRejectsBadValuesByNameAndKeepsTheOldSetup) {
   FicSpring3 s;
-  EXPECT_EQ(s.configure(test::replicaLinear()), "");
+  EXPECT_TRUE(s.configure(test::replicaLinear()).ok());
   FicProfile bad = test::replicaLinear();
   bad.saturation = 0.01;
-  EXPECT_EQ(s.configure(bad, {}, "nlpd.linear"),
+  EXPECT_EQ(s.configure(bad, {}, "nlpd.linear").message(),
             "nlpd.linear.saturation (0.01) must be greater than nlpd.linear.linear_limit (0.05)");
   FicSpringOptions o;
   o.rate_deadband = -1.0;
-  EXPECT_EQ(s.configure(test::replicaLinear(), o, "fic"),
+  EXPECT_EQ(s.configure(test::replicaLinear(), o, "fic").message(),
             "fic.rate_deadband (-1) must be finite and >= 0");
   o = {};
   o.sample_period = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(s.configure(test::replicaLinear(), o).find("fic.sample_period"), std::string::npos);
+  EXPECT_NE(s.configure(test::replicaLinear(), o).message().find("fic.sample_period"),
+            std::string::npos);
   EXPECT_EQ(s.profile().saturation, test::replicaLinear().saturation);
   EXPECT_EQ(s.options().sample_period, 1e-3);
 }
@@ -108,7 +109,7 @@ TEST(FicSpring3, ForceNeverExceedsFmax) {
       ASSERT_LE(h.norm(), p.max_force * (1.0 + 1e-12));
       worst = std::max(worst, h.norm() / p.max_force);
       if (k % 500 == 0) {
-        ASSERT_EQ(s.configure(test::randomProfile(rng)), "");  // online change
+        ASSERT_TRUE(s.configure(test::randomProfile(rng)).ok());  // online change
       }
     }
   }
@@ -454,7 +455,7 @@ TEST(FicSpring3, OnlineProfileChangeNeverRaisesTheStoredEnergy) {
     s.update(e, Vec3::Zero());
     s.update(e * 0.99, -e);  // start converging
     const double before = s.storedEnergy();
-    ASSERT_EQ(s.configure(test::randomProfile(rng)), "");
+    ASSERT_TRUE(s.configure(test::randomProfile(rng)).ok());
     EXPECT_EQ(s.storedEnergy(), before);  // applied at the next sample
     s.update(e * 0.99, Vec3::Zero());     // same error, at rest: the hand-over happens here
     // V = U_new(|x̃|) − d: rounding is relative to U_new(|x̃|), which may dwarf V.

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include <fictel/math/se3.h>
 #include <fictel/fic/nlpd.h>
+#include <fictel/math/se3.h>
 
 #include "alloc_counter.h"
 #include "fic_test_support.h"
@@ -32,7 +32,7 @@ double benchmark_sink_ = 0.0;  // keeps the update loops from being optimised aw
 
 Nlpd makeNlpd(const NlpdParams& p) {
   Nlpd n;
-  EXPECT_EQ(n.configure(p), "");
+  EXPECT_TRUE(n.configure(p).ok());
   return n;
 }
 
@@ -40,20 +40,21 @@ TEST(Nlpd, ConfigureNamesTheBadFieldAndKeepsTheOldSetup) {
   Nlpd n = makeNlpd(replicaParams());
   NlpdParams p = replicaParams();
   p.damping_linear = -1.0;
-  EXPECT_EQ(n.configure(p), "nlpd.damping_linear (-1) must be finite and >= 0");
+  EXPECT_EQ(n.configure(p).message(), "nlpd.damping_linear (-1) must be finite and >= 0");
   p = replicaParams();
   p.damping_angular = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(n.configure(p, "master.cm"), "master.cm.damping_angular (nan) must be finite and >= 0");
+  EXPECT_EQ(n.configure(p, "master.cm").message(),
+            "master.cm.damping_angular (nan) must be finite and >= 0");
   p = replicaParams();
   p.angular.saturation = 0.5;
-  EXPECT_EQ(n.configure(p),
+  EXPECT_EQ(n.configure(p).message(),
             "nlpd.angular.saturation (0.5) must be greater than nlpd.angular.linear_limit (0.6)");
   p = replicaParams();
   p.linear.k0 = 0.0;
-  EXPECT_EQ(n.configure(p), "nlpd.linear.k0 (0) must be positive");
+  EXPECT_EQ(n.configure(p).message(), "nlpd.linear.k0 (0) must be positive");
   p = replicaParams();
   p.deadband_angular = -1e-3;
-  EXPECT_NE(n.configure(p).find("nlpd.deadband_angular"), std::string::npos);
+  EXPECT_NE(n.configure(p).message().find("nlpd.deadband_angular"), std::string::npos);
   EXPECT_EQ(n.params().damping_linear, 2.5);
   EXPECT_EQ(n.linear().profile().k0, 100.0);
   EXPECT_EQ(n.angular().profile().saturation, 0.785);
@@ -63,7 +64,7 @@ TEST(Nlpd, UpdateDoesNotAllocate) {
   NlpdParams p = replicaParams();
   Nlpd n = makeNlpd(p);
   p.linear.k0 = 150.0;
-  ASSERT_EQ(n.configure(p), "");  // an online change, applied inside the next update
+  ASSERT_TRUE(n.configure(p).ok());  // an online change, applied inside the next update
   Vec6 e, rate, twist;
   const fictel::testing::AllocationGuard guard;
   for (int k = 0; k < 5000; ++k) {
@@ -135,8 +136,8 @@ TEST(Nlpd, IsTheTwoSpringsPlusDampingScaledOnlyToRespectTheBound) {
   Nlpd n = makeNlpd(p);
   FicSpring3 lin, ang;
   FicSpringOptions o;
-  ASSERT_EQ(lin.configure(p.linear, o), "");
-  ASSERT_EQ(ang.configure(p.angular, o), "");
+  ASSERT_TRUE(lin.configure(p.linear, o).ok());
+  ASSERT_TRUE(ang.configure(p.angular, o).ok());
   int scaled = 0, exact = 0;
   for (int k = 0; k < 20000; ++k) {
     Vec6 e, rate, twist;

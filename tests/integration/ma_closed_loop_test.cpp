@@ -33,7 +33,7 @@ class Loop {
     params.ma.dt = plant_.timestep();
     params.ma_enabled = ma_enabled;
     params.feed_forward_twist = feed_forward_twist;
-    controller_.configure(params);
+    EXPECT_TRUE(controller_.configure(params));
     switches_ = ic.initial_switches;
     EXPECT_TRUE(controller_.reset(plant_.state(), switches_));
   }
@@ -59,7 +59,6 @@ class Loop {
       torque_rate = std::max(torque_rate, std::abs(out_.tau[i] - last_tau_[i]) / plant_.timestep());
     }
     last_tau_ = out_.tau;
-    ma_cost_max = std::max(ma_cost_max, out_.ma_cost_us);
     return ok;
   }
 
@@ -80,7 +79,6 @@ class Loop {
   double speed_ratio = 0.0;   // max |q̇_i|/q̇_max,i
   double torque_ratio = 0.0;  // max |τ_i|/τ_max,i
   double torque_rate = 0.0;   // max |Δτ_i|/dt [Nm/s]
-  double ma_cost_max = 0.0;   // [µs]
 
  private:
   sim::ArmPlant plant_;

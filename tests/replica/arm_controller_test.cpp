@@ -51,12 +51,7 @@ robot::ArmState driftingState(int k) {
 std::string configureError(const ArmControllerParams& p, bool same_model = false) {
   robot::MujocoArmModel a(pandaPath()), b(pandaPath());
   ArmController c(a, same_model ? a : b);
-  try {
-    c.configure(p);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return {};
+  return c.configure(p).message();
 }
 
 TEST(ArmController, BadSetUpsAreNamed) {
@@ -82,7 +77,7 @@ TEST(ArmController, BadSetUpsAreNamed) {
 TEST(ArmController, RejectsANonFiniteResetAndCommandsNothingUntilReset) {
   robot::MujocoArmModel a(pandaPath()), b(pandaPath());
   ArmController c(a, b);
-  c.configure(gains());
+  EXPECT_TRUE(c.configure(gains()));
   ArmCommand cmd;
   ArmControllerOutput out;
   robot::ArmState s = homeState();
@@ -102,18 +97,18 @@ TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
   const ArmControllerParams params = gains(true);
   robot::MujocoArmModel ma_model(pandaPath()), ic_model(pandaPath());
   ArmController c(ma_model, ic_model);
-  c.configure(params);
+  EXPECT_TRUE(c.configure(params));
   robot::MujocoArmModel ref_ma_model(pandaPath()), ref_ic_model(pandaPath());
   MotionAdaptation ref_ma;
-  ref_ma.configure(params.ma, ref_ma_model.limits(), ref_ma_model);
+  EXPECT_TRUE(ref_ma.configure(params.ma, ref_ma_model.limits(), ref_ma_model));
   InteractionController ref_ic;
-  ref_ic.configure(params.ic, ref_ic_model);
+  EXPECT_TRUE(ref_ic.configure(params.ic, ref_ic_model));
 
   const InteractionSwitches sw = switchesFromGains();
   ASSERT_TRUE(c.reset(homeState(), sw));
   ASSERT_TRUE(ref_ma.reset(ref_ma_model, homeState().q));
   ref_ic_model.update(homeState().q, homeState().qd);
-  ref_ic.reset(homeState(), ref_ic_model, sw);
+  EXPECT_TRUE(ref_ic.reset(homeState(), ref_ic_model, sw));
 
   ArmCommand cmd;
   cmd.switches = sw;
@@ -122,7 +117,6 @@ TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
   cmd.twist_d << 9, 9, 9, 9, 9, 9;     // ignored with the MA on
   ArmControllerOutput out;
   InteractionOutput ref_out;
-  double max_cost = 0.0;
   robot::MujocoArmModel check(pandaPath());
   const int ee = check.siteId(params.ic.control_site);
   for (int k = 0; k < 300; ++k) {
@@ -147,13 +141,9 @@ TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
     ASSERT_EQ(out.ic_input.twist_d, out.ma.twist_adapted);
     ASSERT_EQ(out.ma.q_adapted, ma.q_adapted) << "tick " << k;
     ASSERT_EQ(out.tau, ref_out.tau) << "tick " << k;
-    EXPECT_GT(out.ma_cost_us, 0.0);
-    max_cost = std::max(max_cost, out.ma_cost_us);
   }
   // The adapted pose reached the command.
   EXPECT_LT((out.ma.x_adapted.p - cmd.x_d.p).norm(), 2e-3);
-  std::printf("[ figures  ] MA cost in the loop (unloaded machine or not): max %.1f us\n",
-              max_cost);
 }
 
 // MA off: the command goes straight through, with the reset posture as the IC's q_ref.
@@ -161,14 +151,14 @@ TEST(ArmController, WithoutMaTheCommandPassesStraightThrough) {
   const ArmControllerParams params = gains(false);
   robot::MujocoArmModel ma_model(pandaPath()), ic_model(pandaPath());
   ArmController c(ma_model, ic_model);
-  c.configure(params);
+  EXPECT_TRUE(c.configure(params));
   robot::MujocoArmModel ref_model(pandaPath());
   InteractionController ref_ic;
-  ref_ic.configure(params.ic, ref_model);
+  EXPECT_TRUE(ref_ic.configure(params.ic, ref_model));
   const InteractionSwitches sw = switchesFromGains();
   ASSERT_TRUE(c.reset(homeState(), sw));
   ref_model.update(homeState().q, homeState().qd);
-  ref_ic.reset(homeState(), ref_model, sw);
+  EXPECT_TRUE(ref_ic.reset(homeState(), ref_model, sw));
   std::mt19937 rng(4);
   ArmControllerOutput out;
   InteractionOutput ref_out;
@@ -190,7 +180,6 @@ TEST(ArmController, WithoutMaTheCommandPassesStraightThrough) {
     ASSERT_EQ(out.ic_input.twist_d, cmd.twist_d);
     ASSERT_EQ(out.ic_input.q_ref, homeState().q);
     ASSERT_EQ(out.tau, ref_out.tau);
-    EXPECT_EQ(out.ma_cost_us, 0.0);
   }
 }
 
@@ -200,7 +189,7 @@ TEST(ArmController, AFailingMaLeavesTheIcOnTheLastFeasibleState) {
   test::CorruptibleModel ma_model(pandaPath());
   robot::MujocoArmModel ic_model(pandaPath());
   ArmController c(ma_model, ic_model);
-  c.configure(gains(true));
+  EXPECT_TRUE(c.configure(gains(true)));
   const InteractionSwitches sw = switchesFromGains();
   ASSERT_TRUE(c.reset(homeState(), sw));
   ArmCommand cmd;

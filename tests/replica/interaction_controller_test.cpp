@@ -1,5 +1,7 @@
 // The IC as a whole on the Panda model: activation from τ = 0, bad input held, online switching
 // never steps the torque, bad configuration named.
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include <fictel/config/gains.h>
@@ -22,10 +24,10 @@ struct Fixture {
         config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
     params = cfg.params;
     switches = cfg.initial_switches;
-    ic.configure(params, model);
+    EXPECT_TRUE(ic.configure(params, model));
     state.q = robot::panda::kHome;
     model.update(state.q, state.qd);
-    ic.reset(state, model, switches);
+    EXPECT_TRUE(ic.reset(state, model, switches));
   }
   InteractionInput holdInput() {
     InteractionInput in;
@@ -93,20 +95,49 @@ TEST(InteractionController, ConfigureNamesBadFieldsAndUnknownSites) {
   InteractionController ic;
   InteractionParams p = f.params;
   p.control_site = "no_such_site";
-  try {
-    ic.configure(p, f.model);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("interaction.control_site"), std::string::npos);
-  }
+  Status s = ic.configure(p, f.model);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("interaction.control_site"), std::string::npos) << s.message();
   p = f.params;
   p.nlpd.linear.k0 = -1.0;
-  try {
-    ic.configure(p, f.model);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("interaction.nlpd.linear"), std::string::npos);
-  }
+  s = ic.configure(p, f.model);
+  EXPECT_NE(s.message().find("interaction.nlpd.linear"), std::string::npos) << s.message();
+  // Nothing was applied: the controller is still unconfigured and refuses a reset.
+  robot::ArmState state;
+  state.q = robot::panda::kHome;
+  f.model.update(state.q, state.qd);
+  EXPECT_FALSE(ic.reset(state, f.model, InteractionSwitches{}).ok());
+}
+
+TEST(InteractionController, ResetRefusesANonFiniteStateAndCommandsNothingUntilReset) {
+  // The contract (docs/contract.md): reset() seeds the references from the measured state, so a
+  // NaN there is refused (it used to be replaced by zeros), and update() before a successful
+  // reset() commands zero torque.
+  Fixture f;
+  InteractionController ic;
+  ASSERT_TRUE(ic.configure(f.params, f.model).ok());
+  robot::ArmState state;
+  state.q = robot::panda::kHome;
+  f.model.update(state.q, state.qd);
+  InteractionInput in;
+  in.x_d = f.model.sitePose(ic.controlSite());
+  in.q_ref = state.q;
+  InteractionOutput out;
+  out.tau.setConstant(1.0);
+  ic.update(state, f.model, in, out);
+  EXPECT_FALSE(out.active);
+  EXPECT_EQ(out.tau, JointVec::Zero());
+  robot::ArmState bad = state;
+  bad.q[4] = std::numeric_limits<double>::quiet_NaN();
+  const Status s = ic.reset(bad, f.model, InteractionSwitches{});
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("non-finite"), std::string::npos) << s.message();
+  ic.update(state, f.model, in, out);
+  EXPECT_FALSE(out.active);
+  EXPECT_EQ(out.tau, JointVec::Zero());
+  ASSERT_TRUE(ic.reset(state, f.model, InteractionSwitches{}).ok());
+  ic.update(state, f.model, in, out);
+  EXPECT_TRUE(out.active);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ TEST(MotionAdaptationAllocation, TheCounterSeesEigenAndOperatorNew) {
 TEST(MotionAdaptationAllocation, MotionAdaptationUpdateDoesNotAllocate) {
   test::CorruptibleModel model(test::pandaPath());
   MotionAdaptation ma;
-  ma.configure(MotionAdaptationParams{}, model.limits(), model);
+  EXPECT_TRUE(ma.configure(MotionAdaptationParams{}, model.limits(), model));
   std::mt19937 rng(1);
   const LoadParams heavy = test::payloadOf(8.0);
   long calls = 0;
@@ -79,7 +79,7 @@ TEST(MotionAdaptationAllocation, ArmControllerUpdateDoesNotAllocate) {
     p.ic = cfg.params;
     p.ic.load.payload_mass = 2.0;
     p.ma_enabled = ma_on;
-    c.configure(p);
+    EXPECT_TRUE(c.configure(p));
     robot::ArmState s;
     s.q = robot::panda::kHome;
     ArmCommand cmd;

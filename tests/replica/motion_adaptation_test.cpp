@@ -32,7 +32,9 @@ struct Rig {
   robot::MujocoArmModel model{pandaPath()};  // the MA's own model (at q_a)
   robot::MujocoArmModel check{pandaPath()};  // independent evaluations for the assertions
   MotionAdaptation ma;
-  explicit Rig(const MotionAdaptationParams& p = {}) { ma.configure(p, model.limits(), model); }
+  explicit Rig(const MotionAdaptationParams& p = {}) {
+    EXPECT_TRUE(ma.configure(p, model.limits(), model));
+  }
   const robot::JointLimits& lim() const { return model.limits(); }
 };
 
@@ -40,12 +42,7 @@ std::string configureError(const MotionAdaptationParams& p,
                            const robot::JointLimits* limits = nullptr) {
   robot::MujocoArmModel model(pandaPath());
   MotionAdaptation ma;
-  try {
-    ma.configure(p, limits ? *limits : model.limits(), model);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return {};
+  return ma.configure(p, limits ? *limits : model.limits(), model).message();
 }
 
 TEST(MotionAdaptationParams, DefaultsAreValid) {
@@ -618,7 +615,7 @@ TEST(MotionAdaptation, QpFailureKeepsTheLastFeasibleStateAndCountsIt) {
 
   test::CorruptibleModel model(pandaPath());
   MotionAdaptation ma;
-  ma.configure(MotionAdaptationParams{}, model.limits(), model);
+  EXPECT_TRUE(ma.configure(MotionAdaptationParams{}, model.limits(), model));
   ASSERT_TRUE(ma.reset(model, robot::panda::kHome));
   for (int k = 0; k < 20; ++k) ma.update(model, target);  // a feasible motion first
   ASSERT_EQ(ma.output().status, MotionAdaptationStatus::ok);

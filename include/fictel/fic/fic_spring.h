@@ -56,8 +56,9 @@
 #include <string>
 #include <string_view>
 
-#include <fictel/math/types.h>
 #include <fictel/fic/fic_profile.h>
+#include <fictel/math/status.h>
+#include <fictel/math/types.h>
 
 namespace fictel::fic {
 
@@ -84,12 +85,11 @@ struct FicSpringOptions {
 
 class FicSpring3 {
  public:
-  /// Validates and installs the profile. Returns "" or the validation message (the spring is then
-  /// unchanged). The first call resets the state; later calls take effect at the next update and
-  /// re-seed it passively (see above).
-  [[nodiscard]] std::string configure(const FicProfile& profile,
-                                      const FicSpringOptions& options = {},
-                                      std::string_view prefix = "fic");
+  /// Validates and installs the profile (docs/contract.md): on failure the spring is unchanged
+  /// and the message names "<prefix>.<field>". The first call resets the state; later calls take
+  /// effect at the next update and re-seed it passively (see above).
+  Status configure(const FicProfile& profile, const FicSpringOptions& options = {},
+                   std::string_view prefix = "fic");
   /// Divergence, x̃_M = 0, no deficit. The first update then holds U(|x̃|) (initial storage).
   void reset();
   /// One 1 kHz step: error x̃ = x_d − x and its rate dx̃/dt; returns h [N] (or [Nm]), |h| ≤ Fmax.

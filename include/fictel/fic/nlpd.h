@@ -14,9 +14,10 @@
 #include <string>
 #include <string_view>
 
-#include <fictel/math/types.h>
 #include <fictel/fic/fic_profile.h>
 #include <fictel/fic/fic_spring.h>
+#include <fictel/math/status.h>
+#include <fictel/math/types.h>
 
 namespace fictel::fic {
 
@@ -37,9 +38,10 @@ struct NlpdParams {
 
 class Nlpd {
  public:
-  /// Validates and installs the parameters ("" or the message; unchanged on error). Changing them
-  /// on a running controller keeps the springs' stored energy (see FicSpring3::configure).
-  [[nodiscard]] std::string configure(const NlpdParams& params, std::string_view prefix = "nlpd");
+  /// Validates and installs the parameters (unchanged on error; the message names the field).
+  /// Changing them on a running controller keeps the springs' stored energy (see
+  /// FicSpring3::configure).
+  Status configure(const NlpdParams& params, std::string_view prefix = "nlpd");
   void reset();
   /// pose_error x̃ = [p_d − p; log(R_d·Rᵀ)], its rate, and the measured twist [v; ω] (world).
   /// Returns the wrench [f; τ] with |f| ≤ Fmax and |τ| ≤ τmax. Non-finite input (or no

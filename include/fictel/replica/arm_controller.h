@@ -42,8 +42,6 @@ struct ArmControllerOutput {
   InteractionInput ic_input;        ///< what the IC was asked to track this cycle
   InteractionOutput ic;
   MotionAdaptationOutput ma;  ///< meaningful when the MA is enabled
-  double ma_cost_us = 0.0;    ///< [µs] wall time of the MA (its model evaluation included)
-  double ic_cost_us = 0.0;    ///< [µs] wall time of the IC model evaluation + IC
 };
 
 class ArmController {
@@ -52,14 +50,14 @@ class ArmController {
   /// distinct objects of the same robot, both outliving the controller.
   ArmController(robot::ArmModel& ma_model, robot::ArmModel& ic_model);
 
-  /// Validates and configures MA (with `ma_model`'s joint limits) and IC. Throws
-  /// std::invalid_argument naming the bad field.
-  void configure(const ArmControllerParams& params);
+  /// Validates and configures MA (with `ma_model`'s joint limits) and IC (docs/contract.md); the
+  /// message names the bad field.
+  Status configure(const ArmControllerParams& params);
   /// Starts from the measured state (IC target = current pose, τ = 0, MA at the measured q).
-  /// Returns false, and leaves the controller inactive, for a non-finite state.
-  bool reset(const robot::ArmState& state, const InteractionSwitches& switches);
+  /// Refuses, and leaves the controller inactive, a non-finite state.
+  Status reset(const robot::ArmState& state, const InteractionSwitches& switches);
   /// One 1 kHz cycle; returns out.tau. Before a successful reset() it returns zero torque.
-  /// No allocation, no throw.
+  /// No allocation, no throw, no clock: the caller measures its cost.
   const JointVec& update(const robot::ArmState& state, const ArmCommand& command,
                          ArmControllerOutput& out);
 

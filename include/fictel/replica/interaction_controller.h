@@ -12,13 +12,14 @@
 
 #include <string>
 
+#include <fictel/fic/nlpd.h>
+#include <fictel/fic/term_switch.h>
 #include <fictel/math/se3.h>
+#include <fictel/math/status.h>
 #include <fictel/replica/joint_limit_guard.h>
 #include <fictel/replica/joint_speed_guard.h>
 #include <fictel/replica/load_compensation.h>
-#include <fictel/fic/nlpd.h>
 #include <fictel/replica/postural_pd.h>
-#include <fictel/fic/term_switch.h>
 #include <fictel/replica/torque_shaper.h>
 #include <fictel/robot/arm_model.h>
 
@@ -66,16 +67,19 @@ struct InteractionOutput {
   double w_load = 0.0, w_posture = 0.0, w_dynamics = 0.0;  ///< current term weights
   TorqueShaperStatus shaper;
   bool input_rejected = false;  ///< non-finite input: the previous target was kept
+  bool active = false;          ///< false before a successful reset(): τ = 0
 };
 
 class InteractionController {
  public:
-  /// Validates the parameters and resolves the sites in `model`; throws std::invalid_argument.
-  void configure(const InteractionParams& params, const robot::ArmModel& model);
-  /// Starts from the measured state: target = current pose, τ = 0 (no jump at activation).
-  /// `model` must have been updated at `state`.
-  void reset(const robot::ArmState& state, const robot::ArmModel& model,
-             const InteractionSwitches& switches);
+  /// Validates the parameters and resolves the sites in `model` (docs/contract.md): on failure
+  /// nothing is applied and the message names the field ("interaction.…").
+  Status configure(const InteractionParams& params, const robot::ArmModel& model);
+  /// Starts from the measured state: target = current pose, posture reference = q, τ = 0 (no
+  /// jump at activation). `model` must have been updated at `state`. Refuses a non-finite q or
+  /// q̇, or a missing configure; update() then keeps commanding zero torque.
+  Status reset(const robot::ArmState& state, const robot::ArmModel& model,
+               const InteractionSwitches& switches);
   /// One 1 kHz cycle. `model` must have been updated at `state`. No allocation, no throw.
   void update(const robot::ArmState& state, const robot::ArmModel& model,
               const InteractionInput& input, InteractionOutput& out);
@@ -98,6 +102,7 @@ class InteractionController {
   Jacobian jac_flange_ = Jacobian::Zero();
   JointMat mass_prev_ = JointMat::Zero();  // M at the previous update (for Ṁ)
   bool has_mass_prev_ = false;
+  bool configured_ = false, reset_ = false;
 };
 
 }  // namespace fictel::replica

@@ -36,6 +36,7 @@
 #include <cstdint>
 
 #include <fictel/math/se3.h>
+#include <fictel/math/status.h>
 #include <fictel/qp/dense_qp_solver.h>
 #include <fictel/replica/load_compensation.h>
 #include <fictel/replica/motion_adaptation_params.h>
@@ -79,13 +80,14 @@ struct MotionAdaptationOutput {
 
 class MotionAdaptation {
  public:
-  /// Validates params and limits, resolves the sites in `model`, sizes the QP workspace.
-  /// Throws std::invalid_argument naming the bad field. The MA then needs a reset().
-  void configure(const MotionAdaptationParams& params, const robot::JointLimits& limits,
-                 const robot::ArmModel& model);
-  /// Starts the adapted state at the measured q (evaluates `model` there). Returns false (and
-  /// stays not reset) when q is not finite or configure() was not called. No allocation.
-  bool reset(robot::ArmModel& model, const JointVec& q_measured);
+  /// Validates params and limits, resolves the sites in `model`, sizes the QP workspace
+  /// (docs/contract.md): on failure nothing is applied and the message names the field. The MA
+  /// then needs a reset().
+  Status configure(const MotionAdaptationParams& params, const robot::JointLimits& limits,
+                   const robot::ArmModel& model);
+  /// Starts the adapted state at the measured q (evaluates `model` there). Refuses (and stays not
+  /// reset) a non-finite q or a missing configure.
+  Status reset(robot::ArmModel& model, const JointVec& q_measured);
   /// One tick towards `x_target` (control site, world). `payload` (may be null) is the declared
   /// payload whose weight the motors must hold. `model` must be the one given to reset(), left
   /// untouched in between. No allocation, no throw.

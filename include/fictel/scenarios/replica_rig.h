@@ -9,8 +9,8 @@
 #include <fictel/config/config.h>
 #include <fictel/config/gains.h>
 #include <fictel/replica/arm_controller.h>
-#include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/robot/mujoco_arm_model.h>
+#include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/sim/arm_plant.h>
 
 namespace fictel::scenarios {
@@ -40,8 +40,9 @@ class ReplicaRig {
   const math::Pose& startPose() const { return start_pose_; }
   const JointVec& startQ() const { return start_q_; }
   double dt() const { return plant_->timestep(); }
-  /// Wall time of the last controller update (MA + IC, models included) [µs]; never logged.
-  double lastCycleUs() const { return out_.ma_cost_us + out_.ic_cost_us; }
+  /// Wall time of the last controller update (MA + IC, models included) [µs], measured here
+  /// around the call (the controller reads no clock); never logged.
+  double lastCycleUs() const { return last_cycle_us_; }
   bool maEnabled() const { return params_.ma_enabled; }
 
   sim::ArmPlant& plant() { return *plant_; }
@@ -58,6 +59,7 @@ class ReplicaRig {
   replica::ArmControllerParams params_;
   replica::InteractionSwitches initial_switches_;
   replica::ArmControllerOutput out_;
+  double last_cycle_us_ = 0.0;
   math::Pose start_pose_;
   JointVec start_q_ = JointVec::Zero();
 };

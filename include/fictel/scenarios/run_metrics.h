@@ -15,9 +15,9 @@ class RunMetrics {
   RunMetrics(const robot::JointLimits& limits, double dt, std::size_t expected_cycles);
 
   /// tau: the command sent this cycle; state: the state it was computed from; position_error [m]
-  /// to the operator's command; cycle_us: the controller's cost, ma_us the MA's share of it.
+  /// to the operator's command; cycle_us: the controller's cost, timed by the caller.
   void addCycle(const robot::ArmState& state, const JointVec& tau, double position_error,
-                double cycle_us, double ma_us = 0.0);
+                double cycle_us);
 
   double trackingRms() const;
   double maxTorqueRate() const { return max_tau_rate_; }
@@ -34,7 +34,7 @@ class RunMetrics {
   double sum_sq_ = 0.0, max_tau_rate_ = 0.0, max_speed_ratio_ = 0.0, max_torque_ratio_ = 0.0;
   long cycles_ = 0;
   int violations_ = 0;
-  std::vector<double> cost_us_, ma_us_;
+  std::vector<double> cost_us_;
 };
 
 }  // namespace fictel::scenarios
