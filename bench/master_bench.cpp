@@ -24,7 +24,7 @@ void runMasterUpdate(benchmark::State& state, link::TeleopMode mode,
   master::MasterParams params;
   params.initial_switches.mode = mode;
   params.feedback.method = method;
-  if (!master.configure(params).empty()) {
+  if (!master.configure(params).ok()) {
     state.SkipWithError("bad master parameters");
     return;
   }

@@ -26,10 +26,11 @@ std::string LocalModelParams::validate(std::string_view prefix) const {
   return {};
 }
 
-std::string LocalModelFeedback::configure(const LocalModelParams& params, double dt,
-                                          std::string_view prefix) {
-  if (auto e = params.validate(prefix); !e.empty()) return e;
-  if (auto e = params::checkNonNegative(prefix, "dt", dt, true); !e.empty()) return e;
+Status LocalModelFeedback::configure(const LocalModelParams& params, double dt,
+                                     std::string_view prefix) {
+  if (auto e = params.validate(prefix); !e.empty()) return Status::fromMessage(e);
+  if (auto e = params::checkNonNegative(prefix, "dt", dt, true); !e.empty())
+    return Status::fromMessage(e);
   params_ = params;
   alpha_ = params.update_filter_s > 0.0 ? dt / (params.update_filter_s + dt) : 1.0;
   alpha_normal_ = params.normal_filter_s > 0.0 ? dt / (params.normal_filter_s + dt) : 1.0;

@@ -82,25 +82,21 @@ std::string MasterParams::validate(const HapticDeviceLimits& limits,
   return {};
 }
 
-std::string MasterController::configure(const MasterParams& params_in) {
+Status MasterController::configure(const MasterParams& params_in) {
   const HapticDeviceLimits limits = device_->limits();
-  if (std::string err = params_in.validate(limits); !err.empty()) return err;
+  if (std::string err = params_in.validate(limits); !err.empty()) return Status::fromMessage(err);
   MasterParams p = params_in;
   p.mapping.dt = p.dt;
   p.feedback.dt = p.dt;
   TeleopMapping mapping;
-  if (std::string err = mapping.configure(p.mapping, "master.mapping"); !err.empty()) return err;
+  if (Status s = mapping.configure(p.mapping, "master.mapping"); !s.ok()) return s;
   VirtualFeedback cm;
-  if (std::string err = cm.configure(p.feedback, limits, mapping.rotationWD(),
-                                     p.mapping.translation_scale, "master.feedback");
-      !err.empty()) {
-    return err;
-  }
+  if (Status s = cm.configure(p.feedback, limits, mapping.rotationWD(), p.mapping.translation_scale,
+                              "master.feedback");
+      !s.ok())
+    return s;
   OperatorStateMachine states;
-  if (std::string err = states.configure(p.operator_states, "master.operator_states");
-      !err.empty()) {
-    return err;
-  }
+  if (Status s = states.configure(p.operator_states, "master.operator_states"); !s.ok()) return s;
   params_ = p;
   mapping_ = mapping;
   cm_ = cm;

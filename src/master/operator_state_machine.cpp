@@ -58,9 +58,9 @@ const char* toString(OperatorState state) {
   return "unknown";
 }
 
-std::string OperatorStateMachine::configure(const OperatorStateMachineParams& params,
-                                            std::string_view prefix) {
-  if (std::string err = params.validate(prefix); !err.empty()) return err;
+Status OperatorStateMachine::configure(const OperatorStateMachineParams& params,
+                                       std::string_view prefix) {
+  if (std::string err = params.validate(prefix); !err.empty()) return Status::fromMessage(err);
   params_ = params;
   reset();
   return {};

@@ -24,12 +24,13 @@ std::string PassivityLayerParams::validate(std::string_view prefix) const {
   return {};
 }
 
-std::string PassivityLayer::configure(PassivityLayerKind kind, const PassivityLayerParams& params,
-                                      double dt, std::string_view prefix) {
-  if (auto e = params.validate(prefix); !e.empty()) return e;
-  if (auto e = params::checkNonNegative(prefix, "dt", dt, true); !e.empty()) return e;
+Status PassivityLayer::configure(PassivityLayerKind kind, const PassivityLayerParams& params,
+                                 double dt, std::string_view prefix) {
+  if (auto e = params.validate(prefix); !e.empty()) return Status::fromMessage(e);
+  if (auto e = params::checkNonNegative(prefix, "dt", dt, true); !e.empty())
+    return Status::fromMessage(e);
   if (kind != PassivityLayerKind::kTdpa && kind != PassivityLayerKind::kTank) {
-    return params::join(prefix, "kind is not a known passivity layer");
+    return Status::fromMessage(params::join(prefix, "kind is not a known passivity layer"));
   }
   kind_ = kind;
   params_ = params;

@@ -47,8 +47,8 @@ std::string TeleopMappingParams::validate(std::string_view prefix) const {
   return {};
 }
 
-std::string TeleopMapping::configure(const TeleopMappingParams& params, std::string_view prefix) {
-  if (std::string err = params.validate(prefix); !err.empty()) return err;
+Status TeleopMapping::configure(const TeleopMappingParams& params, std::string_view prefix) {
+  if (std::string err = params.validate(prefix); !err.empty()) return Status::fromMessage(err);
   params_ = params;
   params_.q_W_D.normalize();
   params_.q_handle_ee.normalize();

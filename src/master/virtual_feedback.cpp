@@ -131,23 +131,24 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
   return {};
 }
 
-std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
-                                       const HapticDeviceLimits& limits, const Mat3& R_WD,
-                                       double translation_scale, std::string_view prefix) {
+Status VirtualFeedback::configure(const VirtualFeedbackParams& params,
+                                  const HapticDeviceLimits& limits, const Mat3& R_WD,
+                                  double translation_scale, std::string_view prefix) {
   if (!(limits.max_force_N > 0.0) || !(limits.max_torque_Nm > 0.0) ||
       !(limits.workspace_radius_m > 0.0) || !std::isfinite(limits.max_force_N) ||
       !std::isfinite(limits.max_torque_Nm) || !std::isfinite(limits.workspace_radius_m)) {
-    return params::join(prefix, "device limits must be finite and positive");
+    return Status::fromMessage(params::join(prefix, "device limits must be finite and positive"));
   }
   if (!R_WD.allFinite() || (R_WD * R_WD.transpose() - Mat3::Identity()).norm() > 1e-9 ||
       R_WD.determinant() < 0.0) {
-    return params::join(prefix, "R_WD must be a rotation matrix");
+    return Status::fromMessage(params::join(prefix, "R_WD must be a rotation matrix"));
   }
   if (auto e = params::checkNonNegative(prefix, "translation_scale", translation_scale, true);
       !e.empty()) {
-    return e;
+    return Status::fromMessage(e);
   }
-  if (std::string err = params.validate(limits, prefix); !err.empty()) return err;
+  if (std::string err = params.validate(limits, prefix); !err.empty())
+    return Status::fromMessage(err);
 
   VirtualFeedbackParams p = params;
   // The centring spring never asks for more than the device renders (see header).
@@ -160,7 +161,7 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
 
   fic::Nlpd centring;
   if (Status s = centring.configure(p.centring, params::join(prefix, "centring")); !s.ok()) {
-    return s.message();
+    return Status::fromMessage(s.message());
   }
   fic::FicSpringOptions boundary_options;
   boundary_options.sample_period = p.dt;
@@ -168,21 +169,18 @@ std::string VirtualFeedback::configure(const VirtualFeedbackParams& params,
   fic::FicSpring3 boundary;
   if (Status s = boundary.configure(p.boundary, boundary_options, params::join(prefix, "boundary"));
       !s.ok()) {
-    return s.message();
+    return Status::fromMessage(s.message());
   }
   LocalModelFeedback local_model;
-  if (std::string err =
-          local_model.configure(p.local_model, p.dt, params::join(prefix, "local_model"));
-      !err.empty()) {
-    return err;
-  }
+  if (Status s = local_model.configure(p.local_model, p.dt, params::join(prefix, "local_model"));
+      !s.ok())
+    return s;
   PassivityLayer passivity;
-  if (std::string err = passivity.configure(
+  if (Status s = passivity.configure(
           p.method == FeedbackMethod::kTank ? PassivityLayerKind::kTank : PassivityLayerKind::kTdpa,
           p.passivity, p.dt, params::join(prefix, "passivity"));
-      !err.empty()) {
-    return err;
-  }
+      !s.ok())
+    return s;
   params_ = p;
   limits_ = limits;
   R_WD_ = R_WD;

@@ -36,15 +36,17 @@ std::string CommandGateParams::validate(const std::string& prefix) const {
   return {};
 }
 
-void CommandGate::configure(const CommandGateParams& params, int arm_index, double dt) {
-  if (auto err = params.validate(); !err.empty()) throw std::invalid_argument(err);
+Status CommandGate::configure(const CommandGateParams& params, int arm_index, double dt) {
+  if (auto err = params.validate(); !err.empty()) return Status::invalid(err);
   if (arm_index < 0 || arm_index >= link::kMaxArms) {
-    throw std::invalid_argument("command_gate.arm_index out of range");
+    return Status::invalid("command_gate.arm_index (" + std::to_string(arm_index) +
+                           ") out of range");
   }
-  if (!(dt > 0.0)) throw std::invalid_argument("command_gate.dt must be > 0");
+  if (!(dt > 0.0)) return Status::invalid("command_gate.dt must be > 0");
   params_ = params;
   arm_ = arm_index;
   dt_ = dt;
+  return {};
 }
 
 void CommandGate::reset(const math::Pose& x_measured, const InteractionSwitches& switches) {

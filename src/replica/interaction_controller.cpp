@@ -43,7 +43,7 @@ Status InteractionController::configure(const InteractionParams& params,
   control_site_ = control;
   flange_site_ = flange;
   params_ = params;
-  shaper_.configure(params.shaper);
+  if (Status s = shaper_.configure(params.shaper, "interaction.torque"); !s.ok()) return s;
   for (fic::TermSwitch* s : {&load_, &posture_, &dynamics_})
     s->configure(params.switch_ramp_s, params.dt);
   configured_ = true;

@@ -18,11 +18,12 @@ std::string TorqueShaperParams::validate(const std::string& prefix) const {
   return {};
 }
 
-void TorqueShaper::configure(const TorqueShaperParams& params) {
-  if (auto err = params.validate("torque_shaper"); !err.empty()) throw std::invalid_argument(err);
+Status TorqueShaper::configure(const TorqueShaperParams& params, const std::string& prefix) {
+  if (auto err = params.validate(prefix); !err.empty()) return Status::invalid(err);
   params_ = params;
   max_step_ = params.tau_rate_max * params.dt;
   tau_.setZero();
+  return {};
 }
 
 void TorqueShaper::reset(const JointVec& tau_start) {

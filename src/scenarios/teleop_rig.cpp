@@ -121,14 +121,11 @@ TeleopRig::TeleopRig(const config::Config& c)
   } catch (const std::invalid_argument& e) {
     throw config::ConfigError(std::string("link: ") + e.what());
   }
-  const std::string err = master_.configure(masterParams(c, link_, replica_.startPose()));
-  if (!err.empty()) throw config::ConfigError(err);
-  master_.reset(replica_.startPose());
-  try {
-    gate_.configure({}, 0, kTick_s);
-  } catch (const std::invalid_argument& e) {
-    throw config::ConfigError(e.what());
+  if (Status s = master_.configure(masterParams(c, link_, replica_.startPose())); !s.ok()) {
+    throw config::ConfigError(s.message());
   }
+  master_.reset(replica_.startPose());
+  if (Status s = gate_.configure({}, 0, kTick_s); !s.ok()) throw config::ConfigError(s.message());
   gate_.reset(replica_.startPose(), replica_.initialSwitches());
   x_measured_ = replica_.startPose();
   before_ = replica_.state();

@@ -22,7 +22,7 @@ LocalModelFeedback makeModel(LocalModelParams p = {}) {
   p.update_filter_s = 0.0;  // unit tests see each update at once
   p.normal_filter_s = 0.0;
   LocalModelFeedback m;
-  EXPECT_EQ(m.configure(p, 1e-3), "");
+  EXPECT_TRUE(m.configure(p, 1e-3).ok());
   return m;
 }
 
@@ -30,14 +30,14 @@ TEST(LocalModelFeedback, RejectsBadParametersByName) {
   LocalModelFeedback m;
   LocalModelParams p;
   p.stiffness = -1.0;
-  EXPECT_NE(m.configure(p, 1e-3).find("local_model.stiffness"), std::string::npos);
+  EXPECT_NE(m.configure(p, 1e-3).message().find("local_model.stiffness"), std::string::npos);
   p = {};
   p.contact_full_n = p.contact_onset_n;
-  EXPECT_NE(m.configure(p, 1e-3).find("contact_full_n"), std::string::npos);
+  EXPECT_NE(m.configure(p, 1e-3).message().find("contact_full_n"), std::string::npos);
   p = {};
   p.model_radius_m = std::nan("");
-  EXPECT_NE(m.configure(p, 1e-3).find("model_radius_m"), std::string::npos);
-  EXPECT_NE(m.configure({}, 0.0).find("dt"), std::string::npos);
+  EXPECT_NE(m.configure(p, 1e-3).message().find("model_radius_m"), std::string::npos);
+  EXPECT_NE(m.configure({}, 0.0).message().find("dt"), std::string::npos);
 }
 
 TEST(LocalModelFeedback, FreeSpacePassesTheWrenchThrough) {
@@ -135,7 +135,7 @@ LoopResult runLoop(const LoopCase& c) {
   LocalModelFeedback model;
   LocalModelParams p;  // the scenario defaults: filtered updates
   p.stiffness = kK;
-  EXPECT_EQ(model.configure(p, dt), "");
+  EXPECT_TRUE(model.configure(p, dt).ok());
   const double k_series = 1.0 / (1.0 / kK + 1.0 / c.k_env);
 
   std::deque<double> commands(lag + 1, 0.0);  // the command wire

@@ -32,24 +32,24 @@ TEST(MasterController, ConfigureNamesTheBadField) {
   MasterController m(device);
   MasterParams p;
   p.driven_arms = 0;
-  EXPECT_EQ(m.configure(p),
+  EXPECT_EQ(m.configure(p).message(),
             "master.driven_arms (0) must select at least one arm and only existing arms");
   p = {};
   p.mapping.translation_scale = -0.2;
-  EXPECT_EQ(m.configure(p), "master.mapping.translation_scale (-0.2) must be positive");
+  EXPECT_EQ(m.configure(p).message(), "master.mapping.translation_scale (-0.2) must be positive");
   p = {};
   p.feedback.fade.fade_s = std::nan("");
-  EXPECT_EQ(m.configure(p), "master.feedback.fade.fade_s (nan) must be finite");
+  EXPECT_EQ(m.configure(p).message(), "master.feedback.fade.fade_s (nan) must be finite");
   p = {};
   p.operator_states.grasp_closed = 2.0;
-  EXPECT_EQ(m.configure(p), "master.operator_states.grasp_closed (2) must be in (0, 1]");
+  EXPECT_EQ(m.configure(p).message(), "master.operator_states.grasp_closed (2) must be in (0, 1]");
   p = {};
   p.initial_switches.force[1].axes = 0x40;
-  EXPECT_EQ(m.configure(p),
+  EXPECT_EQ(m.configure(p).message(),
             "master.initial_switches.force[1].axes has bits beyond the 6 Cartesian axes");
   p = {};
   p.history_s = 0.0;
-  EXPECT_EQ(m.configure(p), "master.history_s (0) must be positive");
+  EXPECT_EQ(m.configure(p).message(), "master.history_s (0) must be positive");
   EXPECT_EQ(m.update(), MasterStatus::kNotConfigured);
   EXPECT_EQ(device.counters().writes, 0u);
 }

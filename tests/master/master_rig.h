@@ -19,7 +19,7 @@ struct MasterRig {
 
   explicit MasterRig(const MasterParams& params = {},
                      const math::Pose& x_d0 = {Vec3(0.4, 0.0, 0.3), Quat::Identity()}) {
-    EXPECT_EQ(master.configure(params), "");
+    EXPECT_TRUE(master.configure(params).ok());
     master.reset(x_d0);
   }
 

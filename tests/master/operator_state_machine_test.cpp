@@ -16,7 +16,7 @@ constexpr std::uint32_t kClutch = kButtonClutch;
 struct Driver {
   OperatorStateMachine sm;
   double t = 0.0;
-  Driver() { EXPECT_EQ(sm.configure({}), ""); }
+  Driver() { EXPECT_TRUE(sm.configure({}).ok()); }
   S tick(std::uint32_t buttons, double grasp, double align_err = 0.0, bool needed = true,
          bool fault = false) {
     t += 1e-3;
@@ -35,13 +35,14 @@ TEST(OperatorStateMachine, ConfigureNamesTheBadField) {
   OperatorStateMachine sm;
   OperatorStateMachineParams p;
   p.grasp_closed = 0.0;
-  EXPECT_EQ(sm.configure(p), "operator.grasp_closed (0) must be in (0, 1]");
+  EXPECT_EQ(sm.configure(p).message(), "operator.grasp_closed (0) must be in (0, 1]");
   p = {};
   p.clutch_button = p.engage_button;
-  EXPECT_EQ(sm.configure(p), "operator.engage_button and clutch_button must not share bits");
+  EXPECT_EQ(sm.configure(p).message(),
+            "operator.engage_button and clutch_button must not share bits");
   p = {};
   p.alignment_tolerance_rad = -0.1;
-  EXPECT_EQ(sm.configure(p, "master.operator_states"),
+  EXPECT_EQ(sm.configure(p, "master.operator_states").message(),
             "master.operator_states.alignment_tolerance_rad (-0.1) must be in (0, pi]");
 }
 

@@ -15,7 +15,7 @@ constexpr double kDt = 1e-3;
 PassivityLayer make(PassivityLayerKind kind, PassivityLayerParams p = {}) {
   p.max_damping = 1e9;  // the properties are exact without the device's damping clip
   PassivityLayer l;
-  EXPECT_EQ(l.configure(kind, p, kDt), "");
+  EXPECT_TRUE(l.configure(kind, p, kDt).ok());
   return l;
 }
 
@@ -23,15 +23,16 @@ TEST(PassivityLayer, RejectsBadParametersByName) {
   PassivityLayer l;
   PassivityLayerParams p;
   p.tank_max_j = p.tank_floor_j;
-  EXPECT_NE(l.configure(PassivityLayerKind::kTank, p, kDt).find("passivity.tank_max_j"),
+  EXPECT_NE(l.configure(PassivityLayerKind::kTank, p, kDt).message().find("passivity.tank_max_j"),
             std::string::npos);
   p = {};
   p.tank_initial_j = 1.0;  // above the capacity
-  EXPECT_NE(l.configure(PassivityLayerKind::kTank, p, kDt).find("tank_initial_j"),
+  EXPECT_NE(l.configure(PassivityLayerKind::kTank, p, kDt).message().find("tank_initial_j"),
             std::string::npos);
   p = {};
   p.max_damping = 0.0;
-  EXPECT_NE(l.configure(PassivityLayerKind::kTdpa, p, kDt).find("max_damping"), std::string::npos);
+  EXPECT_NE(l.configure(PassivityLayerKind::kTdpa, p, kDt).message().find("max_damping"),
+            std::string::npos);
 }
 
 // Random forces and velocities: a delayed feedback that is sometimes active, sometimes passive.
@@ -98,7 +99,7 @@ TEST(PassivityLayer, TheDeviceDampingClipIsCounted) {
   PassivityLayerParams p;
   p.max_damping = 1.0;
   PassivityLayer l;
-  ASSERT_EQ(l.configure(PassivityLayerKind::kTdpa, p, kDt), "");
+  ASSERT_TRUE(l.configure(PassivityLayerKind::kTdpa, p, kDt).ok());
   // A strongly active force: the 1 N·s/m damper cannot absorb it all.
   for (int k = 0; k < 100; ++k) l.update(Vec3(10.0, 0.0, 0.0), Vec3(0.1, 0.0, 0.0));
   EXPECT_GT(l.clippedTicks(), 0u);

@@ -17,7 +17,7 @@ constexpr double kDt = 1e-3;
 TeleopMapping makeMapping(const TeleopMappingParams& p, const math::Pose& x_d0,
                           link::ArmMask driven = 0x01) {
   TeleopMapping m;
-  EXPECT_EQ(m.configure(p), "");
+  EXPECT_TRUE(m.configure(p).ok());
   std::array<math::Pose, link::kMaxArms> poses;
   poses.fill(x_d0);
   m.reset(poses, driven);
@@ -28,17 +28,17 @@ TEST(TeleopMapping, ConfigureNamesTheBadField) {
   TeleopMapping m;
   TeleopMappingParams p;
   p.translation_scale = 0.0;
-  EXPECT_EQ(m.configure(p), "mapping.translation_scale (0) must be positive");
+  EXPECT_EQ(m.configure(p).message(), "mapping.translation_scale (0) must be positive");
   p = {};
   p.deadband_linear_m = -0.1;
-  EXPECT_EQ(m.configure(p, "master.mapping"),
+  EXPECT_EQ(m.configure(p, "master.mapping").message(),
             "master.mapping.deadband_linear_m (-0.1) must be >= 0");
   p = {};
   p.q_W_D = Quat(2.0, 0.0, 0.0, 0.0);
-  EXPECT_NE(m.configure(p).find("mapping.q_W_D"), std::string::npos);
+  EXPECT_NE(m.configure(p).message().find("mapping.q_W_D"), std::string::npos);
   p = {};
   p.max_speed_angular = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(m.configure(p), "mapping.max_speed_angular (inf) must be finite");
+  EXPECT_EQ(m.configure(p).message(), "mapping.max_speed_angular (inf) must be finite");
 }
 
 // Position mode: x_d − x_d(0) = s·R_WD·(p_M − p_M(0)) and the handle's rotation since the
@@ -213,7 +213,7 @@ TEST(TeleopMapping, OneDeviceDrivesSeveralArmsWithTheSameDisplacement) {
   std::mt19937_64 rng(27);
   TeleopMappingParams p;
   TeleopMapping m;
-  ASSERT_EQ(m.configure(p), "");
+  ASSERT_TRUE(m.configure(p).ok());
   std::array<math::Pose, link::kMaxArms> x0{test::randomPose(rng, 0.5, 2.0),
                                             test::randomPose(rng, 0.5, 2.0)};
   m.reset(x0, link::kAllArms);

@@ -19,7 +19,7 @@ constexpr double kDt = 1e-3;
 VirtualFeedback makeFeedback(const VirtualFeedbackParams& p, const Mat3& R_WD = Mat3::Identity(),
                              double scale = 1.0) {
   VirtualFeedback cm;
-  EXPECT_EQ(cm.configure(p, kSigma7Limits, R_WD, scale), "");
+  EXPECT_TRUE(cm.configure(p, kSigma7Limits, R_WD, scale).ok());
   return cm;
 }
 
@@ -46,25 +46,25 @@ TEST(VirtualFeedback, ConfigureNamesTheBadField) {
   VirtualFeedback cm;
   VirtualFeedbackParams p;
   p.boundary_onset_m = 0.08;
-  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0),
+  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0).message(),
             "virtual_feedback.boundary_onset_m (0.08) must be below the device workspace radius");
   p = {};
   p.torque_scale = 1.5;
-  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0, "master.feedback"),
+  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0, "master.feedback").message(),
             "master.feedback.torque_scale (1.5) must be in [0, 1]");
   p = {};
   p.centring.linear.k0 = -1.0;
-  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0),
+  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0).message(),
             "virtual_feedback.centring.linear.k0 (-1) must be positive");
   p = {};
   p.k_h.grasp_at_full = 0.05;
-  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0),
+  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0).message(),
             "virtual_feedback.k_h.grasp_at_full (0.05) must be in (grasp_at_zero, 1]");
   p = {};
   p.fade.timeout_s = 0.0;
-  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0),
+  EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0).message(),
             "virtual_feedback.fade.timeout_s (0) must be positive");
-  EXPECT_NE(cm.configure({}, kSigma7Limits, 2.0 * Mat3::Identity(), 1.0).find("R_WD"),
+  EXPECT_NE(cm.configure({}, kSigma7Limits, 2.0 * Mat3::Identity(), 1.0).message().find("R_WD"),
             std::string::npos);
 }
 

@@ -21,7 +21,7 @@ link::Command commandAt(const Vec3& p) {
 struct Gate {
   CommandGate gate;
   Gate() {
-    gate.configure({}, 0, 1e-3);
+    EXPECT_TRUE(gate.configure({}, 0, 1e-3).ok());
     gate.reset(math::Pose{Vec3(0.5, 0, 0.5), Quat::Identity()}, {});
   }
 };
@@ -89,8 +89,9 @@ TEST(CommandGate, RejectsBadParameters) {
   CommandGate gate;
   CommandGateParams p;
   p.resume_ramp_s = -1.0;
-  EXPECT_THROW(gate.configure(p, 0, 1e-3), std::invalid_argument);
-  EXPECT_THROW(gate.configure({}, 5, 1e-3), std::invalid_argument);
+  EXPECT_FALSE(gate.configure(p, 0, 1e-3).ok());
+  const Status s = gate.configure({}, 5, 1e-3);
+  EXPECT_NE(s.message().find("command_gate.arm_index (5)"), std::string::npos) << s.message();
 }
 
 }  // namespace

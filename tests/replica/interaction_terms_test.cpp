@@ -6,11 +6,11 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <fictel/fic/term_switch.h>
 #include <fictel/replica/joint_limit_guard.h>
 #include <fictel/replica/joint_speed_guard.h>
 #include <fictel/replica/load_compensation.h>
 #include <fictel/replica/postural_pd.h>
-#include <fictel/fic/term_switch.h>
 #include <fictel/replica/torque_shaper.h>
 #include <fictel/robot/panda_limits.h>
 
@@ -22,7 +22,7 @@ TorqueShaper makeShaper() {
   p.tau_max = robot::panda::kTauMax;
   p.tau_rate_max = 950.0;
   TorqueShaper s;
-  s.configure(p);
+  EXPECT_TRUE(s.configure(p).ok());
   s.reset();
   return s;
 }

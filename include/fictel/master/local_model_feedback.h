@@ -38,6 +38,7 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/math/status.h>
 #include <fictel/math/types.h>
 
 namespace fictel::master {
@@ -68,8 +69,8 @@ struct LocalModelState {
 class LocalModelFeedback {
  public:
   /// Validates and installs; "" or the message. dt: the master tick [s].
-  [[nodiscard]] std::string configure(const LocalModelParams& params, double dt,
-                                      std::string_view prefix = "local_model");
+  Status configure(const LocalModelParams& params, double dt,
+                   std::string_view prefix = "local_model");
   void reset();
   /// One tick. h_0: the replica's latest force [N] (world); x_meas: where its tool was then;
   /// anchor_valid/x_0: the command it was following; x_d: the command now. All [m] in W. No

@@ -27,6 +27,7 @@
 #include <fictel/master/operator_state_machine.h>
 #include <fictel/master/teleop_mapping.h>
 #include <fictel/master/virtual_feedback.h>
+#include <fictel/math/status.h>
 
 namespace fictel::master {
 
@@ -98,7 +99,7 @@ class MasterController {
   explicit MasterController(HapticDevice& device) : device_(&device) {}
 
   /// Validates (naming the bad field), allocates the history and resets with x_d = identity.
-  [[nodiscard]] std::string configure(const MasterParams& params);
+  Status configure(const MasterParams& params);
   /// Seeds x_d of every arm (e.g. the replica's start pose; non-driven entries are only echoed in
   /// the command), state Disabled, switches = params.initial_switches. Returns false (and uses
   /// identity poses) for non-finite poses.

@@ -26,6 +26,7 @@
 
 #include <fictel/link/messages.h>
 #include <fictel/master/haptic_device.h>
+#include <fictel/math/status.h>
 
 namespace fictel::master {
 
@@ -73,8 +74,7 @@ class OperatorStateMachine {
  public:
   static constexpr std::size_t kEventCapacity = 64;
 
-  [[nodiscard]] std::string configure(const OperatorStateMachineParams& params,
-                                      std::string_view prefix = "operator");
+  Status configure(const OperatorStateMachineParams& params, std::string_view prefix = "operator");
   /// Disabled, no events. The engage button must be released before a gesture counts.
   void reset();
   /// One tick. Returns the new state.

@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/math/status.h>
 #include <fictel/math/types.h>
 
 namespace fictel::master {
@@ -36,8 +37,8 @@ struct PassivityLayerParams {
 
 class PassivityLayer {
  public:
-  [[nodiscard]] std::string configure(PassivityLayerKind kind, const PassivityLayerParams& params,
-                                      double dt, std::string_view prefix = "passivity");
+  Status configure(PassivityLayerKind kind, const PassivityLayerParams& params, double dt,
+                   std::string_view prefix = "passivity");
   void reset();
   /// The force to render [N] for the direct force f and the handle velocity v [m/s] (same frame).
   Vec3 update(const Vec3& f, const Vec3& v);

@@ -24,6 +24,7 @@
 
 #include <fictel/link/messages.h>
 #include <fictel/math/se3.h>
+#include <fictel/math/status.h>
 
 namespace fictel::master {
 
@@ -55,8 +56,7 @@ Quat alignedHandleOffset(const Quat& q_W_D, const Quat& q_W_ee,
 class TeleopMapping {
  public:
   /// Validates and installs ("" or the message; unchanged on error). Keeps x_d and the mode.
-  [[nodiscard]] std::string configure(const TeleopMappingParams& params,
-                                      std::string_view prefix = "mapping");
+  Status configure(const TeleopMappingParams& params, std::string_view prefix = "mapping");
   /// Seeds x_d of every arm (entries of non-driven arms are kept for the command message) and
   /// stops following. Non-finite poses are replaced by identity poses (and the call returns
   /// false).

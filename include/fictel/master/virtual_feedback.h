@@ -36,15 +36,16 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/fic/fic_spring.h>
+#include <fictel/fic/nlpd.h>
+#include <fictel/fic/term_switch.h>
 #include <fictel/link/messages.h>
 #include <fictel/master/haptic_device.h>
 #include <fictel/master/haptic_gain.h>
 #include <fictel/master/local_model_feedback.h>
 #include <fictel/master/passivity_layer.h>
 #include <fictel/math/se3.h>
-#include <fictel/fic/fic_spring.h>
-#include <fictel/fic/nlpd.h>
-#include <fictel/fic/term_switch.h>
+#include <fictel/math/status.h>
 
 namespace fictel::master {
 
@@ -161,10 +162,9 @@ class VirtualFeedback {
  public:
   /// Validates and installs. R_WD: device → world rotation of the mapping; translation_scale: the
   /// mapping's s (> 0). "" or the message naming the field; unchanged on error.
-  [[nodiscard]] std::string configure(const VirtualFeedbackParams& params,
-                                      const HapticDeviceLimits& limits, const Mat3& R_WD,
-                                      double translation_scale,
-                                      std::string_view prefix = "virtual_feedback");
+  Status configure(const VirtualFeedbackParams& params, const HapticDeviceLimits& limits,
+                   const Mat3& R_WD, double translation_scale,
+                   std::string_view prefix = "virtual_feedback");
   /// Springs and filters to rest; centring weight to the given mode.
   void reset(link::TeleopMode mode);
   /// One 1 kHz tick. No allocation, no throw.

@@ -11,6 +11,7 @@
 
 #include <fictel/link/messages.h>
 #include <fictel/math/se3.h>
+#include <fictel/math/status.h>
 #include <fictel/replica/interaction_controller.h>
 
 namespace fictel::replica {
@@ -43,7 +44,7 @@ struct GateOutput {
 class CommandGate {
  public:
   /// Throws std::invalid_argument naming the bad field.
-  void configure(const CommandGateParams& params, int arm_index, double dt);
+  Status configure(const CommandGateParams& params, int arm_index, double dt);
   /// Starts holding `x_measured` with the given switches.
   void reset(const math::Pose& x_measured, const InteractionSwitches& switches);
   /// cmd: the latest accepted command, or nullptr before the first; fresh: the watchdog's verdict.

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include <fictel/math/status.h>
 #include <fictel/math/types.h>
 
 namespace fictel::replica {
@@ -24,7 +25,9 @@ struct TorqueShaperStatus {
 
 class TorqueShaper {
  public:
-  void configure(const TorqueShaperParams& params);
+  /// Validates and installs the limits (docs/contract.md); `prefix` is the configuration path
+  /// of the parameters (the IC's are "interaction.torque").
+  Status configure(const TorqueShaperParams& params, const std::string& prefix = "torque_shaper");
   /// The command the shaper starts from (τ = 0 at activation, as the robot requires).
   void reset(const JointVec& tau_start = JointVec::Zero());
   /// Shapes the desired torques into the next command. Never returns NaN.
