@@ -28,7 +28,10 @@ void runMasterUpdate(benchmark::State& state, link::TeleopMode mode,
     state.SkipWithError("bad master parameters");
     return;
   }
-  master.reset(math::Pose{Vec3(0.4, 0.0, 0.3), Quat::Identity()});
+  if (!master.reset(math::Pose{Vec3(0.4, 0.0, 0.3), Quat::Identity()}).ok()) {
+    state.SkipWithError("master reset refused");
+    return;
+  }
   sim::OperatorIntent intent;
   const auto step = [&] {
     master::HapticDeviceState s;

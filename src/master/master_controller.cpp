@@ -104,13 +104,12 @@ Status MasterController::configure(const MasterParams& params_in) {
   primary_arm_ = lowestArm(p.driven_arms);
   history_.configure(static_cast<std::size_t>(std::ceil(p.history_s / p.dt)) + 1);
   configured_ = true;
-  reset(math::Pose{});
-  return {};
+  return reset(math::Pose{});  // the identity pose: cannot be refused
 }
 
-bool MasterController::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W) {
+Status MasterController::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W) {
+  if (Status s = mapping_.reset(x_d_W, params_.driven_arms); !s.ok()) return s;
   switches_ = params_.initial_switches;
-  const bool ok = mapping_.reset(x_d_W, params_.driven_arms);
   mapping_.setMode(switches_.mode, math::Pose{});
   states_.reset();
   cm_.reset(switches_.mode);
@@ -122,10 +121,10 @@ bool MasterController::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W
   counters_ = {};
   written_ = {};
   fillCommand();
-  return ok;
+  return {};
 }
 
-bool MasterController::reset(const math::Pose& x_d_W) {
+Status MasterController::reset(const math::Pose& x_d_W) {
   std::array<math::Pose, link::kMaxArms> poses;
   poses.fill(x_d_W);
   return reset(poses);
@@ -137,7 +136,7 @@ bool MasterController::reseed(const std::array<math::Pose, link::kMaxArms>& x_d_
     if (!math::isFinite(pose) || pose.q.norm() < 1e-12) return false;
   }
   const link::TeleopMode mode = mapping_.mode();
-  mapping_.reset(x_d_W, params_.driven_arms);
+  if (!mapping_.reset(x_d_W, params_.driven_arms).ok()) return false;  // checked above
   mapping_.setMode(mode, math::Pose{});
   fillCommand();
   return true;

@@ -56,19 +56,25 @@ Status TeleopMapping::configure(const TeleopMappingParams& params, std::string_v
   return {};
 }
 
-bool TeleopMapping::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W,
-                          link::ArmMask driven_arms) {
-  bool ok = true;
+Status TeleopMapping::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W,
+                            link::ArmMask driven_arms) {
+  // The references are seeded from the replica's poses: a bad one is refused, not replaced.
   for (std::size_t i = 0; i < x_d_W.size(); ++i) {
-    const bool finite = math::isFinite(x_d_W[i]) && x_d_W[i].q.norm() > 1e-12;
-    ok = ok && finite;
-    x_d_[i] = finite ? math::Pose{x_d_W[i].p, x_d_W[i].q.normalized()} : math::Pose{};
+    if (!math::isFinite(x_d_W[i]) || !(x_d_W[i].q.norm() > 1e-12)) {
+      return Status::invalid(
+          "master.mapping: reset() with a non-finite or zero-quaternion pose "
+          "for arm " +
+          std::to_string(i));
+    }
+  }
+  for (std::size_t i = 0; i < x_d_W.size(); ++i) {
+    x_d_[i] = math::Pose{x_d_W[i].p, x_d_W[i].q.normalized()};
   }
   x_d_anchor_ = x_d_;
   driven_ = driven_arms & link::kAllArms;
   following_ = false;
   twist_d_.setZero();
-  return ok;
+  return {};
 }
 
 void TeleopMapping::reindex(const math::Pose& handle_D) {

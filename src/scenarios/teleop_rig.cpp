@@ -124,7 +124,9 @@ TeleopRig::TeleopRig(const config::Config& c)
   if (Status s = master_.configure(masterParams(c, link_, replica_.startPose())); !s.ok()) {
     throw config::ConfigError(s.message());
   }
-  master_.reset(replica_.startPose());
+  if (Status s = master_.reset(replica_.startPose()); !s.ok()) {
+    throw config::ConfigError("plant.initial_q: " + s.message());
+  }
   if (Status s = gate_.configure({}, 0, kTick_s); !s.ok()) throw config::ConfigError(s.message());
   gate_.reset(replica_.startPose(), replica_.initialSwitches());
   x_measured_ = replica_.startPose();

@@ -408,5 +408,25 @@ TEST(DesiredPoseHistory, FindsTheTargetSentAtOrBeforeATime) {
   EXPECT_FALSE(h.lookup(std::nan(""), out));
 }
 
+// The contract (docs/contract.md): reset() seeds x_d from the replica's pose, so a bad pose is
+// refused with the reason and nothing changes (it used to be replaced by the identity pose).
+TEST(MasterController, ResetRefusesABadPoseAndChangesNothing) {
+  sim::HapticDeviceSim device;
+  MasterController m(device);
+  ASSERT_TRUE(m.configure(MasterParams{}).ok());
+  const math::Pose good{Vec3(0.4, 0.1, 0.3), Quat::Identity()};
+  ASSERT_TRUE(m.reset(good).ok());
+  math::Pose bad = good;
+  bad.p.y() = std::numeric_limits<double>::quiet_NaN();
+  Status s = m.reset(bad);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("non-finite"), std::string::npos) << s.message();
+  bad = good;
+  bad.q = Quat(0.0, 0.0, 0.0, 0.0);
+  EXPECT_FALSE(m.reset(bad).ok());
+  EXPECT_EQ(m.update(), MasterStatus::kOk);
+  EXPECT_EQ(link::desiredPose(m.command().arms[0]).p, good.p);
+}
+
 }  // namespace
 }  // namespace fictel::master

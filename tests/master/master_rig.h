@@ -20,7 +20,7 @@ struct MasterRig {
   explicit MasterRig(const MasterParams& params = {},
                      const math::Pose& x_d0 = {Vec3(0.4, 0.0, 0.3), Quat::Identity()}) {
     EXPECT_TRUE(master.configure(params).ok());
-    master.reset(x_d0);
+    EXPECT_TRUE(master.reset(x_d0).ok());
   }
 
   MasterStatus tick(const link::Feedback* fb = nullptr, double age_s = 0.0) {

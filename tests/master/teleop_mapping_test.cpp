@@ -20,7 +20,7 @@ TeleopMapping makeMapping(const TeleopMappingParams& p, const math::Pose& x_d0,
   EXPECT_TRUE(m.configure(p).ok());
   std::array<math::Pose, link::kMaxArms> poses;
   poses.fill(x_d0);
-  m.reset(poses, driven);
+  EXPECT_TRUE(m.reset(poses, driven).ok());
   return m;
 }
 
@@ -216,7 +216,7 @@ TEST(TeleopMapping, OneDeviceDrivesSeveralArmsWithTheSameDisplacement) {
   ASSERT_TRUE(m.configure(p).ok());
   std::array<math::Pose, link::kMaxArms> x0{test::randomPose(rng, 0.5, 2.0),
                                             test::randomPose(rng, 0.5, 2.0)};
-  m.reset(x0, link::kAllArms);
+  EXPECT_TRUE(m.reset(x0, link::kAllArms).ok());
   m.engage(math::Pose{});
   const math::Pose h = test::randomPose(rng, 0.05, 0.5);
   m.update(h, Vec6::Zero());
@@ -226,7 +226,7 @@ TEST(TeleopMapping, OneDeviceDrivesSeveralArmsWithTheSameDisplacement) {
     EXPECT_LT(test::angleBetween(m.desired(i).q * x0[k].q.conjugate(), h.q), 1e-9);
   }
   // An arm that is not driven never moves.
-  m.reset(x0, 0x01);
+  EXPECT_TRUE(m.reset(x0, 0x01).ok());
   m.engage(math::Pose{});
   m.update(h, Vec6::Zero());
   EXPECT_EQ(m.desired(1).p, x0[1].p);

@@ -101,11 +101,11 @@ class MasterController {
   /// Validates (naming the bad field), allocates the history and resets with x_d = identity.
   Status configure(const MasterParams& params);
   /// Seeds x_d of every arm (e.g. the replica's start pose; non-driven entries are only echoed in
-  /// the command), state Disabled, switches = params.initial_switches. Returns false (and uses
-  /// identity poses) for non-finite poses.
-  bool reset(const std::array<math::Pose, link::kMaxArms>& x_d_W);
+  /// the command), state Disabled, switches = params.initial_switches. Refuses, changing
+  /// nothing, a non-finite pose or a zero quaternion.
+  Status reset(const std::array<math::Pose, link::kMaxArms>& x_d_W);
   /// Same x_d for every arm.
-  bool reset(const math::Pose& x_d_W);
+  Status reset(const math::Pose& x_d_W);
   /// Re-seeds x_d while Disabled (e.g. from the replica's measured pose in the first feedback).
   /// Returns false (nothing changed) in any other state or for non-finite poses.
   bool reseed(const std::array<math::Pose, link::kMaxArms>& x_d_W);

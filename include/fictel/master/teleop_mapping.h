@@ -55,12 +55,12 @@ Quat alignedHandleOffset(const Quat& q_W_D, const Quat& q_W_ee,
 
 class TeleopMapping {
  public:
-  /// Validates and installs ("" or the message; unchanged on error). Keeps x_d and the mode.
+  /// Validates and installs (unchanged on error, the message names the field). Keeps x_d and the
+  /// mode.
   Status configure(const TeleopMappingParams& params, std::string_view prefix = "mapping");
   /// Seeds x_d of every arm (entries of non-driven arms are kept for the command message) and
-  /// stops following. Non-finite poses are replaced by identity poses (and the call returns
-  /// false).
-  bool reset(const std::array<math::Pose, link::kMaxArms>& x_d_W, link::ArmMask driven_arms);
+  /// stops following. Refuses, changing nothing, a non-finite pose or a zero quaternion.
+  Status reset(const std::array<math::Pose, link::kMaxArms>& x_d_W, link::ArmMask driven_arms);
 
   /// Starts following from the handle's current pose (re-index). x_d does not move here.
   void engage(const math::Pose& handle_D);
