@@ -1,7 +1,12 @@
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
 #include <fstream>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fictel/scenarios/plot.h>
 
@@ -22,6 +27,17 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+// A file name as a gnuplot string: single-quoted strings are literal except '' for one quote, so
+// any path (quotes, backslashes, $, spaces) reaches gnuplot unchanged.
+std::string gnuplotPath(const std::string& path) {
+  std::string out = "'";
+  for (char c : path) {
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  return out + "'";
+}
+
 // Tic labels are format strings to gnuplot: a literal '%' must be doubled.
 std::string ticLabel(const std::string& s) {
   std::string out;
@@ -40,14 +56,32 @@ std::string scriptPathFor(const std::string& png_path) {
   return script_path + ".gp";
 }
 
+// No shell: gnuplot is started with its argument vector (a path is never parsed as a command),
+// its stderr into <script>.log, which is removed on success.
 std::string runGnuplot(const std::string& script_path) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+  const std::string log_path = script_path + ".log";
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string program = "gnuplot", script = script_path;
+  char* argv[] = {program.data(), script.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "gnuplot", &files, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (rc == ENOENT) {
+    std::remove(log_path.c_str());
     return "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox); script left at " +
            script_path;
   }
-  const std::string cmd = "gnuplot \"" + script_path + "\" 2> \"" + script_path + ".log\"";
-  if (std::system(cmd.c_str()) != 0) return "gnuplot failed, see " + script_path + ".log";
-  std::remove((script_path + ".log").c_str());
+  if (rc != 0) return std::string("cannot start gnuplot: ") + std::strerror(rc);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return std::string("waiting for gnuplot: ") + std::strerror(errno);
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return "gnuplot failed, see " + log_path;
+  std::remove(log_path.c_str());
   return {};
 }
 
@@ -64,7 +98,7 @@ std::string plotCsv(const std::string& csv_path, const std::vector<std::string>&
   const int height = 260 * static_cast<int>(spec.panels.size()) + 60;
   gp << "set terminal pngcairo size 1100," << height << " font 'Sans,10'\n";
   gp << "set termoption noenhanced\n";  // names with '_' stay literal
-  gp << "set output \"" << png_path << "\"\n";
+  gp << "set output " << gnuplotPath(png_path) << "\n";
   gp << "set datafile separator ','\n";
   gp << "set grid\nset key outside right top\n";
   gp << "set multiplot layout " << spec.panels.size() << ",1 title \"" << escape(spec.title)
@@ -78,7 +112,7 @@ std::string plotCsv(const std::string& csv_path, const std::vector<std::string>&
     for (std::size_t s = 0; s < panel.series.size(); ++s) {
       const int col = columnNumber(header, panel.series[s].column);
       if (col < 0) return "plot: no column '" + panel.series[s].column + "'";
-      gp << (s ? ", " : "") << "\"" << csv_path << "\" every ::1 using " << xcol << ":" << col
+      gp << (s ? ", " : "") << gnuplotPath(csv_path) << " every ::1 using " << xcol << ":" << col
          << " with lines lw 1.5 title \"" << escape(panel.series[s].title) << "\"";
     }
     gp << "\n";
@@ -101,7 +135,7 @@ std::string plotHeatMaps(const std::string& png_path, const HeatMapSpec& spec) {
   const std::size_t layout_rows = (spec.maps.size() + 1) / 2;
   gp << "set terminal pngcairo size 1200," << 300 * layout_rows + 60 << " font 'Sans,9'\n";
   gp << "set termoption noenhanced\n";
-  gp << "set output \"" << png_path << "\"\n";
+  gp << "set output " << gnuplotPath(png_path) << "\n";
   gp << "set cbrange [" << spec.lo << ":" << spec.hi << "]\n";
   gp << "set palette defined (0 '#b2182b', 0.5 '#fddbc7', 1 '#2166ac')\n";
   gp << "set multiplot layout " << layout_rows << ",2 title \"" << escape(spec.title) << "\"\n";

@@ -40,6 +40,9 @@ const std::map<std::string, std::set<std::string>>& allowedModules() {
   return table;
 }
 
+// The POSIX headers a layer may be allowed ("posix" in allowedExternal()).
+const std::set<std::string> kPosixHeaders = {"fcntl.h", "spawn.h", "unistd.h", "sys/wait.h"};
+
 const std::set<std::string> kCore = {"math", "qp", "fic", "robot", "link", "replica", "master"};
 
 // Third-party include prefixes each layer above the core may use (the core: Eigen only).
@@ -48,7 +51,7 @@ const std::map<std::string, std::set<std::string>>& allowedExternal() {
       {"robot_mujoco", {"mujoco"}},
       {"sim", {"mujoco"}},
       {"config", {"yaml-cpp"}},
-      {"scenarios", {"nlohmann"}},
+      {"scenarios", {"nlohmann", "posix"}},  // posix: spawning gnuplot without a shell
   };
   return table;
 }
@@ -118,7 +121,8 @@ std::vector<Violation> scan() {
           continue;
         }
         if (isStandardHeader(target) || target.rfind("Eigen/", 0) == 0) continue;
-        const std::string prefix = target.substr(0, target.find('/'));
+        const std::string prefix =
+            kPosixHeaders.count(target) ? "posix" : target.substr(0, target.find('/'));
         const auto ext_allowed = allowedExternal().find(mod);
         if (ext_allowed != allowedExternal().end() && ext_allowed->second.count(prefix)) continue;
         out.push_back({rel.string(), target,
@@ -164,6 +168,26 @@ TEST(Layers, TheCoreDependsOnTheCoreOnly) {
       EXPECT_TRUE(kCore.count(d)) << m << " -> " << d;
     }
     EXPECT_FALSE(allowedExternal().count(m)) << m;
+  }
+}
+
+TEST(Layers, NothingStartsAShell) {
+  // A path or a value from the user is never parsed by a shell: no std::system, popen or
+  // exec through /bin/sh anywhere in the product (plots spawn gnuplot with an argument vector).
+  const fs::path root = FICTEL_SOURCE_DIR;
+  const std::regex shell_re(R"(\bstd::system\s*\(|\bpopen\s*\(|"/bin/sh")");
+  for (const char* top : {"src", "include/fictel", "apps"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(root / top)) {
+      const auto ext = entry.path().extension();
+      if (!entry.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
+      std::ifstream in(entry.path());
+      int line_no = 0;
+      for (std::string line; std::getline(in, line);) {
+        ++line_no;
+        EXPECT_FALSE(std::regex_search(line, shell_re))
+            << fs::relative(entry.path(), root).string() << ":" << line_no << ": " << line;
+      }
+    }
   }
 }
 
