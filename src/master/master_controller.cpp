@@ -132,11 +132,9 @@ Status MasterController::reset(const math::Pose& x_d_W) {
 
 bool MasterController::reseed(const std::array<math::Pose, link::kMaxArms>& x_d_W) {
   if (states_.state() != OperatorState::kDisabled) return false;
-  for (const auto& pose : x_d_W) {
-    if (!math::isFinite(pose) || pose.q.norm() < 1e-12) return false;
-  }
   const link::TeleopMode mode = mapping_.mode();
-  if (!mapping_.reset(x_d_W, params_.driven_arms).ok()) return false;  // checked above
+  // The mapping refuses a bad pose without changing anything.
+  if (!mapping_.reset(x_d_W, params_.driven_arms).ok()) return false;
   mapping_.setMode(mode, math::Pose{});
   fillCommand();
   return true;

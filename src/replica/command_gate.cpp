@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include <fictel/link/message_conversions.h>
 #include <fictel/replica/command_gate.h>

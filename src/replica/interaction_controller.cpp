@@ -1,5 +1,4 @@
 #include <cmath>
-#include <stdexcept>
 
 #include <fictel/replica/interaction_controller.h>
 
@@ -35,10 +34,8 @@ Status InteractionController::configure(const InteractionParams& params,
     return Status::invalid("interaction.flange_site: the model has no site '" + params.flange_site +
                            "'");
   }
-  if (auto err = params.nlpd.validate("interaction.nlpd"); !err.empty())
-    return Status::invalid(err);
-  // Validated: the NLPD's configure cannot fail now; on a running IC it changes the springs
-  // online, keeping their stored energy.
+  // Validated above (params.validate covers the NLPD and the shaper): neither configure below can
+  // fail now; on a running IC the NLPD changes its springs online, keeping their stored energy.
   if (Status s = nlpd_.configure(params.nlpd, "interaction.nlpd"); !s.ok()) return s;
   control_site_ = control;
   flange_site_ = flange;

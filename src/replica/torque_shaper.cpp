@@ -1,5 +1,4 @@
 #include <cmath>
-#include <stdexcept>
 
 #include <fictel/replica/torque_shaper.h>
 
