@@ -47,7 +47,29 @@ constexpr struct {
                         {"local-model", FeedbackMethod::kLocalModel},
                         {"tdpa", FeedbackMethod::kTdpa},
                         {"tank", FeedbackMethod::kTank}};
+constexpr struct {
+  const char* name;
+  FeedbackSource source;
+} kFeedbackSources[] = {{"sensor", FeedbackSource::kSensor},
+                        {"nlpd", FeedbackSource::kReplicaNlpd}};
 }  // namespace
+
+bool parseFeedbackSource(std::string_view name, FeedbackSource& out) {
+  for (const auto& s : kFeedbackSources) {
+    if (name == s.name) {
+      out = s.source;
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* feedbackSourceName(FeedbackSource source) {
+  for (const auto& s : kFeedbackSources) {
+    if (s.source == source) return s.name;
+  }
+  return "?";
+}
 
 bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out) {
   for (const auto& m : kFeedbackMethods) {
@@ -96,6 +118,10 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
     return join(prefix, "method is not a known feedback method");
   }
   if (auto e = passivity.validate(join(prefix, "passivity")); !e.empty()) return e;
+  if (static_cast<std::uint8_t>(source) > static_cast<std::uint8_t>(FeedbackSource::kReplicaNlpd)) {
+    return join(prefix, "source is not a known feedback source");
+  }
+  if (auto e = replica_nlpd.validate(join(prefix, "replica_nlpd")); !e.empty()) return e;
   const struct {
     const char* name;
     double value;
@@ -283,13 +309,23 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
   const Mat3 R_DW = R_WD_.transpose();
   Vec6 h_e_D = Vec6::Zero();
   Vec6 limit_D = Vec6::Zero();
+  const bool from_nlpd = params_.source == FeedbackSource::kReplicaNlpd;
   if (feedback_ok) {
-    h_e_D << R_DW * in.h_e_W.head<3>(), R_DW * in.h_e_W.tail<3>();
+    out.source_force_W = in.h_e_W.head<3>();
+    if (from_nlpd && in.anchor_valid) {
+      // The reaction the replica's spring met: −F_r(x_0 − x), pointing from the command back to
+      // where the tool was, as h_e does when a surface holds the tool short of the command.
+      const Vec3 lag = in.anchor_p_W - in.measured_p_W;
+      const double n = lag.norm();
+      out.source_force_W =
+          n > 0.0 ? Vec3(-params_.replica_nlpd.force(n) * (lag / n)) : Vec3(Vec3::Zero());
+    }
+    h_e_D << R_DW * out.source_force_W, R_DW * in.h_e_W.tail<3>();
     if (params_.method == FeedbackMethod::kLocalModel) {
-      out.local_model = local_model_.update(in.h_e_W.head<3>(), in.measured_p_W, in.anchor_valid,
+      out.local_model = local_model_.update(out.source_force_W, in.measured_p_W, in.anchor_valid,
                                             in.anchor_p_W, in.command_p_W);
     }
-    if (in.replica_at_limit && in.replica_limit_feedback) {
+    if (in.replica_at_limit && in.replica_limit_feedback && !from_nlpd) {
       limit_D << R_DW * lagForce(params_.replica_limit_linear, in.lag_p_W, 1.0 / scale_,
                                  params_.replica_limit_deadzone_m),
           R_DW * lagForce(params_.replica_limit_angular, in.lag_r_W, 1.0,

@@ -32,7 +32,7 @@ link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std
 }
 
 master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
-                                  const math::Pose& start) {
+                                  const math::Pose& start, const fic::FicProfile& replica_nlpd) {
   master::MasterParams p;
   // Section `master`: the knobs worth exploring under delay; the rest are MasterParams' defaults.
   // MasterController::configure names a bad value.
@@ -51,6 +51,15 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
           method + "'");
     }
   }
+  if (c.has("master.feedback.source")) {
+    const std::string source = c.text("master.feedback.source");
+    if (!master::parseFeedbackSource(source, p.feedback.source)) {
+      throw config::ConfigError(
+          "config field 'master.feedback.source' must be sensor or nlpd, got '" + source + "'");
+    }
+  }
+  // The master mirrors the replica's spring (one gain set): source nlpd renders what it exerts.
+  p.feedback.replica_nlpd = replica_nlpd;
   if (c.has("master.feedback.passivity")) {
     p.feedback.passivity.tank_initial_j = c.number("master.feedback.passivity.tank_initial_j");
     p.feedback.passivity.tank_max_j = c.number("master.feedback.passivity.tank_max_j");
@@ -121,7 +130,9 @@ TeleopRig::TeleopRig(const config::Config& c)
   } catch (const std::invalid_argument& e) {
     throw config::ConfigError(std::string("link: ") + e.what());
   }
-  if (Status s = master_.configure(masterParams(c, link_, replica_.startPose())); !s.ok()) {
+  if (Status s = master_.configure(masterParams(c, link_, replica_.startPose(),
+                                                replica_.controller().ic().nlpd().params().linear));
+      !s.ok()) {
     throw config::ConfigError(s.message());
   }
   if (Status s = master_.reset(replica_.startPose()); !s.ok()) {

@@ -286,6 +286,44 @@ TEST(MasterController, ReplicaLagIsMeasuredAgainstTheEchoedTarget) {
   EXPECT_FALSE(rig2.master.diagnostics().replica_at_limit);
 }
 
+TEST(MasterController, NlpdSourceLetsTheOperatorFeelAReplicaThatCannotFollow) {
+  // The replica stops (a joint limit, an unknown load) while the sensor reads nothing: with the
+  // sensor source the operator feels nothing unless the replica flags a limit; with the nlpd
+  // source the handle resists with K_H times the replica's spring force on the lag.
+  for (const FeedbackSource source : {FeedbackSource::kSensor, FeedbackSource::kReplicaNlpd}) {
+    MasterParams p;
+    p.feedback.source = source;
+    p.feedback.method = FeedbackMethod::kDirect;
+    p.feedback.h_e_filter_s = 0.0;
+    p.feedback.k_h.from_grasp = false;
+    p.feedback.k_h.fixed = 1.0;
+    MasterRig rig(p);
+    rig.engage();
+    rig.run(100);
+    const math::Pose stuck = rig.master.mapping().desired(0);
+    rig.intent.pose_D.p = Vec3(0.03, 0.0, 0.0);
+    rig.run(300);
+    const double echo_time = rig.master.diagnostics().device.time_s;
+    const Vec3 lag = rig.master.mapping().desired(0).p - stuck.p;
+    ASSERT_GT(lag.norm(), 0.02);
+    link::Feedback fb;
+    fb.header.sequence = 9;
+    fb.header.send_time_s = rig.time();
+    fb.status = link::kReplicaCommandReceived;
+    fb.last_command_send_time_s = echo_time;
+    link::setMeasuredPose(fb.arms[0], stuck);  // the tool stayed; no limit flag, no force sensed
+    rig.run(200, &fb);
+    const Vec3 felt = rig.master.diagnostics().feedback.haptic_D.head<3>();
+    if (source == FeedbackSource::kSensor) {
+      EXPECT_LT(felt.norm(), 1e-9);
+    } else {
+      const double expected = p.feedback.replica_nlpd.force(lag.norm());
+      EXPECT_NEAR(felt.norm(), expected, 1e-6 * expected);
+      EXPECT_LT(felt.dot(lag), -0.99 * felt.norm() * lag.norm());  // R_WD = I: against the lag
+    }
+  }
+}
+
 TEST(MasterController, SwitchesReachTheCommand) {
   MasterRig rig;
   MasterSwitches sw;

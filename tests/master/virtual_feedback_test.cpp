@@ -340,6 +340,56 @@ TEST(VirtualFeedback, ReplicaAtItsLimitsIsFeltAsResistance) {
   }
 }
 
+TEST(VirtualFeedback, NlpdSourceRendersTheReplicaSpringOnTheMasterReplicaError) {
+  // Source nlpd: the force part of (c) is the reaction the replica's own spring meets,
+  // −F_r(x_0 − x)·(x_0 − x)/|x_0 − x|, whatever the sensor says; h_limit is not added on top.
+  std::mt19937_64 rng(41);
+  VirtualFeedbackParams p = directParams();
+  p.boundary_enabled = false;
+  p.source = FeedbackSource::kReplicaNlpd;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Mat3 R_WD = test::randomRotation(rng).toRotationMatrix();
+    VirtualFeedback cm = makeFeedback(p, R_WD);
+    VirtualFeedbackInput in = teleopInput();
+    in.grasp = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    in.h_e_W << test::randomVector(rng, 10.0), test::randomVector(rng, 1.0);
+    const Vec3 lag = test::randomUnit(rng) * std::uniform_real_distribution<double>(0.0, 0.1)(rng);
+    in.anchor_valid = true;
+    in.anchor_p_W = test::randomVector(rng, 0.5);
+    in.measured_p_W = in.anchor_p_W - lag;
+    in.command_p_W = in.anchor_p_W;
+    in.replica_at_limit = true;  // would add h_limit with the sensor source
+    in.lag_p_W = lag;
+    VirtualFeedbackOutput out;
+    cm.update(in, out);
+    const double k_h = hapticGain(p.k_h, in.grasp);
+    const Vec3 expected_W = -p.replica_nlpd.force(lag.norm()) * lag.normalized();
+    EXPECT_LT((out.source_force_W - expected_W).norm(), 1e-9);
+    EXPECT_LT((out.haptic_D.head<3>() - k_h * R_WD.transpose() * expected_W).norm(), 1e-9);
+    EXPECT_LE(out.source_force_W.norm(), p.replica_nlpd.max_force + 1e-12);
+    // Moments still come from the sensor.
+    EXPECT_LT((out.haptic_D.tail<3>() - p.torque_scale * k_h * R_WD.transpose() *
+                                            in.h_e_W.tail<3>())
+                  .norm(),
+              1e-12);
+    EXPECT_EQ(out.replica_limit_D, Vec6::Zero());
+    // Without an echo to pair the pose with, the sensor reading is all there is.
+    in.anchor_valid = false;
+    cm.update(in, out);
+    EXPECT_LT((out.source_force_W - in.h_e_W.head<3>()).norm(), 1e-12);
+  }
+  FeedbackSource s;
+  EXPECT_TRUE(parseFeedbackSource("nlpd", s));
+  EXPECT_EQ(s, FeedbackSource::kReplicaNlpd);
+  EXPECT_TRUE(parseFeedbackSource("sensor", s));
+  EXPECT_EQ(s, FeedbackSource::kSensor);
+  EXPECT_FALSE(parseFeedbackSource("ft", s));
+  EXPECT_STREQ(feedbackSourceName(FeedbackSource::kReplicaNlpd), "nlpd");
+  VirtualFeedbackParams bad = p;
+  bad.replica_nlpd.max_force = -1.0;
+  EXPECT_NE(bad.validate(kSigma7Limits).find("virtual_feedback.replica_nlpd"), std::string::npos);
+}
+
 TEST(VirtualFeedback, FeedbackTermsRampInWithTeleoperation) {
   VirtualFeedbackParams p;
   p.h_e_filter_s = 0.0;

@@ -15,8 +15,15 @@
 //     scale), low-passed over replica_limit_filter_s because it arrives at the feedback rate.
 //     It is an exogenous bounded force (≤ its Fmax), not a passive element.
 // (c) h_e: the replica's measured wrench (environment on the end-effector, W), rotated into D
-//     and scaled by K_H (haptic_gain.h) times S = diag(force_scale·I, torque_scale·I). How its
-//     force part becomes a force on the handle is the feedback method: kDirect renders it after a
+//     and scaled by K_H (haptic_gain.h) times S = diag(force_scale·I, torque_scale·I). Its force
+//     part comes from the source: kSensor, the wrench the replica measured; kReplicaNlpd, the
+//     reaction the replica's own NLPD met, −F_r(x_0 − x) with F_r the replica's FIC profile
+//     (mirrored here), x_0 the command it was following and x where its tool was (the echo of the
+//     feedback): the master renders the NLPD of the master–replica error, so the operator feels
+//     what the command does to the replica — a contact (in steady contact F_r balances h_e), a
+//     joint or workspace limit, a payload the model does not know — not only the sensor reading.
+//     h_limit is then part of it and is not added again. How that
+//     force becomes a force on the handle is the feedback method: kDirect renders it after a
 //     first-order filter of h_e_filter_s; kLocalModel renders a contact model anchored at the
 //     command the replica followed when it measured h_e (local_model_feedback.h), robust to
 //     delay; kTdpa and kTank render the direct force through a passivity layer on the handle port
@@ -74,6 +81,15 @@ enum class FeedbackMethod : std::uint8_t {
 bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out);
 const char* feedbackMethodName(FeedbackMethod m);
 
+/// What the force part of term (c) is made of.
+enum class FeedbackSource : std::uint8_t {
+  kSensor,       ///< the wrench the replica measured (F/T sensor or estimate)
+  kReplicaNlpd,  ///< the replica's NLPD on the master–replica error, mirrored on the master
+};
+/// "sensor" / "nlpd"; false for anything else.
+bool parseFeedbackSource(std::string_view name, FeedbackSource& out);
+const char* feedbackSourceName(FeedbackSource s);
+
 struct VirtualFeedbackParams {
   fic::NlpdParams centring = publishedCentringGains();  ///< (a), device frame
   double centring_ramp_s = 0.2;  ///< [s] ≥ 0, fade of (a) when the mode changes
@@ -99,6 +115,10 @@ struct VirtualFeedbackParams {
   double torque_scale = 0.015;  ///< S torque part, in [0, 1] (public FIC code)
   double h_e_filter_s = 0.01;   ///< [s] ≥ 0, 0 = no filter (direct method)
   FeedbackMethod method = FeedbackMethod::kDirect;
+  FeedbackSource source = FeedbackSource::kSensor;
+  /// kReplicaNlpd: the replica's linear FIC profile (its interaction.nlpd.linear gains).
+  fic::FicProfile replica_nlpd{
+      .k0 = 500.0, .linear_limit = 0.02, .saturation = 0.06, .max_force = 50.0};
   LocalModelParams local_model;    ///< kLocalModel
   PassivityLayerParams passivity;  ///< kTdpa, kTank
   FeedbackFadeParams fade;         ///< staleness of the feedback
@@ -142,6 +162,7 @@ struct VirtualFeedbackOutput {
   Vec6 boundary_D = Vec6::Zero();
   Vec6 replica_limit_D = Vec6::Zero();  ///< r·w·h_limit
   Vec6 haptic_D = Vec6::Zero();         ///< r·w·K_H·S·R_DW·(h_e or its model)
+  Vec3 source_force_W = Vec3::Zero();   ///< the force part of (c) before K_H, W (see source)
   LocalModelState local_model;          ///< kLocalModel: the model's state this tick
   Vec6 damping_D = Vec6::Zero();
   double k_h = 0.0;              ///< K_H in effect (0 with the switch off)
