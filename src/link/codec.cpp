@@ -1,6 +1,6 @@
-// Frame and payload layouts of protocol version 1 (offsets are from the start of the payload).
+// Frame and payload layouts of protocol version 2 (offsets are from the start of the payload).
 //
-// Command payload (352 bytes)              Feedback payload (264 bytes)
+// Command payload (368 bytes)              Feedback payload (280 bytes)
 //   0  u64 header.sequence                   0  u64 header.sequence
 //   8  f64 header.send_time_s                8  f64 header.send_time_s
 //  16  u8  target_arms                      16  u8  active_arms
@@ -8,21 +8,23 @@
 //  18  u8  operator_state                   20  u32 status
 //  19  u8  relative_cartesian               24  u64 last_command_sequence
 //  20  u8  multi_arm_coordination           32  f64 last_command_send_time_s
-//  21  u8×3 reserved                        40  arms[0] (112), 152 arms[1] (112)
+//  21  u8  channel_passivity                 40  arms[0] (120), 160 arms[1] (120)
+//  22  u8×2 reserved
 //  24  f64 k_h
-//  32  arms[0] (160), 192 arms[1] (160)
+//  32  arms[0] (168), 200 arms[1] (168)
 //
-// ArmCommand (160 bytes)                   ArmFeedback (112 bytes)
+// ArmCommand (168 bytes)                   ArmFeedback (120 bytes)
 //   0  f64×3 p_W_ee_d                        0  f64×6 h_e_W
 //  24  f64×4 q_W_ee_d (w, x, y, z)          48  f64×3 p_W_ee
 //  56  f64×6 v_W_ee_d                       72  f64×4 q_W_ee (w, x, y, z)
 // 104  f64×6 force.h_d_W                   104  u32 status
 // 152  u8 force.enabled                    108  u8×4 reserved
-// 153  u8 force.axes
+// 153  u8 force.axes                       112  f64 channel_energy_j
 // 154  u8 interaction.load_compensation
 // 155  u8 interaction.postural_pd
 // 156  u8 interaction.dynamics_compensation
 // 157  u8×3 reserved
+// 160  f64 channel_energy_j
 #include <fictel/link/codec.h>
 #include <fictel/link/crc32.h>
 
@@ -33,8 +35,8 @@ namespace fictel::link {
 namespace {
 
 constexpr CodecStatus kOk{};
-constexpr std::size_t kArmCommandBytes = 160;
-constexpr std::size_t kArmFeedbackBytes = 112;
+constexpr std::size_t kArmCommandBytes = 168;
+constexpr std::size_t kArmFeedbackBytes = 120;
 static_assert(32 + kMaxArms * kArmCommandBytes == kCommandPayloadBytes);
 static_assert(40 + kMaxArms * kArmFeedbackBytes == kFeedbackPayloadBytes);
 
@@ -52,7 +54,8 @@ void writePayload(wire::Writer& w, const Command& m) {
   w.u8(static_cast<std::uint8_t>(m.operator_state));
   w.boolean(m.relative_cartesian);
   w.boolean(m.multi_arm_coordination);
-  w.zeros(3);
+  w.u8(static_cast<std::uint8_t>(m.channel_passivity));
+  w.zeros(2);
   w.f64(m.k_h);
   for (const ArmCommand& a : m.arms) {
     w.f64s(a.p_W_ee_d);
@@ -65,6 +68,7 @@ void writePayload(wire::Writer& w, const Command& m) {
     w.boolean(a.interaction.postural_pd);
     w.boolean(a.interaction.dynamics_compensation);
     w.zeros(3);
+    w.f64(a.channel_energy_j);
   }
 }
 
@@ -81,6 +85,7 @@ void writePayload(wire::Writer& w, const Feedback& m) {
     w.f64s(a.q_W_ee);
     w.u32(a.status);
     w.zeros(4);
+    w.f64(a.channel_energy_j);
   }
 }
 
@@ -140,7 +145,11 @@ CodecStatus readPayload(wire::Reader& r, Command& m) {
   if (auto s = readBool(r, m.multi_arm_coordination, "command.multi_arm_coordination"); !s.ok()) {
     return s;
   }
-  if (auto s = readReserved(r, 3, "command.reserved"); !s.ok()) return s;
+  const std::uint8_t passivity = r.u8();
+  if (passivity >= kChannelPassivityCount)
+    return {CodecError::kBadEnum, "command.channel_passivity"};
+  m.channel_passivity = static_cast<ChannelPassivity>(passivity);
+  if (auto s = readReserved(r, 2, "command.reserved"); !s.ok()) return s;
   m.k_h = r.f64();
   for (std::size_t i = 0; i < static_cast<std::size_t>(kMaxArms); ++i) {
     ArmCommand& a = m.arms[i];
@@ -160,6 +169,7 @@ CodecStatus readPayload(wire::Reader& r, Command& m) {
       return s;
     }
     if (auto s = readReserved(r, 3, n.reserved); !s.ok()) return s;
+    a.channel_energy_j = r.f64();
   }
   return kOk;
 }
@@ -178,6 +188,7 @@ CodecStatus readPayload(wire::Reader& r, Feedback& m) {
     r.f64s(a.q_W_ee);
     a.status = r.u32();
     if (auto s = readReserved(r, 4, fields::kArmFeedback[i].reserved); !s.ok()) return s;
+    a.channel_energy_j = r.f64();
   }
   return kOk;
 }

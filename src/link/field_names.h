@@ -17,16 +17,18 @@ struct ArmCommandNames {
   const char* postural_pd;
   const char* dynamics_compensation;
   const char* reserved;
+  const char* channel_energy_j;
 };
 
-#define FICTEL_LINK_ARM_COMMAND_NAMES(i)                                                          \
-  ArmCommandNames {                                                                               \
-    "command.arms[" #i "].p_W_ee_d", "command.arms[" #i "].q_W_ee_d",                             \
-        "command.arms[" #i "].v_W_ee_d", "command.arms[" #i "].force.h_d_W",                      \
-        "command.arms[" #i "].force.enabled", "command.arms[" #i "].force.axes",                  \
-        "command.arms[" #i "].interaction.load_compensation",                                     \
-        "command.arms[" #i "].interaction.postural_pd",                                           \
-        "command.arms[" #i "].interaction.dynamics_compensation", "command.arms[" #i "].reserved" \
+#define FICTEL_LINK_ARM_COMMAND_NAMES(i)                                                           \
+  ArmCommandNames {                                                                                \
+    "command.arms[" #i "].p_W_ee_d", "command.arms[" #i "].q_W_ee_d",                              \
+        "command.arms[" #i "].v_W_ee_d", "command.arms[" #i "].force.h_d_W",                       \
+        "command.arms[" #i "].force.enabled", "command.arms[" #i "].force.axes",                   \
+        "command.arms[" #i "].interaction.load_compensation",                                      \
+        "command.arms[" #i "].interaction.postural_pd",                                            \
+        "command.arms[" #i "].interaction.dynamics_compensation", "command.arms[" #i "].reserved", \
+        "command.arms[" #i "].channel_energy_j"                                                    \
   }
 inline constexpr ArmCommandNames kArmCommand[kMaxArms] = {FICTEL_LINK_ARM_COMMAND_NAMES(0),
                                                           FICTEL_LINK_ARM_COMMAND_NAMES(1)};
@@ -38,12 +40,14 @@ struct ArmFeedbackNames {
   const char* q_W_ee;
   const char* status;
   const char* reserved;
+  const char* channel_energy_j;
 };
 
 #define FICTEL_LINK_ARM_FEEDBACK_NAMES(i)                                                          \
   ArmFeedbackNames {                                                                               \
     "feedback.arms[" #i "].h_e_W", "feedback.arms[" #i "].p_W_ee", "feedback.arms[" #i "].q_W_ee", \
-        "feedback.arms[" #i "].status", "feedback.arms[" #i "].reserved"                           \
+        "feedback.arms[" #i "].status", "feedback.arms[" #i "].reserved",                          \
+        "feedback.arms[" #i "].channel_energy_j"                                                   \
   }
 inline constexpr ArmFeedbackNames kArmFeedback[kMaxArms] = {FICTEL_LINK_ARM_FEEDBACK_NAMES(0),
                                                             FICTEL_LINK_ARM_FEEDBACK_NAMES(1)};

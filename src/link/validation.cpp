@@ -35,6 +35,12 @@ CodecStatus checkUnitQuaternion(const std::array<double, 4>& q, const char* fiel
   return kOk;
 }
 
+CodecStatus checkEnergy(double e, const char* field) {
+  if (!std::isfinite(e)) return {CodecError::kNonFinite, field};
+  if (e < 0.0 || e > kMaxChannelEnergy_j) return {CodecError::kOutOfRange, field};
+  return kOk;
+}
+
 CodecStatus checkHeader(const MessageHeader& h, const char* version_field, const char* time_field) {
   if (h.protocol_version != kProtocolVersion) return {CodecError::kBadVersion, version_field};
   if (!std::isfinite(h.send_time_s)) return {CodecError::kNonFinite, time_field};
@@ -52,6 +58,7 @@ CodecStatus validateArm(const ArmCommand& arm, const fields::ArmCommandNames& na
   if (auto s = checkBounded(arm.v_W_ee_d, kMaxAbsTwist, names.v_W_ee_d); !s.ok()) return s;
   if (auto s = checkBounded(arm.force.h_d_W, kMaxAbsWrench, names.h_d_W); !s.ok()) return s;
   if ((arm.force.axes & ~kAllAxes) != 0) return {CodecError::kOutOfRange, names.force_axes};
+  if (auto s = checkEnergy(arm.channel_energy_j, names.channel_energy_j); !s.ok()) return s;
   return kOk;
 }
 
@@ -60,6 +67,7 @@ CodecStatus validateArm(const ArmFeedback& arm, const fields::ArmFeedbackNames& 
   if (auto s = checkBounded(arm.p_W_ee, kMaxAbsPosition_m, names.p_W_ee); !s.ok()) return s;
   if (auto s = checkUnitQuaternion(arm.q_W_ee, names.q_W_ee); !s.ok()) return s;
   if ((arm.status & ~kKnownArmStatus) != 0) return {CodecError::kOutOfRange, names.status};
+  if (auto s = checkEnergy(arm.channel_energy_j, names.channel_energy_j); !s.ok()) return s;
   return kOk;
 }
 
@@ -77,6 +85,9 @@ CodecStatus validate(const Command& msg) {
   }
   if (static_cast<std::uint8_t>(msg.operator_state) >= kOperatorStateCount) {
     return {CodecError::kBadEnum, "command.operator_state"};
+  }
+  if (static_cast<std::uint8_t>(msg.channel_passivity) >= kChannelPassivityCount) {
+    return {CodecError::kBadEnum, "command.channel_passivity"};
   }
   if (!std::isfinite(msg.k_h)) return {CodecError::kNonFinite, "command.k_h"};
   if (msg.k_h < 0.0 || msg.k_h > 1.0) return {CodecError::kOutOfRange, "command.k_h"};

@@ -301,6 +301,8 @@ MasterStatus MasterController::update(const link::Feedback* feedback, double fee
     cm_in.anchor_p_W = diag_.anchor_p_W;
     cm_in.measured_p_W =
         link::toVec3(held_feedback_.arms[static_cast<std::size_t>(primary_arm_)].p_W_ee);
+    cm_in.remote_channel_energy_j =
+        held_feedback_.arms[static_cast<std::size_t>(primary_arm_)].channel_energy_j;
   }
   cm_in.command_p_W = mapping_.desired(primary_arm_).p;
   cm_.update(cm_in, diag_.feedback);
@@ -320,6 +322,9 @@ void MasterController::fillCommand() {
   c.k_h = std::clamp(diag_.feedback.k_h, 0.0, 1.0);
   c.relative_cartesian = switches_.relative_cartesian;
   c.multi_arm_coordination = switches_.multi_arm_coordination;
+  const bool two_port = params_.feedback.method == FeedbackMethod::kTdpaTwoPort;
+  c.channel_passivity =
+      two_port ? link::ChannelPassivity::kTwoPortTdpa : link::ChannelPassivity::kNone;
   const bool moving = states_.state() == OperatorState::kEnabled;
   const Vec6 twist = moving ? mapping_.desiredTwist() : Vec6::Zero();
   for (int i = 0; i < link::kMaxArms; ++i) {
@@ -329,6 +334,7 @@ void MasterController::fillCommand() {
     arm.v_W_ee_d = link::toArray(link::armSelected(params_.driven_arms, i) ? twist : Vec6::Zero());
     arm.force = switches_.force[k];
     arm.interaction = switches_.interaction[k];
+    arm.channel_energy_j = two_port && i == primary_arm_ ? cm_.twoPortTdpa().energyIn() : 0.0;
   }
 }
 

@@ -46,7 +46,8 @@ constexpr struct {
 } kFeedbackMethods[] = {{"direct", FeedbackMethod::kDirect},
                         {"local-model", FeedbackMethod::kLocalModel},
                         {"tdpa", FeedbackMethod::kTdpa},
-                        {"tank", FeedbackMethod::kTank}};
+                        {"tank", FeedbackMethod::kTank},
+                        {"tdpa-2port", FeedbackMethod::kTdpaTwoPort}};
 constexpr struct {
   const char* name;
   FeedbackSource source;
@@ -114,10 +115,11 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
   if (auto e = k_h.validate(join(prefix, "k_h")); !e.empty()) return e;
   if (auto e = fade.validate(join(prefix, "fade")); !e.empty()) return e;
   if (auto e = local_model.validate(join(prefix, "local_model")); !e.empty()) return e;
-  if (static_cast<std::uint8_t>(method) > static_cast<std::uint8_t>(FeedbackMethod::kTank)) {
+  if (static_cast<std::uint8_t>(method) > static_cast<std::uint8_t>(FeedbackMethod::kTdpaTwoPort)) {
     return join(prefix, "method is not a known feedback method");
   }
   if (auto e = passivity.validate(join(prefix, "passivity")); !e.empty()) return e;
+  if (auto e = two_port_tdpa.validate(join(prefix, "two_port_tdpa")); !e.empty()) return e;
   if (static_cast<std::uint8_t>(source) > static_cast<std::uint8_t>(FeedbackSource::kReplicaNlpd)) {
     return join(prefix, "source is not a known feedback source");
   }
@@ -207,8 +209,13 @@ Status VirtualFeedback::configure(const VirtualFeedbackParams& params,
           p.passivity, p.dt, params::join(prefix, "passivity"));
       !s.ok())
     return s;
+  TwoPortTdpaMaster two_port;
+  if (Status s = two_port.configure(p.two_port_tdpa, p.dt, params::join(prefix, "two_port_tdpa"));
+      !s.ok())
+    return s;
   params_ = p;
   limits_ = limits;
+  two_port_ = two_port;
   R_WD_ = R_WD;
   local_model_ = local_model;
   passivity_ = passivity;
@@ -230,6 +237,8 @@ void VirtualFeedback::reset(link::TeleopMode mode) {
   haptic_switch_.reset(false);
   local_model_.reset();
   passivity_.reset();
+  two_port_.reset();
+  has_prev_command_ = false;
   h_e_filtered_D_.setZero();
   limit_filtered_D_.setZero();
   has_prev_twist_ = false;
@@ -348,6 +357,18 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
   if (params_.method == FeedbackMethod::kTdpa || params_.method == FeedbackMethod::kTank) {
     // The passivity layer watches the force it renders against the handle's velocity.
     out.haptic_D.head<3>() = passivity_.update(out.haptic_D.head<3>(), in.twist_D.head<3>());
+  }
+  if (params_.method == FeedbackMethod::kTdpaTwoPort) {
+    // The channel's port: the force it delivers (before the operator-side gain w·K_H·S ≤ 1, so
+    // booking it is conservative) against the command rate, both in W.
+    const Vec3 x_c = in.command_p_W.allFinite() ? in.command_p_W : prev_command_p_W_;
+    const Vec3 v_c =
+        has_prev_command_ ? Vec3((x_c - prev_command_p_W_) / params_.dt) : Vec3::Zero();
+    prev_command_p_W_ = x_c;
+    has_prev_command_ = true;
+    const Vec3 f_c = R_WD_ * h_e_filtered_D_.head<3>();
+    const Vec3 f = two_port_.update(f_c, v_c, in.remote_channel_energy_j);
+    out.haptic_D.head<3>() = (w * out.k_h * params_.force_scale) * (R_DW * f);
   }
 
   const Vec6 sum =

@@ -47,7 +47,8 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
     const std::string method = c.text("master.feedback.method");
     if (!master::parseFeedbackMethod(method, p.feedback.method)) {
       throw config::ConfigError(
-          "config field 'master.feedback.method' must be local-model, direct, tdpa or tank, got '" +
+          "config field 'master.feedback.method' must be local-model, direct, tdpa, tank or "
+          "tdpa-2port, got '" +
           method + "'");
     }
   }
@@ -140,6 +141,10 @@ TeleopRig::TeleopRig(const config::Config& c)
   }
   if (Status s = gate_.configure({}, 0, kTick_s); !s.ok()) throw config::ConfigError(s.message());
   gate_.reset(replica_.startPose(), replica_.initialSwitches());
+  if (Status s = tdpa_.configure({}, kTick_s, "replica.two_port_tdpa"); !s.ok()) {
+    throw config::ConfigError(s.message());
+  }
+  tdpa_.reset(replica_.startPose().p);
   x_measured_ = replica_.startPose();
   before_ = replica_.state();
 }
@@ -167,6 +172,14 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   ac.x_d = gate_out_.x_d;
   ac.twist_d = gate_out_.twist_d;
   ac.switches = gate_out_.switches;
+  if (cmd != nullptr && cmd->channel_passivity == link::ChannelPassivity::kTwoPortTdpa) {
+    // The replica side of the two-port TDPA shortens the command's steps into the environment
+    // to what the master port has taken in (f_r = −h_e, the last sensor reading).
+    const Vec3 f_r = -replica_.state().wrench_flange.head<3>();
+    ac.x_d.p = tdpa_.update(gate_out_.x_d.p, f_r, cmd->arms[0].channel_energy_j);
+  } else {
+    tdpa_.reset(gate_out_.x_d.p);
+  }
   before_ = replica_.state();
   ok_ = replica_.step(ac) && ok_;
   x_measured_ = replica_.output().ic.x;
@@ -185,6 +198,7 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   // The freshest sensor reading (after this step): a 10 Hz link holds it for a whole period.
   arm.h_e_W = link::toArray(replica_.state().wrench_flange);
   link::setMeasuredPose(arm, x_measured_);
+  arm.channel_energy_j = tdpa_.energyIn();
   const replica::MotionAdaptationOutput& ma = replica_.output().ma;
   if (replica_.maEnabled() &&
       (ma.active.any() || ma.status != replica::MotionAdaptationStatus::ok)) {

@@ -95,6 +95,45 @@ TEST(HeldContactVerdicts, ARunTooShortForItsWindowsSaysSo) {
   EXPECT_FALSE(s["stable"].get<bool>());
 }
 
+TEST(HeldContactTwoPortTdpa, TheChannelStaysPassiveAndTheHoldStable) {
+  // The peer with energy across the channel. At 0.25 s one way and 10 Hz it holds; at 1 s with
+  // 20 % loss (where its holds creep, docs/held_contact.md) each port, every tick, has still put
+  // out no more than the other side had put in as last heard.
+  auto near = link(0.25, 10.0, 0.0, 0.5);
+  near.push_back("master.feedback.method=tdpa-2port");
+  const nlohmann::json s = hold("tdpa2", near);
+  SCOPED_TRACE(s.dump());
+  EXPECT_EQ(s["verdict"], "stable");
+  EXPECT_EQ(s["bounces_during_hold"], 0);
+  EXPECT_LE(s["max_contact_force_after_impact_n"].get<double>(), 1.2 * kFicMaxForce_N);
+
+  auto o = link(1.0, 10.0, 0.2, 1.0);
+  o.push_back("master.feedback.method=tdpa-2port");
+  TeleopRig rig(loadScenarioConfig("contact-hold", o));
+  sim::KeyframeScript script({{0.0, {}, 1.0, 0},
+                              {0.3, {}, 1.0, master::kButtonEngage},
+                              {0.35, {}, 1.0, 0},
+                              {1.5, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0},
+                              {3.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
+                              {9.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
+                              {10.0, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0}});
+  double peak = 0.0;
+  for (int k = 0; k < 11000; ++k) {
+    ASSERT_TRUE(rig.tick(script.at(rig.time())));
+    const master::TwoPortTdpaMaster& m = rig.master().virtualFeedback().twoPortTdpa();
+    const replica::TwoPortTdpaReplica& r = rig.replicaTdpa();
+    ASSERT_GE(m.observedEnergy(), -1e-9) << "t = " << rig.time();
+    ASSERT_GE(r.observedEnergy(), -1e-12) << "t = " << rig.time();
+    // What each side heard is no more than what the other side has booked.
+    ASSERT_LE(m.energyOut(), r.energyIn() + 1e-9);
+    ASSERT_LE(r.energyOut(), m.energyIn() + 1e-9);
+    if (rig.time() > 4.0) peak = std::max(peak, rig.replica().plant().contactForce().norm());
+  }
+  EXPECT_EQ(rig.master().virtualFeedback().twoPortTdpa().clippedTicks(), 0u);
+  EXPECT_GT(rig.replicaTdpa().energyOut(), 0.0);  // it did press, with energy from the master
+  EXPECT_LT(peak, 1.2 * kFicMaxForce_N);
+}
+
 TEST(HeldContactRig, TheTickDoesNotAllocateWhileTheModelRendersAContact) {
   TeleopRig rig(loadScenarioConfig("contact-hold", link(0.25, 10.0, 0.1, 1.0)));
   sim::KeyframeScript script({{0.0, {}, 1.0, 0},

@@ -34,6 +34,7 @@ inline std::string firstDifference(const Command& a, const Command& b) {
   if (!sameBits(a.k_h, b.k_h)) return "k_h";
   if (a.relative_cartesian != b.relative_cartesian) return "relative_cartesian";
   if (a.multi_arm_coordination != b.multi_arm_coordination) return "multi_arm_coordination";
+  if (a.channel_passivity != b.channel_passivity) return "channel_passivity";
   for (std::size_t i = 0; i < a.arms.size(); ++i) {
     const ArmCommand& x = a.arms[i];
     const ArmCommand& y = b.arms[i];
@@ -49,6 +50,7 @@ inline std::string firstDifference(const Command& a, const Command& b) {
     if (x.interaction.dynamics_compensation != y.interaction.dynamics_compensation) {
       return arm + "dc";
     }
+    if (!sameBits(x.channel_energy_j, y.channel_energy_j)) return arm + "channel_energy_j";
   }
   return "";
 }
@@ -71,6 +73,7 @@ inline std::string firstDifference(const Feedback& a, const Feedback& b) {
     if (!sameBits(x.p_W_ee, y.p_W_ee)) return arm + "p_W_ee";
     if (!sameBits(x.q_W_ee, y.q_W_ee)) return arm + "q_W_ee";
     if (x.status != y.status) return arm + "status";
+    if (!sameBits(x.channel_energy_j, y.channel_energy_j)) return arm + "channel_energy_j";
   }
   return "";
 }
@@ -114,6 +117,7 @@ class MessageGenerator {
     m.k_h = pick == 0 ? 0.0 : pick == 1 ? 1.0 : uniform(0.0, 1.0);
     m.relative_cartesian = coin();
     m.multi_arm_coordination = coin();
+    m.channel_passivity = static_cast<ChannelPassivity>(rng_() % kChannelPassivityCount);
     for (ArmCommand& a : m.arms) {
       a.p_W_ee_d = vec<3>(2.0);
       a.q_W_ee_d = quat();
@@ -124,6 +128,7 @@ class MessageGenerator {
       a.interaction.load_compensation = coin();
       a.interaction.postural_pd = coin();
       a.interaction.dynamics_compensation = coin();
+      a.channel_energy_j = uniform(0.0, 1e3);
     }
     return m;
   }
@@ -141,6 +146,7 @@ class MessageGenerator {
       a.p_W_ee = vec<3>(2.0);
       a.q_W_ee = quat();
       a.status = static_cast<std::uint32_t>(rng_()) & kKnownArmStatus;
+      a.channel_energy_j = uniform(0.0, 1e3);
     }
     return m;
   }

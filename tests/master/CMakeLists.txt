@@ -9,5 +9,6 @@ fictel_add_test(test_master
     master_link_test.cpp
     local_model_feedback_test.cpp
     passivity_layer_test.cpp
+    two_port_tdpa_test.cpp
   LIBS fictel_test_alloc_counter
   LABELS unit master)

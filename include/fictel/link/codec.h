@@ -32,8 +32,8 @@ namespace fictel::link {
 inline constexpr std::uint32_t kFrameMagic = 0x4C544346u;  // "FCTL" as little-endian bytes
 inline constexpr std::size_t kFrameHeaderBytes = 12;
 inline constexpr std::size_t kFrameTrailerBytes = 4;  // CRC-32
-inline constexpr std::size_t kCommandPayloadBytes = 352;
-inline constexpr std::size_t kFeedbackPayloadBytes = 264;
+inline constexpr std::size_t kCommandPayloadBytes = 368;
+inline constexpr std::size_t kFeedbackPayloadBytes = 280;
 inline constexpr std::size_t kCommandFrameBytes =
     kFrameHeaderBytes + kCommandPayloadBytes + kFrameTrailerBytes;
 inline constexpr std::size_t kFeedbackFrameBytes =
@@ -46,8 +46,9 @@ inline constexpr std::size_t kMaxFrameBytes =
 inline constexpr double kUnitQuaternionTolerance = 1e-6;
 // Sanity bounds against absurd values (not robot limits; the replica enforces those).
 inline constexpr double kMaxAbsPosition_m = 1e3;
-inline constexpr double kMaxAbsTwist = 1e3;   ///< per component [m/s] or [rad/s]
-inline constexpr double kMaxAbsWrench = 1e5;  ///< per component [N] or [N·m]
+inline constexpr double kMaxAbsTwist = 1e3;         ///< per component [m/s] or [rad/s]
+inline constexpr double kMaxAbsWrench = 1e5;        ///< per component [N] or [N·m]
+inline constexpr double kMaxChannelEnergy_j = 1e9;  ///< channel_energy_j [J]
 
 enum class CodecError : std::uint8_t {
   kOk = 0,

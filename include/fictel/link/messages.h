@@ -18,7 +18,7 @@
 namespace fictel::link {
 
 /// Version of the message layout and its wire encoding. Bump on any change of either.
-inline constexpr std::uint16_t kProtocolVersion = 1;
+inline constexpr std::uint16_t kProtocolVersion = 2;
 /// Arms one message can address (bimanual set-up of the paper).
 inline constexpr int kMaxArms = 2;
 
@@ -39,6 +39,16 @@ enum class OperatorState : std::uint8_t {
   kClutched = 3,  ///< the operator re-indexes the device: the replica holds its pose
 };
 inline constexpr std::uint8_t kOperatorStateCount = 4;
+
+/// A passivity controller that spans the channel: both sides run it and exchange energy.
+enum class ChannelPassivity : std::uint8_t {
+  kNone = 0,
+  /// Two-port time-domain passivity approach (master/two_port_tdpa.h, replica/two_port_tdpa.h):
+  /// each side sends the energy its port has taken in (channel_energy_j) and never lets its port
+  /// put out more than the other side has put in.
+  kTwoPortTdpa = 1,
+};
+inline constexpr std::uint8_t kChannelPassivityCount = 2;
 
 /// Bit i selects Cartesian axis i of [x, y, z, rx, ry, rz] (W frame).
 using AxisMask = std::uint8_t;
@@ -81,6 +91,9 @@ struct ArmCommand {
   std::array<double, 6> v_W_ee_d = {};
   ForceControlCommand force;
   InteractionTerms interaction;
+  /// Energy the master port of the channel has taken in since the start [J] (cumulative, ≥ 0;
+  /// with ChannelPassivity::kTwoPortTdpa, else 0).
+  double channel_energy_j = 0.0;
 };
 
 /// Master → replica, sent every control tick (1 kHz).
@@ -93,6 +106,7 @@ struct Command {
   double k_h = 0.0;
   bool relative_cartesian = false;      ///< IC term enforcing the relative pose between the arms
   bool multi_arm_coordination = false;  ///< MA grasp constraints: one device drives all arms
+  ChannelPassivity channel_passivity = ChannelPassivity::kNone;
   std::array<ArmCommand, kMaxArms> arms{};  ///< indexed by arm id; unused entries stay valid
 };
 
@@ -123,6 +137,9 @@ struct ArmFeedback {
   std::array<double, 3> p_W_ee = {0.0, 0.0, 0.0};       ///< measured ee position in W [m]
   std::array<double, 4> q_W_ee = {1.0, 0.0, 0.0, 0.0};  ///< measured ee orientation (w,x,y,z)
   std::uint32_t status = 0;                             ///< ArmStatus bits
+  /// Energy the replica port of the channel has taken in since the start [J] (cumulative, ≥ 0;
+  /// with ChannelPassivity::kTwoPortTdpa, else 0).
+  double channel_energy_j = 0.0;
 };
 
 /// Replica → master, rate-limited (e.g. 10 Hz).

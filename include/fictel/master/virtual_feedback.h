@@ -27,7 +27,8 @@
 //     first-order filter of h_e_filter_s; kLocalModel renders a contact model anchored at the
 //     command the replica followed when it measured h_e (local_model_feedback.h), robust to
 //     delay; kTdpa and kTank render the direct force through a passivity layer on the handle port
-//     (passivity_layer.h). The moment part is always direct.
+//     (passivity_layer.h); kTdpaTwoPort through the master side of a two-port TDPA whose other
+//     side runs on the replica (two_port_tdpa.h). The moment part is always direct.
 // w is the feedback freshness weight (haptic_gain.h: stale feedback fades to zero), r a ramp
 // (haptic_ramp_s) that fades h_limit and h_e in when teleoperation starts and out when it stops.
 // sat clips |f| and |τ| to the device limits (counted).
@@ -51,6 +52,7 @@
 #include <fictel/master/haptic_gain.h>
 #include <fictel/master/local_model_feedback.h>
 #include <fictel/master/passivity_layer.h>
+#include <fictel/master/two_port_tdpa.h>
 #include <fictel/math/se3.h>
 #include <fictel/math/status.h>
 
@@ -76,8 +78,11 @@ enum class FeedbackMethod : std::uint8_t {
   kLocalModel,  ///< K_H·(local contact model of h_e, evaluated at today's command)
   kTdpa,        ///< direct, through a time-domain passivity observer/controller (passivity_layer.h)
   kTank,        ///< direct, through an energy tank (passivity_layer.h)
+  /// direct, through the two-port TDPA spanning the channel (two_port_tdpa.h); the replica runs
+  /// its side (replica/two_port_tdpa.h)
+  kTdpaTwoPort,
 };
-/// "direct" / "local-model" / "tdpa" / "tank"; false for anything else.
+/// "direct" / "local-model" / "tdpa" / "tank" / "tdpa-2port"; false for anything else.
 bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out);
 const char* feedbackMethodName(FeedbackMethod m);
 
@@ -119,10 +124,11 @@ struct VirtualFeedbackParams {
   /// kReplicaNlpd: the replica's linear FIC profile (its interaction.nlpd.linear gains).
   fic::FicProfile replica_nlpd{
       .k0 = 500.0, .linear_limit = 0.02, .saturation = 0.06, .max_force = 50.0};
-  LocalModelParams local_model;    ///< kLocalModel
-  PassivityLayerParams passivity;  ///< kTdpa, kTank
-  FeedbackFadeParams fade;         ///< staleness of the feedback
-  double haptic_ramp_s = 0.1;      ///< [s] ≥ 0
+  LocalModelParams local_model;     ///< kLocalModel
+  PassivityLayerParams passivity;   ///< kTdpa, kTank
+  TwoPortTdpaParams two_port_tdpa;  ///< kTdpaTwoPort
+  FeedbackFadeParams fade;          ///< staleness of the feedback
+  double haptic_ramp_s = 0.1;       ///< [s] ≥ 0
 
   double damping_linear = 0.0;   ///< D_h, always-on handle damping [N·s/m] ≥ 0
   double damping_angular = 0.0;  ///< [N·m·s/rad] ≥ 0
@@ -154,6 +160,8 @@ struct VirtualFeedbackInput {
   Vec3 anchor_p_W = Vec3::Zero();
   Vec3 measured_p_W = Vec3::Zero();  ///< the replica's tool position with h_e [m] in W
   Vec3 command_p_W = Vec3::Zero();
+  /// kTdpaTwoPort: the replica port's E_in as last received [J].
+  double remote_channel_energy_j = 0.0;
 };
 
 struct VirtualFeedbackOutput {
@@ -196,6 +204,7 @@ class VirtualFeedback {
   const fic::Nlpd& centring() const { return centring_; }
   const VirtualFeedbackCounters& counters() const { return counters_; }
   const PassivityLayer& passivityLayer() const { return passivity_; }
+  const TwoPortTdpaMaster& twoPortTdpa() const { return two_port_; }
   const VirtualFeedbackParams& params() const { return params_; }
   const HapticDeviceLimits& limits() const { return limits_; }
 
@@ -211,6 +220,9 @@ class VirtualFeedback {
   fic::TermSwitch haptic_switch_;
   LocalModelFeedback local_model_;
   PassivityLayer passivity_;
+  TwoPortTdpaMaster two_port_;
+  Vec3 prev_command_p_W_ = Vec3::Zero();
+  bool has_prev_command_ = false;
   bool centring_live_ = false;  // the NLPD has state worth keeping (weight > 0)
   Vec6 h_e_filtered_D_ = Vec6::Zero();
   Vec6 limit_filtered_D_ = Vec6::Zero();

@@ -15,6 +15,7 @@
 #include <fictel/link/simulated_channel.h>
 #include <fictel/master/master_controller.h>
 #include <fictel/replica/command_gate.h>
+#include <fictel/replica/two_port_tdpa.h>
 #include <fictel/scenarios/replica_rig.h>
 #include <fictel/sim/haptic_device_sim.h>
 #include <fictel/sim/operator_hand.h>
@@ -63,6 +64,8 @@ class TeleopRig {
   const math::Pose& replicaPose() const { return x_measured_; }
   /// The feedback message built this tick (whether or not the wire kept it).
   const link::Feedback& lastFeedback() const { return feedback_; }
+  /// The replica side of the two-port TDPA (active while commands ask for it).
+  const replica::TwoPortTdpaReplica& replicaTdpa() const { return tdpa_; }
 
   /// Total mechanical energy of the loop [J]: replica kinetic ½q̇ᵀM(q)q̇ + NLPD stored energy +
   /// device handle kinetic energy ½m|v|².
@@ -83,6 +86,7 @@ class TeleopRig {
   link::LatestReceiver<link::Feedback> master_in_;
   replica::CommandGate gate_;
   replica::GateOutput gate_out_;
+  replica::TwoPortTdpaReplica tdpa_;
   link::Feedback feedback_{};
   robot::ArmState before_;
   math::Pose x_measured_;
