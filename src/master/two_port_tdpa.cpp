@@ -27,13 +27,15 @@ void TwoPortTdpaMaster::reset() {
   clipped_ = 0;
 }
 
-Vec3 TwoPortTdpaMaster::update(const Vec3& f_c, const Vec3& v_c, double remote_in_j) {
-  if (!f_c.allFinite() || !v_c.allFinite()) return Vec3::Zero();
+Vec3 TwoPortTdpaMaster::update(const Vec3& f_c, const Vec3& v_c, double gain, double remote_in_j) {
+  if (!f_c.allFinite() || !v_c.allFinite() || !(gain >= 0.0) || !std::isfinite(gain)) {
+    return Vec3::Zero();
+  }
   // Totals only grow; an older (reordered) or bad total changes nothing.
   if (std::isfinite(remote_in_j)) remote_in_j_ = std::max(remote_in_j_, remote_in_j);
   Vec3 f = f_c;
-  double p = f.dot(v_c);  // power the channel delivers to the operator side
-  const double v2 = v_c.squaredNorm();
+  double p = gain * f.dot(v_c);  // power the channel delivers to the operator's hand
+  const double v2 = gain * v_c.squaredNorm();
   const double shortfall = out_j_ + std::max(0.0, p) * dt_ - remote_in_j_;
   if (shortfall > 0.0 && p > 0.0 && v2 > 0.0) {
     // Only this tick's output can be withheld: damp just enough of it (never past zero output).
@@ -44,7 +46,7 @@ Vec3 TwoPortTdpaMaster::update(const Vec3& f_c, const Vec3& v_c, double remote_i
     }
     f -= beta * v_c;
     dissipated_j_ += beta * v2 * dt_;
-    p = f.dot(v_c);
+    p = gain * f.dot(v_c);
   }
   if (p > 0.0) {
     out_j_ += p * dt_;

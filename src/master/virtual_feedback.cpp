@@ -359,15 +359,16 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
     out.haptic_D.head<3>() = passivity_.update(out.haptic_D.head<3>(), in.twist_D.head<3>());
   }
   if (params_.method == FeedbackMethod::kTdpaTwoPort) {
-    // The channel's port: the force it delivers (before the operator-side gain w·K_H·S ≤ 1, so
-    // booking it is conservative) against the command rate, both in W.
+    // The channel's port: the force it delivers against the command rate, both in W, booked at
+    // the gain the hand feels it with (two_port_tdpa.h).
     const Vec3 x_c = in.command_p_W.allFinite() ? in.command_p_W : prev_command_p_W_;
     const Vec3 v_c =
         has_prev_command_ ? Vec3((x_c - prev_command_p_W_) / params_.dt) : Vec3::Zero();
     prev_command_p_W_ = x_c;
     has_prev_command_ = true;
     const Vec3 f_c = R_WD_ * h_e_filtered_D_.head<3>();
-    const Vec3 f = two_port_.update(f_c, v_c, in.remote_channel_energy_j);
+    const double gain = w * out.k_h * params_.force_scale / scale_;
+    const Vec3 f = two_port_.update(f_c, v_c, gain, in.remote_channel_energy_j);
     out.haptic_D.head<3>() = (w * out.k_h * params_.force_scale) * (R_DW * f);
   }
 

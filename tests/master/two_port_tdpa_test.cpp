@@ -63,9 +63,10 @@ TEST(TwoPortTdpa, MasterPortNeverPutsOutMoreThanTheReplicaPutIn) {
       v = 0.99 * v + 0.005 * Vec3(n(rng), n(rng), n(rng));
       replica_in += std::abs(n(rng)) * 1e-4 * (k % 3000 < 1500);  // arrives in bursts
       const double heard = remote.pass(replica_in);
-      const Vec3 g = m.update(f, v, heard);
+      const double gain = 0.5 + 0.5 * std::sin(1e-3 * k);  // w·K_H·S/s: the hand's share
+      const Vec3 g = m.update(f, v, gain, heard);
       ASSERT_TRUE(g.allFinite());
-      const double p = g.dot(v);
+      const double p = gain * g.dot(v);  // power on the operator's hand
       (p > 0.0 ? out : in) += std::abs(p) * kDt;
       EXPECT_LE(out, heard + 1e-12) << "tick " << k;
       EXPECT_NEAR(m.energyOut(), out, 1e-9);
@@ -123,7 +124,7 @@ TEST(TwoPortTdpa, SignalsPassUntouchedWhileTheOtherSideCoversThem) {
   for (int k = 0; k < 1000; ++k) {
     const Vec3 v(0.1 * std::sin(0.01 * k), 0.05, 0.0);
     const Vec3 f(3.0, -2.0, 1.0);
-    EXPECT_EQ(m.update(f, v, 1e6), f);
+    EXPECT_EQ(m.update(f, v, 1.0, 1e6), f);
     x += v * kDt;
     EXPECT_LT((r.update(x, f, 1e6) - x).norm(), 1e-12);
   }
