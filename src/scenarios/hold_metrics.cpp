@@ -119,13 +119,22 @@ std::vector<StillInterval> stillIntervals(std::span<const double> t, std::span<c
   return out;
 }
 
+StillInterval holdWindow(const StillInterval& iv, double delay_s, const HoldCriteria& c) {
+  return {iv.start_s + delay_s + c.settle_s + 2.0 * delay_s, iv.end_s + delay_s};
+}
+
 HoldReport evaluateHolds(const HoldSeries& s, const std::vector<StillInterval>& still,
                          double delay_s, const HoldCriteria& c) {
+  return evaluateHolds(s, still, delay_s, c, s.time_s.empty() ? 0.0 : s.time_s.back());
+}
+
+HoldReport evaluateHolds(const HoldSeries& s, const std::vector<StillInterval>& still,
+                         double delay_s, const HoldCriteria& c, double t_end) {
   HoldReport rep;
-  const double t_end = s.time_s.empty() ? 0.0 : s.time_s.back();
   for (const StillInterval& iv : still) {
-    const double a = iv.start_s + delay_s + c.settle_s + 2.0 * delay_s;
-    const double b_full = iv.end_s + delay_s;
+    const StillInterval w = holdWindow(iv, delay_s, c);
+    const double a = w.start_s;
+    const double b_full = w.end_s;
     const double b = std::min(b_full, t_end);
     if (b - a < c.min_window_s) {
       // Too short for this delay by itself (e.g. the engage gesture): not a hold to judge. Cut
@@ -154,6 +163,37 @@ HoldReport evaluateHolds(const HoldSeries& s, const std::vector<StillInterval>& 
     rep.windows.push_back(r);
   }
   return rep;
+}
+
+HoldSampler::HoldSampler(std::vector<StillInterval> still, double delay_s, const HoldCriteria& c,
+                         double max_time_s, double dt)
+    : still_(std::move(still)), delay_s_(delay_s), criteria_(c) {
+  std::size_t n = 0;
+  for (const StillInterval& iv : still_) {
+    const StillInterval w = holdWindow(iv, delay_s, c);
+    windows_.push_back(w);
+    const double len = std::min(w.end_s, max_time_s) - w.start_s;
+    if (len >= 0.0) n += static_cast<std::size_t>(std::ceil(len / dt)) + 4;
+  }
+  for (std::vector<double>* v : {&time_, &contact_, &felt_, &kh_h_e_, &speed_}) v->reserve(n);
+}
+
+void HoldSampler::add(double t, double contact_force_n, double felt_force_n, double kh_h_e_n,
+                      double tcp_speed_m_s) {
+  // Windows are disjoint and in time order (each starts after the previous one's still interval
+  // ended, plus the same delay).
+  while (next_ < windows_.size() && t > windows_[next_].end_s) ++next_;
+  if (next_ == windows_.size() || t < windows_[next_].start_s) return;
+  time_.push_back(t);
+  contact_.push_back(contact_force_n);
+  felt_.push_back(felt_force_n);
+  kh_h_e_.push_back(kh_h_e_n);
+  speed_.push_back(tcp_speed_m_s);
+}
+
+HoldReport HoldSampler::report(double t_end) const {
+  return evaluateHolds({time_, contact_, felt_, kh_h_e_, speed_}, still_, delay_s_, criteria_,
+                       t_end);
 }
 
 }  // namespace fictel::scenarios

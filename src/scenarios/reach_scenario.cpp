@@ -63,14 +63,21 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
 
   const double dt = rig.dt();
   const auto cycles = static_cast<std::size_t>(std::ceil(duration / dt));
-  sim::Recorder rec(logColumns(), cycles + 1);
-  RunMetrics metrics(rig.plant().limits(), dt, cycles);
+  const std::filesystem::path dir(ctx.out_dir);
+  // Streamed: the file holds every row up to the last flush (docs/logs.md).
+  ctx.ready();  // the configuration is checked: the directory and config.yaml now
+  const std::string plot_data = (dir / "plot_data.csv").string();  // a long run's figure
+  sim::Recorder rec(logColumns(), (dir / "log.csv").string(),
+                    {.thin_every = plotThinning(cycles), .thin_path = plot_data});
+  RunMetrics metrics(rig.plant().limits(), dt);
+  std::size_t cycles_run = 0;
   replica::ArmCommand cmd = rig.holdCommand();
   double max_push_displacement = 0.0;
   bool ok = true;
 
   const auto wall0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < cycles; ++k) {
+    if (stopRequested()) break;  // SIGINT / SIGTERM: stop here, report what ran
     const double t = rig.state().time;
     traj.sample(t, cmd.x_d, cmd.twist_d);
     const bool pushing = t >= push_start && t < push_end;
@@ -102,6 +109,7 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
     rec.push(err);
     rec.push(o.wrench_nlpd.head<3>().norm());
     rec.endRow();
+    cycles_run = k + 1;
 
     if (ctx.progress && k % 1000 == 0) {
       std::fprintf(stderr, "\r[reach] t = %5.1f / %.1f s  error %.1f mm", t, duration, 1e3 * err);
@@ -111,8 +119,8 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (ctx.progress) std::fprintf(stderr, "\n");
 
-  const std::filesystem::path dir(ctx.out_dir);
-  rec.writeCsv((dir / "log.csv").string());
+  const bool interrupted = cycles_run < cycles;
+  rec.close();  // every row is in log.csv (throws if the disk refused some)
   PlotSpec spec;
   spec.title = rig.maEnabled() ? "fictel reach: motion adaptation + FIC interaction controller"
                                : "fictel reach: FIC interaction controller (no MA)";
@@ -124,20 +132,22 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
        {{"f_norm", "|h_e| (F/T sensor)"}, {"fic_f_norm", "|f_FIC|"}, {"push_fy", "push f_y"}}},
       {"torque [Nm]", {{"tau1", "tau1"}, {"tau2", "tau2"}, {"tau4", "tau4"}, {"tau6", "tau6"}}},
   };
-  const std::string plot_error =
-      plotCsv((dir / "log.csv").string(), rec.columns(), (dir / "reach.png").string(), spec);
+  const std::string plot_error = plotCsv(rec.thinned() ? plot_data : rec.path(), rec.columns(),
+                                         (dir / "reach.png").string(), spec);
 
   nlohmann::json s;
   metrics.writeTo(s);
-  s["sim_seconds"] = static_cast<double>(cycles) * dt;
+  s["sim_seconds"] = static_cast<double>(cycles_run) * dt;
   s["wall_seconds"] = wall;
-  s["realtime_factor"] = static_cast<double>(cycles) * dt / wall;
+  s["realtime_factor"] = static_cast<double>(cycles_run) * dt / wall;
   s["push_max_displacement_m"] = max_push_displacement;
   s["final_error_m"] = math::poseError(cmd.x_d, rig.output().ic.x).head<3>().norm();
   s["ma_enabled"] = rig.maEnabled();
   s["qp_failures"] = rig.output().ma.failures;
   s["plant_fault"] = rig.plant().faulted() ? std::string(rig.plant().fault().message()) : "";
-  s["completed"] = ok;
+  s["completed"] = ok && !interrupted;
+  s["interrupted"] = interrupted;
+  s["log_rows"] = rec.rows();
   s["plot"] = plot_error.empty() ? "reach.png" : "";
   if (!plot_error.empty()) s["plot_error"] = plot_error;
   return s;

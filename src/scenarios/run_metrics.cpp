@@ -5,10 +5,8 @@
 
 namespace fictel::scenarios {
 
-RunMetrics::RunMetrics(const robot::JointLimits& limits, double dt, std::size_t expected_cycles)
-    : limits_(limits), dt_(dt) {
-  cost_us_.reserve(expected_cycles);
-}
+RunMetrics::RunMetrics(const robot::JointLimits& limits, double dt)
+    : limits_(limits), dt_(dt), cost_hist_(kCostBins, 0) {}
 
 void RunMetrics::addCycle(const robot::ArmState& state, const JointVec& tau, double position_error,
                           double cycle_us) {
@@ -26,7 +24,15 @@ void RunMetrics::addCycle(const robot::ArmState& state, const JointVec& tau, dou
   if (violated) ++violations_;
   last_tau_ = tau;
   ++cycles_;
-  if (cost_us_.size() < cost_us_.capacity()) cost_us_.push_back(cycle_us);
+  if (!(cycle_us >= 0.0)) return;  // NaN or negative: not a timing
+  const double bin = std::floor(cycle_us / kCostBin_us);
+  if (bin < static_cast<double>(kCostBins)) {
+    ++cost_hist_[static_cast<std::size_t>(bin)];
+  } else {
+    ++cost_over_;
+  }
+  ++cost_samples_;
+  cost_max_ = std::max(cost_max_, cycle_us);
 }
 
 double RunMetrics::trackingRms() const {
@@ -39,18 +45,24 @@ void RunMetrics::writeTo(nlohmann::json& summary) const {
   summary["limit_violations"] = violations_;
   summary["max_joint_speed_ratio"] = max_speed_ratio_;
   summary["max_torque_ratio"] = max_torque_ratio_;
-  auto percentiles = [&](const std::vector<double>& samples, const std::string& prefix) {
-    if (samples.empty()) return;
-    std::vector<double> s = samples;
-    std::sort(s.begin(), s.end());
-    auto at = [&](double f) {
-      return s[std::min(s.size() - 1, static_cast<std::size_t>(f * static_cast<double>(s.size())))];
-    };
-    summary[prefix + "_median_us"] = at(0.5);
-    summary[prefix + "_p99_us"] = at(0.99);
-    summary[prefix + "_max_us"] = s.back();
+  if (cost_samples_ == 0) return;
+  // The sample of rank floor(f·n) in sorted order, as a sort of every sample would give, to the
+  // centre of its bin.
+  const auto at = [&](double f) {
+    const std::size_t rank = std::min(
+        cost_samples_ - 1, static_cast<std::size_t>(f * static_cast<double>(cost_samples_)));
+    std::size_t seen = 0;
+    for (std::size_t b = 0; b < kCostBins; ++b) {
+      seen += cost_hist_[b];
+      if (seen > rank) {
+        return std::min(cost_max_, (static_cast<double>(b) + 0.5) * kCostBin_us);
+      }
+    }
+    return cost_max_;
   };
-  percentiles(cost_us_, "controller");
+  summary["controller_median_us"] = at(0.5);
+  summary["controller_p99_us"] = at(0.99);
+  summary["controller_max_us"] = cost_max_;
 }
 
 }  // namespace fictel::scenarios

@@ -1,6 +1,9 @@
 #include <array>
+#include <atomic>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include <fictel/scenarios/scenario.h>
 
@@ -22,7 +25,112 @@ constexpr std::array kScenarios{
                  "block, under delay",
                  &runContactHold},
 };
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag is set from a signal handler");
+
+// Files that mark a directory as fictel's: a run's or a sweep's.
+constexpr std::array kOutputMarkers{"config.yaml", "summary.json", "log.csv", "sweep.csv",
+                                    "sweep.json"};
+
+std::string numberText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
+
+void requestStop() noexcept {
+  g_stop.store(true, std::memory_order_relaxed);
+}
+
+bool stopRequested() noexcept {
+  return g_stop.load(std::memory_order_relaxed);
+}
+
+void clearStopRequest() noexcept {
+  g_stop.store(false, std::memory_order_relaxed);
+}
+
+void prepareOutDir(const std::string& dir, OutDirPolicy policy) {
+  namespace fs = std::filesystem;
+  const fs::path d(dir);
+  std::error_code ec;
+  if (policy != OutDirPolicy::kOverwrite && fs::exists(d, ec)) {
+    if (!fs::is_directory(d, ec)) {
+      throw OutputDirError("output directory '" + dir + "' exists and is not a directory");
+    }
+    if (!fs::is_empty(d, ec)) {
+      bool ours = false;
+      for (const char* m : kOutputMarkers) ours = ours || fs::exists(d / m, ec);
+      if (policy == OutDirPolicy::kRefuse) {
+        throw OutputDirError("output directory '" + dir + "' " +
+                             (ours ? "holds another run's outputs" : "is not empty") +
+                             ": choose another --out, or pass --force to clear it first");
+      }
+      if (!ours) {
+        throw OutputDirError("output directory '" + dir +
+                             "' is not empty and holds no fictel outputs: --force clears only "
+                             "fictel output directories; choose another --out");
+      }
+      for (const fs::directory_entry& e : fs::directory_iterator(d)) fs::remove_all(e.path());
+    }
+  }
+  fs::create_directories(d);
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec)
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+}
+
+void checkResourceLimits(const config::Config& c) {
+  const auto refuse = [](const std::string& key, double v, const std::string& limit) {
+    throw config::ConfigError("config field '" + key + "' (" + numberText(v) + ") " + limit +
+                              " (resource limits: docs/logs.md)");
+  };
+  for (const char* key : {"teleop.duration", "reach.duration"}) {
+    if (!c.has(key)) continue;
+    const double v = c.positive(key);
+    if (v > kMaxDuration_s) {
+      refuse(key, v,
+             "exceeds the longest run, " + numberText(kMaxDuration_s) +
+                 " s (the log grows about 0.7 MB per simulated second)");
+    }
+  }
+  if (c.has("link.delay_s")) {
+    const double delay = c.nonNegative("link.delay_s");
+    const double jitter = c.has("link.jitter_s") ? c.nonNegative("link.jitter_s") : 0.0;
+    if (delay > kMaxLinkDelay_s) {
+      refuse("link.delay_s", delay,
+             "exceeds the longest one-way delay, " + numberText(kMaxLinkDelay_s) +
+                 " s (the link and the master keep every message of a round trip)");
+    }
+    if (delay + jitter > kMaxLinkDelay_s) {
+      refuse("link.jitter_s", jitter,
+             "plus link.delay_s (" + numberText(delay) + ") exceeds " +
+                 numberText(kMaxLinkDelay_s) + " s one way");
+    }
+  }
+  if (c.has("link.feedback_hz")) {
+    const double fb = c.number("link.feedback_hz");
+    if (fb < kMinFeedbackRate_hz) {
+      refuse("link.feedback_hz", fb,
+             "is below the lowest feedback rate, " + numberText(kMinFeedbackRate_hz) +
+                 " Hz (the master keeps its commands for four feedback periods)");
+    }
+  }
+}
 
 std::span<const ScenarioInfo> registeredScenarios() {
   return kScenarios;
@@ -52,11 +160,21 @@ nlohmann::json runScenario(const std::string& name, const std::vector<std::strin
   const ScenarioInfo* info = findScenario(name);
   if (!info) throw config::ConfigError("unknown scenario '" + name + "'");
   const config::Config c = loadScenarioConfig(name, overrides, config_files);
-  std::filesystem::create_directories(ctx.out_dir);
-  std::ofstream(std::filesystem::path(ctx.out_dir) / "config.yaml") << c.dump();
-  nlohmann::json summary = info->run(c, ctx);
+  checkResourceLimits(c);
+  const std::filesystem::path dir(ctx.out_dir);
+  ScenarioContext run_ctx = ctx;
+  bool prepared = false;
+  run_ctx.prepare = [&] {
+    prepareOutDir(ctx.out_dir, ctx.out_dir_policy);
+    // A summary left by an earlier run in this directory must not pass for this one's.
+    std::filesystem::remove(dir / "summary.json");
+    writeFileAtomically((dir / "config.yaml").string(), c.dump());
+    prepared = true;
+  };
+  nlohmann::json summary = info->run(c, run_ctx);
+  if (!prepared) run_ctx.ready();  // a scenario that writes nothing itself
   summary["scenario"] = name;
-  std::ofstream(std::filesystem::path(ctx.out_dir) / "summary.json") << summary.dump(2) << "\n";
+  writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   return summary;
 }
 

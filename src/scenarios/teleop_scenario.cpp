@@ -68,23 +68,44 @@ sim::KeyframeScript readScript(const config::Config& c) {
   return script;
 }
 
-double peakToPeak(const sim::Recorder& rec, std::size_t col, double t0, double t1) {
+// Peak-to-peak of a signal over [t0, t1], accumulated as the rows come (same comparisons, same
+// order as a pass over the whole log).
+struct PeakToPeak {
+  double t0 = 0.0, t1 = 0.0;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t r = 0; r < rec.rows(); ++r) {
-    const double t = rec.at(r, 0);
-    if (t < t0 || t > t1) continue;
-    lo = std::min(lo, rec.at(r, col));
-    hi = std::max(hi, rec.at(r, col));
+  void add(double t, double v) {
+    if (t < t0 || t > t1) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
   }
-  return hi >= lo ? hi - lo : 0.0;
-}
+  double value() const { return hi >= lo ? hi - lo : 0.0; }
+};
 
-std::vector<double> column(const sim::Recorder& rec, const char* name) {
-  const std::size_t c = rec.columnIndex(name);
-  std::vector<double> v(rec.rows());
-  for (std::size_t r = 0; r < rec.rows(); ++r) v[r] = rec.at(r, c);
-  return v;
-}
+// The last rows of (time, value), enough to cover a window before the end that is only known
+// when the run stops (its memory is fixed: the window's length over the timestep).
+class TailBuffer {
+ public:
+  TailBuffer(double window_s, double dt)
+      : t_(static_cast<std::size_t>(std::ceil(window_s / dt)) + 16), v_(t_.size()) {}
+  void add(double t, double v) {
+    t_[head_] = t;
+    v_[head_] = v;
+    head_ = (head_ + 1) % t_.size();
+    count_ = std::min(count_ + 1, t_.size());
+  }
+  double peakToPeak(double t0, double t1) const {
+    PeakToPeak p{t0, t1};
+    for (std::size_t i = 0; i < count_; ++i) {  // oldest first
+      const std::size_t j = (head_ + t_.size() - count_ + i) % t_.size();
+      p.add(t_[j], v_[j]);
+    }
+    return p.value();
+  }
+
+ private:
+  std::vector<double> t_, v_;
+  std::size_t head_ = 0, count_ = 0;
+};
 
 nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name) {
   TeleopRig rig(c);
@@ -95,8 +116,36 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
 
   const double dt = 1e-3;
   const auto cycles = static_cast<std::size_t>(std::ceil(duration / dt));
-  sim::Recorder rec(logColumns(), cycles + 1);
-  RunMetrics metrics(rig.replica().plant().limits(), dt, cycles);
+  const double delay = rig.linkConfig().delay_s;
+  const std::filesystem::path dir(ctx.out_dir);
+  // Streamed: the file holds every row up to the last flush (docs/logs.md).
+  ctx.ready();  // the configuration is checked: the directory and config.yaml now
+  const std::string plot_data = (dir / "plot_data.csv").string();  // a long run's figure
+  sim::Recorder rec(logColumns(), (dir / "log.csv").string(),
+                    {.thin_every = plotThinning(cycles), .thin_path = plot_data});
+  RunMetrics metrics(rig.replica().plant().limits(), dt);
+
+  std::vector<double> kt, kx, ky, kz;
+  for (const sim::IntentKeyframe& f : script.keyframes()) {
+    kt.push_back(f.time_s);
+    kx.push_back(f.pose_D.p.x());
+    ky.push_back(f.pose_D.p.y());
+    kz.push_back(f.pose_D.p.z());
+  }
+  // Everything the verdict needs is accumulated during the run, in memory fixed up front:
+  // - the energy's first window after engagement (online; [delay, delay + 3 s] as well, for a run
+  //   that never engages), its last window (the last 3 s of rows);
+  PeakToPeak energy_first_unengaged{delay, delay + kEnergyWindow_s}, energy_first;
+  TailBuffer energy_tail(kEnergyWindow_s, dt);
+  // - the holds: only the samples inside the script's still windows;
+  const HoldCriteria criteria;
+  HoldSampler hold_samples(stillIntervals(kt, kx, ky, kz, criteria.min_still_s), delay, criteria,
+                           static_cast<double>(cycles) * dt, dt);
+  // - the peak contact force from 0.5 s after the first contact on, until a fault (braked, the
+  //   arm is no longer controlled: the fault is the verdict).
+  double peak_after_impact = 0.0;
+  double t_last_row = 0.0;
+  std::size_t cycles_run = 0;
   double engage_time = -1.0, max_contact = 0.0, max_dev_force = 0.0, sum_dev_f2 = 0.0;
   double sum_err2 = 0.0, sum_err2_undelayed = 0.0, first_contact_s = -1.0, fault_s = -1.0;
   long engaged_cycles = 0, followed_cycles = 0;
@@ -108,11 +157,17 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   Vec3 p_prev = p0;
   const auto wall0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < cycles; ++k) {
+    if (stopRequested()) break;  // SIGINT / SIGTERM: stop here, report what ran
     const double t = rig.time();
     ok = rig.tick(script.at(t)) && ok;
     if (fault_s < 0.0 && rig.replica().plant().faulted()) fault_s = t;
     const master::MasterController& m = rig.master();
-    if (engage_time < 0.0 && m.state() == link::OperatorState::kEnabled) engage_time = t;
+    if (engage_time < 0.0 && m.state() == link::OperatorState::kEnabled) {
+      engage_time = t;
+      // The first window starts when the engagement reaches the replica (one delay later).
+      energy_first.t0 = engage_time + delay;
+      energy_first.t1 = energy_first.t0 + kEnergyWindow_s;
+    }
 
     const math::Pose& x_d = m.mapping().desired(0);
     const math::Pose& x_r = rig.gate().x_d;  // the command as the replica has it: delayed
@@ -179,6 +234,17 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     rec.pushAll(Vec3(p - p0));
     rec.endRow();
 
+    const double e_total = e_rep + e_nlpd + e_dev;
+    if (engage_time >= 0.0) energy_first.add(t, e_total);
+    energy_first_unengaged.add(t, e_total);
+    energy_tail.add(t, e_total);
+    hold_samples.add(t, contact, dev_f, k_h * h_e, speed);
+    if (first_contact_s >= 0.0 && !(fault_s >= 0.0 && t >= fault_s) && t >= first_contact_s + 0.5) {
+      peak_after_impact = std::max(peak_after_impact, contact);
+    }
+    t_last_row = t;
+    cycles_run = k + 1;
+
     if (ctx.progress && k % 1000 == 0) {
       std::fprintf(stderr, "\r[%s] t = %5.1f / %.1f s  error %.1f mm  |F contact| %.1f N", name, t,
                    duration, 1e3 * err, contact);
@@ -188,17 +254,16 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (ctx.progress) std::fprintf(stderr, "\n");
 
+  const bool interrupted = cycles_run < cycles;
+  rec.close();  // every row is in log.csv (throws if the disk refused some)
+
   // Energy growth: peak-to-peak of the total energy over the last window against the first
   // window after engagement. A passive loop with the operator at rest at the end only loses
   // energy, so the ratio stays ≤ 1; a delay-driven oscillation makes it grow.
-  const std::size_t e_col = rec.columnIndex("e_total");
-  const double t_end = static_cast<double>(cycles) * dt;
-  const double t_eng = engage_time < 0.0 ? 0.0 : engage_time;
-  const double delay = rig.linkConfig().delay_s;
-  // The first window starts when the engagement reaches the replica (one delay later).
-  const double t_first = t_eng + delay;
-  const double ptp_first = peakToPeak(rec, e_col, t_first, t_first + kEnergyWindow_s);
-  const double ptp_last = peakToPeak(rec, e_col, t_end - kEnergyWindow_s, t_end);
+  const double t_end = static_cast<double>(cycles_run) * dt;
+  const double ptp_first =
+      engage_time < 0.0 ? energy_first_unengaged.value() : energy_first.value();
+  const double ptp_last = energy_tail.peakToPeak(t_end - kEnergyWindow_s, t_end);
   const double ratio = ptp_last / std::max(ptp_first, 1e-6);
   const bool fault = rig.replica().plant().faulted();
   // The ratio only means "energy keeps oscillating with the operator at rest" when the last
@@ -207,31 +272,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const bool window_valid = t_end - kEnergyWindow_s >= t_rest;
 
   // Holds and still windows from the script, on the true contact force.
-  std::vector<double> kt, kx, ky, kz;
-  for (const sim::IntentKeyframe& f : script.keyframes()) {
-    kt.push_back(f.time_s);
-    kx.push_back(f.pose_D.p.x());
-    ky.push_back(f.pose_D.p.y());
-    kz.push_back(f.pose_D.p.z());
-  }
-  const HoldCriteria criteria;
-  const std::vector<double> time = column(rec, "time"), contact_f = column(rec, "contact_force_n"),
-                            felt = column(rec, "device_force_n"), kh_he = column(rec, "kh_h_e_n"),
-                            speed = column(rec, "tcp_speed");
-  const HoldReport holds =
-      evaluateHolds({time, contact_f, felt, kh_he, speed},
-                    stillIntervals(kt, kx, ky, kz, criteria.min_still_s), delay, criteria);
-  // Peak after the first impact: from 0.5 s after the first contact on, until a fault (braked, the
-  // arm is no longer controlled: the fault is the verdict).
-  double peak_after_impact = 0.0;
-  if (first_contact_s >= 0.0) {
-    for (std::size_t r = 0; r < rec.rows(); ++r) {
-      if (fault_s >= 0.0 && time[r] >= fault_s) break;
-      if (time[r] >= first_contact_s + 0.5) {
-        peak_after_impact = std::max(peak_after_impact, contact_f[r]);
-      }
-    }
-  }
+  const HoldReport holds = hold_samples.report(cycles_run > 0 ? t_last_row : 0.0);
   const double peak_limit = std::min(1.2 * f_max, 70.0);
 
   std::vector<std::string> reasons;
@@ -260,10 +301,10 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   } else {
     verdict = "stable";
   }
+  // Stopped by a signal: the metrics are those of what ran, the verdict is no verdict.
+  if (interrupted) verdict = "interrupted";
   const bool stable = verdict == "stable";
 
-  const std::filesystem::path dir(ctx.out_dir);
-  rec.writeCsv((dir / "log.csv").string());
   PlotSpec spec;
   char title[200];
   std::snprintf(title, sizeof title,
@@ -282,7 +323,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   };
   const std::string png = std::string(name) + ".png";
   const std::string plot_error =
-      plotCsv((dir / "log.csv").string(), rec.columns(), (dir / png).string(), spec);
+      plotCsv(rec.thinned() ? plot_data : rec.path(), rec.columns(), (dir / png).string(), spec);
 
   nlohmann::json s;
   metrics.writeTo(s);
@@ -297,7 +338,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
       engaged_cycles > 0 ? std::sqrt(sum_err2_undelayed / static_cast<double>(engaged_cycles))
                          : 0.0;
   s["force_feedback_rms_n"] =
-      std::sqrt(sum_dev_f2 / static_cast<double>(std::max<std::size_t>(cycles, 1)));
+      std::sqrt(sum_dev_f2 / static_cast<double>(std::max<std::size_t>(cycles_run, 1)));
   s["max_device_force_n"] = max_dev_force;
   s["max_contact_force_n"] = max_contact;
   s["max_contact_force_after_impact_n"] = peak_after_impact;
@@ -312,7 +353,9 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["engage_time_s"] = engage_time;
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
   s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";
-  s["completed"] = ok;
+  s["completed"] = ok && !interrupted;
+  s["interrupted"] = interrupted;
+  s["log_rows"] = rec.rows();
   s["link"] = {{"delay_s", delay},
                {"jitter_s", rig.linkConfig().jitter_s},
                {"loss", rig.linkConfig().loss},

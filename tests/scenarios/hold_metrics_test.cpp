@@ -109,5 +109,44 @@ TEST(HoldMetrics, AWindowCutByTheEndOfTheRunIsTooShortAndAShortIntervalIsSkipped
   EXPECT_TRUE(r2.windows.empty());
 }
 
+// The sampler keeps only the windows' samples (bounded by the script, not the run) and reports
+// exactly what the whole series gives, for a run that ends after, inside or before the windows.
+TEST(HoldMetrics, TheSamplerKeepsOnlyTheWindowsAndReportsTheSameAsTheWholeSeries) {
+  const std::vector<StillInterval> still{{2.0, 6.0}, {7.0, 12.0}, {13.0, 14.0}};
+  const Series s = make([](double t) { return 5.0 + 2.0 * std::sin(7.0 * t) + (t > 9 ? 20 : 0); });
+  const HoldCriteria c;
+  for (const double delay : {0.0, 0.25}) {
+    for (const double end : {20.0, 11.0, 3.0}) {
+      HoldSampler sampler(still, delay, c, 20.0, 1e-3);
+      const std::size_t capacity = sampler.capacity();
+      std::size_t n = 0;
+      for (; n < s.t.size() && s.t[n] <= end; ++n) {
+        sampler.add(s.t[n], s.f[n], s.felt[n], s.kh_he[n], s.speed[n]);
+      }
+      const Series cut{{s.t.begin(), s.t.begin() + static_cast<std::ptrdiff_t>(n)},
+                       {s.f.begin(), s.f.begin() + static_cast<std::ptrdiff_t>(n)},
+                       {s.felt.begin(), s.felt.begin() + static_cast<std::ptrdiff_t>(n)},
+                       {s.kh_he.begin(), s.kh_he.begin() + static_cast<std::ptrdiff_t>(n)},
+                       {s.speed.begin(), s.speed.begin() + static_cast<std::ptrdiff_t>(n)}};
+      const HoldReport whole = evaluateHolds(cut.view(), still, delay, c);
+      const HoldReport sampled = sampler.report(s.t[n - 1]);
+      nlohmann::json a, b;
+      whole.writeTo(a);
+      sampled.writeTo(b);
+      EXPECT_EQ(a, b) << "delay " << delay << ", end " << end;
+      EXPECT_EQ(sampler.capacity(), capacity) << "no reallocation";
+      std::size_t in_windows = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        for (const StillInterval& iv : still) {
+          const StillInterval w = holdWindow(iv, delay, c);
+          in_windows += s.t[k] >= w.start_s && s.t[k] <= w.end_s;
+        }
+      }
+      EXPECT_EQ(sampler.samples(), in_windows) << "only the windows are kept";
+      EXPECT_LT(sampler.samples(), n);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fictel::scenarios

@@ -111,8 +111,40 @@ std::vector<StillInterval> stillIntervals(std::span<const double> key_times,
                                           std::span<const double> key_y,
                                           std::span<const double> key_z, double min_still_s);
 
-/// Evaluates the still windows on the series (all of the same length, uniformly sampled).
+/// Evaluates the still windows on the series (all of the same length, uniformly sampled), the
+/// run ending at the series' last sample.
 HoldReport evaluateHolds(const HoldSeries& s, const std::vector<StillInterval>& still,
                          double delay_s, const HoldCriteria& c);
+/// The same with the run's end given: the series may then hold only the samples of the evaluated
+/// windows (HoldSampler), in time order.
+HoldReport evaluateHolds(const HoldSeries& s, const std::vector<StillInterval>& still,
+                         double delay_s, const HoldCriteria& c, double t_end);
+
+/// The evaluated window of a still interval in replica time: [start, end] (end before the run's).
+StillInterval holdWindow(const StillInterval& still, double delay_s, const HoldCriteria& c);
+
+/// Keeps, while a run goes, only the samples evaluateHolds looks at: those inside the hold
+/// windows. Its memory is reserved at construction from the windows and the longest run, so it
+/// does not grow with the run's length beyond the script's still windows (40 bytes per
+/// millisecond of still window), and add() never allocates.
+class HoldSampler {
+ public:
+  HoldSampler(std::vector<StillInterval> still, double delay_s, const HoldCriteria& c,
+              double max_time_s, double dt);
+  /// One sample per cycle, in time order.
+  void add(double t, double contact_force_n, double felt_force_n, double kh_h_e_n,
+           double tcp_speed_m_s);
+  /// The report of a run that ended at t_end (its last sample's time).
+  HoldReport report(double t_end) const;
+  std::size_t capacity() const { return time_.capacity(); }
+  std::size_t samples() const { return time_.size(); }
+
+ private:
+  std::vector<StillInterval> still_, windows_;
+  double delay_s_;
+  HoldCriteria criteria_;
+  std::size_t next_ = 0;  // first window not yet passed
+  std::vector<double> time_, contact_, felt_, kh_h_e_, speed_;
+};
 
 }  // namespace fictel::scenarios

@@ -1,7 +1,10 @@
 // Metrics every run reports: tracking error, torque rate, limit violations and the controller's
-// cost per cycle. Accumulated once per cycle without allocation (cost samples are reserved).
+// cost per cycle. Accumulated once per cycle without allocation, in memory that does not grow with
+// the run: the cost percentiles come from a fixed histogram of 0.01 µs bins up to 1 ms (exact
+// within 0.005 µs; a percentile beyond 1 ms reports the largest sample).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -12,7 +15,7 @@ namespace fictel::scenarios {
 
 class RunMetrics {
  public:
-  RunMetrics(const robot::JointLimits& limits, double dt, std::size_t expected_cycles);
+  RunMetrics(const robot::JointLimits& limits, double dt);
 
   /// tau: the command sent this cycle; state: the state it was computed from; position_error [m]
   /// to the operator's command; cycle_us: the controller's cost, timed by the caller.
@@ -34,7 +37,11 @@ class RunMetrics {
   double sum_sq_ = 0.0, max_tau_rate_ = 0.0, max_speed_ratio_ = 0.0, max_torque_ratio_ = 0.0;
   long cycles_ = 0;
   int violations_ = 0;
-  std::vector<double> cost_us_;
+  static constexpr double kCostBin_us = 0.01;
+  static constexpr std::size_t kCostBins = 100000;  // up to 1000 µs
+  std::vector<std::uint32_t> cost_hist_;
+  std::size_t cost_samples_ = 0, cost_over_ = 0;
+  double cost_max_ = 0.0;
 };
 
 }  // namespace fictel::scenarios

@@ -3,6 +3,7 @@
 // overrides.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -13,10 +14,62 @@
 
 namespace fictel::scenarios {
 
+/// What to do with an output directory that already holds files.
+enum class OutDirPolicy {
+  kOverwrite,  ///< write over whatever is there (the library default, as before)
+  kRefuse,     ///< refuse a non-empty directory (the command line without --force)
+  kClear,      ///< empty a directory holding fictel outputs first (--force); refuse any other
+};
+
 struct ScenarioContext {
   std::string out_dir;   ///< where log.csv, summary.json, plots and config.yaml go
   bool progress = true;  ///< print a progress line on stderr
+  OutDirPolicy out_dir_policy = OutDirPolicy::kOverwrite;
+  /// Set by runScenario: prepares out_dir and writes config.yaml. A scenario calls ready() once
+  /// its configuration is fully checked (its rig built), before it writes anything, so a config
+  /// error is reported as such whatever the directory holds.
+  std::function<void()> prepare{};
+  void ready() const {
+    if (prepare) prepare();
+  }
 };
+
+/// A refused output directory (exit code 2 on the command line, like a config error).
+class OutputDirError : public config::ConfigError {
+ public:
+  using config::ConfigError::ConfigError;
+};
+
+/// Prepares `dir` per the policy (creates it); throws OutputDirError when refused. A directory
+/// holds fictel outputs when it has a config.yaml, summary.json, log.csv, sweep.csv or sweep.json.
+void prepareOutDir(const std::string& dir, OutDirPolicy policy);
+
+/// Writes `text` to `path` atomically: a temporary file next to it, then rename(2). A reader sees
+/// the old file or the new one, never a part. Throws std::runtime_error.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+// Stopping a run from a signal handler: requestStop() only stores to a lock-free atomic flag
+// (async-signal-safe); the scenario loops poll stopRequested() once per cycle, stop at the next
+// cycle and write what ran with "completed": false.
+void requestStop() noexcept;
+bool stopRequested() noexcept;
+void clearStopRequest() noexcept;  ///< for tests
+
+// Resource limits, checked before anything is allocated or written (docs/logs.md): every message
+// names the key the user set.
+inline constexpr double kMaxDuration_s = 3600.0;    ///< teleop.duration, reach.duration
+inline constexpr double kMaxLinkDelay_s = 30.0;     ///< link.delay_s + link.jitter_s, one way
+inline constexpr double kMinFeedbackRate_hz = 0.1;  ///< link.feedback_hz
+/// Throws config::ConfigError naming the offending key.
+void checkResourceLimits(const config::Config& config);
+
+/// The figure of a run holds at most this many rows (gnuplot keeps what it plots in memory): a
+/// longer run's figure is drawn from every plotThinning(rows)-th row, written to plot_data.csv
+/// beside log.csv. 0 (no thinning) up to kMaxPlotRows rows.
+inline constexpr std::size_t kMaxPlotRows = 40000;
+inline std::size_t plotThinning(std::size_t rows) {
+  return rows > kMaxPlotRows ? (rows + kMaxPlotRows - 1) / kMaxPlotRows : 0;
+}
 
 /// Runs one experiment and returns its summary (also written to out_dir/summary.json).
 using ScenarioFn = nlohmann::json (*)(const config::Config& config, const ScenarioContext& ctx);
