@@ -1,5 +1,7 @@
 // The `fictel` command line: run scenarios and benchmarks on the embedded simulated setup.
+#include <algorithm>
 #include <cstdio>
+#include <signal.h>
 #include <string>
 #include <vector>
 
@@ -15,26 +17,62 @@
 
 namespace {
 
+// SIGINT / SIGTERM: the run stops at its next cycle and writes what ran ("completed": false).
+// The handler only sets a lock-free atomic flag (async-signal-safe). It is installed whatever the
+// signal's disposition was, so a run started in the background of a script (SIGINT ignored) stops
+// on SIGINT too; SA_RESETHAND: a second signal kills at once.
+extern "C" void onStopSignal(int /*signal*/) {
+  fictel::scenarios::requestStop();
+}
+
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = &onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
 int runCommand(const std::string& name, const std::string& out_dir,
                const std::vector<std::string>& config_files,
-               const std::vector<std::string>& overrides, bool quiet) {
+               const std::vector<std::string>& overrides, bool quiet, bool force) {
   fictel::scenarios::ScenarioContext ctx;
   ctx.out_dir = out_dir.empty() ? "runs/" + name : out_dir;
   ctx.progress = !quiet;
+  ctx.out_dir_policy =
+      force ? fictel::scenarios::OutDirPolicy::kClear : fictel::scenarios::OutDirPolicy::kRefuse;
   const nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx, config_files);
   std::printf("%s\n", summary.dump(2).c_str());
   std::fprintf(stderr, "wrote %s/{log.csv,summary.json,config.yaml,%s.png}\n", ctx.out_dir.c_str(),
                name.c_str());
+  if (summary.value("interrupted", false)) {
+    std::fprintf(stderr, "interrupted at t = %g s: the outputs hold what ran\n",
+                 summary.value("sim_seconds", 0.0));
+  }
   return summary.value("completed", false) ? 0 : 3;
+}
+
+// Exit code of a sweep: 3 when interrupted (what finished is in sweep.csv), 4 when a run is not
+// stable.
+int sweepResult(const nlohmann::json& r, const std::string& dir) {
+  if (r.value("interrupted", false)) {
+    std::fprintf(stderr,
+                 "interrupted: %zu of %zu points in %s/sweep.csv; run the same command with "
+                 "--resume to finish\n",
+                 r.value("points_done", std::size_t{0}), r.value("points", std::size_t{0}),
+                 dir.c_str());
+    return 3;
+  }
+  std::fprintf(stderr, "wrote %s/{sweep.csv,sweep_by_delay.csv,sweep.json,sweep.png}\n",
+               dir.c_str());
+  return r.value("all_stable", false) ? 0 : 4;
 }
 
 int sweepCommand(const fictel::scenarios::DelaySweepSpec& spec, const std::string& out_dir,
                  bool quiet) {
   const std::string dir = out_dir.empty() ? "runs/sweep-delay" : out_dir;
-  const nlohmann::json r = fictel::scenarios::runDelaySweep(spec, dir, !quiet);
-  std::fprintf(stderr, "wrote %s/{sweep.csv,sweep_by_delay.csv,sweep.json,sweep.png}\n",
-               dir.c_str());
-  return r.value("all_stable", false) ? 0 : 4;
+  return sweepResult(fictel::scenarios::runDelaySweep(spec, dir, !quiet), dir);
 }
 
 // `fictel sweep peers`: every feedback method on free space and held contact, on a grid sized to
@@ -52,15 +90,15 @@ int peersCommand(fictel::scenarios::DelaySweepSpec spec, bool scenario_given, bo
       scenario_given ? std::vector<std::string>{spec.scenario}
                      : std::vector<std::string>{"free-space", "contact-hold"};
   const std::string dir = out_dir.empty() ? "runs/sweep-peers" : out_dir;
-  bool all_stable = true;
+  int code = 0;
   for (const std::string& s : scenarios) {
     spec.scenario = s;
-    const nlohmann::json r = fictel::scenarios::runDelaySweep(spec, dir + "/" + s, !quiet);
-    all_stable = all_stable && r.value("all_stable", false);
-    std::fprintf(stderr, "wrote %s/%s/{sweep.csv,sweep_by_delay.csv,sweep.json,sweep.png}\n",
-                 dir.c_str(), s.c_str());
+    const int c =
+        sweepResult(fictel::scenarios::runDelaySweep(spec, dir + "/" + s, !quiet), dir + "/" + s);
+    if (c == 3) return c;
+    code = std::max(code, c);
   }
-  return all_stable ? 0 : 4;
+  return code;
 }
 
 #ifdef FICTEL_WITH_BENCH
@@ -103,6 +141,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run->add_option("--set", overrides, "Override a config value: key=value (repeatable)");
   run->add_flag("--quiet", quiet, "No progress line");
+  bool force = false;
+  run->add_flag("--force", force,
+                "Clear an output directory that holds another run's outputs (else refused)");
 
   auto* sweep = app.add_subcommand(
       "sweep", "Run a teleoperation scenario over a grid of link delays, feedback rates, losses");
@@ -138,6 +179,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--set", sweep_spec.overrides, "Override a config value for every run");
   sweep->add_option("--out", sweep_out, "Output directory (default runs/sweep-delay)");
   sweep->add_flag("--quiet", sweep_quiet, "No progress lines");
+  sweep->add_flag("--resume", sweep_spec.resume,
+                  "Continue an interrupted sweep in --out: skip the points already in sweep.csv");
+  sweep->add_flag("--force", sweep_spec.force,
+                  "Clear an output directory that holds another run's outputs (else refused)");
 
 #ifdef FICTEL_WITH_BENCH
   auto* bench = app.add_subcommand("bench", "Run the latency benchmarks and print a table");
@@ -150,8 +195,13 @@ int main(int argc, char** argv) {
 #endif
 
   CLI11_PARSE(app, argc, argv);
+  if (sweep_spec.resume && sweep_spec.force) {
+    std::fprintf(stderr, "error: --resume and --force exclude each other\n");
+    return 2;
+  }
+  installStopHandlers();
   try {
-    if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet);
+    if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet, force);
     if (*sweep && sweep_what == "peers") {
       return peersCommand(sweep_spec, scenario_opt->count() > 0,
                           delays_opt->count() + feedback_opt->count() + loss_opt->count() > 0,

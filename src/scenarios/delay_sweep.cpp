@@ -1,10 +1,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include <fictel/config/config.h>
@@ -52,6 +55,91 @@ constexpr const char* kMetrics[] = {"energy_growth_ratio",      "tracking_rms_m"
                                     "steady_force_error_rel",   "still_speed_rms_m_s",
                                     "limit_violations"};
 
+std::string csvHeader() {
+  std::string h = "method,k_h,delay_s,feedback_hz,loss,verdict,stable";
+  for (const char* m : kMetrics) h += std::string(",") + m;
+  return h;
+}
+
+// The grid values of a row, as csvRow writes them (the method only when the grid names one).
+std::string pointKey(const std::string& method, const std::string& k_h, const std::string& delay,
+                     const std::string& feedback, const std::string& loss) {
+  return method + ',' + k_h + ',' + delay + ',' + feedback + ',' + loss;
+}
+
+std::string pointKey(const GridPoint& g, const std::string& method) {
+  return pointKey(method, g.k_h >= 0.0 ? num(g.k_h) : "grasp", num(g.delay_s), num(g.feedback_hz),
+                  num(g.loss));
+}
+
+std::string csvRow(const GridPoint& g, const nlohmann::json& s) {
+  std::string row = pointKey(g, s.value("feedback_method", g.method)) + ',' +
+                    s.value("verdict", std::string("?")) + ',' +
+                    (s.value("stable", false) ? "1" : "0");
+  for (const char* m : kMetrics) row += ',' + num(get(s, m));
+  return row;
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+// The points an interrupted sweep finished: the rows of its sweep.csv. A torn last line (no
+// newline: a kill while appending) is cut off the file. A finished point's summary is its run's
+// summary.json, or, if that is gone, the row's values.
+void readFinishedPoints(const std::string& path, const std::string& header,
+                        const std::vector<GridPoint>& grid, const std::filesystem::path& dir,
+                        std::vector<nlohmann::json>& summaries, std::vector<bool>& done) {
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (complete < text.size()) {
+    text.resize(complete);
+    std::filesystem::resize_file(path, complete);
+  }
+  std::stringstream lines(text);
+  std::string line;
+  if (!std::getline(lines, line) || line != header) {
+    throw OutputDirError("sweep --resume: '" + path +
+                         "' is not a sweep.csv of this version (other columns); use another --out, "
+                         "or --force to start over");
+  }
+  const std::vector<std::string> header_cells = splitCsv(header);
+  while (std::getline(lines, line)) {
+    const std::vector<std::string> cells = splitCsv(line);
+    if (cells.size() != header_cells.size()) continue;
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      const GridPoint& g = grid[i];
+      // Without a method axis the row's method is the scenario's, whichever it is.
+      if (done[i] || pointKey(g, g.method.empty() ? cells[0] : g.method) !=
+                         pointKey(cells[0], cells[1], cells[2], cells[3], cells[4])) {
+        continue;
+      }
+      nlohmann::json s;
+      std::ifstream in(dir / g.tag() / "summary.json");
+      if (in) s = nlohmann::json::parse(in, nullptr, false);
+      if (!s.is_object() || s.value("interrupted", false)) {
+        s = nlohmann::json{
+            {"feedback_method", cells[0]}, {"verdict", cells[5]}, {"stable", cells[6] == "1"}};
+        for (std::size_t m = 0; m < std::size(kMetrics); ++m) {
+          s[kMetrics[m]] = std::strtod(cells[7 + m].c_str(), nullptr);
+        }
+      }
+      summaries[i] = s;
+      done[i] = true;
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_dir,
@@ -76,16 +164,50 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
     }
   }
   const std::filesystem::path dir(out_dir);
-  std::filesystem::create_directories(dir);
-  // A bad scenario or value fails here, once, before any thread starts.
-  loadScenarioConfig(spec.scenario, spec.overrides, spec.config_files);
+  const std::filesystem::path csv_path = dir / "sweep.csv";
+  // A bad scenario or value fails here, once, before any thread starts or anything is written.
+  checkResourceLimits(loadScenarioConfig(spec.scenario, spec.overrides, spec.config_files));
 
+  const std::string csv_header = csvHeader();
+  const nlohmann::json spec_json{{"scenario", spec.scenario},
+                                 {"overrides", spec.overrides},
+                                 {"config_files", spec.config_files}};
   std::vector<nlohmann::json> summaries(grid.size());
+  std::vector<bool> done(grid.size(), false);
+  const bool resuming = spec.resume && std::filesystem::exists(csv_path);
+  if (resuming) {
+    const std::filesystem::path spec_path = dir / "sweep_spec.json";
+    if (std::filesystem::exists(spec_path)) {
+      std::ifstream in(spec_path);
+      const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+      if (old != spec_json) {
+        throw OutputDirError("sweep --resume: '" + out_dir +
+                             "' holds a sweep of another scenario or other --set/--config "
+                             "values; use another --out, or --force to start over");
+      }
+    }
+    readFinishedPoints(csv_path.string(), csv_header, grid, dir, summaries, done);
+  } else {
+    prepareOutDir(out_dir, spec.force ? OutDirPolicy::kClear : OutDirPolicy::kRefuse);
+    writeFileAtomically((dir / "sweep_spec.json").string(), spec_json.dump(2) + "\n");
+    writeFileAtomically(csv_path.string(), csv_header + "\n");
+  }
+  // Rows are appended as runs finish, each with one write, so an interrupted sweep keeps every
+  // finished point (and at worst a torn last line, which --resume drops).
+  std::unique_ptr<FILE, int (*)(FILE*)> csv(std::fopen(csv_path.string().c_str(), "ab"),
+                                            &std::fclose);
+  if (!csv) throw std::runtime_error("cannot write '" + csv_path.string() + "'");
+  std::setvbuf(csv.get(), nullptr, _IONBF, 0);
+
   std::vector<std::string> errors(grid.size());
   std::atomic<std::size_t> next{0};
   std::mutex print;
+  std::size_t finished = static_cast<std::size_t>(std::count(done.begin(), done.end(), true));
+  const std::size_t resumed = finished;
   const auto worker = [&] {
     for (std::size_t i = next++; i < grid.size(); i = next++) {
+      if (done[i]) continue;
+      if (stopRequested()) return;
       const GridPoint& g = grid[i];
       std::vector<std::string> o = spec.overrides;
       if (!g.method.empty()) o.push_back("master.feedback.method=" + g.method);
@@ -96,19 +218,33 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
       o.push_back("link.delay_s=" + num(g.delay_s));
       o.push_back("link.feedback_hz=" + num(g.feedback_hz));
       o.push_back("link.loss=" + num(g.loss));
+      nlohmann::json summary;
       try {
-        summaries[i] =
-            runScenario(spec.scenario, o, {.out_dir = (dir / g.tag()).string(), .progress = false},
-                        spec.config_files);
+        // The point's own directory: cleared if an interrupted sweep left a partial run there.
+        summary = runScenario(spec.scenario, o,
+                              {.out_dir = (dir / g.tag()).string(),
+                               .progress = false,
+                               .out_dir_policy = OutDirPolicy::kClear},
+                              spec.config_files);
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
+      const bool interrupted = summary.value("interrupted", false);
+      const std::lock_guard<std::mutex> lock(print);
+      if (errors[i].empty() && !interrupted) {
+        summaries[i] = summary;
+        done[i] = true;
+        ++finished;
+        const std::string row = csvRow(g, summary) + "\n";
+        if (std::fwrite(row.data(), 1, row.size(), csv.get()) != row.size()) {
+          errors[i] = "cannot append to '" + csv_path.string() + "'";
+        }
+      }
       if (progress) {
-        const std::lock_guard<std::mutex> lock(print);
-        const nlohmann::json& s = summaries[i];
-        std::fprintf(
-            stderr, "[sweep %zu/%zu] %s: %s\n", i + 1, grid.size(), g.tag().c_str(),
-            errors[i].empty() ? s.value("verdict", std::string("?")).c_str() : errors[i].c_str());
+        std::fprintf(stderr, "[sweep %zu/%zu] %s: %s\n", finished, grid.size(), g.tag().c_str(),
+                     !errors[i].empty() ? errors[i].c_str()
+                     : interrupted      ? "interrupted"
+                                        : summary.value("verdict", std::string("?")).c_str());
       }
     }
   };
@@ -117,30 +253,33 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
   std::vector<std::thread> pool;
   for (std::size_t j = 0; j < std::min(jobs, grid.size()); ++j) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
+  csv.reset();
   for (std::size_t i = 0; i < grid.size(); ++i) {
     if (!errors[i].empty())
       throw config::ConfigError("sweep run " + grid[i].tag() + ": " + errors[i]);
   }
-
-  std::ofstream runs_csv(dir / "sweep.csv");
-  runs_csv << "method,k_h,delay_s,feedback_hz,loss,verdict,stable";
-  for (const char* m : kMetrics) runs_csv << ',' << m;
-  runs_csv << '\n';
   nlohmann::json out;
+  if (finished < grid.size()) {  // stopped by a signal: the finished points are in sweep.csv
+    out["interrupted"] = true;
+    out["points_done"] = finished;
+    out["points_resumed"] = resumed;
+    out["points"] = grid.size();
+    out["all_stable"] = false;
+    return out;
+  }
+
+  // Every point done: sweep.csv in grid order (atomically), as a sweep run in one go writes it.
+  std::string table = csv_header + "\n";
   out["runs"] = nlohmann::json::array();
+  out["points_resumed"] = resumed;
   bool all_stable = true;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const GridPoint& g = grid[i];
     const nlohmann::json& s = summaries[i];
     const bool stable = s.value("stable", false);
     all_stable = all_stable && stable;
-    const std::string method = s.value("feedback_method", g.method);
-    runs_csv << method << ',' << (g.k_h >= 0.0 ? num(g.k_h) : "grasp") << ',' << num(g.delay_s)
-             << ',' << num(g.feedback_hz) << ',' << num(g.loss) << ','
-             << s.value("verdict", std::string("?")) << ',' << (stable ? 1 : 0);
-    for (const char* m : kMetrics) runs_csv << ',' << num(get(s, m));
-    runs_csv << '\n';
-    nlohmann::json r{{"method", method},
+    table += csvRow(g, s) + "\n";
+    nlohmann::json r{{"method", s.value("feedback_method", g.method)},
                      {"k_h", g.k_h},
                      {"delay_s", g.delay_s},
                      {"feedback_hz", g.feedback_hz},
@@ -151,6 +290,7 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
     for (const char* m : kMetrics) r[m] = get(s, m);
     out["runs"].push_back(r);
   }
+  writeFileAtomically(csv_path.string(), table);
 
   // Wide table for the figure: one row per delay; per (method, K_H) the share of stable runs and
   // the worst of each metric over the feedback rates and losses (a line per method and gain stays
@@ -264,7 +404,7 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
   out["all_stable"] = all_stable;
   out["plot"] = err.empty() ? "sweep.png" : "";
   if (!err.empty()) out["plot_error"] = err;
-  std::ofstream(dir / "sweep.json") << out.dump(2) << '\n';
+  writeFileAtomically((dir / "sweep.json").string(), out.dump(2) + "\n");
   return out;
 }
 

@@ -22,12 +22,20 @@ struct DelaySweepSpec {
   std::vector<std::string> config_files;  ///< written over the scenario in every run
   std::vector<std::string> overrides;     ///< applied to every run before the grid values
   int jobs = 0;                           ///< parallel runs; 0 = one per core
+  /// Continue the sweep in out_dir: skip the points already in its sweep.csv (same scenario and
+  /// overrides, from sweep_spec.json).
+  bool resume = false;
+  /// Clear an out_dir that holds another run's or sweep's outputs (else it is refused).
+  bool force = false;
 };
 
 /// Runs every grid point into out_dir/<method>_kh<K_H>_d<ms>_f<Hz>_l<%>/ and writes
-/// out_dir/sweep.csv (one row per run), out_dir/sweep_by_delay.csv (one row per delay, one column
-/// per metric and combination) and out_dir/sweep.png. Returns {"runs": [...], "all_stable": bool,
-/// "plot": ...}. Throws config::ConfigError for an unknown scenario or a bad value.
+/// out_dir/sweep.csv (one row per run, appended and flushed as each run finishes, rewritten in grid
+/// order at the end), out_dir/sweep_by_delay.csv (one row per delay, one column per metric and
+/// combination) and out_dir/sweep.png. Returns {"runs": [...], "all_stable": bool, "plot": ...},
+/// or, when stopped by stopRequested(), {"interrupted": true, "points_done", "points"} with the
+/// finished points in sweep.csv (a later `resume` runs the others). Throws config::ConfigError for
+/// an unknown scenario or a bad value, OutputDirError for a refused out_dir.
 nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_dir, bool progress);
 
 }  // namespace fictel::scenarios
