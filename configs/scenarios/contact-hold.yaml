@@ -42,9 +42,11 @@ master:                # the master side (other fields: MasterParams defaults)
       from_grasp: true
       fixed: 0.5
     method: local-model      # local-model (default, docs/held_contact.md) | direct (K_H·h_e as
-                             # received) | tdpa | tank (direct through a passivity layer)
+                             # received) | tdpa | tank (direct through a passivity layer on the
+                             # handle) | tdpa-2port (TDPA across the channel) | wave (wave variables)
     source: sensor           # sensor (the replica's measured wrench) | nlpd (the replica's own
                              # NLPD on the master–replica error: limits and unknown loads felt too)
+    wave_impedance: 40.0     # b [N·s/m], method wave (both sides)
     passivity:               # tdpa / tank: the layer on the handle port (master/passivity_layer.h)
       tank_initial_j: 0.05   # [J] tank at start
       tank_max_j: 0.2        # [J] tank capacity: no energy banked beyond it

@@ -3,6 +3,7 @@ fictel_add_module(link
     crc32.cpp
     codec.cpp
     validation.cpp
+    wave_receiver.cpp
     simulated_channel.cpp
     simulated_channel_params.cpp
     freshness_monitor.cpp

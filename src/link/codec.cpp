@@ -1,6 +1,6 @@
 // Frame and payload layouts of protocol version 2 (offsets are from the start of the payload).
 //
-// Command payload (368 bytes)              Feedback payload (280 bytes)
+// Command payload (416 bytes)              Feedback payload (328 bytes)
 //   0  u64 header.sequence                   0  u64 header.sequence
 //   8  f64 header.send_time_s                8  f64 header.send_time_s
 //  16  u8  target_arms                      16  u8  active_arms
@@ -8,23 +8,24 @@
 //  18  u8  operator_state                   20  u32 status
 //  19  u8  relative_cartesian               24  u64 last_command_sequence
 //  20  u8  multi_arm_coordination           32  f64 last_command_send_time_s
-//  21  u8  channel_passivity                 40  arms[0] (120), 160 arms[1] (120)
+//  21  u8  channel_passivity                 40  arms[0] (144), 184 arms[1] (144)
 //  22  u8×2 reserved
 //  24  f64 k_h
-//  32  arms[0] (168), 200 arms[1] (168)
+//  32  arms[0] (192), 224 arms[1] (192)
 //
-// ArmCommand (168 bytes)                   ArmFeedback (120 bytes)
+// ArmCommand (192 bytes)                   ArmFeedback (144 bytes)
 //   0  f64×3 p_W_ee_d                        0  f64×6 h_e_W
 //  24  f64×4 q_W_ee_d (w, x, y, z)          48  f64×3 p_W_ee
 //  56  f64×6 v_W_ee_d                       72  f64×4 q_W_ee (w, x, y, z)
 // 104  f64×6 force.h_d_W                   104  u32 status
 // 152  u8 force.enabled                    108  u8×4 reserved
 // 153  u8 force.axes                       112  f64 channel_energy_j
-// 154  u8 interaction.load_compensation
+// 154  u8 interaction.load_compensation  120  f64×3 wave_integral
 // 155  u8 interaction.postural_pd
 // 156  u8 interaction.dynamics_compensation
 // 157  u8×3 reserved
 // 160  f64 channel_energy_j
+// 168  f64×3 wave_integral
 #include <fictel/link/codec.h>
 #include <fictel/link/crc32.h>
 
@@ -35,8 +36,8 @@ namespace fictel::link {
 namespace {
 
 constexpr CodecStatus kOk{};
-constexpr std::size_t kArmCommandBytes = 168;
-constexpr std::size_t kArmFeedbackBytes = 120;
+constexpr std::size_t kArmCommandBytes = 192;
+constexpr std::size_t kArmFeedbackBytes = 144;
 static_assert(32 + kMaxArms * kArmCommandBytes == kCommandPayloadBytes);
 static_assert(40 + kMaxArms * kArmFeedbackBytes == kFeedbackPayloadBytes);
 
@@ -69,6 +70,7 @@ void writePayload(wire::Writer& w, const Command& m) {
     w.boolean(a.interaction.dynamics_compensation);
     w.zeros(3);
     w.f64(a.channel_energy_j);
+    w.f64s(a.wave_integral);
   }
 }
 
@@ -86,6 +88,7 @@ void writePayload(wire::Writer& w, const Feedback& m) {
     w.u32(a.status);
     w.zeros(4);
     w.f64(a.channel_energy_j);
+    w.f64s(a.wave_integral);
   }
 }
 
@@ -170,6 +173,7 @@ CodecStatus readPayload(wire::Reader& r, Command& m) {
     }
     if (auto s = readReserved(r, 3, n.reserved); !s.ok()) return s;
     a.channel_energy_j = r.f64();
+    r.f64s(a.wave_integral);
   }
   return kOk;
 }
@@ -189,6 +193,7 @@ CodecStatus readPayload(wire::Reader& r, Feedback& m) {
     a.status = r.u32();
     if (auto s = readReserved(r, 4, fields::kArmFeedback[i].reserved); !s.ok()) return s;
     a.channel_energy_j = r.f64();
+    r.f64s(a.wave_integral);
   }
   return kOk;
 }

@@ -18,6 +18,7 @@ struct ArmCommandNames {
   const char* dynamics_compensation;
   const char* reserved;
   const char* channel_energy_j;
+  const char* wave_integral;
 };
 
 #define FICTEL_LINK_ARM_COMMAND_NAMES(i)                                                           \
@@ -28,7 +29,7 @@ struct ArmCommandNames {
         "command.arms[" #i "].interaction.load_compensation",                                      \
         "command.arms[" #i "].interaction.postural_pd",                                            \
         "command.arms[" #i "].interaction.dynamics_compensation", "command.arms[" #i "].reserved", \
-        "command.arms[" #i "].channel_energy_j"                                                    \
+        "command.arms[" #i "].channel_energy_j", "command.arms[" #i "].wave_integral"              \
   }
 inline constexpr ArmCommandNames kArmCommand[kMaxArms] = {FICTEL_LINK_ARM_COMMAND_NAMES(0),
                                                           FICTEL_LINK_ARM_COMMAND_NAMES(1)};
@@ -41,13 +42,14 @@ struct ArmFeedbackNames {
   const char* status;
   const char* reserved;
   const char* channel_energy_j;
+  const char* wave_integral;
 };
 
 #define FICTEL_LINK_ARM_FEEDBACK_NAMES(i)                                                          \
   ArmFeedbackNames {                                                                               \
     "feedback.arms[" #i "].h_e_W", "feedback.arms[" #i "].p_W_ee", "feedback.arms[" #i "].q_W_ee", \
         "feedback.arms[" #i "].status", "feedback.arms[" #i "].reserved",                          \
-        "feedback.arms[" #i "].channel_energy_j"                                                   \
+        "feedback.arms[" #i "].channel_energy_j", "feedback.arms[" #i "].wave_integral"            \
   }
 inline constexpr ArmFeedbackNames kArmFeedback[kMaxArms] = {FICTEL_LINK_ARM_FEEDBACK_NAMES(0),
                                                             FICTEL_LINK_ARM_FEEDBACK_NAMES(1)};

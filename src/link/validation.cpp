@@ -59,6 +59,9 @@ CodecStatus validateArm(const ArmCommand& arm, const fields::ArmCommandNames& na
   if (auto s = checkBounded(arm.force.h_d_W, kMaxAbsWrench, names.h_d_W); !s.ok()) return s;
   if ((arm.force.axes & ~kAllAxes) != 0) return {CodecError::kOutOfRange, names.force_axes};
   if (auto s = checkEnergy(arm.channel_energy_j, names.channel_energy_j); !s.ok()) return s;
+  if (auto s = checkBounded(arm.wave_integral, kMaxAbsWaveIntegral, names.wave_integral); !s.ok()) {
+    return s;
+  }
   return kOk;
 }
 
@@ -68,6 +71,9 @@ CodecStatus validateArm(const ArmFeedback& arm, const fields::ArmFeedbackNames& 
   if (auto s = checkUnitQuaternion(arm.q_W_ee, names.q_W_ee); !s.ok()) return s;
   if ((arm.status & ~kKnownArmStatus) != 0) return {CodecError::kOutOfRange, names.status};
   if (auto s = checkEnergy(arm.channel_energy_j, names.channel_energy_j); !s.ok()) return s;
+  if (auto s = checkBounded(arm.wave_integral, kMaxAbsWaveIntegral, names.wave_integral); !s.ok()) {
+    return s;
+  }
   return kOk;
 }
 

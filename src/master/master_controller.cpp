@@ -177,7 +177,8 @@ void MasterController::takeFeedback(const link::Feedback* fb, double age_s, doub
     }
     const link::ArmFeedback& arm = fb->arms[static_cast<std::size_t>(i)];
     ok = finiteArray(arm.h_e_W.data(), 6) && finiteArray(arm.p_W_ee.data(), 3) &&
-         unitish(arm.q_W_ee);
+         unitish(arm.q_W_ee) && std::isfinite(arm.channel_energy_j) &&
+         finiteArray(arm.wave_integral.data(), 3);
   }
   if (!ok) {
     ++counters_.feedback_faults;
@@ -187,6 +188,7 @@ void MasterController::takeFeedback(const link::Feedback* fb, double age_s, doub
   }
   held_feedback_ = *fb;
   has_feedback_ = true;
+  fresh_feedback_ = true;
   feedback_arrival_s_ = now_s - std::max(0.0, age_s);
   ++counters_.feedback_messages;
   computeLag();
@@ -271,6 +273,7 @@ MasterStatus MasterController::update(const link::Feedback* feedback, double fee
   for (int i = 0; i < link::kMaxArms; ++i) x_d[static_cast<std::size_t>(i)] = mapping_.desired(i);
   history_.push(s.time_s, x_d);
 
+  fresh_feedback_ = false;
   takeFeedback(feedback, feedback_age_s, s.time_s);
   diag_.has_feedback = has_feedback_;
   diag_.feedback_age_s = has_feedback_ ? s.time_s - feedback_arrival_s_ : 0.0;
@@ -301,8 +304,11 @@ MasterStatus MasterController::update(const link::Feedback* feedback, double fee
     cm_in.anchor_p_W = diag_.anchor_p_W;
     cm_in.measured_p_W =
         link::toVec3(held_feedback_.arms[static_cast<std::size_t>(primary_arm_)].p_W_ee);
-    cm_in.remote_channel_energy_j =
-        held_feedback_.arms[static_cast<std::size_t>(primary_arm_)].channel_energy_j;
+    const link::ArmFeedback& primary = held_feedback_.arms[static_cast<std::size_t>(primary_arm_)];
+    cm_in.remote_channel_energy_j = primary.channel_energy_j;
+    cm_in.wave_fresh = fresh_feedback_;
+    cm_in.wave_send_time_s = held_feedback_.header.send_time_s;
+    cm_in.wave_integral_W = link::toVec3(primary.wave_integral);
   }
   cm_in.command_p_W = mapping_.desired(primary_arm_).p;
   cm_.update(cm_in, diag_.feedback);
@@ -323,8 +329,10 @@ void MasterController::fillCommand() {
   c.relative_cartesian = switches_.relative_cartesian;
   c.multi_arm_coordination = switches_.multi_arm_coordination;
   const bool two_port = params_.feedback.method == FeedbackMethod::kTdpaTwoPort;
-  c.channel_passivity =
-      two_port ? link::ChannelPassivity::kTwoPortTdpa : link::ChannelPassivity::kNone;
+  const bool wave = params_.feedback.method == FeedbackMethod::kWave;
+  c.channel_passivity = two_port ? link::ChannelPassivity::kTwoPortTdpa
+                        : wave   ? link::ChannelPassivity::kWaveVariables
+                                 : link::ChannelPassivity::kNone;
   const bool moving = states_.state() == OperatorState::kEnabled;
   const Vec6 twist = moving ? mapping_.desiredTwist() : Vec6::Zero();
   for (int i = 0; i < link::kMaxArms; ++i) {
@@ -335,6 +343,8 @@ void MasterController::fillCommand() {
     arm.force = switches_.force[k];
     arm.interaction = switches_.interaction[k];
     arm.channel_energy_j = two_port && i == primary_arm_ ? cm_.twoPortTdpa().energyIn() : 0.0;
+    arm.wave_integral =
+        link::toArray(wave && i == primary_arm_ ? cm_.waveIntegral() : Vec3::Zero());
   }
 }
 

@@ -47,7 +47,8 @@ constexpr struct {
                         {"local-model", FeedbackMethod::kLocalModel},
                         {"tdpa", FeedbackMethod::kTdpa},
                         {"tank", FeedbackMethod::kTank},
-                        {"tdpa-2port", FeedbackMethod::kTdpaTwoPort}};
+                        {"tdpa-2port", FeedbackMethod::kTdpaTwoPort},
+                        {"wave", FeedbackMethod::kWave}};
 constexpr struct {
   const char* name;
   FeedbackSource source;
@@ -115,7 +116,7 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
   if (auto e = k_h.validate(join(prefix, "k_h")); !e.empty()) return e;
   if (auto e = fade.validate(join(prefix, "fade")); !e.empty()) return e;
   if (auto e = local_model.validate(join(prefix, "local_model")); !e.empty()) return e;
-  if (static_cast<std::uint8_t>(method) > static_cast<std::uint8_t>(FeedbackMethod::kTdpaTwoPort)) {
+  if (static_cast<std::uint8_t>(method) > static_cast<std::uint8_t>(FeedbackMethod::kWave)) {
     return join(prefix, "method is not a known feedback method");
   }
   if (auto e = passivity.validate(join(prefix, "passivity")); !e.empty()) return e;
@@ -137,6 +138,7 @@ std::string VirtualFeedbackParams::validate(const HapticDeviceLimits& limits,
                 {"force_scale", force_scale, false},
                 {"torque_scale", torque_scale, false},
                 {"h_e_filter_s", h_e_filter_s, false},
+                {"wave_impedance", wave_impedance, true},
                 {"haptic_ramp_s", haptic_ramp_s, false},
                 {"damping_linear", damping_linear, false},
                 {"damping_angular", damping_angular, false},
@@ -238,6 +240,9 @@ void VirtualFeedback::reset(link::TeleopMode mode) {
   local_model_.reset();
   passivity_.reset();
   two_port_.reset();
+  wave_rx_.reset();
+  wave_integral_.setZero();
+  wave_energy_out_ = 0.0;
   has_prev_command_ = false;
   h_e_filtered_D_.setZero();
   limit_filtered_D_.setZero();
@@ -358,19 +363,32 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
     // The passivity layer watches the force it renders against the handle's velocity.
     out.haptic_D.head<3>() = passivity_.update(out.haptic_D.head<3>(), in.twist_D.head<3>());
   }
-  if (params_.method == FeedbackMethod::kTdpaTwoPort) {
-    // The channel's port: the force it delivers against the command rate, both in W, booked at
-    // the gain the hand feels it with (two_port_tdpa.h).
+  // The channel peers see the command rate ẋ_d (W, replica units) as their flow.
+  Vec3 v_c = Vec3::Zero();
+  if (params_.method == FeedbackMethod::kTdpaTwoPort || params_.method == FeedbackMethod::kWave) {
     const Vec3 x_c = in.command_p_W.allFinite() ? in.command_p_W : prev_command_p_W_;
-    const Vec3 v_c =
-        has_prev_command_ ? Vec3((x_c - prev_command_p_W_) / params_.dt) : Vec3::Zero();
+    if (has_prev_command_) v_c = (x_c - prev_command_p_W_) / params_.dt;
     prev_command_p_W_ = x_c;
     has_prev_command_ = true;
+  }
+  if (params_.method == FeedbackMethod::kTdpaTwoPort) {
+    // The channel's port: the force it delivers against the command rate, booked at the gain the
+    // hand feels it with (two_port_tdpa.h).
     const Vec3 f_c = R_WD_ * h_e_filtered_D_.head<3>();
     const double gain = w * out.k_h * params_.force_scale / scale_;
     const Vec3 f = two_port_.update(f_c, v_c, gain, in.remote_channel_energy_j);
     out.haptic_D.head<3>() = (w * out.k_h * params_.force_scale) * (R_DW * f);
+  } else if (params_.method == FeedbackMethod::kWave) {
+    if (in.wave_fresh) wave_rx_.receive(in.wave_send_time_s, in.wave_integral_W);
+    const Vec3 v_m = wave_rx_.play(params_.dt);
+    const double b = params_.wave_impedance;
+    const Vec3 f = std::sqrt(2.0 * b) * v_m - b * v_c;  // on the operator: −F_m
+    const Vec3 u_m = std::sqrt(2.0 * b) * v_c - v_m;
+    wave_integral_ += u_m * params_.dt;
+    wave_energy_out_ += 0.5 * u_m.squaredNorm() * params_.dt;
+    out.haptic_D.head<3>() = (w * out.k_h * params_.force_scale) * (R_DW * f);
   }
+  out.wave_integral_W = wave_integral_;
 
   const Vec6 sum =
       out.centring_D + out.boundary_D + out.damping_D + out.replica_limit_D + out.haptic_D;

@@ -59,6 +59,9 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
           "config field 'master.feedback.source' must be sensor or nlpd, got '" + source + "'");
     }
   }
+  if (c.has("master.feedback.wave_impedance")) {
+    p.feedback.wave_impedance = c.positive("master.feedback.wave_impedance");
+  }
   // The master mirrors the replica's spring (one gain set): source nlpd renders what it exerts.
   p.feedback.replica_nlpd = replica_nlpd;
   if (c.has("master.feedback.passivity")) {
@@ -145,6 +148,11 @@ TeleopRig::TeleopRig(const config::Config& c)
     throw config::ConfigError(s.message());
   }
   tdpa_.reset(replica_.startPose().p);
+  if (Status s = wave_.configure({.wave_impedance = master_.params().feedback.wave_impedance},
+                                 kTick_s, "replica.wave");
+      !s.ok()) {
+    throw config::ConfigError(s.message());
+  }
   x_measured_ = replica_.startPose();
   before_ = replica_.state();
 }
@@ -180,6 +188,19 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   } else {
     tdpa_.reset(gate_out_.x_d.p);
   }
+  if (cmd != nullptr && cmd->channel_passivity == link::ChannelPassivity::kWaveVariables) {
+    // Wave variables: the translation follows the wave transform of the forward wave and of the
+    // force the replica exerts (f_r = −h_e, tared when the channel starts).
+    const Vec3 f_r = -replica_.state().wrench_flange.head<3>();
+    if (!wave_active_) wave_.reset(gate_out_.x_d.p, f_r);
+    wave_active_ = true;
+    const bool fresh = cmd->header.sequence != last_command_sequence_;
+    ac.x_d.p =
+        wave_.update(fresh, cmd->header.send_time_s, link::toVec3(cmd->arms[0].wave_integral), f_r);
+  } else {
+    wave_active_ = false;
+  }
+  if (cmd != nullptr) last_command_sequence_ = cmd->header.sequence;
   before_ = replica_.state();
   ok_ = replica_.step(ac) && ok_;
   x_measured_ = replica_.output().ic.x;
@@ -199,6 +220,7 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   arm.h_e_W = link::toArray(replica_.state().wrench_flange);
   link::setMeasuredPose(arm, x_measured_);
   arm.channel_energy_j = tdpa_.energyIn();
+  arm.wave_integral = link::toArray(wave_active_ ? wave_.returnIntegral() : Vec3::Zero());
   const replica::MotionAdaptationOutput& ma = replica_.output().ma;
   if (replica_.maEnabled() &&
       (ma.active.any() || ma.status != replica::MotionAdaptationStatus::ok)) {

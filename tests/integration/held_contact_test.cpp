@@ -134,6 +134,36 @@ TEST(HeldContactTwoPortTdpa, TheChannelStaysPassiveAndTheForceBounded) {
   EXPECT_LT(peak, 1.2 * kFicMaxForce_N);
 }
 
+TEST(HeldContactWaveVariables, TheChannelStaysPassiveAndTheForceBounded) {
+  // Wave variables at 0.5 s one way, 10 Hz feedback, 10 % loss: at every tick each side has
+  // played no more wave energy than the other side sent, so the channel has given out no more
+  // energy than it took in; the held press stays bounded.
+  auto o = link(0.5, 10.0, 0.1, 1.0);
+  o.push_back("master.feedback.method=wave");
+  TeleopRig rig(loadScenarioConfig("contact-hold", o));
+  sim::KeyframeScript script({{0.0, {}, 1.0, 0},
+                              {0.3, {}, 1.0, master::kButtonEngage},
+                              {0.35, {}, 1.0, 0},
+                              {1.5, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0},
+                              {3.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
+                              {9.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
+                              {10.0, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0}});
+  double peak = 0.0, pressed = 0.0;
+  for (int k = 0; k < 11000; ++k) {
+    ASSERT_TRUE(rig.tick(script.at(rig.time())));
+    const master::VirtualFeedback& m = rig.master().virtualFeedback();
+    const replica::WaveCommand& r = rig.replicaWave();
+    ASSERT_LE(r.waveEnergyIn(), m.waveEnergyOut() + 1e-12) << "t = " << rig.time();
+    ASSERT_LE(m.waveEnergyIn(), r.waveEnergyOut() + 1e-12) << "t = " << rig.time();
+    const double force = rig.replica().plant().contactForce().norm();
+    if (rig.time() > 4.0) peak = std::max(peak, force);
+    if (rig.time() > 8.0 && rig.time() < 9.0) pressed = std::max(pressed, force);
+  }
+  EXPECT_GT(rig.replicaWave().waveEnergyIn(), 0.0);
+  EXPECT_GT(pressed, 1.0);  // it did press
+  EXPECT_LT(peak, 1.2 * kFicMaxForce_N);
+}
+
 TEST(HeldContactRig, TheTickDoesNotAllocateWhileTheModelRendersAContact) {
   TeleopRig rig(loadScenarioConfig("contact-hold", link(0.25, 10.0, 0.1, 1.0)));
   sim::KeyframeScript script({{0.0, {}, 1.0, 0},

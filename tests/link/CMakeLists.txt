@@ -6,6 +6,7 @@ fictel_add_test(test_link
     simulated_channel_test.cpp
     freshness_monitor_test.cpp
     link_endpoint_test.cpp
+    wave_receiver_test.cpp
   CORE LABELS unit)
 
 # Own executable: it links the allocation counter, which interposes the heap functions.

@@ -107,7 +107,7 @@ TEST(Codec, FrameLayoutMatchesTheDocumentedOffsets) {
   EXPECT_EQ(p[21], static_cast<std::uint8_t>(c.channel_passivity));
   EXPECT_EQ(readLe(p + 24, 8), std::bit_cast<std::uint64_t>(c.k_h));
   for (std::size_t arm = 0; arm < 2; ++arm) {
-    const std::uint8_t* a = p + 32 + 168 * arm;
+    const std::uint8_t* a = p + 32 + 192 * arm;
     const ArmCommand& ac = c.arms[arm];
     EXPECT_EQ(readLe(a + 16, 8), std::bit_cast<std::uint64_t>(ac.p_W_ee_d[2]));
     EXPECT_EQ(readLe(a + 24, 8), std::bit_cast<std::uint64_t>(ac.q_W_ee_d[0]));  // w first
@@ -117,6 +117,7 @@ TEST(Codec, FrameLayoutMatchesTheDocumentedOffsets) {
     EXPECT_EQ(a[153], ac.force.axes);
     EXPECT_EQ(a[156], ac.interaction.dynamics_compensation ? 1 : 0);
     EXPECT_EQ(readLe(a + 160, 8), std::bit_cast<std::uint64_t>(ac.channel_energy_j));
+    EXPECT_EQ(readLe(a + 168 + 16, 8), std::bit_cast<std::uint64_t>(ac.wave_integral[2]));
   }
   EXPECT_EQ(readLe(f + kFrameHeaderBytes + kCommandPayloadBytes, 4),
             crc32(std::span(buf.data(), kFrameHeaderBytes + kCommandPayloadBytes)));
@@ -129,10 +130,11 @@ TEST(Codec, FrameLayoutMatchesTheDocumentedOffsets) {
   EXPECT_EQ(readLe(p + 20, 4), fb.status);
   EXPECT_EQ(readLe(p + 24, 8), fb.last_command_sequence);
   EXPECT_EQ(readLe(p + 32, 8), std::bit_cast<std::uint64_t>(fb.last_command_send_time_s));
-  EXPECT_EQ(readLe(p + 40 + 120 + 72, 8), std::bit_cast<std::uint64_t>(fb.arms[1].q_W_ee[0]));
+  EXPECT_EQ(readLe(p + 40 + 144 + 72, 8), std::bit_cast<std::uint64_t>(fb.arms[1].q_W_ee[0]));
   EXPECT_EQ(readLe(p + 40 + 104, 4), fb.arms[0].status);
-  EXPECT_EQ(readLe(p + 40 + 120 + 112, 8),
+  EXPECT_EQ(readLe(p + 40 + 144 + 112, 8),
             std::bit_cast<std::uint64_t>(fb.arms[1].channel_energy_j));
+  EXPECT_EQ(readLe(p + 40 + 120, 8), std::bit_cast<std::uint64_t>(fb.arms[0].wave_integral[0]));
 }
 
 TEST(Codec, PeekTypeRoutesFrames) {
@@ -206,12 +208,14 @@ const InvalidCase kInvalidCommands[] = {
     {"third arm", [](Command& c) { c.target_arms = 0x05; }, CodecError::kOutOfRange,
      "command.target_arms"},
     {"channel passivity out of range",
-     [](Command& c) { c.channel_passivity = static_cast<ChannelPassivity>(2); },
+     [](Command& c) { c.channel_passivity = static_cast<ChannelPassivity>(3); },
      CodecError::kBadEnum, "command.channel_passivity"},
     {"channel energy NaN", [](Command& c) { c.arms[1].channel_energy_j = std::nan(""); },
      CodecError::kNonFinite, "command.arms[1].channel_energy_j"},
     {"channel energy negative", [](Command& c) { c.arms[0].channel_energy_j = -1e-9; },
      CodecError::kOutOfRange, "command.arms[0].channel_energy_j"},
+    {"wave integral NaN", [](Command& c) { c.arms[0].wave_integral[1] = std::nan(""); },
+     CodecError::kNonFinite, "command.arms[0].wave_integral"},
 };
 
 TEST(Codec, InvalidCommandsAreRefusedByEncodeAndRejectedByDecode) {
@@ -269,6 +273,8 @@ TEST(Codec, InvalidFeedbackIsRejectedWithTheFieldName) {
        CodecError::kNonFinite, "feedback.arms[0].channel_energy_j"},
       {[](Feedback& f) { f.arms[1].channel_energy_j = 2 * kMaxChannelEnergy_j; },
        CodecError::kOutOfRange, "feedback.arms[1].channel_energy_j"},
+      {[](Feedback& f) { f.arms[1].wave_integral[2] = -2 * kMaxAbsWaveIntegral; },
+       CodecError::kOutOfRange, "feedback.arms[1].wave_integral"},
   };
   for (const Case& tc : cases) {
     Feedback bad = gen.feedback();

@@ -51,6 +51,7 @@ inline std::string firstDifference(const Command& a, const Command& b) {
       return arm + "dc";
     }
     if (!sameBits(x.channel_energy_j, y.channel_energy_j)) return arm + "channel_energy_j";
+    if (!sameBits(x.wave_integral, y.wave_integral)) return arm + "wave_integral";
   }
   return "";
 }
@@ -74,6 +75,7 @@ inline std::string firstDifference(const Feedback& a, const Feedback& b) {
     if (!sameBits(x.q_W_ee, y.q_W_ee)) return arm + "q_W_ee";
     if (x.status != y.status) return arm + "status";
     if (!sameBits(x.channel_energy_j, y.channel_energy_j)) return arm + "channel_energy_j";
+    if (!sameBits(x.wave_integral, y.wave_integral)) return arm + "wave_integral";
   }
   return "";
 }
@@ -129,6 +131,7 @@ class MessageGenerator {
       a.interaction.postural_pd = coin();
       a.interaction.dynamics_compensation = coin();
       a.channel_energy_j = uniform(0.0, 1e3);
+      a.wave_integral = vec<3>(1e3);
     }
     return m;
   }
@@ -147,6 +150,7 @@ class MessageGenerator {
       a.q_W_ee = quat();
       a.status = static_cast<std::uint32_t>(rng_()) & kKnownArmStatus;
       a.channel_energy_j = uniform(0.0, 1e3);
+      a.wave_integral = vec<3>(1e3);
     }
     return m;
   }

@@ -10,5 +10,6 @@ fictel_add_test(test_master
     local_model_feedback_test.cpp
     passivity_layer_test.cpp
     two_port_tdpa_test.cpp
+    wave_variables_test.cpp
   LIBS fictel_test_alloc_counter
   LABELS unit master)

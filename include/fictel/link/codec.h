@@ -32,8 +32,8 @@ namespace fictel::link {
 inline constexpr std::uint32_t kFrameMagic = 0x4C544346u;  // "FCTL" as little-endian bytes
 inline constexpr std::size_t kFrameHeaderBytes = 12;
 inline constexpr std::size_t kFrameTrailerBytes = 4;  // CRC-32
-inline constexpr std::size_t kCommandPayloadBytes = 368;
-inline constexpr std::size_t kFeedbackPayloadBytes = 280;
+inline constexpr std::size_t kCommandPayloadBytes = 416;
+inline constexpr std::size_t kFeedbackPayloadBytes = 328;
 inline constexpr std::size_t kCommandFrameBytes =
     kFrameHeaderBytes + kCommandPayloadBytes + kFrameTrailerBytes;
 inline constexpr std::size_t kFeedbackFrameBytes =
@@ -49,6 +49,7 @@ inline constexpr double kMaxAbsPosition_m = 1e3;
 inline constexpr double kMaxAbsTwist = 1e3;         ///< per component [m/s] or [rad/s]
 inline constexpr double kMaxAbsWrench = 1e5;        ///< per component [N] or [N·m]
 inline constexpr double kMaxChannelEnergy_j = 1e9;  ///< channel_energy_j [J]
+inline constexpr double kMaxAbsWaveIntegral = 1e9;  ///< wave_integral, per component [√W·s]
 
 enum class CodecError : std::uint8_t {
   kOk = 0,

@@ -47,8 +47,11 @@ enum class ChannelPassivity : std::uint8_t {
   /// each side sends the energy its port has taken in (channel_energy_j) and never lets its port
   /// put out more than the other side has put in.
   kTwoPortTdpa = 1,
+  /// Wave variables (master/wave_feedback.h, replica/wave_command.h): the translation travels as
+  /// waves, sent as running integrals (wave_integral) so that loss and rate limits stay passive.
+  kWaveVariables = 2,
 };
-inline constexpr std::uint8_t kChannelPassivityCount = 2;
+inline constexpr std::uint8_t kChannelPassivityCount = 3;
 
 /// Bit i selects Cartesian axis i of [x, y, z, rx, ry, rz] (W frame).
 using AxisMask = std::uint8_t;
@@ -94,6 +97,9 @@ struct ArmCommand {
   /// Energy the master port of the channel has taken in since the start [J] (cumulative, ≥ 0;
   /// with ChannelPassivity::kTwoPortTdpa, else 0).
   double channel_energy_j = 0.0;
+  /// Running integral ∫u dt of the forward wave u = (b·ẋ_d + F)/√(2b), W [√W·s] (with
+  /// ChannelPassivity::kWaveVariables, else 0).
+  std::array<double, 3> wave_integral = {};
 };
 
 /// Master → replica, sent every control tick (1 kHz).
@@ -140,6 +146,9 @@ struct ArmFeedback {
   /// Energy the replica port of the channel has taken in since the start [J] (cumulative, ≥ 0;
   /// with ChannelPassivity::kTwoPortTdpa, else 0).
   double channel_energy_j = 0.0;
+  /// Running integral ∫v dt of the returning wave v = (b·ẋ_d − F)/√(2b), W [√W·s] (with
+  /// ChannelPassivity::kWaveVariables, else 0).
+  std::array<double, 3> wave_integral = {};
 };
 
 /// Replica → master, rate-limited (e.g. 10 Hz).

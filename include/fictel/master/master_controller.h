@@ -155,6 +155,7 @@ class MasterController {
   // Latest valid feedback, kept by copy so that it can age and fade after the sender goes quiet.
   link::Feedback held_feedback_{};
   bool has_feedback_ = false;
+  bool fresh_feedback_ = false;      // a new message was taken this tick
   double feedback_arrival_s_ = 0.0;  // on the device clock
   std::uint64_t last_bad_sequence_ = 0;
   double last_bad_send_time_s_ = -1.0;

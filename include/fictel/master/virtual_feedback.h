@@ -28,7 +28,10 @@
 //     command the replica followed when it measured h_e (local_model_feedback.h), robust to
 //     delay; kTdpa and kTank render the direct force through a passivity layer on the handle port
 //     (passivity_layer.h); kTdpaTwoPort through the master side of a two-port TDPA whose other
-//     side runs on the replica (two_port_tdpa.h). The moment part is always direct.
+//     side runs on the replica (two_port_tdpa.h); kWave renders the wave transform of the
+//     returning wave (the force that reaches the operator through a passive delayed channel; the
+//     operator-side gain w·K_H·S/s must be 1 for the passivity to carry to the hand exactly). The
+//     moment part is always direct.
 // w is the feedback freshness weight (haptic_gain.h: stale feedback fades to zero), r a ramp
 // (haptic_ramp_s) that fades h_limit and h_e in when teleoperation starts and out when it stops.
 // sat clips |f| and |τ| to the device limits (counted).
@@ -48,6 +51,7 @@
 #include <fictel/fic/nlpd.h>
 #include <fictel/fic/term_switch.h>
 #include <fictel/link/messages.h>
+#include <fictel/link/wave_receiver.h>
 #include <fictel/master/haptic_device.h>
 #include <fictel/master/haptic_gain.h>
 #include <fictel/master/local_model_feedback.h>
@@ -81,8 +85,11 @@ enum class FeedbackMethod : std::uint8_t {
   /// direct, through the two-port TDPA spanning the channel (two_port_tdpa.h); the replica runs
   /// its side (replica/two_port_tdpa.h)
   kTdpaTwoPort,
+  /// wave variables on the translation (replica/wave_command.h has the transform's other half):
+  /// h = √(2b)·v_m − b·ẋ_d from the returning wave v_m, and u_m = √(2b)·ẋ_d − v_m sent forward
+  kWave,
 };
-/// "direct" / "local-model" / "tdpa" / "tank" / "tdpa-2port"; false for anything else.
+/// "direct" / "local-model" / "tdpa" / "tank" / "tdpa-2port" / "wave"; false for anything else.
 bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out);
 const char* feedbackMethodName(FeedbackMethod m);
 
@@ -127,6 +134,7 @@ struct VirtualFeedbackParams {
   LocalModelParams local_model;     ///< kLocalModel
   PassivityLayerParams passivity;   ///< kTdpa, kTank
   TwoPortTdpaParams two_port_tdpa;  ///< kTdpaTwoPort
+  double wave_impedance = 40.0;     ///< kWave: b [N·s/m] > 0, the replica's too
   FeedbackFadeParams fade;          ///< staleness of the feedback
   double haptic_ramp_s = 0.1;       ///< [s] ≥ 0
 
@@ -162,6 +170,11 @@ struct VirtualFeedbackInput {
   Vec3 command_p_W = Vec3::Zero();
   /// kTdpaTwoPort: the replica port's E_in as last received [J].
   double remote_channel_energy_j = 0.0;
+  /// kWave: a new feedback arrived this tick, with its send time [s] and the running integral of
+  /// the returning wave (W).
+  bool wave_fresh = false;
+  double wave_send_time_s = 0.0;
+  Vec3 wave_integral_W = Vec3::Zero();
 };
 
 struct VirtualFeedbackOutput {
@@ -171,6 +184,7 @@ struct VirtualFeedbackOutput {
   Vec6 replica_limit_D = Vec6::Zero();  ///< r·w·h_limit
   Vec6 haptic_D = Vec6::Zero();         ///< r·w·K_H·S·R_DW·(h_e or its model)
   Vec3 source_force_W = Vec3::Zero();   ///< the force part of (c) before K_H, W (see source)
+  Vec3 wave_integral_W = Vec3::Zero();  ///< kWave: running integral of u_m, to send
   LocalModelState local_model;          ///< kLocalModel: the model's state this tick
   Vec6 damping_D = Vec6::Zero();
   double k_h = 0.0;              ///< K_H in effect (0 with the switch off)
@@ -205,6 +219,10 @@ class VirtualFeedback {
   const VirtualFeedbackCounters& counters() const { return counters_; }
   const PassivityLayer& passivityLayer() const { return passivity_; }
   const TwoPortTdpaMaster& twoPortTdpa() const { return two_port_; }
+  /// kWave: ∫½v_m² played [J] and ∫½u_m² sent [J].
+  double waveEnergyIn() const { return wave_rx_.playedEnergy(); }
+  double waveEnergyOut() const { return wave_energy_out_; }
+  const Vec3& waveIntegral() const { return wave_integral_; }  ///< ∫u_m dt, to send
   const VirtualFeedbackParams& params() const { return params_; }
   const HapticDeviceLimits& limits() const { return limits_; }
 
@@ -221,6 +239,9 @@ class VirtualFeedback {
   LocalModelFeedback local_model_;
   PassivityLayer passivity_;
   TwoPortTdpaMaster two_port_;
+  link::WaveReceiver wave_rx_;
+  Vec3 wave_integral_ = Vec3::Zero();
+  double wave_energy_out_ = 0.0;
   Vec3 prev_command_p_W_ = Vec3::Zero();
   bool has_prev_command_ = false;
   bool centring_live_ = false;  // the NLPD has state worth keeping (weight > 0)

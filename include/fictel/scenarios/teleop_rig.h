@@ -16,6 +16,7 @@
 #include <fictel/master/master_controller.h>
 #include <fictel/replica/command_gate.h>
 #include <fictel/replica/two_port_tdpa.h>
+#include <fictel/replica/wave_command.h>
 #include <fictel/scenarios/replica_rig.h>
 #include <fictel/sim/haptic_device_sim.h>
 #include <fictel/sim/operator_hand.h>
@@ -66,6 +67,8 @@ class TeleopRig {
   const link::Feedback& lastFeedback() const { return feedback_; }
   /// The replica side of the two-port TDPA (active while commands ask for it).
   const replica::TwoPortTdpaReplica& replicaTdpa() const { return tdpa_; }
+  /// The replica side of the wave variables (active while commands ask for them).
+  const replica::WaveCommand& replicaWave() const { return wave_; }
 
   /// Total mechanical energy of the loop [J]: replica kinetic ½q̇ᵀM(q)q̇ + NLPD stored energy +
   /// device handle kinetic energy ½m|v|².
@@ -87,6 +90,9 @@ class TeleopRig {
   replica::CommandGate gate_;
   replica::GateOutput gate_out_;
   replica::TwoPortTdpaReplica tdpa_;
+  replica::WaveCommand wave_;
+  bool wave_active_ = false;
+  std::uint64_t last_command_sequence_ = 0;
   link::Feedback feedback_{};
   robot::ArmState before_;
   math::Pose x_measured_;
