@@ -1,6 +1,7 @@
 // The `fictel` command line: run scenarios and benchmarks on the embedded simulated setup.
 #include <algorithm>
 #include <cstdio>
+#include <malloc.h>
 #include <signal.h>
 #include <string>
 #include <vector>
@@ -200,6 +201,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   installStopHandlers();
+  // A fixed mmap threshold: glibc otherwise raises it when a large block (a YAML document, the
+  // model) is freed, and later large buffers then stay on the heap; peak RSS was 9 MB higher with
+  // any --set than without, whatever the run's length (docs/logs.md).
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   try {
     if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet, force);
     if (*sweep && sweep_what == "peers") {
