@@ -10,6 +10,7 @@
 
 #include <fictel/config/config.h>
 #include <fictel/scenarios/delay_sweep.h>
+#include <fictel/scenarios/feedback_peers.h>
 #include <fictel/scenarios/scenario.h>
 
 #ifdef FICTEL_WITH_BENCH
@@ -80,7 +81,9 @@ int sweepCommand(const fictel::scenarios::DelaySweepSpec& spec, const std::strin
 // run in minutes (any axis can be given explicitly).
 int peersCommand(fictel::scenarios::DelaySweepSpec spec, bool scenario_given, bool grid_given,
                  const std::string& out_dir, bool quiet) {
-  if (spec.methods.empty()) spec.methods = {"local-model", "direct", "tdpa", "tank"};
+  if (spec.methods.empty()) {
+    for (const auto& peer : fictel::scenarios::feedbackPeers()) spec.methods.push_back(peer.name);
+  }
   if (!grid_given) {
     spec.delays_s = {0.0, 0.1, 0.5, 1.0, 2.0};
     spec.feedback_hz = {10.0};
@@ -169,8 +172,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--kh", sweep_spec.k_h, "Fixed K_H values (default: the scenario's grasp)")
       ->delimiter(',');
   sweep
-      ->add_option("--methods", sweep_spec.methods,
-                   "Feedback methods: local-model, direct, tdpa, tank (default: the scenario's)")
+      ->add_option(
+          "--methods", sweep_spec.methods,
+          "Feedback methods (peers): local-model, nlpd, direct, linear, tdpa, tank, tdpa-2port, "
+          "wave (default: the scenario's; sweep peers: all)")
       ->delimiter(',');
   sweep->add_option("--jobs", sweep_spec.jobs, "Parallel runs (default: one per core)");
   sweep
@@ -184,6 +189,8 @@ int main(int argc, char** argv) {
                   "Continue an interrupted sweep in --out: skip the points already in sweep.csv");
   sweep->add_flag("--force", sweep_spec.force,
                   "Clear an output directory that holds another run's outputs (else refused)");
+  sweep->add_flag("--run-plots", sweep_spec.run_plots,
+                  "Draw every run's own figure too (slower: gnuplot per run)");
 
 #ifdef FICTEL_WITH_BENCH
   auto* bench = app.add_subcommand("bench", "Run the latency benchmarks and print a table");

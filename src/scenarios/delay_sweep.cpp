@@ -12,6 +12,7 @@
 
 #include <fictel/config/config.h>
 #include <fictel/scenarios/delay_sweep.h>
+#include <fictel/scenarios/feedback_peers.h>
 #include <fictel/scenarios/plot.h>
 #include <fictel/scenarios/scenario.h>
 
@@ -72,10 +73,15 @@ std::string pointKey(const GridPoint& g, const std::string& method) {
                   num(g.loss));
 }
 
+// The peer the grid names (a peer may be more than a feedback method: "linear", "nlpd"), else
+// the method the scenario ran with.
+std::string methodName(const GridPoint& g, const nlohmann::json& s) {
+  return g.method.empty() ? s.value("feedback_method", std::string()) : g.method;
+}
+
 std::string csvRow(const GridPoint& g, const nlohmann::json& s) {
-  std::string row = pointKey(g, s.value("feedback_method", g.method)) + ',' +
-                    s.value("verdict", std::string("?")) + ',' +
-                    (s.value("stable", false) ? "1" : "0");
+  std::string row = pointKey(g, methodName(g, s)) + ',' + s.value("verdict", std::string("?")) +
+                    ',' + (s.value("stable", false) ? "1" : "0");
   for (const char* m : kMetrics) row += ',' + num(get(s, m));
   return row;
 }
@@ -155,6 +161,7 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
       spec.methods.empty() ? std::vector<std::string>{""} : spec.methods;
   const std::vector<double> khs = spec.k_h.empty() ? std::vector<double>{-1.0} : spec.k_h;
   for (const std::string& m : methods) {
+    if (!m.empty()) feedbackPeerOverrides(m);  // an unknown method fails now, by name
     for (double k : khs) {
       for (double d : spec.delays_s) {
         for (double fb : spec.feedback_hz) {
@@ -210,7 +217,9 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
       if (stopRequested()) return;
       const GridPoint& g = grid[i];
       std::vector<std::string> o = spec.overrides;
-      if (!g.method.empty()) o.push_back("master.feedback.method=" + g.method);
+      if (!g.method.empty()) {
+        for (std::string& peer : feedbackPeerOverrides(g.method)) o.push_back(std::move(peer));
+      }
       if (g.k_h >= 0.0) {
         o.push_back("master.feedback.k_h.from_grasp=false");
         o.push_back("master.feedback.k_h.fixed=" + num(g.k_h));
@@ -224,7 +233,8 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
         summary = runScenario(spec.scenario, o,
                               {.out_dir = (dir / g.tag()).string(),
                                .progress = false,
-                               .out_dir_policy = OutDirPolicy::kClear},
+                               .out_dir_policy = OutDirPolicy::kClear,
+                               .plot = spec.run_plots},
                               spec.config_files);
       } catch (const std::exception& e) {
         errors[i] = e.what();
@@ -279,7 +289,7 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
     const bool stable = s.value("stable", false);
     all_stable = all_stable && stable;
     table += csvRow(g, s) + "\n";
-    nlohmann::json r{{"method", s.value("feedback_method", g.method)},
+    nlohmann::json r{{"method", methodName(g, s)},
                      {"k_h", g.k_h},
                      {"delay_s", g.delay_s},
                      {"feedback_hz", g.feedback_hz},

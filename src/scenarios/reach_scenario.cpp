@@ -132,8 +132,10 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
        {{"f_norm", "|h_e| (F/T sensor)"}, {"fic_f_norm", "|f_FIC|"}, {"push_fy", "push f_y"}}},
       {"torque [Nm]", {{"tau1", "tau1"}, {"tau2", "tau2"}, {"tau4", "tau4"}, {"tau6", "tau6"}}},
   };
-  const std::string plot_error = plotCsv(rec.thinned() ? plot_data : rec.path(), rec.columns(),
-                                         (dir / "reach.png").string(), spec);
+  const std::string plot_error = ctx.plot
+                                     ? plotCsv(rec.thinned() ? plot_data : rec.path(),
+                                               rec.columns(), (dir / "reach.png").string(), spec)
+                                     : std::string();
 
   nlohmann::json s;
   metrics.writeTo(s);
@@ -148,7 +150,7 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
   s["completed"] = ok && !interrupted;
   s["interrupted"] = interrupted;
   s["log_rows"] = rec.rows();
-  s["plot"] = plot_error.empty() ? "reach.png" : "";
+  s["plot"] = plot_error.empty() && ctx.plot ? "reach.png" : "";
   if (!plot_error.empty()) s["plot_error"] = plot_error;
   return s;
 }

@@ -322,8 +322,9 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
       {"energy [J]", {{"e_total", "E total"}, {"e_nlpd", "E NLPD"}}},
   };
   const std::string png = std::string(name) + ".png";
-  const std::string plot_error =
-      plotCsv(rec.thinned() ? plot_data : rec.path(), rec.columns(), (dir / png).string(), spec);
+  const std::string plot_error = ctx.plot ? plotCsv(rec.thinned() ? plot_data : rec.path(),
+                                                    rec.columns(), (dir / png).string(), spec)
+                                          : std::string();
 
   nlohmann::json s;
   metrics.writeTo(s);
@@ -381,7 +382,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["sim_seconds"] = t_end;
   s["wall_seconds"] = wall;
   s["realtime_factor"] = t_end / wall;
-  s["plot"] = plot_error.empty() ? png : "";
+  s["plot"] = plot_error.empty() && ctx.plot ? png : "";
   if (!plot_error.empty()) s["plot_error"] = plot_error;
   return s;
 }

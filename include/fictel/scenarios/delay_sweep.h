@@ -27,6 +27,7 @@ struct DelaySweepSpec {
   bool resume = false;
   /// Clear an out_dir that holds another run's or sweep's outputs (else it is refused).
   bool force = false;
+  bool run_plots = false;  ///< draw every run's own figure (off: the sweep's figures only)
 };
 
 /// Runs every grid point into out_dir/<method>_kh<K_H>_d<ms>_f<Hz>_l<%>/ and writes

@@ -25,6 +25,7 @@ struct ScenarioContext {
   std::string out_dir;   ///< where log.csv, summary.json, plots and config.yaml go
   bool progress = true;  ///< print a progress line on stderr
   OutDirPolicy out_dir_policy = OutDirPolicy::kOverwrite;
+  bool plot = true;  ///< draw the run's figure (gnuplot: most of a short run's time; sweeps opt in)
   /// Set by runScenario: prepares out_dir and writes config.yaml. A scenario calls ready() once
   /// its configuration is fully checked (its rig built), before it writes anything, so a config
   /// error is reported as such whatever the directory holds.
