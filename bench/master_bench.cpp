@@ -62,6 +62,9 @@ void runMasterUpdate(benchmark::State& state, link::TeleopMode mode,
       fb.header.send_time_s = t;
       fb.last_command_send_time_s = std::max(0.0, t - 0.05);
       fb.arms[0].h_e_W = {3.0 * std::sin(t), 0.0, -5.0, 0.1, 0.0, 0.0};
+      // The channel peers' running totals (two-port TDPA energy, wave integral) grow as they do.
+      fb.arms[0].channel_energy_j = 0.002 * static_cast<double>(tick / 100);
+      fb.arms[0].wave_integral = {1e-3 * std::sin(t), 0.0, -2e-3 * t};
       link::setMeasuredPose(fb.arms[0], master.mapping().desired(0));
     }
     const double age = static_cast<double>(tick % 100) * 1e-3;
@@ -85,6 +88,15 @@ void BM_MasterUpdateDirect(benchmark::State& state) {
   runMasterUpdate(state, link::TeleopMode::kPosition, master::FeedbackMethod::kDirect);
 }
 BENCHMARK(BM_MasterUpdateDirect)->Name("master_update_direct");
+// The channel peers: two-port TDPA and wave variables.
+void BM_MasterUpdateTdpaTwoPort(benchmark::State& state) {
+  runMasterUpdate(state, link::TeleopMode::kPosition, master::FeedbackMethod::kTdpaTwoPort);
+}
+BENCHMARK(BM_MasterUpdateTdpaTwoPort)->Name("master_update_tdpa2");
+void BM_MasterUpdateWave(benchmark::State& state) {
+  runMasterUpdate(state, link::TeleopMode::kPosition, master::FeedbackMethod::kWave);
+}
+BENCHMARK(BM_MasterUpdateWave)->Name("master_update_wave");
 
 // The same in velocity mode: the centring NLPD runs as well.
 void BM_MasterUpdateVelocity(benchmark::State& state) {
