@@ -156,6 +156,19 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
   for (double k : spec.k_h) {
     if (!(k >= 0.0 && k <= 1.0)) throw config::ConfigError("sweep: every K_H must be in [0, 1]");
   }
+  // The grid's link values against the resource limits, before any run (docs/logs.md).
+  for (double d : spec.delays_s) {
+    if (!(d >= 0.0 && d <= kMaxLinkDelay_s)) {
+      throw config::ConfigError("sweep: --delays value " + num(d) + " is outside [0, " +
+                                num(kMaxLinkDelay_s) + "] s (the longest one-way delay)");
+    }
+  }
+  for (double f : spec.feedback_hz) {
+    if (!(f >= kMinFeedbackRate_hz)) {
+      throw config::ConfigError("sweep: --feedback value " + num(f) + " is below " +
+                                num(kMinFeedbackRate_hz) + " Hz (the lowest feedback rate)");
+    }
+  }
   std::vector<GridPoint> grid;
   const std::vector<std::string> methods =
       spec.methods.empty() ? std::vector<std::string>{""} : spec.methods;

@@ -258,6 +258,7 @@ TEST(RunOutputs, SizesBeyondTheLimitsAreRefusedUpFrontNamingTheKeySet) {
       {{"sweep", "delay", "--delays", "0", "--feedback", "10", "--loss", "0", "--set",
         "teleop.duration=1e9"},
        "teleop.duration"},
+      {{"sweep", "delay", "--delays", "0,9000", "--feedback", "10", "--loss", "0"}, "--delays"},
   };
   for (const auto& k : cases) {
     std::vector<std::string> args = k.args;
