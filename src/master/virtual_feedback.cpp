@@ -326,21 +326,29 @@ void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutp
   const bool from_nlpd = params_.source == FeedbackSource::kReplicaNlpd;
   if (feedback_ok) {
     out.source_force_W = in.h_e_W.head<3>();
+    Vec3 lag_p = in.lag_p_W;
+    bool render_lag = in.replica_at_limit;
     if (from_nlpd && in.anchor_valid) {
-      // The reaction the replica's spring met: −F_r(x_0 − x), pointing from the command back to
-      // where the tool was, as h_e does when a surface holds the tool short of the command.
-      const Vec3 lag = in.anchor_p_W - in.measured_p_W;
-      const double n = lag.norm();
-      out.source_force_W =
-          n > 0.0 ? Vec3(-params_.replica_nlpd.force(n) * (lag / n)) : Vec3(Vec3::Zero());
+      lag_p = in.anchor_p_W - in.measured_p_W;
+      // Pressing on something the replica senses: the reaction its spring meets, −F_r(x_0 − x),
+      // stands in for h_e (pointing from the command back to the tool, as h_e does when a surface
+      // holds the tool short of the command). Otherwise the lag is motion not yet caught up with,
+      // a limit or an unknown load: rendered as the bounded h_limit, which depends on what the
+      // replica did, not on where the handle is now (a spring to the stale tool position would
+      // couple the handle to the replica's position across the delay).
+      const bool sensed = in.h_e_W.head<3>().norm() >= params_.local_model.contact_onset_n;
+      const double n = lag_p.norm();
+      out.source_force_W = sensed && n > 0.0 ? Vec3(-params_.replica_nlpd.force(n) * (lag_p / n))
+                                             : Vec3(Vec3::Zero());
+      render_lag = !sensed;
     }
     h_e_D << R_DW * out.source_force_W, R_DW * in.h_e_W.tail<3>();
     if (params_.method == FeedbackMethod::kLocalModel) {
       out.local_model = local_model_.update(out.source_force_W, in.measured_p_W, in.anchor_valid,
                                             in.anchor_p_W, in.command_p_W);
     }
-    if (in.replica_at_limit && in.replica_limit_feedback && !from_nlpd) {
-      limit_D << R_DW * lagForce(params_.replica_limit_linear, in.lag_p_W, 1.0 / scale_,
+    if (render_lag && in.replica_limit_feedback) {
+      limit_D << R_DW * lagForce(params_.replica_limit_linear, lag_p, 1.0 / scale_,
                                  params_.replica_limit_deadzone_m),
           R_DW * lagForce(params_.replica_limit_angular, in.lag_r_W, 1.0,
                           params_.replica_limit_deadzone_rad);

@@ -287,14 +287,14 @@ TEST(MasterController, ReplicaLagIsMeasuredAgainstTheEchoedTarget) {
 }
 
 TEST(MasterController, NlpdSourceLetsTheOperatorFeelAReplicaThatCannotFollow) {
-  // The replica stops (a joint limit, an unknown load) while the sensor reads nothing: with the
-  // sensor source the operator feels nothing unless the replica flags a limit; with the nlpd
-  // source the handle resists with K_H times the replica's spring force on the lag.
+  // The replica stops (a joint limit, an unknown load) while the sensor reads nothing and no limit
+  // is flagged: with the sensor source the operator feels nothing; with the nlpd source the handle
+  // resists the lag (h_limit's profile on the master–replica error).
   for (const FeedbackSource source : {FeedbackSource::kSensor, FeedbackSource::kReplicaNlpd}) {
     MasterParams p;
     p.feedback.source = source;
     p.feedback.method = FeedbackMethod::kDirect;
-    p.feedback.h_e_filter_s = 0.0;
+    p.feedback.replica_limit_filter_s = 0.0;
     p.feedback.k_h.from_grasp = false;
     p.feedback.k_h.fixed = 1.0;
     MasterRig rig(p);
@@ -313,11 +313,14 @@ TEST(MasterController, NlpdSourceLetsTheOperatorFeelAReplicaThatCannotFollow) {
     fb.last_command_send_time_s = echo_time;
     link::setMeasuredPose(fb.arms[0], stuck);  // the tool stayed; no limit flag, no force sensed
     rig.run(200, &fb);
-    const Vec3 felt = rig.master.diagnostics().feedback.haptic_D.head<3>();
+    const VirtualFeedbackOutput& out = rig.master.diagnostics().feedback;
+    const Vec3 felt = out.haptic_D.head<3>() + out.replica_limit_D.head<3>();
     if (source == FeedbackSource::kSensor) {
       EXPECT_LT(felt.norm(), 1e-9);
     } else {
-      const double expected = p.feedback.replica_nlpd.force(lag.norm());
+      const double expected =
+          p.feedback.replica_limit_linear.force(lag.norm() - p.feedback.replica_limit_deadzone_m);
+      EXPECT_GT(expected, 1.0);
       EXPECT_NEAR(felt.norm(), expected, 1e-6 * expected);
       EXPECT_LT(felt.dot(lag), -0.99 * felt.norm() * lag.norm());  // R_WD = I: against the lag
     }

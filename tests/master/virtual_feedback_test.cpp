@@ -341,8 +341,9 @@ TEST(VirtualFeedback, ReplicaAtItsLimitsIsFeltAsResistance) {
 }
 
 TEST(VirtualFeedback, NlpdSourceRendersTheReplicaSpringOnTheMasterReplicaError) {
-  // Source nlpd: the force part of (c) is the reaction the replica's own spring meets,
-  // −F_r(x_0 − x)·(x_0 − x)/|x_0 − x|, whatever the sensor says; h_limit is not added on top.
+  // Source nlpd: while the replica senses a contact, the force part of (c) is the reaction its
+  // own spring meets, −F_r(x_0 − x)·(x_0 − x)/|x_0 − x|, whatever the sensor's magnitude; with
+  // nothing sensed the lag is rendered as h_limit, flagged or not.
   std::mt19937_64 rng(41);
   VirtualFeedbackParams p = directParams();
   p.boundary_enabled = false;
@@ -352,7 +353,8 @@ TEST(VirtualFeedback, NlpdSourceRendersTheReplicaSpringOnTheMasterReplicaError) 
     VirtualFeedback cm = makeFeedback(p, R_WD);
     VirtualFeedbackInput in = teleopInput();
     in.grasp = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-    in.h_e_W << test::randomVector(rng, 10.0), test::randomVector(rng, 1.0);
+    const double sensed = std::uniform_real_distribution<double>(2.0, 10.0)(rng);
+    in.h_e_W << sensed * test::randomUnit(rng), test::randomVector(rng, 1.0);
     const Vec3 lag = test::randomUnit(rng) * std::uniform_real_distribution<double>(0.0, 0.1)(rng);
     in.anchor_valid = true;
     in.anchor_p_W = test::randomVector(rng, 0.5);
@@ -368,13 +370,24 @@ TEST(VirtualFeedback, NlpdSourceRendersTheReplicaSpringOnTheMasterReplicaError) 
     EXPECT_LT((out.haptic_D.head<3>() - k_h * R_WD.transpose() * expected_W).norm(), 1e-9);
     EXPECT_LE(out.source_force_W.norm(), p.replica_nlpd.max_force + 1e-12);
     // Moments still come from the sensor.
-    EXPECT_LT((out.haptic_D.tail<3>() - p.torque_scale * k_h * R_WD.transpose() *
-                                            in.h_e_W.tail<3>())
-                  .norm(),
-              1e-12);
-    EXPECT_EQ(out.replica_limit_D, Vec6::Zero());
+    EXPECT_LT(
+        (out.haptic_D.tail<3>() - p.torque_scale * k_h * R_WD.transpose() * in.h_e_W.tail<3>())
+            .norm(),
+        1e-12);
+    EXPECT_EQ(out.replica_limit_D.head<3>(), Vec3::Zero());
+    // Nothing sensed: no contact force, the lag as h_limit (no flag needed).
+    in.h_e_W.head<3>() = 0.5 * p.local_model.contact_onset_n * test::randomUnit(rng);
+    in.replica_at_limit = false;
+    cm.update(in, out);
+    EXPECT_EQ(out.source_force_W, Vec3::Zero());
+    const double e = std::max(0.0, lag.norm() - p.replica_limit_deadzone_m);
+    EXPECT_NEAR(out.replica_limit_D.head<3>().norm(), p.replica_limit_linear.force(e), 1e-9);
+    if (e > 0.0) {
+      EXPECT_LT((R_WD * out.replica_limit_D.head<3>()).dot(lag), 0.0);
+    }
     // Without an echo to pair the pose with, the sensor reading is all there is.
     in.anchor_valid = false;
+    in.h_e_W.head<3>() = Vec3(3.0, -1.0, 2.0);
     cm.update(in, out);
     EXPECT_LT((out.source_force_W - in.h_e_W.head<3>()).norm(), 1e-12);
   }

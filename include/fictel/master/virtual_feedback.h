@@ -17,14 +17,15 @@
 // (c) h_e: the replica's measured wrench (environment on the end-effector, W), rotated into D
 //     and scaled by K_H (haptic_gain.h) times S = diag(force_scale·I, torque_scale·I). Its force
 //     part comes from the source: kSensor, the wrench the replica measured; kReplicaNlpd, the
-//     reaction the replica's own NLPD met, −F_r(x_0 − x) with F_r the replica's FIC profile
-//     (mirrored here), x_0 the command it was following and x where its tool was (the echo of the
-//     feedback): the master renders the NLPD of the master–replica error, so the operator feels
-//     what the command does to the replica — a contact (in steady contact F_r balances h_e), a
-//     joint or workspace limit, a payload the model does not know — not only the sensor reading.
-//     h_limit is then part of it and is not added again. How that
-//     force becomes a force on the handle is the feedback method: kDirect renders it after a
-//     first-order filter of h_e_filter_s; kLocalModel renders a contact model anchored at the
+//     master–replica error as the replica's own NLPD acts on it (mirrored here): x_0 the command
+//     the replica was following, x where its tool was (both from one feedback, the echo). While
+//     the replica senses a contact (|h_e| ≥ local_model.contact_onset_n) the force is the
+//     reaction its spring meets, −F_r(x_0 − x) (in steady contact it balances h_e; an unknown
+//     load adds to it); otherwise the lag x_0 − x is rendered as h_limit (b) whether or not the
+//     replica flags a limit, so the operator feels what the command does to the replica — a
+//     surface, a joint or workspace limit, a load it cannot carry — not only the sensor reading.
+//     How that force becomes a force on the handle is the feedback method: kDirect renders it after
+//     a first-order filter of h_e_filter_s; kLocalModel renders a contact model anchored at the
 //     command the replica followed when it measured h_e (local_model_feedback.h), robust to
 //     delay; kTdpa and kTank render the direct force through a passivity layer on the handle port
 //     (passivity_layer.h); kTdpaTwoPort through the master side of a two-port TDPA whose other
