@@ -60,8 +60,10 @@ ArmPlant::ArmPlant(robot::MjModelPtr model, const ArmPlantConfig& config)
   if (!(sn.qd_std >= 0.0) || !(sn.tau_std >= 0.0) || !(sn.ft_force_std >= 0.0) ||
       !(sn.ft_torque_std >= 0.0) ||
       !std::isfinite(sn.qd_std + sn.tau_std + sn.ft_force_std + sn.ft_torque_std) ||
-      !sn.ft_force_bias.allFinite() || !sn.ft_torque_bias.allFinite()) {
-    fail("sensor_noise: every σ must be finite and >= 0, every bias finite");
+      !sn.ft_force_bias.allFinite() || !sn.ft_torque_bias.allFinite() ||
+      !sn.tau_offset.allFinite() || !sn.ft_force_drift.allFinite() ||
+      !sn.ft_torque_drift.allFinite()) {
+    fail("sensor_noise: every σ must be finite and >= 0, every bias, offset and drift finite");
   }
   if (!(config_.collision.force_limit_n >= 0.0) || !(config_.collision.filter_s >= 0.0) ||
       !std::isfinite(config_.collision.force_limit_n + config_.collision.filter_s)) {
@@ -140,6 +142,14 @@ ArmPlant::ArmPlant(robot::MjModelPtr model, const ArmPlantConfig& config)
     arm.state.q = armPositions(arm);
     arm.state.qd = armVelocities(arm);
     readSensors(arm);
+    // The joint torque sensors read the firmware holding the arm (no command yet), with their
+    // offsets: a controller can start an observer from it. No noise drawn: the streams of the
+    // steps stay as they were.
+    for (int i = 0; i < kArmDof; ++i) {
+      arm.state.tau_measured[i] =
+          (config_.gravity_compensation ? data_->qfrc_applied[arm.joints.dof_adr[i]] : 0.0) +
+          config_.sensor_noise.tau_offset[i];
+    }
   }
 }
 
@@ -409,12 +419,16 @@ void ArmPlant::addSensorNoise(Arm& arm) {
   std::normal_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < kArmDof; ++i) {
     if (n.qd_std > 0.0) arm.state.qd[i] += n.qd_std * unit(arm.noise_rng);
+    arm.state.tau_measured[i] += n.tau_offset[i];
     if (n.tau_std > 0.0) arm.state.tau_measured[i] += n.tau_std * unit(arm.noise_rng);
   }
   if (arm.ft_site < 0) return;
+  const double t = data_->time;
   for (int i = 0; i < 3; ++i) {
-    arm.state.wrench_flange[i] += n.ft_force_bias[i] + n.ft_force_std * unit(arm.noise_rng);
-    arm.state.wrench_flange[3 + i] += n.ft_torque_bias[i] + n.ft_torque_std * unit(arm.noise_rng);
+    arm.state.wrench_flange[i] +=
+        n.ft_force_bias[i] + n.ft_force_drift[i] * t + n.ft_force_std * unit(arm.noise_rng);
+    arm.state.wrench_flange[3 + i] +=
+        n.ft_torque_bias[i] + n.ft_torque_drift[i] * t + n.ft_torque_std * unit(arm.noise_rng);
   }
 }
 

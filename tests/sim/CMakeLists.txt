@@ -7,3 +7,5 @@ fictel_add_test(test_haptic_device_sim
                 SOURCES haptic_device_sim_test.cpp
                 LIBS fictel_test_alloc_counter
                 LABELS unit sim)
+fictel_add_test(test_sensor_offsets SOURCES sensor_offsets_test.cpp LIBS mujoco::mujoco
+                LABELS unit sim)

@@ -16,8 +16,12 @@
 //
 // Sensors (ArmState), sampled each step:
 // - q, q̇ at the end of the step (time = state().time);
-// - tau_measured: link-side joint torque τ over the step (motor incl. gravity compensation, minus
-//   friction; brake torque when braked), the rotor inertia reaction is not subtracted;
+// - tau_measured: τ_J, the joint torque over the step as the Panda's link-side joint torque sensors
+//   see it: motor incl. gravity compensation, after the gearbox friction (so friction is never in
+//   it; brake torque when braked). The rotor inertia reaction B·q̈ is not subtracted: it is the
+//   torque that drives M(q) with the armature B counted in M, as every model here counts it (for
+//   a momentum observer the two conventions are the same equation). Before the first step it is
+//   the gravity compensation holding the arm at rest;
 // - tau_commanded: the last accepted command;
 // - wrench_flange: the wrench the environment applies to the tool, [f; m] in the world frame, the
 //   moment taken about the ft_sensor site point, sampled at the start of the step. MuJoCo's
@@ -26,8 +30,9 @@
 //     f = −R F_s − m_tool g⃗,  m = −R M_s − (c_tool − p_site) × m_tool g⃗.
 //   The tool's inertial forces are not removed (a real F/T sensor sees them too).
 //
-// Sensor imperfections (SensorNoise, off by default): zero-mean Gaussian noise on q̇ and τ_J, and on
-// the F/T wrench a constant bias plus noise, all seeded, so runs stay reproducible bit for bit.
+// Sensor imperfections (SensorNoise, off by default): zero-mean Gaussian noise on q̇ and τ_J, a
+// constant offset per joint on τ_J (strain-gauge zero error), and on the F/T wrench a bias that
+// drifts linearly with time plus noise, all seeded, so runs stay reproducible bit for bit.
 // The reflexes and the true contact force (contactForce()) see the true state.
 //
 // Cartesian collision reflex (CollisionReflex), like the Panda's: the true contact force the
@@ -64,17 +69,21 @@ struct ArmSetup {
 
 /// Sensor imperfections of one arm's readings [SI units]. All zero: ideal sensors.
 struct SensorNoise {
-  double qd_std = 0.0;                 ///< q̇ noise σ [rad/s]
-  double tau_std = 0.0;                ///< τ_J noise σ [Nm]
-  double ft_force_std = 0.0;           ///< F/T force noise σ [N], per axis
-  double ft_torque_std = 0.0;          ///< F/T moment noise σ [Nm], per axis
-  Vec3 ft_force_bias = Vec3::Zero();   ///< constant F/T force bias [N], world axes
-  Vec3 ft_torque_bias = Vec3::Zero();  ///< constant F/T moment bias [Nm]
-  std::uint64_t seed = 1;              ///< noise stream seed
+  double qd_std = 0.0;                     ///< q̇ noise σ [rad/s]
+  double tau_std = 0.0;                    ///< τ_J noise σ [Nm]
+  double ft_force_std = 0.0;               ///< F/T force noise σ [N], per axis
+  double ft_torque_std = 0.0;              ///< F/T moment noise σ [Nm], per axis
+  Vec3 ft_force_bias = Vec3::Zero();       ///< constant F/T force bias [N], world axes
+  Vec3 ft_torque_bias = Vec3::Zero();      ///< constant F/T moment bias [Nm]
+  JointVec tau_offset = JointVec::Zero();  ///< constant τ_J offset per joint [Nm]
+  Vec3 ft_force_drift = Vec3::Zero();      ///< F/T force bias drift [N/s], world axes
+  Vec3 ft_torque_drift = Vec3::Zero();     ///< F/T moment bias drift [Nm/s]
+  std::uint64_t seed = 1;                  ///< noise stream seed
 
   bool any() const {
     return qd_std > 0.0 || tau_std > 0.0 || ft_force_std > 0.0 || ft_torque_std > 0.0 ||
-           !ft_force_bias.isZero() || !ft_torque_bias.isZero();
+           !ft_force_bias.isZero() || !ft_torque_bias.isZero() || !tau_offset.isZero() ||
+           !ft_force_drift.isZero() || !ft_torque_drift.isZero();
   }
 };
 
