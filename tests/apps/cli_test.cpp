@@ -194,9 +194,10 @@ TEST(Cli, TheTeleopLogIsAllNumericWithTheDocumentedColumns) {
 
 TEST(Cli, SweepPeersRunsEveryFeedbackMethodOnTheSameGrid) {
   const fs::path d = tempDir("peers");
-  const Result r = run("sweep peers --quiet --scenario free-space --delays 0.1 --feedback 10 "
-                       "--loss 0 --kh 0.5 --set teleop.duration=2 --out " +
-                       d.string());
+  const Result r =
+      run("sweep peers --quiet --scenario free-space --delays 0.1 --feedback 10 "
+          "--loss 0 --kh 0.5 --set teleop.duration=2 --out " +
+          d.string());
   EXPECT_NE(r.code, 2) << r.output;  // ran (2 s is too short for a verdict: exit code 4)
   std::ifstream in(d / "free-space" / "sweep.csv");
   std::string line, methods;
@@ -206,11 +207,21 @@ TEST(Cli, SweepPeersRunsEveryFeedbackMethodOnTheSameGrid) {
     methods += line.substr(0, line.find(',')) + " ";
     ++rows;
   }
-  EXPECT_EQ(rows, 4);
-  EXPECT_EQ(methods, "local-model direct tdpa tank ");
+  EXPECT_EQ(rows, 8);
+  EXPECT_EQ(methods, "local-model nlpd direct linear tdpa tank tdpa-2port wave ");
   // Per-cell heat maps (verdict with the peak force, felt error), one map per method and K_H.
   EXPECT_TRUE(fs::exists(d / "free-space" / "cells_verdict.png"));
   EXPECT_TRUE(fs::exists(d / "free-space" / "cells_felt_error.png"));
+}
+
+TEST(Cli, AnUnknownFeedbackMethodIsAUsageErrorNamingTheKnownOnes) {
+  const Result r =
+      run("sweep delay --quiet --scenario free-space --delays 0 --feedback 10 --loss 0 "
+          "--methods local-model,bogus --out " +
+          tempDir("bogus").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("'bogus'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tdpa-2port"), std::string::npos) << r.output;
 }
 
 TEST(Cli, BenchJsonHasTheDocumentedShape) {
