@@ -30,6 +30,17 @@ std::vector<std::string> link(double delay, double fb, double loss, double k_h) 
           "master.feedback.k_h.fixed=" + std::to_string(k_h)};
 }
 
+// Engage, press the tool onto the table, hold it from 3 s to 9 s, lift at 10 s.
+sim::KeyframeScript pressHoldLift() {
+  return sim::KeyframeScript({{0.0, {}, 1.0, 0},
+                              {0.3, {}, 1.0, master::kButtonEngage},
+                              {0.35, {}, 1.0, 0},
+                              {1.5, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0},
+                              {3.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
+                              {9.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
+                              {10.0, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0}});
+}
+
 using Point = std::tuple<double, double, double, double>;  // delay, feedback, loss, K_H
 
 class HeldContact : public ::testing::TestWithParam<Point> {};
@@ -110,13 +121,7 @@ TEST(HeldContactTwoPortTdpa, TheChannelStaysPassiveAndTheForceBounded) {
   auto o = link(1.0, 10.0, 0.2, 1.0);
   o.push_back("master.feedback.method=tdpa-2port");
   TeleopRig rig(loadScenarioConfig("contact-hold", o));
-  sim::KeyframeScript script({{0.0, {}, 1.0, 0},
-                              {0.3, {}, 1.0, master::kButtonEngage},
-                              {0.35, {}, 1.0, 0},
-                              {1.5, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0},
-                              {3.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
-                              {9.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
-                              {10.0, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0}});
+  const sim::KeyframeScript script = pressHoldLift();
   double peak = 0.0;
   for (int k = 0; k < 11000; ++k) {
     ASSERT_TRUE(rig.tick(script.at(rig.time())));
@@ -141,13 +146,7 @@ TEST(HeldContactWaveVariables, TheChannelStaysPassiveAndTheForceBounded) {
   auto o = link(0.5, 10.0, 0.1, 1.0);
   o.push_back("master.feedback.method=wave");
   TeleopRig rig(loadScenarioConfig("contact-hold", o));
-  sim::KeyframeScript script({{0.0, {}, 1.0, 0},
-                              {0.3, {}, 1.0, master::kButtonEngage},
-                              {0.35, {}, 1.0, 0},
-                              {1.5, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0},
-                              {3.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
-                              {9.0, {Vec3(0.0, -0.035, -0.05), Quat::Identity()}, 0.5, 0},
-                              {10.0, {Vec3(0.0, -0.035, 0.0), Quat::Identity()}, 0.5, 0}});
+  const sim::KeyframeScript script = pressHoldLift();
   double peak = 0.0, pressed = 0.0;
   for (int k = 0; k < 11000; ++k) {
     ASSERT_TRUE(rig.tick(script.at(rig.time())));
