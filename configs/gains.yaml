@@ -43,6 +43,12 @@ interaction:
     max: [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0]  # [Nm] datasheet limits
     rate_max: 950.0         # [Nm/s]: 5 % under the robot's 1000 Nm/s reflex
 
+wrench_observer:            # h_e from the joint torques (momentum observer, replica/momentum_observer.h)
+  gain: 60.0                # K_O [1/s]: the observer's first-order pole
+  filter_gain: 60.0         # K_F [1/s]: low-pass on its residual (q̇ noise); together −3 dB at 6.1 Hz
+  tare_window_s: 0.2        # [s] a tare averages the estimate at rest over this window
+  jacobian_damping: 0.005   # λ of h_e = (J Jᵀ + λ²I)⁻¹ J τ_ext at interaction.control_site
+
 retarget:                   # motion adaptation (MA): one SEIKO-style QP per 1 kHz tick
   enabled: true
   position_weight: 1000.0   # pose task, linear rows [1/m²]

@@ -16,10 +16,15 @@ plant:
   sensors:
     qd_std: 0.002      # [rad/s] joint velocity noise σ
     tau_std: 0.05      # [Nm] joint torque sensor noise σ
+    tau_offset: [0.3, -0.5, 0.2, 0.4, -0.15, 0.1, -0.08]  # [Nm] τ_J zero error per joint
     ft_force_std: 0.2  # [N] F/T force noise σ, per axis
     ft_torque_std: 0.01  # [Nm] F/T moment noise σ
     ft_force_bias: [0.4, -0.3, 0.6]      # [N] F/T force bias (world axes)
     ft_torque_bias: [0.02, -0.01, 0.015] # [Nm]
+    ft_force_drift: [0.0, 0.0, 0.0]      # [N/s] F/T bias drift (world axes)
+    ft_torque_drift: [0.0, 0.0, 0.0]     # [Nm/s]
+    wrench_source: observer  # h_e: observer (momentum observer on τ_J, the paper's Panda: no F/T,
+                             # tared at the start) | ft (the flange F/T sensor above, untared)
     seed: 11
   collision:           # Cartesian collision reflex (fault, brakes) like the Panda's
     force_limit_n: 100.0  # [N] on the filtered true contact force

@@ -15,6 +15,8 @@
 namespace fictel::scenarios {
 namespace {
 
+constexpr double kPushSettle_s = 0.3;  // the arm has yielded and the estimate settled by then
+
 std::vector<std::string> logColumns() {
   std::vector<std::string> cols{"time"};
   for (const char* prefix : {"q", "qd", "tau"}) {
@@ -73,6 +75,7 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
   std::size_t cycles_run = 0;
   replica::ArmCommand cmd = rig.holdCommand();
   double max_push_displacement = 0.0;
+  double push_h_e_error = 0.0;  // largest |h_e − push| once the push has settled [N]
   bool ok = true;
 
   const auto wall0 = std::chrono::steady_clock::now();
@@ -94,6 +97,13 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
       max_push_displacement = std::max(max_push_displacement, err);
     }
     metrics.addCycle(before, o.tau, err, rig.lastCycleUs());
+    // h_e at the state `before`: the observer's estimate from this step's update, or the F/T
+    // reading that came with that state (plant.sensors.wrench_source).
+    const Vec6& h_e =
+        rig.wrenchSource() == WrenchSource::kObserver ? rig.wrench() : before.wrench_flange;
+    if (t >= push_start + kPushSettle_s && t < push_end) {
+      push_h_e_error = std::max(push_h_e_error, (h_e.head<3>() - push.head<3>()).norm());
+    }
 
     rec.beginRow();
     rec.push(t);
@@ -103,8 +113,8 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
     rec.pushAll(o.x.p);
     rec.pushAll(cmd.x_d.p);
     rec.push(error.tail<3>().norm());
-    rec.pushAll(before.wrench_flange);
-    rec.push(before.wrench_flange.head<3>().norm());
+    rec.pushAll(h_e);
+    rec.push(h_e.head<3>().norm());
     rec.pushAll(push.head<3>());
     rec.push(err);
     rec.push(o.wrench_nlpd.head<3>().norm());
@@ -129,7 +139,10 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
        {{"x", "x"}, {"x_d", "x_d"}, {"y", "y"}, {"y_d", "y_d"}, {"z", "z"}, {"z_d", "z_d"}}},
       {"error [m], [rad]", {{"err_norm", "|p_d - p|"}, {"rot_err", "|log(R_d R^T)|"}}},
       {"force [N]",
-       {{"f_norm", "|h_e| (F/T sensor)"}, {"fic_f_norm", "|f_FIC|"}, {"push_fy", "push f_y"}}},
+       {{"f_norm",
+         rig.wrenchSource() == WrenchSource::kObserver ? "|h_e| (observer)" : "|h_e| (F/T sensor)"},
+        {"fic_f_norm", "|f_FIC|"},
+        {"push_fy", "push f_y"}}},
       {"torque [Nm]", {{"tau1", "tau1"}, {"tau2", "tau2"}, {"tau4", "tau4"}, {"tau6", "tau6"}}},
   };
   const std::string plot_error = ctx.plot
@@ -143,6 +156,8 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
   s["wall_seconds"] = wall;
   s["realtime_factor"] = static_cast<double>(cycles_run) * dt / wall;
   s["push_max_displacement_m"] = max_push_displacement;
+  s["h_e_source"] = rig.wrenchSource() == WrenchSource::kObserver ? "observer" : "ft";
+  s["push_h_e_error_n"] = push_h_e_error;
   s["final_error_m"] = math::poseError(cmd.x_d, rig.output().ic.x).head<3>().norm();
   s["ma_enabled"] = rig.maEnabled();
   s["qp_failures"] = rig.output().ma.failures;

@@ -28,6 +28,14 @@ sim::ArmPlantConfig readPlantConfig(const config::Config& c) {
     n.ft_torque_std = c.nonNegative("plant.sensors.ft_torque_std");
     n.ft_force_bias = c.vec3("plant.sensors.ft_force_bias");
     n.ft_torque_bias = c.vec3("plant.sensors.ft_torque_bias");
+    // Added with the wrench observer: optional, so older files keep loading.
+    if (c.has("plant.sensors.tau_offset")) n.tau_offset = c.joints("plant.sensors.tau_offset");
+    if (c.has("plant.sensors.ft_force_drift")) {
+      n.ft_force_drift = c.vec3("plant.sensors.ft_force_drift");
+    }
+    if (c.has("plant.sensors.ft_torque_drift")) {
+      n.ft_torque_drift = c.vec3("plant.sensors.ft_torque_drift");
+    }
     const int seed = c.integer("plant.sensors.seed");
     if (seed < 0) throw config::ConfigError("config field 'plant.sensors.seed' must be >= 0");
     n.seed = static_cast<std::uint64_t>(seed);
@@ -37,6 +45,26 @@ sim::ArmPlantConfig readPlantConfig(const config::Config& c) {
     pc.collision.filter_s = c.nonNegative("plant.collision.filter_s");
   }
   return pc;
+}
+
+WrenchSource readWrenchSource(const config::Config& c) {
+  if (!c.has("plant.sensors.wrench_source")) return WrenchSource::kObserver;
+  const std::string s = c.text("plant.sensors.wrench_source");
+  if (s == "observer") return WrenchSource::kObserver;
+  if (s == "ft") return WrenchSource::kFlangeFt;
+  throw config::ConfigError(
+      "config field 'plant.sensors.wrench_source' must be observer or ft, got '" + s + "'");
+}
+
+replica::ToolWrenchParams readWrenchObserver(const config::Config& c) {
+  replica::ToolWrenchParams p;
+  p.site = c.text("interaction.control_site");
+  if (!c.has("wrench_observer")) return p;
+  p.observer.gain = c.positive("wrench_observer.gain");
+  p.observer.filter_gain = c.nonNegative("wrench_observer.filter_gain");
+  p.observer.tare_window_s = c.positive("wrench_observer.tare_window_s");
+  p.jacobian_damping = c.nonNegative("wrench_observer.jacobian_damping");
+  return p;
 }
 
 robot::InertiaMismatch readModelMismatch(const config::Config& c) {
@@ -81,6 +109,19 @@ ReplicaRig::ReplicaRig(const config::Config& c) {
   }
   start_pose_ = controller_->startPose();
   start_q_ = plant_->state().q;
+
+  // h_e: the observer runs on the IC's model (evaluated at the measured state by the controller)
+  // and is tared at the start, the arm at rest and free, as a user zeroes it before contact.
+  source_ = readWrenchSource(c);
+  ic_model_->update(plant_->state().q, plant_->state().qd);
+  if (Status s = estimator_.configure(readWrenchObserver(c), *ic_model_, plant_->timestep());
+      !s.ok()) {
+    throw config::ConfigError(s.message());
+  }
+  if (Status s = estimator_.reset(*ic_model_, plant_->state()); !s.ok()) {
+    throw config::ConfigError("plant.initial_q: " + s.message());
+  }
+  estimator_.startTare();
 }
 
 replica::ArmCommand ReplicaRig::holdCommand() const {
@@ -93,6 +134,7 @@ replica::ArmCommand ReplicaRig::holdCommand() const {
 bool ReplicaRig::step(const replica::ArmCommand& command) {
   const auto t0 = std::chrono::steady_clock::now();
   controller_->update(plant_->state(), command, out_);
+  estimator_.update(*ic_model_, plant_->state());  // the IC evaluated its model at this state
   last_cycle_us_ =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   return plant_->step(out_.tau);

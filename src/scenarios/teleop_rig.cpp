@@ -182,8 +182,8 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   ac.switches = gate_out_.switches;
   if (cmd != nullptr && cmd->channel_passivity == link::ChannelPassivity::kTwoPortTdpa) {
     // The replica side of the two-port TDPA shortens the command's steps into the environment
-    // to what the master port has taken in (f_r = −h_e, the last sensor reading).
-    const Vec3 f_r = -replica_.state().wrench_flange.head<3>();
+    // to what the master port has taken in (f_r = −h_e, the last reading of the h_e source).
+    const Vec3 f_r = -replica_.wrench().head<3>();
     ac.x_d.p = tdpa_.update(gate_out_.x_d.p, f_r, cmd->arms[0].channel_energy_j);
   } else {
     tdpa_.reset(gate_out_.x_d.p);
@@ -191,7 +191,7 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   if (cmd != nullptr && cmd->channel_passivity == link::ChannelPassivity::kWaveVariables) {
     // Wave variables: the translation follows the wave transform of the forward wave and of the
     // force the replica exerts (f_r = −h_e, tared when the channel starts).
-    const Vec3 f_r = -replica_.state().wrench_flange.head<3>();
+    const Vec3 f_r = -replica_.wrench().head<3>();
     if (!wave_active_) wave_.reset(gate_out_.x_d.p, f_r);
     wave_active_ = true;
     const bool fresh = cmd->header.sequence != last_command_sequence_;
@@ -216,8 +216,9 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
     feedback_.status |= link::kReplicaWatchdogHolding;
   }
   link::ArmFeedback& arm = feedback_.arms[0];
-  // The freshest sensor reading (after this step): a 10 Hz link holds it for a whole period.
-  arm.h_e_W = link::toArray(replica_.state().wrench_flange);
+  // The freshest h_e (the observer's at the state of this step's update, or the F/T after the
+  // step; plant.sensors.wrench_source): a 10 Hz link holds it for a whole period.
+  arm.h_e_W = link::toArray(replica_.wrench());
   link::setMeasuredPose(arm, x_measured_);
   arm.channel_energy_j = tdpa_.energyIn();
   arm.wave_integral = link::toArray(wave_active_ ? wave_.returnIntegral() : Vec3::Zero());

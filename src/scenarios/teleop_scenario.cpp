@@ -149,6 +149,8 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   double engage_time = -1.0, max_contact = 0.0, max_dev_force = 0.0, sum_dev_f2 = 0.0;
   double sum_err2 = 0.0, sum_err2_undelayed = 0.0, first_contact_s = -1.0, fault_s = -1.0;
   long engaged_cycles = 0, followed_cycles = 0;
+  double h_e_err2_contact = 0.0, h_e_err2_free = 0.0;
+  long h_e_contact_cycles = 0, h_e_free_cycles = 0;
   bool ok = true;
   int contact_episodes = 0;
   ContactHysteresis episodes{kContactOn_N, kContactOff_N, kContactRelease_s};
@@ -175,9 +177,19 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     const Vec3 p = rig.replicaPose().p;
     const double err = (x_r.p - p).norm();
     const double err_undelayed = (x_d.p - p).norm();
-    const robot::ArmState& st = rig.replica().state();  // after the step
-    const double h_e = st.wrench_flange.head<3>().norm();
+    const robot::ArmState& st = rig.replica().state();                   // after the step
+    const double h_e = rig.replica().wrench().head<3>().norm();          // what the master is sent
     const double contact = rig.replica().plant().contactForce().norm();  // ground truth
+    // How well h_e (the observer by default) matches the true contact force, in contact and free.
+    const double h_e_error =
+        (rig.replica().wrench().head<3>() - rig.replica().plant().contactForce()).norm();
+    if (contact > kContactOn_N) {
+      h_e_err2_contact += h_e_error * h_e_error;
+      ++h_e_contact_cycles;
+    } else if (contact == 0.0) {
+      h_e_err2_free += h_e_error * h_e_error;
+      ++h_e_free_cycles;
+    }
     const double dev_f = m.wrench().head<3>().norm();
     const double k_h = m.diagnostics().feedback.k_h;
     const double speed = (p - p_prev).norm() / dt;
@@ -332,6 +344,12 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["stable"] = stable;
   s["unstable_reasons"] = reasons;
   s["feedback_method"] = master::feedbackMethodName(rig.master().params().feedback.method);
+  s["h_e_source"] = rig.replica().wrenchSource() == WrenchSource::kObserver ? "observer" : "ft";
+  s["h_e_error_rms_contact_n"] =
+      h_e_contact_cycles > 0 ? std::sqrt(h_e_err2_contact / static_cast<double>(h_e_contact_cycles))
+                             : 0.0;
+  s["h_e_error_rms_free_n"] =
+      h_e_free_cycles > 0 ? std::sqrt(h_e_err2_free / static_cast<double>(h_e_free_cycles)) : 0.0;
   // Against the command the replica had (delayed by the link), while it followed commands.
   s["tracking_rms_m"] =
       followed_cycles > 0 ? std::sqrt(sum_err2 / static_cast<double>(followed_cycles)) : 0.0;

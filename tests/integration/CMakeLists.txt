@@ -7,3 +7,4 @@ fictel_add_test(test_held_contact SOURCES held_contact_test.cpp LIBS fictel_test
                 LABELS integration TIMEOUT 600)
 fictel_add_test(test_ic_passivity_audit SOURCES ic_passivity_audit_test.cpp LABELS integration
                 TIMEOUT 600)
+fictel_add_test(test_wrench_sensing SOURCES wrench_sensing_test.cpp LABELS integration TIMEOUT 600)
