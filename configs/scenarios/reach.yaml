@@ -18,7 +18,8 @@ plant:
     ft_force_drift: [0.0, 0.0, 0.0]
     ft_torque_drift: [0.0, 0.0, 0.0]
     seed: 11
-    wrench_source: observer  # h_e (logged): observer (momentum observer on τ_J) | ft
+    wrench_source: ft        # h_e (logged): ft | observer (momentum observer on τ_J), as the
+                             # teleoperation scenarios
 reach:
   duration: 16.0               # [s] simulated
   # Each waypoint: [time s, dx, dy, dz m, rx, ry, rz rad (rotation vector)], relative to the start

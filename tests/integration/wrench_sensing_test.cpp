@@ -20,8 +20,10 @@ namespace {
 
 constexpr double kDt = 1e-3;
 
-// free-space: panda.xml, the realistic plant and sensors of every teleoperation scenario.
+// free-space: panda.xml, the realistic plant and sensors of every teleoperation scenario, h_e from
+// the observer.
 ReplicaRig makeRig(std::vector<std::string> overrides = {}) {
+  overrides.push_back("plant.sensors.wrench_source=observer");
   return ReplicaRig(loadScenarioConfig("free-space", overrides));
 }
 
@@ -48,16 +50,20 @@ double pushAndMeasure(ReplicaRig& rig, const Vec3& f, double seconds, double win
   return worst;
 }
 
-TEST(WrenchSensing, TheObserverIsTheDefaultSourceAndFtStaysAnOption) {
+TEST(WrenchSensing, EitherSourceCanBeChosenAndAnUnknownOneIsNamed) {
+  // The F/T stays the scenarios' default until held contact passes with the observer
+  // (docs/wrench_sensing.md); the observer is one key away.
+  ReplicaRig deflt(loadScenarioConfig("free-space", {}));
+  EXPECT_EQ(deflt.wrenchSource(), WrenchSource::kFlangeFt);
   ReplicaRig rig = makeRig();
   EXPECT_EQ(rig.wrenchSource(), WrenchSource::kObserver);
   EXPECT_EQ(&rig.wrench(), &rig.wrenchEstimator().wrench());
-  ReplicaRig ft = makeRig({"plant.sensors.wrench_source=ft"});
+  ReplicaRig ft(loadScenarioConfig("free-space", {"plant.sensors.wrench_source=ft"}));
   EXPECT_EQ(ft.wrenchSource(), WrenchSource::kFlangeFt);
   ft.step(ft.holdCommand());
   EXPECT_EQ(ft.wrench(), ft.state().wrench_flange);
   try {
-    makeRig({"plant.sensors.wrench_source=strain"});
+    ReplicaRig strain(loadScenarioConfig("free-space", {"plant.sensors.wrench_source=strain"}));
     FAIL() << "an unknown source was accepted";
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("plant.sensors.wrench_source"), std::string::npos);
