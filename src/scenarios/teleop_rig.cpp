@@ -47,8 +47,8 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
     const std::string method = c.text("master.feedback.method");
     if (!master::parseFeedbackMethod(method, p.feedback.method)) {
       throw config::ConfigError(
-          "config field 'master.feedback.method' must be local-model, direct, tdpa, tank or "
-          "tdpa-2port, got '" +
+          "config field 'master.feedback.method' must be local-model, direct, tdpa, tank, "
+          "tdpa-2port or wave, got '" +
           method + "'");
     }
   }
