@@ -2,6 +2,8 @@
 // truth for metrics), the Cartesian collision reflex, and noisy, biased sensors.
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -17,7 +19,10 @@ std::string writeTableScene() {
   std::string xml = testing::readFile(testing::pandaModelPath());
   xml.insert(xml.rfind("</worldbody>"),
              "<geom name=\"table\" type=\"box\" pos=\"0.554 0 0.49\" size=\"0.1 0.1 0.01\"/>\n");
-  const std::string path = ::testing::TempDir() + "/fictel_table_scene.xml";
+  // One file per test and process: ctest runs the tests of this file in parallel processes.
+  const std::string path = ::testing::TempDir() + "/fictel_table_scene_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                           std::to_string(::getpid()) + ".xml";
   std::ofstream(path) << xml;
   return path;
 }
