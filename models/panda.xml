@@ -20,8 +20,10 @@
   <!-- Semi-implicit Euler at 1 kHz, the Panda's control rate. Plant faults use MuJoCo's implicit
        joint damping in Euler for the brakes; RK4 would need four times the work per step. -->
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81"/>
-  <!-- Room for contact-rich scenes (phantoms, patient arm, grasped objects). -->
-  <size njmax="1000" nconmax="200"/>
+  <!-- Room for 75 contacts (the tool on a surface makes a few); a scene with more raises it in its
+       own file. MuJoCo sizes each data's arena from these (njmax 1000 made it 40 MB, zeroed on
+       every allocation: a third of a short run's time went to building the rig). -->
+  <size njmax="300" nconmax="75"/>
 
   <default>
     <default class="panda">

@@ -5,9 +5,10 @@
 
 For each scenario folder holding a sweep.csv: one row per method (stable runs, bounces during
 holds, worst peak contact force after the first impact, worst felt-force error in held contact,
-worst delayed tracking RMS, worst force-feedback RMS, largest device force), the stable share per
-delay, and the cells a peer wins against the reference method: stable where the reference is not,
-or, both stable, better by more than the margin on tracking or on the felt-force error.
+worst delayed tracking RMS, worst force tracking RMS (felt against K_H·h_e as the link delays it,
+over the whole run), largest device force), the stable share per delay, and the cells a peer wins
+against the reference method: stable where the reference is not, or, both stable, better by more
+than the margin on tracking, force tracking or the felt-force error.
 """
 import argparse
 import csv
@@ -22,6 +23,7 @@ CELL = ("k_h", "delay_s", "feedback_hz", "loss")
 # has a low peak too; the peak is in the main table and in the stability verdict.)
 WIN_METRICS = [
     ("tracking_rms_m", "tracking", 1e3),
+    ("force_tracking_rel", "force tracking", 100.0),
     ("steady_force_error_rel", "felt error", 100.0),
 ]
 
@@ -56,8 +58,8 @@ def table(scenario, rows, reference, margin):
     contact = any(number(r, "holds") > 0 for r in rows)
     out.append(f"**{scenario}** ({len(rows) // max(1, len(methods))} runs per method)\n")
     out.append("| method | stable | bounces in holds | peak after impact [N] | felt vs K_H·h_e, "
-               "worst stable [%] | tracking RMS delayed, worst stable [mm] | force feedback RMS, "
-               "worst [N] | max device force [N] |")
+               "worst stable [%] | tracking RMS delayed, worst stable [mm] | force tracking RMS, "
+               "worst stable [N (% of K_H·h_e)] | max device force [N] |")
     out.append("|---|---|---|---|---|---|---|---|")
     for m in methods:
         mine = [r for r in rows if r["method"] == m]
@@ -69,7 +71,8 @@ def table(scenario, rows, reference, margin):
             f"{fmt(worst(mine, 'max_contact_force_after_impact_n'))} | "
             f"{fmt(worst(stable, 'steady_force_error_rel', 100.0), 0) if contact else '–'} | "
             f"{fmt(worst(stable, 'tracking_rms_m', 1e3))} | "
-            f"{fmt(worst(mine, 'force_feedback_rms_n'), 2)} | "
+            f"{fmt(worst(stable, 'force_tracking_rms_n'), 2)} "
+            f"({fmt(worst(stable, 'force_tracking_rel', 100.0), 0)}) | "
             f"{fmt(worst(mine, 'max_device_force_n'), 2)} |")
     delays = sorted({float(r["delay_s"]) for r in rows})
     out.append("")
@@ -95,7 +98,7 @@ def table(scenario, rows, reference, margin):
                 wins[m]["stable where the reference is not"].append(cell)
                 continue
             for key, label, _ in WIN_METRICS:
-                if key != "tracking_rms_m" and not contact:
+                if key == "steady_force_error_rel" and not contact:
                     continue
                 a, b = number(r, key), number(ref, key)
                 if math.isfinite(a) and math.isfinite(b) and a < (1.0 - margin) * b:

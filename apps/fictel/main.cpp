@@ -191,6 +191,10 @@ int main(int argc, char** argv) {
                   "Clear an output directory that holds another run's outputs (else refused)");
   sweep->add_flag("--run-plots", sweep_spec.run_plots,
                   "Draw every run's own figure too (slower: gnuplot per run)");
+  sweep
+      ->add_option("--run-log-every", sweep_spec.run_log_every,
+                   "Each run's log.csv keeps every N-th 1 ms cycle (default 10: 100 Hz; 1: all)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
 
 #ifdef FICTEL_WITH_BENCH
   auto* bench = app.add_subcommand("bench", "Run the latency benchmarks and print a table");

@@ -46,14 +46,24 @@ double get(const nlohmann::json& s, const char* key) {
 }
 
 // The per-run columns of sweep.csv, in order, read from each run's summary.
-constexpr const char* kMetrics[] = {"energy_growth_ratio",      "tracking_rms_m",
-                                    "tracking_rms_undelayed_m", "final_error_m",
-                                    "max_device_force_n",       "force_feedback_rms_n",
-                                    "max_contact_force_n",      "max_contact_force_after_impact_n",
-                                    "contact_episodes",         "holds",
-                                    "bounces_during_hold",      "oscillation_index",
-                                    "hold_min_within_band",     "steady_force_error_n",
-                                    "steady_force_error_rel",   "still_speed_rms_m_s",
+constexpr const char* kMetrics[] = {"energy_growth_ratio",
+                                    "tracking_rms_m",
+                                    "tracking_rms_undelayed_m",
+                                    "force_tracking_rms_n",
+                                    "force_tracking_rel",
+                                    "final_error_m",
+                                    "max_device_force_n",
+                                    "force_feedback_rms_n",
+                                    "max_contact_force_n",
+                                    "max_contact_force_after_impact_n",
+                                    "contact_episodes",
+                                    "holds",
+                                    "bounces_during_hold",
+                                    "oscillation_index",
+                                    "hold_min_within_band",
+                                    "steady_force_error_n",
+                                    "steady_force_error_rel",
+                                    "still_speed_rms_m_s",
                                     "limit_violations"};
 
 std::string csvHeader() {
@@ -247,7 +257,8 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
                               {.out_dir = (dir / g.tag()).string(),
                                .progress = false,
                                .out_dir_policy = OutDirPolicy::kClear,
-                               .plot = spec.run_plots},
+                               .plot = spec.run_plots,
+                               .log_every = spec.run_log_every},
                               spec.config_files);
       } catch (const std::exception& e) {
         errors[i] = e.what();

@@ -202,6 +202,7 @@ TEST(Cli, SweepPeersRunsEveryFeedbackMethodOnTheSameGrid) {
   std::ifstream in(d / "free-space" / "sweep.csv");
   std::string line, methods;
   std::getline(in, line);
+  EXPECT_NE(line.find(",force_tracking_rms_n,"), std::string::npos) << line;
   int rows = 0;
   while (std::getline(in, line)) {
     methods += line.substr(0, line.find(',')) + " ";
@@ -212,6 +213,29 @@ TEST(Cli, SweepPeersRunsEveryFeedbackMethodOnTheSameGrid) {
   // Per-cell heat maps (verdict with the peak force, felt error), one map per method and K_H.
   EXPECT_TRUE(fs::exists(d / "free-space" / "cells_verdict.png"));
   EXPECT_TRUE(fs::exists(d / "free-space" / "cells_felt_error.png"));
+  // Each run's log keeps every 10th cycle by default (its metrics saw all 2000).
+  std::ifstream summary(d / "free-space" / "direct_kh0.5_d100_f10_l0" / "summary.json");
+  const auto s = nlohmann::json::parse(summary, nullptr, false);
+  ASSERT_TRUE(s.is_object());
+  EXPECT_EQ(s["log_rows"].get<int>(), 200);
+  EXPECT_EQ(s["log_every_cycles"].get<int>(), 10);
+}
+
+TEST(Cli, SweepRunLogsCanKeepEveryCycle) {
+  const fs::path d = tempDir("sweep_full_logs");
+  const Result r =
+      run("sweep delay --quiet --scenario free-space --delays 0.1 --feedback 10 --loss 0 "
+          "--run-log-every 1 --set teleop.duration=1 --out " +
+          d.string());
+  EXPECT_NE(r.code, 2) << r.output;
+  std::ifstream summary(d / "d100_f10_l0" / "summary.json");
+  const auto s = nlohmann::json::parse(summary, nullptr, false);
+  ASSERT_TRUE(s.is_object()) << r.output;
+  EXPECT_EQ(s["log_rows"].get<int>(), 1000);
+  EXPECT_NE(run("sweep delay --quiet --scenario free-space --run-log-every 0 --out " +
+                tempDir("sweep_bad_every").string())
+                .code,
+            0);
 }
 
 TEST(Cli, AnUnknownFeedbackMethodIsAUsageErrorNamingTheKnownOnes) {

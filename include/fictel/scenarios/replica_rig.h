@@ -72,6 +72,7 @@ class ReplicaRig {
   bool maEnabled() const { return params_.ma_enabled; }
 
   sim::ArmPlant& plant() { return *plant_; }
+  const sim::ArmPlant& plant() const { return *plant_; }
   replica::ArmController& controller() { return *controller_; }
   const replica::ArmController& controller() const { return *controller_; }
   /// The IC's model, evaluated at the measured state of the last step (mass matrix, FK).

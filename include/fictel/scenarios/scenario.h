@@ -3,6 +3,7 @@
 // overrides.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <span>
 #include <string>
@@ -26,6 +27,9 @@ struct ScenarioContext {
   bool progress = true;  ///< print a progress line on stderr
   OutDirPolicy out_dir_policy = OutDirPolicy::kOverwrite;
   bool plot = true;  ///< draw the run's figure (gnuplot: most of a short run's time; sweeps opt in)
+  /// log.csv keeps every n-th cycle (1: all). The metrics see every cycle whatever it is; sweeps
+  /// thin their runs' logs, which would otherwise be most of a point's time and disk.
+  std::size_t log_every = 1;
   /// Set by runScenario: prepares out_dir and writes config.yaml. A scenario calls ready() once
   /// its configuration is fully checked (its rig built), before it writes anything, so a config
   /// error is reported as such whatever the directory holds.
