@@ -24,10 +24,9 @@ plant:
     ft_torque_bias: [0.02, -0.01, 0.015] # [Nm]
     ft_force_drift: [0.0, 0.0, 0.0]      # [N/s] F/T bias drift (world axes)
     ft_torque_drift: [0.0, 0.0, 0.0]     # [Nm/s]
-    wrench_source: ft        # h_e: ft (the flange F/T sensor above, untared) | observer (momentum
-                             # observer on τ_J, the paper's Panda: no F/T, tared at the start; not
-                             # yet the default: with it one held-contact point at 2 s creeps,
-                             # docs/wrench_sensing.md)
+    wrench_source: observer  # h_e: observer (momentum observer on τ_J, as the paper's Panda, which
+                             # had no F/T; tared at the start) | ft (the flange F/T sensor above,
+                             # untared); docs/wrench_sensing.md
     seed: 11
   collision:           # Cartesian collision reflex (fault, brakes) like the Panda's
     force_limit_n: 100.0  # [N] on the filtered true contact force

@@ -18,7 +18,7 @@ plant:
     ft_force_drift: [0.0, 0.0, 0.0]
     ft_torque_drift: [0.0, 0.0, 0.0]
     seed: 11
-    wrench_source: ft        # h_e (logged): ft | observer (momentum observer on τ_J), as the
+    wrench_source: observer  # h_e (logged): observer (momentum observer on τ_J) | ft, as the
                              # teleoperation scenarios
 reach:
   duration: 16.0               # [s] simulated

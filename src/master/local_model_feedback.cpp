@@ -39,11 +39,16 @@ Status LocalModelFeedback::configure(const LocalModelParams& params, double dt,
 }
 
 double LocalModelFeedback::surfaceDepth(double force, double command_depth) const {
-  // f/k̂ ahead of the command, but not (by more than the sensor's margin) past the tool's measured
-  // position (see the header).
-  return std::min(force,
-                  params_.stiffness * std::max(0.0, command_depth) + params_.bound_margin_n) /
-         params_.stiffness;
+  // f/k̂ ahead of the command while the force is what the replica's spring gives for a tool
+  // stopped at x (up to the sensor's margin m: bias and noise); a force above that by more is the
+  // replica past its linear range against a stiff face, which is then at x itself (see the
+  // header). Between the two (a margin wide) the depth goes over continuously: a margin used as
+  // extra depth would put the face of a stiff surface m/k̂ beyond x after every saturated impact.
+  const double k = params_.stiffness, m = params_.bound_margin_n;
+  const double at_x = std::max(0.0, command_depth);
+  const double excess = force - k * at_x;  // beyond the spring stopped at x
+  if (excess <= m) return force / k;
+  return at_x + std::max(0.0, 2.0 * m - excess) / k;
 }
 
 void LocalModelFeedback::reset() {

@@ -111,8 +111,7 @@ double TeleopMetrics::peakLimit() const {
   return std::min(1.2 * spec_.f_max_n, 70.0);
 }
 
-TeleopMetrics::Verdict TeleopMetrics::verdict(const RunMetrics& run, bool faulted,
-                                              bool interrupted) const {
+TeleopMetrics::Verdict TeleopMetrics::verdict(const RunMetrics& run, const End& end) const {
   // Energy growth: peak-to-peak of the total energy over the last window against the first window
   // after engagement. A passive loop with the operator at rest at the end only loses energy.
   const double ratio = energyLast() / std::max(energyFirst(), 1e-6);
@@ -122,7 +121,8 @@ TeleopMetrics::Verdict TeleopMetrics::verdict(const RunMetrics& run, bool faulte
   Verdict v;
   std::vector<std::string>& r = v.reasons;
   if (followed_cycles_ == 0) r.emplace_back("no command reached the replica");
-  if (faulted) r.emplace_back("plant fault");
+  if (end.faulted) r.emplace_back("plant fault");
+  if (end.simulator_overflows > 0) r.emplace_back("simulator contact buffers full");
   if (window_valid && !(ratio <= 1.0)) r.emplace_back("energy still oscillating at the end");
   if (max_dev_force_ > spec_.device_force_limit_n + 1e-9) r.emplace_back("device force limit");
   if (run.limitViolations() > 0) r.emplace_back("joint limit violations");
@@ -144,13 +144,12 @@ TeleopMetrics::Verdict TeleopMetrics::verdict(const RunMetrics& run, bool faulte
   } else {
     v.verdict = "stable";
   }
-  if (interrupted) v.verdict = "interrupted";  // the metrics of what ran, no verdict
+  if (end.interrupted) v.verdict = "interrupted";  // the metrics of what ran, no verdict
   return v;
 }
 
-void TeleopMetrics::writeTo(nlohmann::json& s, const RunMetrics& run, bool faulted,
-                            bool interrupted) const {
-  const Verdict v = verdict(run, faulted, interrupted);
+void TeleopMetrics::writeTo(nlohmann::json& s, const RunMetrics& run, const End& end) const {
+  const Verdict v = verdict(run, end);
   const HoldReport h = holds();
   const auto rms = [](double sum2, long n) {
     return n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
@@ -165,8 +164,8 @@ void TeleopMetrics::writeTo(nlohmann::json& s, const RunMetrics& run, bool fault
   s["tracking_rms_undelayed_m"] = rms(sum_err2_undelayed_, engaged_cycles_);
   s["force_tracking_rms_n"] = rms(sum_force_err2_, engaged_cycles_);
   // Relative to the RMS of what was to be rendered: a method that presses less is not better.
-  s["force_tracking_rel"] = sum_force_ref2_ > 0.0 ? std::sqrt(sum_force_err2_ / sum_force_ref2_)
-                                                  : 0.0;
+  s["force_tracking_rel"] =
+      sum_force_ref2_ > 0.0 ? std::sqrt(sum_force_err2_ / sum_force_ref2_) : 0.0;
   s["force_feedback_rms_n"] =
       std::sqrt(sum_dev_f2_ / static_cast<double>(std::max<std::size_t>(cycles_, 1)));
   s["max_device_force_n"] = max_dev_force_;
@@ -183,6 +182,7 @@ void TeleopMetrics::writeTo(nlohmann::json& s, const RunMetrics& run, bool fault
   s["energy_window_after_rest"] = energyWindowValid();
   s["engage_time_s"] = engage_time_;
   s["sim_seconds"] = endTime();
+  s["simulator_overflows"] = end.simulator_overflows;
 }
 
 }  // namespace fictel::scenarios

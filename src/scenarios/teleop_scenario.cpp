@@ -199,7 +199,10 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const bool interrupted = teleop.cycles() < cycles;
   rec.close();  // every row is in log.csv (throws if the disk refused some)
   const bool fault = rig.replica().plant().faulted();
-  const TeleopMetrics::Verdict verdict = teleop.verdict(metrics, fault, interrupted);
+  const TeleopMetrics::End end{.faulted = fault,
+                               .interrupted = interrupted,
+                               .simulator_overflows = rig.replica().plant().simulatorOverflows()};
+  const TeleopMetrics::Verdict verdict = teleop.verdict(metrics, end);
 
   const std::string png = std::string(name) + ".png";
   const std::string plot_error =
@@ -209,7 +212,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
 
   nlohmann::json s;
   metrics.writeTo(s);
-  teleop.writeTo(s, metrics, fault, interrupted);  // over metrics' tracking_rms_m: the delayed one
+  teleop.writeTo(s, metrics, end);  // over metrics' tracking_rms_m: the delayed one
   writeRigSummary(s, rig);
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
   s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";

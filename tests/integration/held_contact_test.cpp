@@ -55,7 +55,8 @@ TEST_P(HeldContact, TheToolRestsOnBothSurfacesWithBoundedForce) {
   SCOPED_TRACE(s.dump());
   EXPECT_EQ(s["verdict"], "stable");
   EXPECT_EQ(s["plant_fault"], "");
-  EXPECT_EQ(s["holds"], 2);  // the table and the block, both in contact
+  EXPECT_EQ(s["simulator_overflows"], 0);  // every contact fitted the model's <size>
+  EXPECT_EQ(s["holds"], 2);                // the table and the block, both in contact
   EXPECT_EQ(s["bounces_during_hold"], 0);
   EXPECT_GE(s["hold_min_within_band"].get<double>(), 0.9);
   EXPECT_LE(s["max_contact_force_after_impact_n"].get<double>(),

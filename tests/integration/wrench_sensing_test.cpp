@@ -51,10 +51,12 @@ double pushAndMeasure(ReplicaRig& rig, const Vec3& f, double seconds, double win
 }
 
 TEST(WrenchSensing, EitherSourceCanBeChosenAndAnUnknownOneIsNamed) {
-  // The F/T stays the scenarios' default until held contact passes with the observer
-  // (docs/wrench_sensing.md); the observer is one key away.
-  ReplicaRig deflt(loadScenarioConfig("free-space", {}));
-  EXPECT_EQ(deflt.wrenchSource(), WrenchSource::kFlangeFt);
+  // The observer is every scenario's default (the paper's Panda had no F/T); the F/T is one key
+  // away (docs/wrench_sensing.md).
+  for (const char* scenario : {"reach", "free-space", "contact", "contact-hold"}) {
+    ReplicaRig deflt(loadScenarioConfig(scenario, {}));
+    EXPECT_EQ(deflt.wrenchSource(), WrenchSource::kObserver) << scenario;
+  }
   ReplicaRig rig = makeRig();
   EXPECT_EQ(rig.wrenchSource(), WrenchSource::kObserver);
   EXPECT_EQ(&rig.wrench(), &rig.wrenchEstimator().wrench());

@@ -67,15 +67,39 @@ TEST(LocalModelFeedback, AtTheAnchorItRendersTheMeasuredForceAndStiffensAroundIt
 
 TEST(LocalModelFeedback, ASaturatedReplicaDoesNotPushThePlanePastTheTool) {
   // 50 N from a replica 2 cm past a stiff surface (its FIC beyond the linear range): f/k̂ = 10 cm
-  // would put the plane 8 cm above the table; the tool's position bounds it.
+  // would put the plane 8 cm above the table; the face is where the tool stopped, exactly (the
+  // sensor's margin decides that the force is saturated; it is not added to the depth).
   LocalModelParams p;
   p.bound_margin_n = 3.0;
   LocalModelFeedback m = makeModel(p);
   const Vec3 x0(0.5, 0.0, 0.28), x_meas(0.5, 0.0, 0.30);
   const LocalModelState& s = m.update(Vec3(0, 0, 50.0), x_meas, true, x0, x0);
   ASSERT_TRUE(s.has_plane);
-  EXPECT_NEAR(s.plane_point_W.z(), 0.30 + 3.0 / kK, 1e-12);
-  EXPECT_NEAR(s.force_W.z(), kK * 0.02 + 3.0, 1e-9);
+  EXPECT_NEAR(s.plane_point_W.z(), 0.30, 1e-12);
+  EXPECT_NEAR(s.force_W.z(), kK * 0.02, 1e-9);  // what the replica's spring gives there
+}
+
+TEST(LocalModelFeedback, ThePlaneDepthIsContinuousInTheForce) {
+  // From f/k̂ (a force the spring stopped at x explains, up to the margin) to x itself (a
+  // saturated replica): no force makes the plane jump.
+  LocalModelParams p;
+  p.bound_margin_n = 3.0;
+  const Vec3 x0(0.5, 0.0, 0.28), x_meas(0.5, 0.0, 0.30);
+  double last = -1.0;
+  for (double f = p.contact_full_n; f <= 30.0; f += 0.01) {
+    LocalModelFeedback m = makeModel(p);
+    const double z = m.update(Vec3(0, 0, f), x_meas, true, x0, x0).plane_point_W.z();
+    if (f <= kK * 0.02 + 3.0) {
+      EXPECT_NEAR(z, x0.z() + f / kK, 1e-12) << f;
+    }
+    if (f >= kK * 0.02 + 6.0) {
+      EXPECT_NEAR(z, x_meas.z(), 1e-12) << f;
+    }
+    if (last > 0.0) {
+      EXPECT_LT(std::abs(z - last), 0.011 / kK + 1e-12) << f;  // steps of 0.01 N
+    }
+    last = z;
+  }
 }
 
 TEST(LocalModelFeedback, ThePlaneRecedesWithoutForceAndIsForgottenWhenLeftBehind) {

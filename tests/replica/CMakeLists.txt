@@ -8,3 +8,4 @@ fictel_add_test(test_motion_adaptation_alloc SOURCES motion_adaptation_alloc_tes
 fictel_add_test(test_command_gate SOURCES command_gate_test.cpp LABELS unit)
 fictel_add_test(test_momentum_observer SOURCES momentum_observer_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit)
+fictel_add_test(test_force_control SOURCES force_control_test.cpp CORE LABELS unit property)

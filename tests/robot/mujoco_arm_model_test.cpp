@@ -77,8 +77,10 @@ TEST(MujocoArmModel, ModelHasTheRequiredNamesAndSettings) {
     EXPECT_EQ(m.dof_frictionloss[i], 0.0);
     EXPECT_GT(m.dof_armature[i], 0.0);
   }
-  EXPECT_GE(m.njmax, 500);
-  EXPECT_GE(m.nconmax, 100);
+  // Room for the contacts of a tool on a surface (a few); scenes with more raise it themselves,
+  // and a run whose contacts overflow it says so (ArmPlant::simulatorOverflows, the verdict).
+  EXPECT_GE(m.njmax, 300);
+  EXPECT_GE(m.nconmax, 75);
 }
 
 TEST(MujocoArmModel, BadFileThrowsWithTheFileName) {

@@ -3,9 +3,9 @@
 // log would give.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -86,7 +86,7 @@ nlohmann::json run(double delay_s, double seconds, Felt felt) {
     m.add(r, 0.0, false);
   }
   nlohmann::json s;
-  m.writeTo(s, run, false, false);
+  m.writeTo(s, run, {});
   return s;
 }
 
@@ -120,6 +120,26 @@ TEST(TeleopMetrics, ARenderedForceAboveTheDeviceLimitIsNotStable) {
   EXPECT_NE(std::find(reasons.begin(), reasons.end(), "device force limit"), reasons.end());
 }
 
+TEST(TeleopMetrics, ASimulatorThatDroppedContactsIsNeverTrusted) {
+  TeleopRunSpec spec;
+  spec.duration_s = 8.0;
+  spec.f_max_n = 50.0;
+  spec.device_force_limit_n = 20.0;
+  TeleopMetrics m(spec);
+  RunMetrics run(pandaLimits(), 1e-3);
+  for (int k = 0; k < 8000; ++k) {
+    TeleopLogRow r;
+    r.time = k * 1e-3;
+    r.op_state = static_cast<double>(link::OperatorState::kEnabled);
+    r.gate = 1.0;
+    m.add(r, 0.0, false);
+  }
+  EXPECT_EQ(m.verdict(run, {}).verdict, "stable");
+  const TeleopMetrics::Verdict v = m.verdict(run, {.simulator_overflows = 3});
+  EXPECT_EQ(v.verdict, "unstable");
+  EXPECT_EQ(v.reasons, std::vector<std::string>{"simulator contact buffers full"});
+}
+
 TEST(TeleopMetrics, ContactEpisodesCountMakeAndBreakWithHysteresis) {
   TeleopRunSpec spec;
   spec.duration_s = 3.0;
@@ -136,7 +156,7 @@ TEST(TeleopMetrics, ContactEpisodesCountMakeAndBreakWithHysteresis) {
     m.add(r, 0.0, false);
   }
   nlohmann::json s;
-  m.writeTo(s, run, false, false);
+  m.writeTo(s, run, {});
   EXPECT_EQ(s["contact_episodes"].get<int>(), 3);
   EXPECT_EQ(s["verdict"], "no teleoperation");  // no cycle followed a command
 }

@@ -71,10 +71,16 @@ class TeleopMetrics {
     std::vector<std::string> reasons;
     bool stable() const { return verdict == "stable"; }
   };
-  /// The verdict of the cycles added so far; `interrupted`: stopped by a signal (no verdict).
-  Verdict verdict(const RunMetrics& run, bool faulted, bool interrupted) const;
+  /// How the run ended.
+  struct End {
+    bool faulted = false;         ///< the plant latched a fault
+    bool interrupted = false;     ///< stopped by a signal: no verdict
+    int simulator_overflows = 0;  ///< steps whose contacts did not fit the simulator's buffers
+  };
+  /// The verdict of the cycles added so far.
+  Verdict verdict(const RunMetrics& run, const End& end) const;
   /// The run's figures and verdict into the summary (keys in docs/teleop.md).
-  void writeTo(nlohmann::json& s, const RunMetrics& run, bool faulted, bool interrupted) const;
+  void writeTo(nlohmann::json& s, const RunMetrics& run, const End& end) const;
 
   std::size_t cycles() const { return cycles_; }
   double engageTime() const { return engage_time_; }

@@ -154,6 +154,11 @@ class ArmPlant {
   /// The world, for environments (contacts, objects, rendering). Edits take effect at next step.
   const mjModel& model() const { return *model_; }
   mjModel& model() { return *model_; }
+  /// Steps in which MuJoCo ran out of room for contacts or constraints (the model's <size> njmax,
+  /// nconmax) and dropped some: the physics of such a run is not to be trusted.
+  int simulatorOverflows() const {
+    return data_->warning[mjWARN_CONTACTFULL].number + data_->warning[mjWARN_CNSTRFULL].number;
+  }
   const mjData& data() const { return *data_; }
   mjData& data() { return *data_; }
 
