@@ -1,6 +1,7 @@
 #include "bench_runner.h"
 
 #include <cstdio>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,12 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
 }  // namespace
 
 std::vector<BenchRow> runBenchmarks(const std::string& filter, double min_time_s) {
+  // Google Benchmark reports a bad regex on stderr and runs nothing, successfully: check it here.
+  try {
+    const std::regex check(filter, std::regex::extended);
+  } catch (const std::regex_error& e) {
+    throw BenchFilterError("bench group '" + filter + "' is not a regular expression: " + e.what());
+  }
   std::string min_time = "--benchmark_min_time=" + std::to_string(min_time_s);
   std::string filt = "--benchmark_filter=" + (filter.empty() ? std::string(".") : filter);
   std::vector<std::string> args = {"fictel-bench", min_time, filt};
@@ -54,6 +61,10 @@ std::vector<BenchRow> runBenchmarks(const std::string& filter, double min_time_s
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
+  if (reporter.rows.empty()) {
+    throw BenchFilterError("no benchmark name matches '" + filter +
+                           "' (run `fictel bench` without a group to see them all)");
+  }
   return reporter.rows;
 }
 

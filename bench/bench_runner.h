@@ -1,6 +1,7 @@
 // Runs the registered benchmarks and returns one row per benchmark with its latency figures.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,15 @@ struct BenchRow {
   double max_us = 0.0;
 };
 
-/// Runs every benchmark whose name matches `filter` (a regex; empty = all).
+/// A `filter` that is no regular expression, or matches no benchmark (a usage error: exit 2).
+class BenchFilterError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Runs every benchmark whose name matches `filter` (a POSIX extended regex, as Google Benchmark
+/// reads it; empty = all). Throws BenchFilterError before running anything for a bad regex, and
+/// when no benchmark matches.
 std::vector<BenchRow> runBenchmarks(const std::string& filter, double min_time_s);
 
 /// A fixed-width table: name, median µs, p99 µs, max µs.

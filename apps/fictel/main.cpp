@@ -11,13 +11,19 @@
 #include <fictel/config/config.h>
 #include <fictel/scenarios/delay_sweep.h>
 #include <fictel/scenarios/feedback_peers.h>
+#include <fictel/scenarios/provenance.h>
 #include <fictel/scenarios/scenario.h>
+#include <fictel/scenarios/scenario_source.h>
+
+#include "exit_codes.h"
 
 #ifdef FICTEL_WITH_BENCH
 #include "bench_runner.h"
 #endif
 
 namespace {
+
+using namespace fictel::cli;  // the exit codes
 
 // SIGINT / SIGTERM: the run stops at its next cycle and writes what ran ("completed": false).
 // The handler only sets a lock-free atomic flag (async-signal-safe). It is installed whatever the
@@ -39,24 +45,24 @@ void installStopHandlers() {
 int runCommand(const std::string& name, const std::string& out_dir,
                const std::vector<std::string>& config_files,
                const std::vector<std::string>& overrides, bool quiet, bool force) {
+  const fictel::scenarios::ScenarioSource source = fictel::scenarios::resolveScenarioSource(name);
   fictel::scenarios::ScenarioContext ctx;
-  ctx.out_dir = out_dir.empty() ? "runs/" + name : out_dir;
+  ctx.out_dir = out_dir.empty() ? "runs/" + source.label : out_dir;
   ctx.progress = !quiet;
   ctx.out_dir_policy =
       force ? fictel::scenarios::OutDirPolicy::kClear : fictel::scenarios::OutDirPolicy::kRefuse;
   const nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx, config_files);
   std::printf("%s\n", summary.dump(2).c_str());
   std::fprintf(stderr, "wrote %s/{log.csv,summary.json,config.yaml,%s.png}\n", ctx.out_dir.c_str(),
-               name.c_str());
+               source.base.c_str());
   if (summary.value("interrupted", false)) {
     std::fprintf(stderr, "interrupted at t = %g s: the outputs hold what ran\n",
                  summary.value("sim_seconds", 0.0));
   }
-  return summary.value("completed", false) ? 0 : 3;
+  return summary.value("completed", false) ? kExitOk : kExitRunFailed;
 }
 
-// Exit code of a sweep: 3 when interrupted (what finished is in sweep.csv), 4 when a run is not
-// stable.
+// Exit code of a sweep: interrupted (what finished is in sweep.csv), or a run is not stable.
 int sweepResult(const nlohmann::json& r, const std::string& dir) {
   if (r.value("interrupted", false)) {
     std::fprintf(stderr,
@@ -64,11 +70,11 @@ int sweepResult(const nlohmann::json& r, const std::string& dir) {
                  "--resume to finish\n",
                  r.value("points_done", std::size_t{0}), r.value("points", std::size_t{0}),
                  dir.c_str());
-    return 3;
+    return kExitRunFailed;
   }
   std::fprintf(stderr, "wrote %s/{sweep.csv,sweep_by_delay.csv,sweep.json,sweep.png}\n",
                dir.c_str());
-  return r.value("all_stable", false) ? 0 : 4;
+  return r.value("all_stable", false) ? kExitOk : kExitUnstable;
 }
 
 int sweepCommand(const fictel::scenarios::DelaySweepSpec& spec, const std::string& out_dir,
@@ -94,12 +100,12 @@ int peersCommand(fictel::scenarios::DelaySweepSpec spec, bool scenario_given, bo
       scenario_given ? std::vector<std::string>{spec.scenario}
                      : std::vector<std::string>{"free-space", "contact-hold"};
   const std::string dir = out_dir.empty() ? "runs/sweep-peers" : out_dir;
-  int code = 0;
+  int code = kExitOk;
   for (const std::string& s : scenarios) {
     spec.scenario = s;
     const int c =
         sweepResult(fictel::scenarios::runDelaySweep(spec, dir + "/" + s, !quiet), dir + "/" + s);
-    if (c == 3) return c;
+    if (c == kExitRunFailed) return c;
     code = std::max(code, c);
   }
   return code;
@@ -129,16 +135,17 @@ void printBench(const std::string& group, bool json, double min_time) {
 int main(int argc, char** argv) {
   CLI::App app{"fictel — bilateral teleoperation with Fractal Impedance Control (simulated setup)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("fictel ") + fictel::scenarios::fictelVersion() +
+                                        " (git " + fictel::scenarios::fictelGitRevision() + ")");
 
   auto* run = app.add_subcommand("run", "Run a scenario on the simulated setup");
   std::string scenario, out_dir;
   std::vector<std::string> overrides, config_files;
   bool quiet = false;
-  std::string names;
-  for (const auto& s : fictel::scenarios::registeredScenarios()) {
-    names += std::string(names.empty() ? "" : ", ") + s.name;
-  }
-  run->add_option("scenario", scenario, "Scenario: " + names)->required();
+  run->add_option("scenario", scenario,
+                  "Scenario: " + fictel::scenarios::scenarioNames() +
+                      ", or a YAML file whose `scenario:` key names the one it is written over")
+      ->required();
   run->add_option("--out", out_dir, "Output directory (default runs/<scenario>)");
   run->add_option("--config", config_files,
                   "A YAML file written over the scenario's config before --set (repeatable)")
@@ -202,10 +209,16 @@ int main(int argc, char** argv) {
   bench->add_option("--min-time", bench_min_time, "Minimum seconds per benchmark");
 #endif
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // app.exit prints --help, --version or the error; CLI11's own codes (105, 106, 109...) are
+    // folded into ours.
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
   if (sweep_spec.resume && sweep_spec.force) {
     std::fprintf(stderr, "error: --resume and --force exclude each other\n");
-    return 2;
+    return kExitUsage;
   }
   installStopHandlers();
   // A fixed mmap threshold: glibc otherwise raises it when a large block (a YAML document, the
@@ -222,13 +235,16 @@ int main(int argc, char** argv) {
     if (*sweep) return sweepCommand(sweep_spec, sweep_out, sweep_quiet);
 #ifdef FICTEL_WITH_BENCH
     if (*bench) printBench(bench_group, bench_json, bench_min_time);
+  } catch (const fictel::bench::BenchFilterError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitUsage;
 #endif
   } catch (const fictel::config::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
+    return kExitRunFailed;
   }
-  return 0;
+  return kExitOk;
 }

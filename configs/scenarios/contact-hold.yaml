@@ -4,7 +4,7 @@
 # and holds it there for 10 s, lifts, moves over, presses into the soft block and holds 10 s, lifts.
 # Write your own operator script in a file and pass it with --config (rows of any number).
 plant:
-  model: models/scenes/contact.xml
+  model: ../../models/scenes/contact.xml  # relative to this file
   initial_q: [0.0, 0.0, 0.0, -1.5707963, 0.0, 1.5707963, 0.7853982]  # [rad] home
   gravity_compensation: true
   friction: true

@@ -3,7 +3,7 @@
 # onto a stiff table top, lifts, moves over and presses into a soft block; the contact force comes
 # back to the handle through the delayed feedback link. Same link section as free-space.yaml.
 plant:
-  model: models/scenes/contact.xml
+  model: ../../models/scenes/contact.xml  # relative to this file
   initial_q: [0.0, 0.0, 0.0, -1.5707963, 0.0, 1.5707963, 0.7853982]  # [rad] home
   gravity_compensation: true
   friction: true

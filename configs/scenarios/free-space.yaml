@@ -3,7 +3,7 @@
 # (K_H ≈ 0.5) and moves the handle a few cm; the replica Panda follows through a delayed, jittery,
 # lossy link. Sweep the link with --set link.delay_s=0.5 --set link.feedback_hz=10 ...
 plant:
-  model: models/panda.xml
+  model: ../../models/panda.xml  # relative to this file
   initial_q: [0.0, 0.0, 0.0, -1.5707963, 0.0, 1.5707963, 0.7853982]  # [rad] home
   gravity_compensation: true
   friction: true

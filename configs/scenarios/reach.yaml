@@ -1,7 +1,7 @@
 # `fictel run reach`: one simulated Panda follows a scripted Cartesian trajectory (minimum-jerk moves
 # between waypoints), is pushed by an external force, and returns. Gains come from configs/gains.yaml.
 plant:
-  model: models/panda.xml
+  model: ../../models/panda.xml  # relative to this file
   initial_q: [0.0, 0.0, 0.0, -1.5707963, 0.0, 1.5707963, 0.7853982]  # [rad] home
   gravity_compensation: true   # the Panda firmware compensates the arm's weight
   friction: true               # Gaz et al. sigmoid joint friction

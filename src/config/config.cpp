@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -52,7 +53,10 @@ Config Config::loadFile(const std::string& path) {
   if (!in) throw ConfigError("cannot open config file '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse(ss.str(), path);
+  Config c = parse(ss.str(), path);
+  const std::string dir = std::filesystem::absolute(path).parent_path().string();
+  for (const std::string& key : c.leafKeys()) c.base_dirs_[key] = dir;
+  return c;
 }
 
 Config Config::parse(const std::string& yaml_text, const std::string& source) {
@@ -77,6 +81,7 @@ void Config::merge(const Config& other) {
     }
     root_[k] = YAML::Clone(kv.second);
   }
+  base_dirs_.insert(other.base_dirs_.begin(), other.base_dirs_.end());
   source_ += " + " + other.source_;
 }
 
@@ -281,6 +286,14 @@ void overlayNode(YAML::Node base, const YAML::Node& over, const std::string& pre
 
 void Config::overlay(const Config& other) {
   overlayNode(root_, other.root_, "", other.source_);
+  for (const std::string& key : other.leafKeys()) {
+    const auto it = other.base_dirs_.find(key);
+    if (it != other.base_dirs_.end()) {
+      base_dirs_[key] = it->second;
+    } else {
+      base_dirs_.erase(key);
+    }
+  }
   source_ += " + " + other.source_;
 }
 
@@ -302,6 +315,7 @@ void Config::set(const std::string& key, const std::string& value_text) {
   }
   checkReplacement(key, old, value, true, value_text);
   walk[parts.back()] = value;
+  base_dirs_.erase(key);  // a value typed on the command line: relative to the working directory
 }
 
 void Config::setAssignment(const std::string& assignment) {
@@ -310,6 +324,38 @@ void Config::setAssignment(const std::string& assignment) {
     throw ConfigError("override '" + assignment + "' must have the form key=value");
   }
   set(assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+std::string Config::path(const std::string& key) const {
+  const std::filesystem::path p(text(key));
+  if (p.empty()) throw ConfigError("config field '" + key + "' must name a file");
+  if (p.is_absolute()) return p.lexically_normal().string();
+  const auto it = base_dirs_.find(key);
+  const std::filesystem::path base =
+      it != base_dirs_.end() ? std::filesystem::path(it->second) : std::filesystem::current_path();
+  return (base / p).lexically_normal().string();
+}
+
+void Config::resolvePath(const std::string& key) {
+  const std::string resolved = path(key);  // also checks that the key exists and is a scalar
+  const auto parts = splitKey(key);
+  YAML::Node walk;
+  walk.reset(root_);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    const YAML::Node& cur = walk;
+    walk.reset(cur[parts[i]]);
+  }
+  walk[parts.back()] = resolved;
+  base_dirs_.erase(key);
+}
+
+void Config::erase(const std::string& key) {
+  const YAML::Node& root = root_;  // a const lookup adds no key
+  if (!root[key]) return;
+  root_.remove(key);
+  for (auto it = base_dirs_.begin(); it != base_dirs_.end();) {
+    it = it->first == key || it->first.rfind(key + ".", 0) == 0 ? base_dirs_.erase(it) : ++it;
+  }
 }
 
 std::vector<std::string> Config::leafKeys() const {

@@ -1,5 +1,16 @@
+# build_info.cpp (version, git revision) is generated at every build: see cmake/BuildInfo.cmake.
+set(FICTEL_BUILD_INFO_CPP ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
+set(_build_info_args -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${FICTEL_BUILD_INFO_CPP}
+    -DVERSION=${PROJECT_VERSION} -DTEMPLATE=${CMAKE_SOURCE_DIR}/cmake/build_info.cpp.in
+    -P ${CMAKE_SOURCE_DIR}/cmake/BuildInfo.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${_build_info_args})
+add_custom_target(fictel_build_info COMMAND ${CMAKE_COMMAND} ${_build_info_args}
+                  BYPRODUCTS ${FICTEL_BUILD_INFO_CPP} COMMENT "fictel version and git revision")
+
 fictel_add_module(scenarios
                   SOURCES plot.cpp trajectory.cpp run_metrics.cpp replica_rig.cpp scenario.cpp
                           reach_scenario.cpp teleop_rig.cpp teleop_scenario.cpp
-                          delay_sweep.cpp hold_metrics.cpp feedback_peers.cpp
+                          delay_sweep.cpp hold_metrics.cpp feedback_peers.cpp provenance.cpp
+                          scenario_source.cpp ${FICTEL_BUILD_INFO_CPP}
                   DEPS fictel_math fictel_config fictel_sim fictel_master fictel_link fictel_replica Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+add_dependencies(fictel_scenarios fictel_build_info)

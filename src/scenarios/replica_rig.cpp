@@ -1,21 +1,13 @@
 #include <chrono>
-#include <filesystem>
 
 #include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/scenarios/replica_rig.h>
 
 namespace fictel::scenarios {
 
-namespace {
-std::string resolvePath(const std::string& p) {
-  const std::filesystem::path path(p);
-  return path.is_absolute() ? p : (std::filesystem::path(FICTEL_SOURCE_DIR) / path).string();
-}
-}  // namespace
-
 sim::ArmPlantConfig readPlantConfig(const config::Config& c) {
   sim::ArmPlantConfig pc;
-  pc.model_path = resolvePath(c.text("plant.model"));
+  pc.model_path = c.path("plant.model");  // relative to the file that named it
   pc.arms.at(0).initial_q = c.joints("plant.initial_q");
   pc.gravity_compensation = c.flag("plant.gravity_compensation");
   pc.friction = c.flag("plant.friction");

@@ -5,7 +5,10 @@
 #include <fstream>
 #include <system_error>
 
+#include <fictel/config/data_dir.h>
+#include <fictel/scenarios/provenance.h>
 #include <fictel/scenarios/scenario.h>
+#include <fictel/scenarios/scenario_source.h>
 
 namespace fictel::scenarios {
 
@@ -28,6 +31,9 @@ constexpr std::array kScenarios{
 
 std::atomic<bool> g_stop{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag is set from a signal handler");
+
+// Config keys that name files: made absolute (relative to the file that set them) on loading.
+constexpr std::array kPathKeys{"plant.model"};
 
 // Files that mark a directory as fictel's: a run's or a sweep's.
 constexpr std::array kOutputMarkers{"config.yaml", "summary.json", "log.csv", "sweep.csv",
@@ -146,21 +152,38 @@ const ScenarioInfo* findScenario(const std::string& name) {
 config::Config loadScenarioConfig(const std::string& name,
                                   const std::vector<std::string>& overrides,
                                   const std::vector<std::string>& config_files) {
-  const std::filesystem::path root(FICTEL_SOURCE_DIR);
+  const ScenarioSource source = resolveScenarioSource(name);
+  const std::filesystem::path root = config::dataDir();
   config::Config c = config::Config::loadFile((root / "configs" / "gains.yaml").string());
-  c.merge(config::Config::loadFile((root / "configs" / "scenarios" / (name + ".yaml")).string()));
+  c.merge(config::Config::loadFile(
+      (root / "configs" / "scenarios" / (source.base + ".yaml")).string()));
+  if (!source.file.empty()) {
+    config::Config user = config::Config::loadFile(source.file);
+    user.erase("scenario");  // named the base; not a key of the config
+    c.overlay(user);
+  }
   for (const std::string& f : config_files) c.overlay(config::Config::loadFile(f));
   for (const std::string& o : overrides) c.setAssignment(o);
+  for (const char* key : kPathKeys) {
+    if (!c.has(key)) continue;
+    c.resolvePath(key);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(c.text(key), ec)) {
+      throw config::ConfigError("config field '" + std::string(key) + "' names no file: '" +
+                                c.text(key) + "'");
+    }
+  }
   return c;
 }
 
 nlohmann::json runScenario(const std::string& name, const std::vector<std::string>& overrides,
                            const ScenarioContext& ctx,
                            const std::vector<std::string>& config_files) {
-  const ScenarioInfo* info = findScenario(name);
-  if (!info) throw config::ConfigError("unknown scenario '" + name + "'");
+  const ScenarioSource source = resolveScenarioSource(name);
+  const ScenarioInfo* info = findScenario(source.base);
   const config::Config c = loadScenarioConfig(name, overrides, config_files);
   checkResourceLimits(c);
+  const std::string config_text = c.dump();
   const std::filesystem::path dir(ctx.out_dir);
   ScenarioContext run_ctx = ctx;
   bool prepared = false;
@@ -168,12 +191,14 @@ nlohmann::json runScenario(const std::string& name, const std::vector<std::strin
     prepareOutDir(ctx.out_dir, ctx.out_dir_policy);
     // A summary left by an earlier run in this directory must not pass for this one's.
     std::filesystem::remove(dir / "summary.json");
-    writeFileAtomically((dir / "config.yaml").string(), c.dump());
+    writeFileAtomically((dir / "config.yaml").string(), config_text);
     prepared = true;
   };
   nlohmann::json summary = info->run(c, run_ctx);
   if (!prepared) run_ctx.ready();  // a scenario that writes nothing itself
-  summary["scenario"] = name;
+  summary["scenario"] = source.base;
+  if (!source.file.empty()) summary["scenario_file"] = source.file;
+  summary["provenance"] = provenance(c, config_text);
   writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   return summary;
 }

@@ -2,6 +2,7 @@
 // error, and `--set key=value` overrides that may only change keys that already exist.
 #pragma once
 
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -54,6 +55,13 @@ class Config {
   std::vector<double> numbers(const std::string& key) const;
   /// A list of rows, each exactly `columns` finite numbers (e.g. timed waypoints).
   std::vector<std::vector<double>> rows(const std::string& key, std::size_t columns) const;
+  /// A file path, absolute: relative to the directory of the config file that set the value (so a
+  /// user's file can name a model beside it), or to the working directory for set() and parse().
+  std::string path(const std::string& key) const;
+  /// Writes path(key) into the tree, so the dumped config names the file from anywhere.
+  void resolvePath(const std::string& key);
+  /// Removes a top-level key if present (a user's scenario file's `scenario:`).
+  void erase(const std::string& key);
 
   /// Every leaf key ("a.b.c"), sorted, for listing and for tests.
   std::vector<std::string> leafKeys() const;
@@ -64,6 +72,8 @@ class Config {
   YAML::Node lookup(const std::string& key) const;  // throws ConfigError("missing ...")
   YAML::Node root_{YAML::NodeType::Map};
   std::string source_ = "<empty>";
+  // Leaf key → directory of the file that set its value (for path()); absent: the working dir.
+  std::map<std::string, std::string> base_dirs_;
 };
 
 }  // namespace fictel::config

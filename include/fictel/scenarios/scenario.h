@@ -1,6 +1,6 @@
 // The registry of runnable experiments (`fictel run <name>`), and how their configuration is
-// assembled: configs/gains.yaml (the one gain set) + configs/scenarios/<name>.yaml + --set
-// overrides.
+// assembled: configs/gains.yaml (the one gain set) + configs/scenarios/<name>.yaml (both in the
+// data directory, config/data_dir.h) + a user's scenario file + --config files + --set overrides.
 #pragma once
 
 #include <functional>
@@ -86,12 +86,16 @@ const ScenarioInfo* findScenario(const std::string& name);
 
 /// Loads the gains and the scenario's file, writes each of `config_files` over them in order
 /// (Config::overlay: a user's operator script, link or gain changes), then applies every
-/// "key=value" override in order. Throws config::ConfigError naming the file and the key.
+/// "key=value" override in order. `name` is a registered scenario or a user's scenario file
+/// (scenario_source.h), written over its base first. File paths (plant.model) come out absolute,
+/// resolved against the file that named them, and must exist. Throws config::ConfigError naming
+/// the file and the key.
 config::Config loadScenarioConfig(const std::string& name,
                                   const std::vector<std::string>& overrides,
                                   const std::vector<std::string>& config_files = {});
 
-/// Runs a scenario end to end: writes out_dir/config.yaml, runs it, writes summary.json.
+/// Runs a scenario end to end: writes out_dir/config.yaml, runs it, writes summary.json with the
+/// run's provenance (provenance.h).
 nlohmann::json runScenario(const std::string& name, const std::vector<std::string>& overrides,
                            const ScenarioContext& ctx,
                            const std::vector<std::string>& config_files = {});
