@@ -10,6 +10,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config clang-format
   libeigen3-dev libmujoco-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev gnuplot-nox
+  dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps finds the package's library dependencies
 )
 
 missing=()
