@@ -199,6 +199,8 @@ int main(int argc, char** argv) {
   sweep->add_flag("--run-plots", sweep_spec.run_plots,
                   "Draw every run's own figure too (slower: gnuplot per run)");
 
+  auto* list = app.add_subcommand("list", "List the scenarios `fictel run` knows");
+
 #ifdef FICTEL_WITH_BENCH
   auto* bench = app.add_subcommand("bench", "Run the latency benchmarks and print a table");
   std::string bench_group;
@@ -226,6 +228,12 @@ int main(int argc, char** argv) {
   // any --set than without, whatever the run's length (docs/logs.md).
   mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   try {
+    if (*list) {
+      for (const auto& s : fictel::scenarios::registeredScenarios()) {
+        std::printf("%-14s %s\n", s.name, s.description);
+      }
+      return kExitOk;
+    }
     if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet, force);
     if (*sweep && sweep_what == "peers") {
       return peersCommand(sweep_spec, scenario_opt->count() > 0,

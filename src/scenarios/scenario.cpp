@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
 #include <fictel/config/data_dir.h>
@@ -194,7 +195,19 @@ nlohmann::json runScenario(const std::string& name, const std::vector<std::strin
     writeFileAtomically((dir / "config.yaml").string(), config_text);
     prepared = true;
   };
-  nlohmann::json summary = info->run(c, run_ctx);
+  nlohmann::json summary;
+  try {
+    summary = info->run(c, run_ctx);
+  } catch (const config::ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // Before ready() the scenario was still checking its input (loading the model, building the
+    // trajectory): a failure there is bad input, and nothing was written.
+    if (!prepared) {
+      throw config::ConfigError("cannot set up scenario '" + source.base + "': " + e.what());
+    }
+    throw;
+  }
   if (!prepared) run_ctx.ready();  // a scenario that writes nothing itself
   summary["scenario"] = source.base;
   if (!source.file.empty()) summary["scenario_file"] = source.file;

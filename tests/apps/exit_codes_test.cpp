@@ -18,9 +18,15 @@ TEST(ExitCodes, VersionPrintsTheVersionAndTheGitRevision) {
       << r.output;
 }
 
-TEST(ExitCodes, HelpIsZero) {
+TEST(ExitCodes, HelpAndListAreZero) {
   EXPECT_EQ(runCli("--help").code, 0);
   EXPECT_EQ(runCli("run --help").code, 0);
+  const CliResult list = runCli("list");
+  EXPECT_EQ(list.code, 0);
+  for (const char* name : {"reach", "free-space", "contact", "contact-hold"}) {
+    EXPECT_NE(list.output.find(name), std::string::npos) << list.output;
+  }
+  EXPECT_EQ(runCli("list extra").code, 2);
 }
 
 TEST(ExitCodes, EveryCommandLineErrorIsTwo) {

@@ -79,6 +79,9 @@ TEST(ScenarioFile, BadFilesAreErrorsNamingTheFileAndTheKey) {
   expectError("bad_yaml.yaml", "scenario: reach\nreach: [\n", "YAML error");
   expectError("no_model.yaml", "scenario: reach\nplant: {model: nowhere.xml}\n",
               "config field 'plant.model' names no file");
+  write(d / "not a model.xml", "<mujoco><nonsense/></mujoco>\n");
+  expectError("bad_model.yaml", "scenario: reach\nplant: {model: not a model.xml}\n",
+              "cannot load MuJoCo model");
 }
 
 }  // namespace
