@@ -12,17 +12,18 @@ namespace fictel::bench {
 namespace {
 
 void BM_IcUpdate1Arm(benchmark::State& state) {
-  robot::MujocoArmModel model(FICTEL_SOURCE_DIR "/models/panda.xml");
+  const robot::MujocoArmModel model(FICTEL_SOURCE_DIR "/models/panda.xml");
+  robot::ArmData data = model.makeData();
   const auto cfg = config::readInteraction(
       config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
   replica::InteractionController ic;
   mustSucceed(ic.configure(cfg.params, model));
   robot::ArmState s;
   s.q = robot::panda::kHome;
-  model.update(s.q, s.qd);
-  mustSucceed(ic.reset(s, model, cfg.initial_switches));
+  model.compute(s.q, s.qd, data);
+  mustSucceed(ic.reset(s, data, cfg.initial_switches));
   replica::InteractionInput in;
-  in.x_d = model.sitePose(ic.controlSite());
+  in.x_d = data.sitePose(ic.controlSite());
   in.x_d.p.x() += 0.02;
   in.q_ref = s.q;
   in.switches = cfg.initial_switches;
@@ -35,8 +36,8 @@ void BM_IcUpdate1Arm(benchmark::State& state) {
     s.q[0] = 0.1 * std::sin(phase);
     s.qd[0] = 0.1 * std::cos(phase);
     stats.add(timeUs([&] {
-      model.update(s.q, s.qd);
-      ic.update(s, model, in, out);
+      model.compute(s.q, s.qd, data);
+      ic.update(s, data, in, out);
     }));
     benchmark::DoNotOptimize(out.tau);
   }

@@ -13,7 +13,8 @@ namespace {
 const char* kPandaModel = FICTEL_SOURCE_DIR "/models/panda.xml";
 
 void BM_ModelUpdate(benchmark::State& state) {
-  robot::MujocoArmModel model(kPandaModel);
+  const robot::MujocoArmModel model(kPandaModel);
+  robot::ArmData data = model.makeData();
   const int flange = model.siteId("flange");
   JointVec q = robot::panda::kHome;
   const JointVec qd = JointVec::Constant(0.1);
@@ -24,10 +25,10 @@ void BM_ModelUpdate(benchmark::State& state) {
     q[0] = 0.5 * std::sin(t);  // a new configuration every call
     t += 1e-3;
     stats.add(timeUs([&] {
-      model.update(q, qd);
-      model.siteJacobian(flange, jac);
-      benchmark::DoNotOptimize(model.massMatrix().data());
-      benchmark::DoNotOptimize(model.bias().data());
+      model.compute(q, qd, data);
+      data.siteJacobian(flange, jac);
+      benchmark::DoNotOptimize(data.massMatrix().data());
+      benchmark::DoNotOptimize(data.bias().data());
     }));
     benchmark::DoNotOptimize(jac.data());
   }

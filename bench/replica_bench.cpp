@@ -32,13 +32,13 @@ math::Pose movingTarget(const math::Pose& start, double t) {
 }
 
 void BM_ReplicaCycle1Arm(benchmark::State& state) {
-  robot::MujocoArmModel ma_model(kModel), ic_model(kModel);
+  const robot::MujocoArmModel model(kModel);
   const auto cfg = config::readInteraction(
       config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
   replica::ArmControllerParams params;
   params.ic = cfg.params;
   params.ic.load.payload_mass = 1.0;  // a declared tool: the payload terms are evaluated too
-  replica::ArmController controller(ma_model, ic_model);
+  replica::ArmController controller(model);
   mustSucceed(controller.configure(params));
   robot::ArmState s;
   s.q = robot::panda::kHome;
@@ -64,10 +64,11 @@ void BM_ReplicaCycle1Arm(benchmark::State& state) {
 BENCHMARK(BM_ReplicaCycle1Arm)->Name("replica_cycle_1arm");
 
 void BM_MaUpdate(benchmark::State& state) {
-  robot::MujocoArmModel model(kModel);
+  const robot::MujocoArmModel model(kModel);
+  robot::ArmData data = model.makeData();
   replica::MotionAdaptation ma;
   mustSucceed(ma.configure(replica::MotionAdaptationParams{}, model.limits(), model));
-  mustSucceed(ma.reset(model, robot::panda::kHome));
+  mustSucceed(ma.reset(model, data, robot::panda::kHome));
   const math::Pose start = ma.output().x_adapted;
   replica::LoadParams payload;
   payload.payload_mass = 1.0;
@@ -77,7 +78,7 @@ void BM_MaUpdate(benchmark::State& state) {
   for (auto _ : state) {
     t += 1e-3;
     const math::Pose target = movingTarget(start, t);
-    stats.add(timeUs([&] { ma.update(model, target, &payload); }));
+    stats.add(timeUs([&] { ma.update(model, data, target, &payload); }));
     benchmark::DoNotOptimize(ma.output().q_adapted);
     ++ticks;
     active += ma.output().active.any();

@@ -15,14 +15,15 @@ namespace fictel::bench {
 namespace {
 
 void BM_WrenchObserverUpdate(benchmark::State& state) {
-  robot::MujocoArmModel model(FICTEL_SOURCE_DIR "/models/panda.xml");
+  const robot::MujocoArmModel model(FICTEL_SOURCE_DIR "/models/panda.xml");
+  robot::ArmData data = model.makeData();
   robot::ArmState s;
   s.q = robot::panda::kHome;
-  model.update(s.q, s.qd);
-  s.tau_measured = model.gravity();
+  model.compute(s.q, s.qd, data);
+  s.tau_measured = data.gravity();
   replica::ToolWrenchEstimator est;
   mustSucceed(est.configure(replica::ToolWrenchParams{}, model, 1e-3));
-  mustSucceed(est.reset(model, s));
+  mustSucceed(est.reset(data, s));
   est.startTare();
   LatencyStats stats;
   double t = 0.0;
@@ -33,10 +34,10 @@ void BM_WrenchObserverUpdate(benchmark::State& state) {
       s.q[i] = robot::panda::kHome[i] + 0.2 * std::sin(w * t + i);
       s.qd[i] = 0.2 * w * std::cos(w * t + i);
     }
-    model.update(s.q, s.qd);
-    s.tau_measured = model.bias();
+    model.compute(s.q, s.qd, data);
+    s.tau_measured = data.bias();
     s.tau_measured[1] += 2.0;  // an external torque to estimate
-    stats.add(timeUs([&] { est.update(model, s); }));
+    stats.add(timeUs([&] { est.update(data, s); }));
     benchmark::DoNotOptimize(est.wrench());
   }
   stats.report(state);

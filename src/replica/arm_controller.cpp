@@ -15,19 +15,15 @@ std::string ArmControllerParams::validate() const {
   return {};
 }
 
-ArmController::ArmController(robot::ArmModel& ma_model, robot::ArmModel& ic_model)
-    : ma_model_(ma_model), ic_model_(ic_model) {}
+ArmController::ArmController(const robot::ArmModel& model)
+    : model_(model), ma_data_(model.makeData()), ic_data_(model.makeData()) {}
 
 Status ArmController::configure(const ArmControllerParams& params) {
-  if (&ma_model_ == &ic_model_) {
-    return Status::invalid(
-        "arm_controller: the MA and the IC need two distinct models (q_a vs measured q)");
-  }
   if (auto err = params.validate(); !err.empty()) return Status::invalid(err);
   configured_ = false;  // both are validated: neither configure below can fail
   reset_ = false;
-  if (Status s = ic_.configure(params.ic, ic_model_); !s.ok()) return s;
-  if (Status s = ma_.configure(params.ma, ma_model_.limits(), ma_model_); !s.ok()) return s;
+  if (Status s = ic_.configure(params.ic, model_); !s.ok()) return s;
+  if (Status s = ma_.configure(params.ma, model_.limits(), model_); !s.ok()) return s;
   params_ = params;
   configured_ = true;
   return {};
@@ -40,13 +36,13 @@ Status ArmController::reset(const robot::ArmState& state, const InteractionSwitc
   if (!state.q.allFinite() || !state.qd.allFinite()) {
     return Status::invalid("arm_controller: reset() with a non-finite measured q or qd");
   }
-  ic_model_.update(state.q, state.qd);
-  if (Status s = ic_.reset(state, ic_model_, switches); !s.ok()) return s;
+  model_.compute(state.q, state.qd, ic_data_);
+  if (Status s = ic_.reset(state, ic_data_, switches); !s.ok()) return s;
   if (params_.ma_enabled) {
-    if (Status s = ma_.reset(ma_model_, state.q); !s.ok()) return s;
+    if (Status s = ma_.reset(model_, ma_data_, state.q); !s.ok()) return s;
   }
   start_q_ = state.q;
-  start_pose_ = ic_model_.sitePose(ic_.controlSite());
+  start_pose_ = ic_data_.sitePose(ic_.controlSite());
   reset_ = true;
   return {};
 }
@@ -63,7 +59,7 @@ const JointVec& ArmController::update(const robot::ArmState& state, const ArmCom
 
   if (params_.ma_enabled) {
     // The declared payload weighs on the motors whether or not the IC compensates it now.
-    out.ma = ma_.update(ma_model_, command.x_d, &params_.ic.load);
+    out.ma = ma_.update(model_, ma_data_, command.x_d, &params_.ic.load);
     in.x_d = out.ma.x_adapted;
     in.twist_d = params_.feed_forward_twist ? out.ma.twist_adapted : Vec6::Zero();
     in.q_ref = out.ma.q_adapted;
@@ -72,8 +68,8 @@ const JointVec& ArmController::update(const robot::ArmState& state, const ArmCom
     in.twist_d = command.twist_d;
     in.q_ref = start_q_;
   }
-  ic_model_.update(state.q, state.qd);
-  ic_.update(state, ic_model_, in, out.ic);
+  model_.compute(state.q, state.qd, ic_data_);
+  ic_.update(state, ic_data_, in, out.ic);
   out.tau = out.ic.tau;
   return out.tau;
 }

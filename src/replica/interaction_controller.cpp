@@ -48,7 +48,7 @@ Status InteractionController::configure(const InteractionParams& params,
   return {};
 }
 
-Status InteractionController::reset(const robot::ArmState& state, const robot::ArmModel& model,
+Status InteractionController::reset(const robot::ArmState& state, const robot::ArmData& data,
                                     const InteractionSwitches& switches) {
   reset_ = false;
   if (!configured_) return Status::invalid("interaction: reset() before a successful configure()");
@@ -58,7 +58,7 @@ Status InteractionController::reset(const robot::ArmState& state, const robot::A
   nlpd_.reset();
   shaper_.reset(JointVec::Zero());
   has_mass_prev_ = false;
-  last_x_d_ = model.sitePose(control_site_);
+  last_x_d_ = data.sitePose(control_site_);
   last_twist_d_.setZero();
   last_q_ref_ = state.q;
   // Terms that start on are ramped in from zero like any other switch: τ starts at 0.
@@ -72,7 +72,7 @@ Status InteractionController::reset(const robot::ArmState& state, const robot::A
   return {};
 }
 
-void InteractionController::update(const robot::ArmState& state, const robot::ArmModel& model,
+void InteractionController::update(const robot::ArmState& state, const robot::ArmData& data,
                                    const InteractionInput& input, InteractionOutput& out) {
   out.active = reset_;
   if (!reset_) {  // never configured or reset: command nothing
@@ -91,8 +91,8 @@ void InteractionController::update(const robot::ArmState& state, const robot::Ar
   posture_.request(input.switches.postural);
   dynamics_.request(input.switches.dynamics_compensation);
 
-  model.siteJacobian(control_site_, jac_);
-  out.x = model.sitePose(control_site_);
+  data.siteJacobian(control_site_, jac_);
+  out.x = data.sitePose(control_site_);
   out.twist = jac_ * state.qd;
   out.pose_error = math::poseError(last_x_d_, out.x);
   const Vec6 error_rate = last_twist_d_ - out.twist;
@@ -105,20 +105,20 @@ void InteractionController::update(const robot::ArmState& state, const robot::Ar
   out.w_posture = posture_.update();
   out.w_dynamics = dynamics_.update();
   if (out.w_load > 0.0) {
-    model.siteJacobian(flange_site_, jac_flange_);
+    data.siteJacobian(flange_site_, jac_flange_);
     out.tau_load =
-        out.w_load * loadCompensationTorque(params_.load, model, flange_site_, jac_flange_);
+        out.w_load * loadCompensationTorque(params_.load, data, flange_site_, jac_flange_);
   } else {
     out.tau_load.setZero();
   }
   out.tau_posture =
       out.w_posture > 0.0
           ? JointVec(out.w_posture * posturalTorque(params_.posture, state.q, state.qd, last_q_ref_,
-                                                    jac_, model.massMatrix()))
+                                                    jac_, data.massMatrix()))
           : JointVec::Zero();
   // Workless part of C(q,q̇)q̇: (C − ½Ṁ)q̇, with Ṁ from M's change over the period.
-  const JointMat& mass = model.massMatrix();
-  const JointVec coriolis = model.bias() - model.gravity();
+  const JointMat& mass = data.massMatrix();
+  const JointVec coriolis = data.bias() - data.gravity();
   if (!has_mass_prev_) {
     mass_prev_ = mass;
     has_mass_prev_ = true;

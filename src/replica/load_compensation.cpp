@@ -23,17 +23,17 @@ Jacobian pointJacobian(const Jacobian& jac_site, const Vec3& r_W) {
   return j;
 }
 
-JointVec loadCompensationTorque(const LoadParams& params, const robot::ArmModel& model,
+JointVec loadCompensationTorque(const LoadParams& params, const robot::ArmData& data,
                                 int flange_site, const Jacobian& jac_flange) {
   JointVec tau = JointVec::Zero();
   if (params.payload_mass > 0.0) {
-    const math::Pose flange = model.sitePose(flange_site);
+    const math::Pose flange = data.sitePose(flange_site);
     const Vec3 r_W = flange.q * params.payload_com_flange;
     const Jacobian jc = pointJacobian(jac_flange, r_W);
     const Vec3 hold_force = -params.payload_mass * params.gravity_W;  // cancels the weight
     tau = jc.topRows<3>().transpose() * hold_force;
   }
-  if (params.include_arm) tau += model.gravity();
+  if (params.include_arm) tau += data.gravity();
   return tau;
 }
 

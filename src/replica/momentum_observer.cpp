@@ -37,18 +37,18 @@ Status MomentumObserver::configure(const MomentumObserverParams& params, double 
   return {};
 }
 
-Status MomentumObserver::reset(const robot::ArmModel& model, const robot::ArmState& state) {
+Status MomentumObserver::reset(const robot::ArmData& data, const robot::ArmState& state) {
   if (!configured_) return Status::invalid("momentum observer: reset before configure");
   if (!state.q.allFinite() || !state.qd.allFinite() || !state.tau_measured.allFinite()) {
     return Status::invalid("momentum observer: the measured state (q, qd, tau) is not finite");
   }
-  const JointMat& m = model.massMatrix();
+  const JointMat& m = data.massMatrix();
   // At rest ṗ = 0, so τ_ext = β − τ_J: the residual starts where it would settle.
-  r_ = model.bias() - state.tau_measured;
+  r_ = data.bias() - state.tau_measured;
   r_f_ = r_;
   p_hat_ = m * state.qd - r_ / params_.gain;
   mass_prev_ = m;
-  bias_prev_ = model.bias();
+  bias_prev_ = data.bias();
   offset_.setZero();
   tau_ext_ = r_f_;
   tare_left_ = 0;
@@ -57,18 +57,18 @@ Status MomentumObserver::reset(const robot::ArmModel& model, const robot::ArmSta
   return {};
 }
 
-const JointVec& MomentumObserver::update(const robot::ArmModel& model,
+const JointVec& MomentumObserver::update(const robot::ArmData& data,
                                          const robot::ArmState& state) noexcept {
   if (!reset_) return tau_ext_;
   if (!state.q.allFinite() || !state.qd.allFinite() || !state.tau_measured.allFinite()) {
     ++rejected_;
     return tau_ext_;
   }
-  const JointMat& m = model.massMatrix();
+  const JointMat& m = data.massMatrix();
   // β = g + Cq̇ − Ṁq̇: the model's bias minus the momentum M's change carries.
   const JointVec beta = bias_prev_ - (m - mass_prev_) * (state.qd / dt_);
   mass_prev_ = m;
-  bias_prev_ = model.bias();
+  bias_prev_ = data.bias();
   p_hat_ += dt_ * (state.tau_measured - beta + r_);
   r_ = params_.gain * (m * state.qd - p_hat_);
   r_f_ += filter_alpha_ * (r_ - r_f_);

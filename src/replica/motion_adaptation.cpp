@@ -54,7 +54,8 @@ Status MotionAdaptation::configure(const MotionAdaptationParams& params,
   return {};
 }
 
-Status MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measured) {
+Status MotionAdaptation::reset(const robot::ArmModel& model, robot::ArmData& data,
+                               const JointVec& q_measured) {
   if (!configured_ || !q_measured.allFinite()) {
     reset_ = false;
     out_.status = MotionAdaptationStatus::not_reset;
@@ -62,8 +63,8 @@ Status MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measure
                                        : "retarget: reset() before a successful configure()");
   }
   q_a_ = q_measured;
-  model.update(q_a_, JointVec::Zero());
-  x_a_ = model.sitePose(control_site_);
+  model.compute(q_a_, JointVec::Zero(), data);
+  x_a_ = data.sitePose(control_site_);
   last_target_ = x_a_;
   q_posture_ = params_.posture_from_reset ? q_measured : params_.q_posture;
   allowance_set_ = false;  // the first update() sets it, with that tick's payload
@@ -72,7 +73,7 @@ Status MotionAdaptation::reset(robot::ArmModel& model, const JointVec& q_measure
   out_.q_adapted = q_a_;
   out_.x_adapted = x_a_;
   out_.x_reference = x_a_;
-  out_.tau_static = model.gravity();
+  out_.tau_static = data.gravity();
   out_.status = MotionAdaptationStatus::ok;
   reset_ = true;
   return {};
@@ -82,7 +83,8 @@ void MotionAdaptation::setPosture(const JointVec& q_posture) {
   if (q_posture.allFinite()) q_posture_ = q_posture;
 }
 
-const MotionAdaptationOutput& MotionAdaptation::update(robot::ArmModel& model,
+const MotionAdaptationOutput& MotionAdaptation::update(const robot::ArmModel& model,
+                                                       robot::ArmData& data,
                                                        const math::Pose& x_target,
                                                        const LoadParams* payload) {
   if (!reset_) {
@@ -92,9 +94,11 @@ const MotionAdaptationOutput& MotionAdaptation::update(robot::ArmModel& model,
   out_.target_rejected = !math::isFinite(x_target) || x_target.q.norm() < 1e-6;
   if (!out_.target_rejected) last_target_ = {x_target.p, x_target.q.normalized()};
 
-  // The model still sits at q_a (left there by reset() or the previous update()).
-  model.siteJacobian(control_site_, jac_);
-  computeStaticTorque(model, flange_site_, payload, jac_flange_, static_);
+  // `data` sits at q_a (left there by reset() or the previous update()) unless someone else
+  // computed it since; only positions matter below, so zero velocity is as good as the last q̇.
+  if (data.q() != q_a_) model.compute(q_a_, JointVec::Zero(), data);
+  data.siteJacobian(control_site_, jac_);
+  computeStaticTorque(data, flange_site_, payload, jac_flange_, static_);
   buildProblem(x_a_, last_target_);
 
   out_.qp_status = solver_.solve(problem_, dq_, report_);
@@ -118,8 +122,8 @@ const MotionAdaptationOutput& MotionAdaptation::update(robot::ArmModel& model,
   }
   q_a_ += dq;
   const JointVec qd = dq / params_.dt;
-  model.update(q_a_, qd);
-  x_a_ = model.sitePose(control_site_);
+  model.compute(q_a_, qd, data);
+  x_a_ = data.sitePose(control_site_);
 
   out_.status = MotionAdaptationStatus::ok;
   out_.active = active;

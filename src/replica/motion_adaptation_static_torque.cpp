@@ -18,14 +18,14 @@ JointMat pointForceTorqueJacobian(const Jacobian& jac_point, const Vec3& force) 
   return d;
 }
 
-void computeStaticTorque(const robot::ArmModel& model, int flange_site, const LoadParams* payload,
+void computeStaticTorque(const robot::ArmData& data, int flange_site, const LoadParams* payload,
                          Jacobian& jac_flange, StaticTorque& out) {
-  out.tau = model.gravity();
-  model.gravityJacobian(out.dtau);
+  out.tau = data.gravity();
+  data.gravityJacobian(out.dtau);
   out.payload.setZero();
   if (payload == nullptr || payload->payload_mass == 0.0) return;
-  model.siteJacobian(flange_site, jac_flange);
-  const math::Pose flange = model.sitePose(flange_site);
+  data.siteJacobian(flange_site, jac_flange);
+  const math::Pose flange = data.sitePose(flange_site);
   const Jacobian jc = pointJacobian(jac_flange, flange.q * payload->payload_com_flange);
   const Vec3 hold_force = -payload->payload_mass * payload->gravity_W;
   out.payload = jc.topRows<3>().transpose() * hold_force;

@@ -32,17 +32,17 @@ Status ToolWrenchEstimator::configure(const ToolWrenchParams& params, const robo
   return {};
 }
 
-Status ToolWrenchEstimator::reset(const robot::ArmModel& model, const robot::ArmState& state) {
-  if (Status s = observer_.reset(model, state); !s.ok()) return s;
-  mapToSite(model);
+Status ToolWrenchEstimator::reset(const robot::ArmData& data, const robot::ArmState& state) {
+  if (Status s = observer_.reset(data, state); !s.ok()) return s;
+  mapToSite(data);
   return {};
 }
 
-const Vec6& ToolWrenchEstimator::update(const robot::ArmModel& model,
+const Vec6& ToolWrenchEstimator::update(const robot::ArmData& data,
                                         const robot::ArmState& state) noexcept {
   if (!observer_.active()) return wrench_;
-  observer_.update(model, state);
-  mapToSite(model);
+  observer_.update(data, state);
+  mapToSite(data);
   return wrench_;
 }
 
@@ -51,8 +51,8 @@ void ToolWrenchEstimator::startTare() noexcept {
   if (observer_.active()) wrench_.setZero();
 }
 
-void ToolWrenchEstimator::mapToSite(const robot::ArmModel& model) noexcept {
-  model.siteJacobian(site_, jac_);
+void ToolWrenchEstimator::mapToSite(const robot::ArmData& data) noexcept {
+  data.siteJacobian(site_, jac_);
   const double l2 = params_.jacobian_damping * params_.jacobian_damping;
   const Mat6 a = jac_ * jac_.transpose() + l2 * Mat6::Identity();
   // J Jᵀ + λ²I is symmetric positive definite (J has full row rank away from singularities,

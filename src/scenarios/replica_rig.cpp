@@ -86,22 +86,21 @@ ReplicaRig::ReplicaRig(const config::Config& c) {
   const robot::InertiaMismatch mismatch = readModelMismatch(c);
   try {
     plant_ = std::make_unique<sim::ArmPlant>(pc);
-    // The controller's models: the plant's kinematics with the masses and CoMs an imperfect
+    // The controller's model: the plant's kinematics with the masses and CoMs an imperfect
     // identification would give (plant.model_mismatch; none: a perfectly identified robot).
     // Neither models friction.
     robot::MjModelPtr identified = robot::copyMjModel(plant_->model());
     const mjModel& m = plant_->model();
     const int root = m.body_rootid[m.jnt_bodyid[plant_->joints().joint_id[0]]];
     robot::perturbArmInertia(*identified, root, mismatch);
-    ma_model_ = std::make_unique<robot::MujocoArmModel>(*identified);
-    ic_model_ = std::make_unique<robot::MujocoArmModel>(*identified);
+    model_ = std::make_unique<robot::MujocoArmModel>(*identified);
   } catch (const std::runtime_error& e) {
     throw config::ConfigError(std::string("plant: ") + e.what());
   }
   const config::ArmControllerConfig ac = config::readArmController(c, plant_->timestep());
   params_ = ac.params;
   initial_switches_ = ac.initial_switches;
-  controller_ = std::make_unique<replica::ArmController>(*ma_model_, *ic_model_);
+  controller_ = std::make_unique<replica::ArmController>(*model_);
   if (Status s = controller_->configure(params_); !s.ok()) throw config::ConfigError(s.message());
   if (Status s = controller_->reset(plant_->state(), initial_switches_); !s.ok()) {
     throw config::ConfigError("plant.initial_q: the start state is not usable (" + s.message() +
@@ -113,12 +112,11 @@ ReplicaRig::ReplicaRig(const config::Config& c) {
   // h_e: the observer runs on the IC's model (evaluated at the measured state by the controller)
   // and is tared at the start, the arm at rest and free, as a user zeroes it before contact.
   source_ = readWrenchSource(c);
-  ic_model_->update(plant_->state().q, plant_->state().qd);
-  if (Status s = estimator_.configure(readWrenchObserver(c), *ic_model_, plant_->timestep());
+  if (Status s = estimator_.configure(readWrenchObserver(c), *model_, plant_->timestep());
       !s.ok()) {
     throw config::ConfigError(s.message());
   }
-  if (Status s = estimator_.reset(*ic_model_, plant_->state()); !s.ok()) {
+  if (Status s = estimator_.reset(controller_->icData(), plant_->state()); !s.ok()) {
     throw config::ConfigError("plant.initial_q: " + s.message());
   }
   estimator_.startTare();
@@ -134,7 +132,7 @@ replica::ArmCommand ReplicaRig::holdCommand() const {
 bool ReplicaRig::step(const replica::ArmCommand& command) {
   const auto t0 = std::chrono::steady_clock::now();
   controller_->update(plant_->state(), command, out_);
-  estimator_.update(*ic_model_, plant_->state());  // the IC evaluated its model at this state
+  estimator_.update(controller_->icData(), plant_->state());  // computed at this state
   last_cycle_us_ =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   return plant_->step(out_.tau);

@@ -234,7 +234,7 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
 
 double TeleopRig::replicaKineticEnergy() const {
   // The IC model was evaluated at before_ (the state of this tick's controller update).
-  return 0.5 * before_.qd.dot(replica_.icModel().massMatrix() * before_.qd);
+  return 0.5 * before_.qd.dot(replica_.icData().massMatrix() * before_.qd);
 }
 
 double TeleopRig::nlpdEnergy() const {

@@ -16,7 +16,7 @@ namespace fictel::scenarios {
 namespace {
 
 struct TermLedger {
-  double delivered = 0.0;  // ∫ τᵀq̇ dt: energy the term put into the arm [J]
+  double delivered = 0.0;       // ∫ τᵀq̇ dt: energy the term put into the arm [J]
   double peak_excess = -1e300;  // max over time of delivered − (V(0) − V(t)) [J]
   double supplied = 0.0;  // energy put in through the term's input port (a moving reference) [J]
   double supplied_abs = 0.0;  // ∫|supplied power|: the scale the excess compares with
@@ -43,9 +43,9 @@ double posturalEnergy(const replica::PosturalParams& p, const JointVec& q, const
 Audit runAudit(std::uint32_t seed) {
   // Ideal velocity sensing for the bookkeeping (the power uses the plant's true q̇); the model
   // mismatch of the teleop scenarios stays.
-  ReplicaRig rig(loadScenarioConfig("contact-hold", {"plant.sensors.qd_std=0",
-                                                     "plant.sensors.tau_std=0",
-                                                     "plant.collision.force_limit_n=0"}));
+  ReplicaRig rig(loadScenarioConfig(
+      "contact-hold",
+      {"plant.sensors.qd_std=0", "plant.sensors.tau_std=0", "plant.collision.force_limit_n=0"}));
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> dx(-0.03, 0.03), dy(-0.06, 0.06), dz(-0.05, 0.01);
   std::bernoulli_distribution flip(0.002);
@@ -71,23 +71,25 @@ Audit runAudit(std::uint32_t seed) {
     // two samples, the plant's true values).
     const JointVec qd = 0.5 * (before.qd + rig.state().qd);
     const double dt = rig.dt();
-    const double v_post = posturalEnergy(ic_params.posture, rig.state().q,
-                                         rig.output().ma.q_adapted, o.w_posture);
+    const double v_post =
+        posturalEnergy(ic_params.posture, rig.state().q, rig.output().ma.q_adapted, o.w_posture);
     if (first) {
       v_post0 = v_post;
       first = false;
     }
     // Input ports: the NLPD's target x_d (the MA's output) and the posture's q_ref move; the
-    // energy they supply is h·Δx_d and (K e)ᵀΔq_ref (the wrench of this step, the reference's step).
+    // energy they supply is h·Δx_d and (K e)ᵀΔq_ref (the wrench of this step, the reference's
+    // step).
     const math::Pose& x_d = rig.output().ma.x_adapted;
     const Vec6 dx_d = math::poseError(x_d, x_d_prev);
     x_d_prev = x_d;
     const JointVec& q_ref = rig.output().ma.q_adapted;
-    const JointVec spring = o.w_posture * ic_params.posture.stiffness.cwiseProduct(q_ref - before.q);
+    const JointVec spring =
+        o.w_posture * ic_params.posture.stiffness.cwiseProduct(q_ref - before.q);
     // Ramping the switch changes the storage by ½Δw·eᵀKe: supplied by the switch, not the arm.
-    const double post_in = spring.dot(q_ref - q_ref_prev) +
-                           posturalEnergy(ic_params.posture, rig.state().q, q_ref,
-                                          o.w_posture - w_post_prev);
+    const double post_in =
+        spring.dot(q_ref - q_ref_prev) +
+        posturalEnergy(ic_params.posture, rig.state().q, q_ref, o.w_posture - w_post_prev);
     q_ref_prev = q_ref;
     w_post_prev = o.w_posture;
     a.nlpd.add(o.tau_nlpd.dot(qd) * dt, v_nlpd0 - rig.controller().ic().nlpd().storedEnergy(),
@@ -98,10 +100,10 @@ Audit runAudit(std::uint32_t seed) {
       replica::PosturalParams springs = ic_params.posture;
       springs.damping.setZero();
       Jacobian jac;
-      rig.icModel().siteJacobian(rig.controller().ic().controlSite(), jac);
-      const JointVec projected = o.w_posture * replica::posturalTorque(springs, before.q, before.qd,
-                                                                       q_ref, jac,
-                                                                       rig.icModel().massMatrix());
+      rig.icData().siteJacobian(rig.controller().ic().controlSite(), jac);
+      const JointVec projected =
+          o.w_posture * replica::posturalTorque(springs, before.q, before.qd, q_ref, jac,
+                                                rig.icData().massMatrix());
       a.posture_bound += std::abs(qd.dot(projected - spring)) * dt;
     }
     a.dynamics.add(o.tau_dynamics.dot(qd) * dt, 0.0);
@@ -129,13 +131,15 @@ TEST(IcPassivityAudit, EveryTermDeliversNoMoreThanItsStorageHeld) {
     EXPECT_LE(a.dynamics.peak_excess, 1e-3);
     // The guards are dampers (and a spring far from these targets): never a source.
     EXPECT_LE(a.guards.peak_excess, 1e-9);
-    std::printf("[measured] seed %u: excess energy NLPD %.3g J (of %.3g J supplied by the target), "
-                "postural %.3g J (exchange bound %.3g J), C(q,q̇)q̇ %.3g J, guards %.3g J\n",
-                seed, a.nlpd.peak_excess, a.nlpd.supplied_abs, a.posture.peak_excess,
-                a.posture_bound, a.dynamics.peak_excess, a.guards.peak_excess);
+    std::printf(
+        "[measured] seed %u: excess energy NLPD %.3g J (of %.3g J supplied by the target), "
+        "postural %.3g J (exchange bound %.3g J), C(q,q̇)q̇ %.3g J, guards %.3g J\n",
+        seed, a.nlpd.peak_excess, a.nlpd.supplied_abs, a.posture.peak_excess, a.posture_bound,
+        a.dynamics.peak_excess, a.guards.peak_excess);
   }
-  std::printf("[measured] worst excess: NLPD %.3g J, postural %.3g J, C(q,q̇)q̇ %.3g J, guards %.3g J\n",
-              worst_nlpd, worst_post, worst_dyn, worst_guard);
+  std::printf(
+      "[measured] worst excess: NLPD %.3g J, postural %.3g J, C(q,q̇)q̇ %.3g J, guards %.3g J\n",
+      worst_nlpd, worst_post, worst_dyn, worst_guard);
 }
 
 }  // namespace

@@ -18,14 +18,11 @@
 namespace fictel::replica {
 namespace {
 
-// Plant, the MA's and the IC's models (copies of the plant's model), and the controller.
+// Plant, the controller's model (a copy of the plant's), and the controller.
 class Loop {
  public:
   explicit Loop(bool ma_enabled = true, bool feed_forward_twist = true)
-      : plant_(sim::ArmPlantConfig{}),
-        ma_model_(plant_.model()),
-        ic_model_(plant_.model()),
-        controller_(ma_model_, ic_model_) {
+      : plant_(sim::ArmPlantConfig{}), model_(plant_.model()), controller_(model_) {
     const config::InteractionConfig ic = config::readInteraction(
         config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), plant_.timestep());
     ArmControllerParams params;
@@ -82,7 +79,7 @@ class Loop {
 
  private:
   sim::ArmPlant plant_;
-  robot::MujocoArmModel ma_model_, ic_model_;
+  robot::MujocoArmModel model_;
   ArmController controller_;
   InteractionSwitches switches_;
   ArmControllerOutput out_;
@@ -98,6 +95,7 @@ TEST(MaClosedLoop, UnreachableTargetsStopTheArmAtTheClosestReachablePose) {
   for (const Vec3& dir : directions) {
     Loop loop;
     robot::MujocoArmModel probe(loop.plant().model());
+    robot::ArmData probe_data = probe.makeData();
     const int ee = probe.siteId("ee");
     ArmCommand cmd = loop.hold();
     cmd.x_d.p += 2.0 * dir.normalized();
@@ -107,9 +105,9 @@ TEST(MaClosedLoop, UnreachableTargetsStopTheArmAtTheClosestReachablePose) {
       ASSERT_TRUE(loop.step(cmd)) << loop.plant().fault().message();
       if (k > n - 500) {
         const robot::ArmState& s = loop.plant().state();
-        probe.update(s.q, s.qd);
+        probe.compute(s.q, s.qd, probe_data);
         Jacobian jac;
-        probe.siteJacobian(ee, jac);
+        probe_data.siteJacobian(ee, jac);
         hand_speed = std::max(hand_speed, (jac * s.qd).head<3>().norm());
         joint_speed = std::max(joint_speed, s.qd.cwiseAbs().maxCoeff());
       }
@@ -156,14 +154,15 @@ TEST(MaClosedLoop, SingularPathsKeepTorqueRateAndSpeedBounded) {
   for (const auto& [name, path] : {std::pair{"wrist", wrist}, std::pair{"elbow", elbow}}) {
     Loop loop;
     robot::MujocoArmModel fk(loop.plant().model());
+    robot::ArmData fk_data = fk.makeData();
     const int ee = fk.siteId("ee");
     ArmCommand cmd = loop.hold();
     const int n_path = static_cast<int>(8.0 / loop.dt());
     const int n_hold = static_cast<int>(3.0 / loop.dt());
     double max_err = 0.0;
     for (int k = 1; k <= n_path + n_hold; ++k) {
-      fk.update(path(std::min(k, n_path) * loop.dt()), JointVec::Zero());
-      cmd.x_d = fk.sitePose(ee);
+      fk.compute(path(std::min(k, n_path) * loop.dt()), JointVec::Zero(), fk_data);
+      cmd.x_d = fk_data.sitePose(ee);
       ASSERT_TRUE(loop.step(cmd)) << name << ": " << loop.plant().fault().message();
       if (k <= n_path) max_err = std::max(max_err, (loop.out().ic.x.p - cmd.x_d.p).norm());
     }

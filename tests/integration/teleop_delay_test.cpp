@@ -158,8 +158,8 @@ TEST(TeleopContact, WithoutDelayTheHandleRendersKhTimesTheReplicaForce) {
   // device force is K_H·|h_e| (K_H = 0.5 at grasp 0.5; centring and limit terms are small).
   const nlohmann::json s = run("contact", 0.0, 1000.0, 0.0, "kh");
   const std::string csv = (std::filesystem::path(outDir("kh")) / "log.csv").string();
-  const auto t = column(csv, "time"), h = column(csv, "h_e_norm"), f = column(csv, "device_force_n"),
-             kh = column(csv, "k_h");
+  const auto t = column(csv, "time"), h = column(csv, "h_e_norm"),
+             f = column(csv, "device_force_n"), kh = column(csv, "k_h");
   ASSERT_EQ(t.size(), h.size());
   int n = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -215,9 +215,9 @@ TEST(TeleopRigTest, TheTickDoesNotAllocateOnALossyDelayedLink) {
 
 TEST(TeleopRigTest, TheOperatorsSwitchesStartAsTheGainsFileSays) {
   // interaction.*.enabled = false must reach the replica through the master's commands.
-  TeleopRig rig(loadScenarioConfig("free-space", {"interaction.postural.enabled=false",
-                                                  "interaction.dynamics_compensation.enabled=false",
-                                                  "link.delay_s=0.05"}));
+  TeleopRig rig(loadScenarioConfig(
+      "free-space", {"interaction.postural.enabled=false",
+                     "interaction.dynamics_compensation.enabled=false", "link.delay_s=0.05"}));
   sim::KeyframeScript script({{0.0, {}, 1.0, 0},
                               {0.3, {}, 1.0, master::kButtonEngage},
                               {0.35, {}, 1.0, 0},

@@ -48,9 +48,9 @@ robot::ArmState driftingState(int k) {
   return s;
 }
 
-std::string configureError(const ArmControllerParams& p, bool same_model = false) {
-  robot::MujocoArmModel a(pandaPath()), b(pandaPath());
-  ArmController c(a, same_model ? a : b);
+std::string configureError(const ArmControllerParams& p) {
+  const robot::MujocoArmModel model(pandaPath());
+  ArmController c(model);
   return c.configure(p).message();
 }
 
@@ -71,12 +71,11 @@ TEST(ArmController, BadSetUpsAreNamed) {
   p = gains();
   p.ma.dt = 2e-3;
   EXPECT_NE(configureError(p).find("retarget.dt"), std::string::npos);
-  EXPECT_NE(configureError(gains(), true).find("two distinct models"), std::string::npos);
 }
 
 TEST(ArmController, RejectsANonFiniteResetAndCommandsNothingUntilReset) {
-  robot::MujocoArmModel a(pandaPath()), b(pandaPath());
-  ArmController c(a, b);
+  const robot::MujocoArmModel model(pandaPath());
+  ArmController c(model);
   EXPECT_TRUE(c.configure(gains()));
   ArmCommand cmd;
   ArmControllerOutput out;
@@ -95,20 +94,21 @@ TEST(ArmController, RejectsANonFiniteResetAndCommandsNothingUntilReset) {
 // that of an MA and an IC composed by hand on their own models.
 TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
   const ArmControllerParams params = gains(true);
-  robot::MujocoArmModel ma_model(pandaPath()), ic_model(pandaPath());
-  ArmController c(ma_model, ic_model);
+  const robot::MujocoArmModel model(pandaPath());
+  ArmController c(model);
   EXPECT_TRUE(c.configure(params));
-  robot::MujocoArmModel ref_ma_model(pandaPath()), ref_ic_model(pandaPath());
+  const robot::MujocoArmModel ref_model(pandaPath());
+  robot::ArmData ref_ma_data = ref_model.makeData(), ref_ic_data = ref_model.makeData();
   MotionAdaptation ref_ma;
-  EXPECT_TRUE(ref_ma.configure(params.ma, ref_ma_model.limits(), ref_ma_model));
+  EXPECT_TRUE(ref_ma.configure(params.ma, ref_model.limits(), ref_model));
   InteractionController ref_ic;
-  EXPECT_TRUE(ref_ic.configure(params.ic, ref_ic_model));
+  EXPECT_TRUE(ref_ic.configure(params.ic, ref_model));
 
   const InteractionSwitches sw = switchesFromGains();
   ASSERT_TRUE(c.reset(homeState(), sw));
-  ASSERT_TRUE(ref_ma.reset(ref_ma_model, homeState().q));
-  ref_ic_model.update(homeState().q, homeState().qd);
-  EXPECT_TRUE(ref_ic.reset(homeState(), ref_ic_model, sw));
+  ASSERT_TRUE(ref_ma.reset(ref_model, ref_ma_data, homeState().q));
+  ref_model.compute(homeState().q, homeState().qd, ref_ic_data);
+  EXPECT_TRUE(ref_ic.reset(homeState(), ref_ic_data, sw));
 
   ArmCommand cmd;
   cmd.switches = sw;
@@ -117,23 +117,25 @@ TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
   cmd.twist_d << 9, 9, 9, 9, 9, 9;     // ignored with the MA on
   ArmControllerOutput out;
   InteractionOutput ref_out;
-  robot::MujocoArmModel check(pandaPath());
+  const robot::MujocoArmModel check(pandaPath());
+  robot::ArmData check_data = check.makeData();
   const int ee = check.siteId(params.ic.control_site);
   for (int k = 0; k < 300; ++k) {
     const robot::ArmState s = driftingState(k);
-    check.update(c.ma().output().q_adapted, JointVec::Zero());  // where the step starts
+    check.compute(c.ma().output().q_adapted, JointVec::Zero(), check_data);  // the step's start
     Jacobian jac;
-    check.siteJacobian(ee, jac);
+    check_data.siteJacobian(ee, jac);
     c.update(s, cmd, out);
     ASSERT_LE((out.ic_input.twist_d - jac * out.ma.qd_adapted).cwiseAbs().maxCoeff(), 1e-12);
-    const MotionAdaptationOutput& ma = ref_ma.update(ref_ma_model, cmd.x_d, &params.ic.load);
+    const MotionAdaptationOutput& ma =
+        ref_ma.update(ref_model, ref_ma_data, cmd.x_d, &params.ic.load);
     InteractionInput in;
     in.x_d = ma.x_adapted;
     in.twist_d = ma.twist_adapted;
     in.q_ref = ma.q_adapted;
     in.switches = sw;
-    ref_ic_model.update(s.q, s.qd);
-    ref_ic.update(s, ref_ic_model, in, ref_out);
+    ref_model.compute(s.q, s.qd, ref_ic_data);
+    ref_ic.update(s, ref_ic_data, in, ref_out);
 
     ASSERT_EQ(out.ma.status, MotionAdaptationStatus::ok);
     ASSERT_EQ(out.ic_input.x_d.p, out.ma.x_adapted.p);
@@ -149,16 +151,17 @@ TEST(ArmController, WithMaTheIcTracksTheAdaptedState) {
 // MA off: the command goes straight through, with the reset posture as the IC's q_ref.
 TEST(ArmController, WithoutMaTheCommandPassesStraightThrough) {
   const ArmControllerParams params = gains(false);
-  robot::MujocoArmModel ma_model(pandaPath()), ic_model(pandaPath());
-  ArmController c(ma_model, ic_model);
+  const robot::MujocoArmModel model(pandaPath());
+  ArmController c(model);
   EXPECT_TRUE(c.configure(params));
-  robot::MujocoArmModel ref_model(pandaPath());
+  const robot::MujocoArmModel ref_model(pandaPath());
+  robot::ArmData ref_data = ref_model.makeData();
   InteractionController ref_ic;
   EXPECT_TRUE(ref_ic.configure(params.ic, ref_model));
   const InteractionSwitches sw = switchesFromGains();
   ASSERT_TRUE(c.reset(homeState(), sw));
-  ref_model.update(homeState().q, homeState().qd);
-  EXPECT_TRUE(ref_ic.reset(homeState(), ref_model, sw));
+  ref_model.compute(homeState().q, homeState().qd, ref_data);
+  EXPECT_TRUE(ref_ic.reset(homeState(), ref_data, sw));
   std::mt19937 rng(4);
   ArmControllerOutput out;
   InteractionOutput ref_out;
@@ -174,8 +177,8 @@ TEST(ArmController, WithoutMaTheCommandPassesStraightThrough) {
     in.twist_d = cmd.twist_d;
     in.q_ref = homeState().q;
     in.switches = sw;
-    ref_model.update(s.q, s.qd);
-    ref_ic.update(s, ref_model, in, ref_out);
+    ref_model.compute(s.q, s.qd, ref_data);
+    ref_ic.update(s, ref_data, in, ref_out);
     ASSERT_EQ(out.ic_input.x_d.p, cmd.x_d.p);
     ASSERT_EQ(out.ic_input.twist_d, cmd.twist_d);
     ASSERT_EQ(out.ic_input.q_ref, homeState().q);
@@ -183,12 +186,12 @@ TEST(ArmController, WithoutMaTheCommandPassesStraightThrough) {
   }
 }
 
-// The MA's model breaks (NaN gravity): the MA reports qp_failed every tick and the IC keeps the
-// last feasible adapted pose with zero feed-forward twist; the MA recovers when the model does.
+// The model breaks (NaN ∂g/∂q, which only the MA reads): the MA reports qp_failed every tick and
+// the IC keeps the last feasible adapted pose with zero feed-forward twist; the MA recovers when
+// the model does.
 TEST(ArmController, AFailingMaLeavesTheIcOnTheLastFeasibleState) {
-  test::CorruptibleModel ma_model(pandaPath());
-  robot::MujocoArmModel ic_model(pandaPath());
-  ArmController c(ma_model, ic_model);
+  test::CorruptibleModel model(pandaPath());
+  ArmController c(model);
   EXPECT_TRUE(c.configure(gains(true)));
   const InteractionSwitches sw = switchesFromGains();
   ASSERT_TRUE(c.reset(homeState(), sw));
@@ -201,7 +204,7 @@ TEST(ArmController, AFailingMaLeavesTheIcOnTheLastFeasibleState) {
   ASSERT_EQ(out.ma.status, MotionAdaptationStatus::ok);
   const math::Pose last_feasible = out.ma.x_adapted;
   const JointVec q_feasible = out.ma.q_adapted;
-  ma_model.corrupt = true;
+  model.corrupt = true;
   for (int k = 10; k < 60; ++k) {
     c.update(driftingState(k), cmd, out);
     ASSERT_EQ(out.ma.status, MotionAdaptationStatus::qp_failed);
@@ -211,7 +214,7 @@ TEST(ArmController, AFailingMaLeavesTheIcOnTheLastFeasibleState) {
     ASSERT_EQ(out.ic_input.twist_d, Vec6::Zero());
     ASSERT_TRUE(out.tau.allFinite());
   }
-  ma_model.corrupt = false;
+  model.corrupt = false;
   c.update(driftingState(60), cmd, out);
   EXPECT_EQ(out.ma.status, MotionAdaptationStatus::ok);
   EXPECT_NE(out.ic_input.x_d.p, last_feasible.p);

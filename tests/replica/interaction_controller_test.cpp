@@ -14,6 +14,7 @@ namespace {
 
 struct Fixture {
   robot::MujocoArmModel model{FICTEL_SOURCE_DIR "/models/panda.xml"};
+  robot::ArmData data = model.makeData();
   InteractionController ic;
   robot::ArmState state;
   InteractionParams params;
@@ -26,12 +27,12 @@ struct Fixture {
     switches = cfg.initial_switches;
     EXPECT_TRUE(ic.configure(params, model));
     state.q = robot::panda::kHome;
-    model.update(state.q, state.qd);
-    EXPECT_TRUE(ic.reset(state, model, switches));
+    model.compute(state.q, state.qd, data);
+    EXPECT_TRUE(ic.reset(state, data, switches));
   }
   InteractionInput holdInput() {
     InteractionInput in;
-    in.x_d = model.sitePose(ic.controlSite());
+    in.x_d = data.sitePose(ic.controlSite());
     in.q_ref = state.q;
     in.switches = switches;
     return in;
@@ -45,7 +46,7 @@ TEST(InteractionController, StartsFromZeroTorqueAndRampsWithinTheRate) {
   InteractionOutput out;
   JointVec last = JointVec::Zero();
   for (int k = 0; k < 200; ++k) {
-    f.ic.update(f.state, f.model, in, out);
+    f.ic.update(f.state, f.data, in, out);
     for (int i = 0; i < kArmDof; ++i) {
       ASSERT_LE(std::abs(out.tau[i] - last[i]), f.params.shaper.tau_rate_max * 1e-3 + 1e-12);
     }
@@ -58,10 +59,10 @@ TEST(InteractionController, NonFiniteTargetIsRejectedAndThePreviousOneHeld) {
   Fixture f;
   InteractionInput in = f.holdInput();
   InteractionOutput good, bad;
-  for (int k = 0; k < 50; ++k) f.ic.update(f.state, f.model, in, good);
+  for (int k = 0; k < 50; ++k) f.ic.update(f.state, f.data, in, good);
   InteractionInput nan_in = in;
   nan_in.x_d.p.x() = std::numeric_limits<double>::quiet_NaN();
-  f.ic.update(f.state, f.model, nan_in, bad);
+  f.ic.update(f.state, f.data, nan_in, bad);
   EXPECT_TRUE(bad.input_rejected);
   EXPECT_TRUE(bad.tau.allFinite());
   EXPECT_NEAR(bad.pose_error.norm(), good.pose_error.norm(), 1e-12);
@@ -70,17 +71,17 @@ TEST(InteractionController, NonFiniteTargetIsRejectedAndThePreviousOneHeld) {
 TEST(InteractionController, SwitchingATermOnlineNeverStepsTheTorque) {
   Fixture f;
   f.state.qd << 0.3, -0.2, 0.1, 0.4, -0.3, 0.2, 0.5;  // moving: the dynamics term is non-zero
-  f.model.update(f.state.q, f.state.qd);
+  f.model.compute(f.state.q, f.state.qd, f.data);
   InteractionInput in = f.holdInput();
   in.x_d.p.x() += 0.03;
   InteractionOutput out;
-  for (int k = 0; k < 1000; ++k) f.ic.update(f.state, f.model, in, out);  // settled, ramped in
+  for (int k = 0; k < 1000; ++k) f.ic.update(f.state, f.data, in, out);  // settled, ramped in
   JointVec last = out.tau;
   in.switches.dynamics_compensation = false;
   in.switches.postural = false;
   double max_step = 0.0;
   for (int k = 0; k < 1000; ++k) {
-    f.ic.update(f.state, f.model, in, out);
+    f.ic.update(f.state, f.data, in, out);
     max_step = std::max(max_step, (out.tau - last).cwiseAbs().maxCoeff());
     last = out.tau;
   }
@@ -105,8 +106,8 @@ TEST(InteractionController, ConfigureNamesBadFieldsAndUnknownSites) {
   // Nothing was applied: the controller is still unconfigured and refuses a reset.
   robot::ArmState state;
   state.q = robot::panda::kHome;
-  f.model.update(state.q, state.qd);
-  EXPECT_FALSE(ic.reset(state, f.model, InteractionSwitches{}).ok());
+  f.model.compute(state.q, state.qd, f.data);
+  EXPECT_FALSE(ic.reset(state, f.data, InteractionSwitches{}).ok());
 }
 
 TEST(InteractionController, ResetRefusesANonFiniteStateAndCommandsNothingUntilReset) {
@@ -118,25 +119,25 @@ TEST(InteractionController, ResetRefusesANonFiniteStateAndCommandsNothingUntilRe
   ASSERT_TRUE(ic.configure(f.params, f.model).ok());
   robot::ArmState state;
   state.q = robot::panda::kHome;
-  f.model.update(state.q, state.qd);
+  f.model.compute(state.q, state.qd, f.data);
   InteractionInput in;
-  in.x_d = f.model.sitePose(ic.controlSite());
+  in.x_d = f.data.sitePose(ic.controlSite());
   in.q_ref = state.q;
   InteractionOutput out;
   out.tau.setConstant(1.0);
-  ic.update(state, f.model, in, out);
+  ic.update(state, f.data, in, out);
   EXPECT_FALSE(out.active);
   EXPECT_EQ(out.tau, JointVec::Zero());
   robot::ArmState bad = state;
   bad.q[4] = std::numeric_limits<double>::quiet_NaN();
-  const Status s = ic.reset(bad, f.model, InteractionSwitches{});
+  const Status s = ic.reset(bad, f.data, InteractionSwitches{});
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("non-finite"), std::string::npos) << s.message();
-  ic.update(state, f.model, in, out);
+  ic.update(state, f.data, in, out);
   EXPECT_FALSE(out.active);
   EXPECT_EQ(out.tau, JointVec::Zero());
-  ASSERT_TRUE(ic.reset(state, f.model, InteractionSwitches{}).ok());
-  ic.update(state, f.model, in, out);
+  ASSERT_TRUE(ic.reset(state, f.data, InteractionSwitches{}).ok());
+  ic.update(state, f.data, in, out);
   EXPECT_TRUE(out.active);
 }
 

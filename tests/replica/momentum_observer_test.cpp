@@ -24,19 +24,20 @@ constexpr double kDamping = 3.0;  // [Nm·s/rad]
 struct FreeArm {
   sim::ArmPlant plant{sim::ArmPlantConfig{}};
   robot::MujocoArmModel model{plant.model()};  // the plant's own model: exact
+  robot::ArmData data = model.makeData();
   ToolWrenchEstimator est;
 
   explicit FreeArm(const ToolWrenchParams& params = {}) {
-    model.update(plant.state().q, plant.state().qd);
+    model.compute(plant.state().q, plant.state().qd, data);
     EXPECT_TRUE(est.configure(params, model, kDt).ok());
-    EXPECT_TRUE(est.reset(model, plant.state()).ok());
+    EXPECT_TRUE(est.reset(data, plant.state()).ok());
   }
   // One step with a joint damper as command (the firmware holds gravity; the damper keeps a
   // pushed arm below its speed reflex), then the estimator on the new state.
   const Vec6& step() {
     EXPECT_TRUE(plant.step(JointVec(-kDamping * plant.state().qd))) << plant.fault().message();
-    model.update(plant.state().q, plant.state().qd);
-    return est.update(model, plant.state());
+    model.compute(plant.state().q, plant.state().qd, data);
+    return est.update(data, plant.state());
   }
 };
 
@@ -52,7 +53,8 @@ TEST(MomentumObserver, ConfigureRefusesBadValuesByName) {
   p = {};
   p.tare_window_s = std::nan("");
   EXPECT_NE(o.configure(p, kDt).message().find("tare_window_s"), std::string::npos);
-  EXPECT_FALSE(o.reset(robot::MujocoArmModel(kModel), robot::ArmState{}).ok());  // unconfigured
+  EXPECT_FALSE(
+      o.reset(robot::MujocoArmModel(kModel).makeData(), robot::ArmState{}).ok());  // unconfigured
 
   robot::MujocoArmModel model(kModel);
   ToolWrenchEstimator e;
@@ -66,19 +68,20 @@ TEST(MomentumObserver, ConfigureRefusesBadValuesByName) {
 
 TEST(MomentumObserver, BeforeResetItReportsZeroAndANonFiniteStateIsSkipped) {
   robot::MujocoArmModel model(kModel);
-  model.update(JointVec::Zero(), JointVec::Zero());
+  robot::ArmData data = model.makeData();
+  model.compute(JointVec::Zero(), JointVec::Zero(), data);
   MomentumObserver o;
   ASSERT_TRUE(o.configure({}, kDt).ok());
   robot::ArmState s;
   s.tau_measured.setConstant(3.0);
-  EXPECT_EQ(o.update(model, s), JointVec::Zero());
+  EXPECT_EQ(o.update(data, s), JointVec::Zero());
   s.q[2] = std::nan("");
-  EXPECT_FALSE(o.reset(model, s).ok());
+  EXPECT_FALSE(o.reset(data, s).ok());
   s.q[2] = 0.0;
-  ASSERT_TRUE(o.reset(model, s).ok());
+  ASSERT_TRUE(o.reset(data, s).ok());
   const JointVec before = o.externalTorque();
   s.qd[0] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(o.update(model, s), before);
+  EXPECT_EQ(o.update(data, s), before);
   EXPECT_EQ(o.rejectedUpdates(), 1);
 }
 
@@ -113,10 +116,11 @@ TEST(MomentumObserver, TheTareZeroesAConstantOffsetAndKeepsThePush) {
   cfg.sensor_noise.tau_offset << 0.3, -0.5, 0.2, 0.4, -0.15, 0.1, -0.08;
   sim::ArmPlant plant(cfg);
   robot::MujocoArmModel model(plant.model());
-  model.update(plant.state().q, plant.state().qd);
+  robot::ArmData data = model.makeData();
+  model.compute(plant.state().q, plant.state().qd, data);
   ToolWrenchEstimator est;
   ASSERT_TRUE(est.configure({}, model, kDt).ok());
-  ASSERT_TRUE(est.reset(model, plant.state()).ok());
+  ASSERT_TRUE(est.reset(data, plant.state()).ok());
   // Untared, the offsets read as a wrench of a few N.
   EXPECT_GT(est.wrench().head<3>().norm(), 0.5);
   est.startTare();
@@ -124,8 +128,8 @@ TEST(MomentumObserver, TheTareZeroesAConstantOffsetAndKeepsThePush) {
   EXPECT_EQ(est.wrench(), Vec6::Zero());
   for (int k = 0; k < 300; ++k) {
     ASSERT_TRUE(plant.step(JointVec::Zero()));
-    model.update(plant.state().q, plant.state().qd);
-    est.update(model, plant.state());
+    model.compute(plant.state().q, plant.state().qd, data);
+    est.update(data, plant.state());
   }
   EXPECT_FALSE(est.taring());
   // A sensor that reads δ too much is, to the dynamics, an external torque of −δ.
@@ -141,9 +145,9 @@ TEST(MomentumObserver, UpdateDoesNotAllocate) {
   std::size_t allocations = 0;
   for (int k = 0; k < 200; ++k) {
     s.plant.step(JointVec(-kDamping * s.plant.state().qd));
-    s.model.update(s.plant.state().q, s.plant.state().qd);
+    s.model.compute(s.plant.state().q, s.plant.state().qd, s.data);
     fictel::testing::AllocationGuard guard;
-    s.est.update(s.model, s.plant.state());
+    s.est.update(s.data, s.plant.state());
     if (k == 100) s.est.startTare();
     allocations += guard.count();
   }

@@ -29,6 +29,7 @@ TEST(MotionAdaptationAllocation, TheCounterSeesEigenAndOperatorNew) {
 
 TEST(MotionAdaptationAllocation, MotionAdaptationUpdateDoesNotAllocate) {
   test::CorruptibleModel model(test::pandaPath());
+  robot::ArmData data = model.makeData();
   MotionAdaptation ma;
   EXPECT_TRUE(ma.configure(MotionAdaptationParams{}, model.limits(), model));
   std::mt19937 rng(1);
@@ -37,8 +38,8 @@ TEST(MotionAdaptationAllocation, MotionAdaptationUpdateDoesNotAllocate) {
   int limit = 0, speed = 0, torque = 0, failed = 0;
   {
     HeapGuard guard;
-    ma.update(model, math::Pose{});  // not reset yet
-    ASSERT_TRUE(ma.reset(model, robot::panda::kHome));
+    ma.update(model, data, math::Pose{});  // not reset yet
+    ASSERT_TRUE(ma.reset(model, data, robot::panda::kHome));
     JointVec near_limit = robot::panda::kHome;
     near_limit[0] = 2.8;
     for (int k = 0; k < 3000; ++k) {
@@ -46,14 +47,14 @@ TEST(MotionAdaptationAllocation, MotionAdaptationUpdateDoesNotAllocate) {
           test::randomNearbyPose(rng, ma.output().x_adapted, k % 300 < 150 ? 0.02 : 1.5, 0.5);
       if (k >= 2000) {  // joint 1 near its limit, target further round: the limit binds
         if (k == 2000) {
-          ASSERT_TRUE(ma.reset(model, near_limit));
+          ASSERT_TRUE(ma.reset(model, data, near_limit));
         }
         target = ma.output().x_adapted;
         target.p = Eigen::AngleAxisd(0.5, Vec3::UnitZ()) * target.p;
       }
       if (k % 97 == 0) target.p.x() = std::numeric_limits<double>::quiet_NaN();
       model.corrupt = k % 500 == 250;
-      const MotionAdaptationOutput& out = ma.update(model, target, k % 2 ? &heavy : nullptr);
+      const MotionAdaptationOutput& out = ma.update(model, data, target, k % 2 ? &heavy : nullptr);
       limit += out.active.joint_limit != 0;
       speed += out.active.velocity != 0;
       torque += out.active.torque != 0;
@@ -73,8 +74,8 @@ TEST(MotionAdaptationAllocation, ArmControllerUpdateDoesNotAllocate) {
   const auto cfg = config::readInteraction(
       config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
   for (bool ma_on : {true, false}) {
-    robot::MujocoArmModel ma_model(test::pandaPath()), ic_model(test::pandaPath());
-    ArmController c(ma_model, ic_model);
+    const robot::MujocoArmModel model(test::pandaPath());
+    ArmController c(model);
     ArmControllerParams p;
     p.ic = cfg.params;
     p.ic.load.payload_mass = 2.0;

@@ -30,7 +30,9 @@ using test::randomQ;
 
 struct Rig {
   robot::MujocoArmModel model{pandaPath()};  // the MA's own model (at q_a)
+  robot::ArmData data = model.makeData();
   robot::MujocoArmModel check{pandaPath()};  // independent evaluations for the assertions
+  robot::ArmData check_data = check.makeData();
   MotionAdaptation ma;
   explicit Rig(const MotionAdaptationParams& p = {}) {
     EXPECT_TRUE(ma.configure(p, model.limits(), model));
@@ -117,29 +119,29 @@ TEST(MotionAdaptationParams, BadLimitsAreNamed) {
 TEST(MotionAdaptation, NeedsAFiniteResetBeforeItMoves) {
   Rig rig;
   const math::Pose target;
-  EXPECT_EQ(rig.ma.update(rig.model, target).status, MotionAdaptationStatus::not_reset);
+  EXPECT_EQ(rig.ma.update(rig.model, rig.data, target).status, MotionAdaptationStatus::not_reset);
   JointVec bad = robot::panda::kHome;
   bad[3] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(rig.ma.reset(rig.model, bad));
-  EXPECT_EQ(rig.ma.update(rig.model, target).status, MotionAdaptationStatus::not_reset);
-  ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
+  EXPECT_FALSE(rig.ma.reset(rig.model, rig.data, bad));
+  EXPECT_EQ(rig.ma.update(rig.model, rig.data, target).status, MotionAdaptationStatus::not_reset);
+  ASSERT_TRUE(rig.ma.reset(rig.model, rig.data, robot::panda::kHome));
   const MotionAdaptationOutput& out = rig.ma.output();
   EXPECT_EQ(out.q_adapted, robot::panda::kHome);
-  rig.check.update(robot::panda::kHome, JointVec::Zero());
-  EXPECT_LT((out.x_adapted.p - rig.check.sitePose(rig.check.siteId("ee")).p).norm(), 1e-15);
+  rig.check.compute(robot::panda::kHome, JointVec::Zero(), rig.check_data);
+  EXPECT_LT((out.x_adapted.p - rig.check_data.sitePose(rig.check.siteId("ee")).p).norm(), 1e-15);
 }
 
 // Holding the pose it starts at, the MA only settles a few mrad in the null space (the ‖τ‖² term
 // against the posture term) without moving the pose, then stays still; NaN targets are ignored.
 TEST(MotionAdaptation, HoldsItsOwnPoseAndRejectsNonFiniteTargets) {
   Rig rig;
-  ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
+  ASSERT_TRUE(rig.ma.reset(rig.model, rig.data, robot::panda::kHome));
   const math::Pose x0 = rig.ma.output().x_adapted;
   double max_dev = 0.0, late_speed = 0.0;
   for (int k = 0; k < 600; ++k) {
     math::Pose target = x0;
     if (k % 2) target.p.x() = std::numeric_limits<double>::quiet_NaN();
-    const MotionAdaptationOutput& out = rig.ma.update(rig.model, target);
+    const MotionAdaptationOutput& out = rig.ma.update(rig.model, rig.data, target);
     ASSERT_EQ(out.status, MotionAdaptationStatus::ok);
     EXPECT_EQ(out.target_rejected, k % 2 == 1);
     const Vec6 dev = math::poseError(x0, out.x_adapted);
@@ -174,10 +176,10 @@ TEST(MotionAdaptation, ReachableTargetsAreReachedWithoutPostureBias) {
         q_goal[i] =
             std::clamp(q_goal[i] + u(rng), rig.lim().q_min[i] + 0.1, rig.lim().q_max[i] - 0.1);
       }
-      rig.check.update(q_goal, JointVec::Zero());
-      const math::Pose target = rig.check.sitePose(ee);
-      ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
-      for (int k = 0; k < 1500; ++k) rig.ma.update(rig.model, target);
+      rig.check.compute(q_goal, JointVec::Zero(), rig.check_data);
+      const math::Pose target = rig.check_data.sitePose(ee);
+      ASSERT_TRUE(rig.ma.reset(rig.model, rig.data, robot::panda::kHome));
+      for (int k = 0; k < 1500; ++k) rig.ma.update(rig.model, rig.data, target);
       const Vec6 e = math::poseError(target, rig.ma.output().x_adapted);
       worst[projected] = std::max(worst[projected], e.head<3>().norm());
       worst_rot[projected] = std::max(worst_rot[projected], e.tail<3>().norm());
@@ -196,6 +198,7 @@ TEST(MotionAdaptation, ReachableTargetsAreReachedWithoutPostureBias) {
 // differences of that independent torque.
 TEST(MotionAdaptationStaticTorque, MatchesLoadCompensationAndFiniteDifferences) {
   robot::MujocoArmModel model(pandaPath()), fd(pandaPath());
+  robot::ArmData data = model.makeData(), fd_data = fd.makeData();
   std::mt19937 rng(3);
   const int flange = model.siteId("flange");
   double worst = 0.0;
@@ -203,19 +206,20 @@ TEST(MotionAdaptationStaticTorque, MatchesLoadCompensationAndFiniteDifferences) 
     const JointVec q = randomQ(rng, model.limits(), 0.05);
     const LoadParams payload = payloadOf(std::uniform_real_distribution<double>(0.5, 10.0)(rng),
                                          0.1 * test::randomUnit(rng));
-    model.update(q, JointVec::Zero());
+    model.compute(q, JointVec::Zero(), data);
     StaticTorque st;
     Jacobian scratch;
-    computeStaticTorque(model, flange, &payload, scratch, st);
-    EXPECT_LE((st.tau - exactStaticTorque(fd, q, &payload)).cwiseAbs().maxCoeff(), 1e-10);
+    computeStaticTorque(data, flange, &payload, scratch, st);
+    EXPECT_LE((st.tau - exactStaticTorque(fd, fd_data, q, &payload)).cwiseAbs().maxCoeff(), 1e-10);
     JointMat numeric;
     constexpr double h = 1e-6;
     for (int j = 0; j < kArmDof; ++j) {
       JointVec qp = q, qm = q;
       qp[j] += h;
       qm[j] -= h;
-      numeric.col(j) =
-          (exactStaticTorque(fd, qp, &payload) - exactStaticTorque(fd, qm, &payload)) / (2 * h);
+      numeric.col(j) = (exactStaticTorque(fd, fd_data, qp, &payload) -
+                        exactStaticTorque(fd, fd_data, qm, &payload)) /
+                       (2 * h);
     }
     const double rel = (st.dtau - numeric).cwiseAbs().maxCoeff() / numeric.cwiseAbs().maxCoeff();
     worst = std::max(worst, rel);
@@ -241,18 +245,18 @@ TEST(MotionAdaptation, EveryStepMeetsEveryHardConstraint) {
     const JointVec q0 = randomQ(rng, lim, 0.0);
     const double mass = u(rng) < 0.3 ? 0.0 : 6.0 * u(rng);
     const LoadParams payload = payloadOf(mass, 0.1 * test::randomUnit(rng));
-    ASSERT_TRUE(rig.ma.reset(rig.model, q0));
+    ASSERT_TRUE(rig.ma.reset(rig.model, rig.data, q0));
     // Far (1.5 m), ordinary (0.3 m) and fine (5 mm, speed bound rarely active) targets.
     const double reach = std::array<double, 3>{1.5, 0.3, 0.005}[episode % 3];
     const math::Pose target =
         randomNearbyPose(rng, rig.ma.output().x_adapted, reach, reach > 0.01 ? 2.0 : 0.01);
     for (int k = 0; k < 12; ++k, ++steps) {
       const JointVec q_before = rig.ma.output().q_adapted;
-      const JointVec tau_before = exactStaticTorque(rig.check, q_before, &payload);
-      const MotionAdaptationOutput& out = rig.ma.update(rig.model, target, &payload);
+      const JointVec tau_before = exactStaticTorque(rig.check, rig.check_data, q_before, &payload);
+      const MotionAdaptationOutput& out = rig.ma.update(rig.model, rig.data, target, &payload);
       ASSERT_EQ(out.status, MotionAdaptationStatus::ok) << "episode " << episode << " tick " << k;
       const JointVec dq = out.q_adapted - q_before;
-      const JointVec tau = exactStaticTorque(rig.check, out.q_adapted, &payload);
+      const JointVec tau = exactStaticTorque(rig.check, rig.check_data, out.q_adapted, &payload);
       for (int i = 0; i < kArmDof; ++i) {
         const double lo = lim.q_min[i] + params.joint_limit_margin;
         const double hi = lim.q_max[i] - params.joint_limit_margin;
@@ -304,13 +308,13 @@ TEST(MotionAdaptation, EveryStepMeetsEveryHardConstraint) {
 // The closest position to `target` the arm can reach inside the margin-reduced joint range, by
 // random sampling and a shrinking random search: an estimate independent of the MA (upper bound
 // of the true minimum distance).
-double closestReachableDistance(robot::MujocoArmModel& model, const Vec3& target, double margin,
-                                std::mt19937& rng) {
+double closestReachableDistance(const robot::MujocoArmModel& model, robot::ArmData& data,
+                                const Vec3& target, double margin, std::mt19937& rng) {
   const auto& lim = model.limits();
   const int ee = model.siteId("ee");
   auto dist = [&](const JointVec& q) {
-    model.update(q, JointVec::Zero());
-    return (model.sitePose(ee).p - target).norm();
+    model.compute(q, JointVec::Zero(), data);
+    return (data.sitePose(ee).p - target).norm();
   };
   JointVec best = randomQ(rng, lim, margin);
   double best_d = dist(best);
@@ -331,9 +335,9 @@ double closestReachableDistance(robot::MujocoArmModel& model, const Vec3& target
   return best_d;
 }
 
-double minSingularValue(const robot::MujocoArmModel& model, int site) {
+double minSingularValue(const robot::ArmData& data, int site) {
   Jacobian j;
-  model.siteJacobian(site, j);
+  data.siteJacobian(site, j);
   return Eigen::JacobiSVD<Jacobian>(j).singularValues()[5];
 }
 
@@ -352,7 +356,7 @@ TEST(MotionAdaptation, UnreachableTargetsEndAtTheClosestReachablePoseAndStayTher
                              {0, -1, 0.2}, {0.1, 0, 1},  {1, 1, -1}};
   double worst_gap = 0.0;
   for (const Vec3& dir : directions) {
-    ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
+    ASSERT_TRUE(rig.ma.reset(rig.model, rig.data, robot::panda::kHome));
     math::Pose target = rig.ma.output().x_adapted;
     target.p += 2.0 * dir.normalized();
     double last_d = (rig.ma.output().x_adapted.p - target.p).norm();
@@ -360,7 +364,7 @@ TEST(MotionAdaptation, UnreachableTargetsEndAtTheClosestReachablePoseAndStayTher
     const int n = 4000;
     JointVec q_late = JointVec::Zero();
     for (int k = 0; k < n; ++k) {
-      const MotionAdaptationOutput& out = rig.ma.update(rig.model, target);
+      const MotionAdaptationOutput& out = rig.ma.update(rig.model, rig.data, target);
       ASSERT_EQ(out.status, MotionAdaptationStatus::ok);
       ASSERT_TRUE(out.q_adapted.allFinite() && math::isFinite(out.x_adapted));
       for (int i = 0; i < kArmDof; ++i) {
@@ -374,9 +378,9 @@ TEST(MotionAdaptation, UnreachableTargetsEndAtTheClosestReachablePoseAndStayTher
       if (k >= n - 1000) late_speed = std::max(late_speed, out.qd_adapted.cwiseAbs().maxCoeff());
     }
     const double late_motion = (rig.ma.output().q_adapted - q_late).cwiseAbs().maxCoeff();
-    const double sigma = minSingularValue(rig.model, rig.ma.controlSite());
-    const double reference =
-        closestReachableDistance(rig.check, target.p, params.joint_limit_margin, rng);
+    const double sigma = minSingularValue(rig.data, rig.ma.controlSite());
+    const double reference = closestReachableDistance(rig.check, rig.check_data, target.p,
+                                                      params.joint_limit_margin, rng);
     worst_gap = std::max(worst_gap, last_d - reference);
     std::printf(
         "[ figures  ] target 2 m along (%+.2f %+.2f %+.2f): final distance %.4f m (independent "
@@ -409,22 +413,22 @@ PathFigures followJointPath(Rig& rig, const std::function<JointVec(double)>& q_p
   PathFigures f;
   const auto& lim = rig.lim();
   const int ee = rig.check.siteId("ee");
-  EXPECT_TRUE(rig.ma.reset(rig.model, q_path(0.0)));
+  EXPECT_TRUE(rig.ma.reset(rig.model, rig.data, q_path(0.0)));
   JointVec last_qd = JointVec::Zero();
   math::Pose last_x = rig.ma.output().x_adapted;
   const double dt = rig.ma.params().dt;
   const int n = static_cast<int>(std::lround(seconds / dt));
   for (int k = 1; k <= n; ++k) {
-    rig.check.update(q_path(k * dt), JointVec::Zero());
-    const math::Pose target = rig.check.sitePose(ee);
-    const MotionAdaptationOutput& out = rig.ma.update(rig.model, target);
+    rig.check.compute(q_path(k * dt), JointVec::Zero(), rig.check_data);
+    const math::Pose target = rig.check_data.sitePose(ee);
+    const MotionAdaptationOutput& out = rig.ma.update(rig.model, rig.data, target);
     EXPECT_EQ(out.status, MotionAdaptationStatus::ok);
     for (int i = 0; i < kArmDof; ++i) {
       f.max_speed_ratio = std::max(f.max_speed_ratio, std::abs(out.qd_adapted[i]) / lim.qd_max[i]);
       f.max_qd_change = std::max(f.max_qd_change, std::abs(out.qd_adapted[i] - last_qd[i]));
     }
     f.max_pose_step = std::max(f.max_pose_step, (out.x_adapted.p - last_x.p).norm());
-    f.min_sigma = std::min(f.min_sigma, minSingularValue(rig.model, ee));
+    f.min_sigma = std::min(f.min_sigma, minSingularValue(rig.data, ee));
     f.final_lag = (target.p - out.x_adapted.p).norm();
     f.max_lag = std::max(f.max_lag, f.final_lag);
     last_qd = out.qd_adapted;
@@ -438,17 +442,18 @@ PathFigures followJointPath(Rig& rig, const std::function<JointVec(double)>& q_p
 // drops by more than half; the redundant joints keep the 6×7 Jacobian full rank there).
 TEST(MotionAdaptation, SingularConfigurationsOfThePandaModel) {
   robot::MujocoArmModel model(pandaPath());
+  robot::ArmData data = model.makeData();
   const int ee = model.siteId("ee");
-  model.update(robot::panda::kHome, JointVec::Zero());
-  const double sigma_home = minSingularValue(model, ee);
+  model.compute(robot::panda::kHome, JointVec::Zero(), data);
+  const double sigma_home = minSingularValue(data, ee);
   JointVec q = robot::panda::kHome;
   q[3] = 0.0;
-  model.update(q, JointVec::Zero());
-  const double sigma_elbow = minSingularValue(model, ee);
+  model.compute(q, JointVec::Zero(), data);
+  const double sigma_elbow = minSingularValue(data, ee);
   q = robot::panda::kHome;
   q[5] = 0.0;
-  model.update(q, JointVec::Zero());
-  const double sigma_wrist = minSingularValue(model, ee);
+  model.compute(q, JointVec::Zero(), data);
+  const double sigma_wrist = minSingularValue(data, ee);
   std::printf("[ figures  ] sigma_min(J_ee): home %.4f, q4 = 0 %.2e, q6 = 0 %.4f\n", sigma_home,
               sigma_elbow, sigma_wrist);
   EXPECT_LT(sigma_elbow, 1e-6);
@@ -508,7 +513,7 @@ TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
   for (double q6 = 0.6; q6 < 2.6; q6 += 0.01) {
     JointVec q = robot::panda::kHome;
     q[5] = q6;
-    const JointVec tau = exactStaticTorque(rig.check, q, &heavy);
+    const JointVec tau = exactStaticTorque(rig.check, rig.check_data, q, &heavy);
     const double worst = (tau.cwiseAbs().array() / lim.tau_max.array()).maxCoeff();
     if (worst < best) best = worst, q0 = q;
   }
@@ -517,15 +522,15 @@ TEST(MotionAdaptation, HeavyPayloadStopsShortOfOverTorquePoses) {
   int torque_active = 0;
   for (int loaded = 0; loaded < 2; ++loaded) {
     const LoadParams* payload = loaded ? &heavy : nullptr;
-    ASSERT_TRUE(rig.ma.reset(rig.model, q0));
+    ASSERT_TRUE(rig.ma.reset(rig.model, rig.data, q0));
     const math::Pose start = rig.ma.output().x_adapted;
     math::Pose target = start;
     target.p += Vec3(1.5, 0.0, 0.0);  // far out in front, at the same height
     for (int k = 0; k < 4000; ++k) {
-      const MotionAdaptationOutput& out = rig.ma.update(rig.model, target, payload);
+      const MotionAdaptationOutput& out = rig.ma.update(rig.model, rig.data, target, payload);
       ASSERT_EQ(out.status, MotionAdaptationStatus::ok);
       if (loaded) {
-        const JointVec tau = exactStaticTorque(rig.check, out.q_adapted, payload);
+        const JointVec tau = exactStaticTorque(rig.check, rig.check_data, out.q_adapted, payload);
         for (int i = 0; i < kArmDof; ++i) {
           worst_ratio = std::max(worst_ratio, std::abs(tau[i]) / lim.tau_max[i]);
           worst_excess =
@@ -555,12 +560,13 @@ TEST(MotionAdaptation, APayloadDeclaredAtAHeavyPoseNeverFreezesTheMa) {
   MotionAdaptationParams params;
   Rig rig(params);
   const auto& lim = rig.lim();
-  ASSERT_TRUE(rig.ma.reset(rig.model, robot::panda::kHome));
+  ASSERT_TRUE(rig.ma.reset(rig.model, rig.data, robot::panda::kHome));
   math::Pose far = rig.ma.output().x_adapted;
   far.p += Vec3(0.45, 0.0, -0.1);
-  for (int k = 0; k < 1500; ++k) rig.ma.update(rig.model, far);
+  for (int k = 0; k < 1500; ++k) rig.ma.update(rig.model, rig.data, far);
   const LoadParams heavy = payloadOf(10.0);
-  const JointVec tau_declared = exactStaticTorque(rig.check, rig.ma.output().q_adapted, &heavy);
+  const JointVec tau_declared =
+      exactStaticTorque(rig.check, rig.check_data, rig.ma.output().q_adapted, &heavy);
   const double overload =
       (tau_declared.cwiseAbs().array() / (params.torque_factor * lim.tau_max.array())).maxCoeff();
   ASSERT_GT(overload, 1.0) << "the declaration must overload the pose for this test";
@@ -571,13 +577,15 @@ TEST(MotionAdaptation, APayloadDeclaredAtAHeavyPoseNeverFreezesTheMa) {
   double moved = 0.0;
   const JointVec q_declared = rig.ma.output().q_adapted;
   for (int k = 0; k < 3000; ++k) {
-    const MotionAdaptationOutput& out = rig.ma.update(rig.model, k < 1000 ? far : back, &heavy);
+    const MotionAdaptationOutput& out =
+        rig.ma.update(rig.model, rig.data, k < 1000 ? far : back, &heavy);
     failures = out.failures;
-    const JointVec tau = exactStaticTorque(rig.check, out.q_adapted, &heavy);
+    const JointVec tau = exactStaticTorque(rig.check, rig.check_data, out.q_adapted, &heavy);
     for (int i = 0; i < kArmDof; ++i) ASSERT_LE(std::abs(tau[i]), allowed[i] + 1e-3) << i;
     moved = std::max(moved, (out.q_adapted - q_declared).cwiseAbs().maxCoeff());
   }
-  const JointVec tau_end = exactStaticTorque(rig.check, rig.ma.output().q_adapted, &heavy);
+  const JointVec tau_end =
+      exactStaticTorque(rig.check, rig.check_data, rig.ma.output().q_adapted, &heavy);
   const double end_ratio =
       (tau_end.cwiseAbs().array() / (params.torque_factor * lim.tau_max.array())).maxCoeff();
   std::printf(
@@ -599,12 +607,12 @@ TEST(MotionAdaptation, QpFailureKeepsTheLastFeasibleStateAndCountsIt) {
   Rig rig;
   JointVec bad = robot::panda::kHome;
   bad[0] = rig.lim().q_max[0] + 0.1;
-  ASSERT_TRUE(rig.ma.reset(rig.model, bad));
+  ASSERT_TRUE(rig.ma.reset(rig.model, rig.data, bad));
   const math::Pose x0 = rig.ma.output().x_adapted;
   math::Pose target = x0;
   target.p.z() -= 0.1;
   for (long k = 1; k <= 3; ++k) {
-    const MotionAdaptationOutput& out = rig.ma.update(rig.model, target);
+    const MotionAdaptationOutput& out = rig.ma.update(rig.model, rig.data, target);
     EXPECT_EQ(out.status, MotionAdaptationStatus::qp_failed);
     EXPECT_NE(out.qp_status, qp::SolveStatus::optimal);
     EXPECT_EQ(out.failures, k);
@@ -614,35 +622,55 @@ TEST(MotionAdaptation, QpFailureKeepsTheLastFeasibleStateAndCountsIt) {
   }
 
   test::CorruptibleModel model(pandaPath());
+  robot::ArmData data = model.makeData();
   MotionAdaptation ma;
   EXPECT_TRUE(ma.configure(MotionAdaptationParams{}, model.limits(), model));
-  ASSERT_TRUE(ma.reset(model, robot::panda::kHome));
-  for (int k = 0; k < 20; ++k) ma.update(model, target);  // a feasible motion first
+  ASSERT_TRUE(ma.reset(model, data, robot::panda::kHome));
+  for (int k = 0; k < 20; ++k) ma.update(model, data, target);  // a feasible motion first
   ASSERT_EQ(ma.output().status, MotionAdaptationStatus::ok);
   const JointVec q_good = ma.output().q_adapted;
   const math::Pose x_good = ma.output().x_adapted;
   model.corrupt = true;
-  const MotionAdaptationOutput& out = ma.update(model, target);
+  const MotionAdaptationOutput& out = ma.update(model, data, target);
   EXPECT_EQ(out.status, MotionAdaptationStatus::qp_failed);
   EXPECT_EQ(out.qp_status, qp::SolveStatus::invalid_input);
   EXPECT_EQ(out.failures, 1);
   EXPECT_EQ(out.q_adapted, q_good);
   EXPECT_EQ(out.x_adapted.p, x_good.p);
   model.corrupt = false;
-  EXPECT_EQ(ma.update(model, target).status, MotionAdaptationStatus::ok);
+  EXPECT_EQ(ma.update(model, data, target).status, MotionAdaptationStatus::ok);
   EXPECT_EQ(ma.output().failures, 1);
+}
+
+// The MA's data must sit at q_a between ticks; when someone computes it elsewhere, the MA
+// evaluates it at q_a again, and the ticks are bit for bit those of an untouched data.
+TEST(MotionAdaptation, DataComputedElsewhereBetweenTicksChangesNothing) {
+  Rig a, b;
+  std::mt19937 rng(10);
+  ASSERT_TRUE(a.ma.reset(a.model, a.data, robot::panda::kHome));
+  ASSERT_TRUE(b.ma.reset(b.model, b.data, robot::panda::kHome));
+  const LoadParams payload = payloadOf(2.0);
+  for (int k = 0; k < 200; ++k) {
+    const math::Pose target = randomNearbyPose(rng, a.ma.output().x_adapted, 0.05, 0.2);
+    b.model.compute(randomQ(rng, b.lim(), 0.0), JointVec::Constant(0.3), b.data);
+    const MotionAdaptationOutput& oa = a.ma.update(a.model, a.data, target, &payload);
+    const MotionAdaptationOutput& ob = b.ma.update(b.model, b.data, target, &payload);
+    ASSERT_EQ(oa.q_adapted, ob.q_adapted) << "tick " << k;
+    ASSERT_EQ(oa.tau_static, ob.tau_static) << "tick " << k;
+    ASSERT_EQ(b.data.q(), ob.q_adapted);
+  }
 }
 
 TEST(MotionAdaptation, IsDeterministic) {
   Rig a, b;
   std::mt19937 rng(9);
-  ASSERT_TRUE(a.ma.reset(a.model, robot::panda::kHome));
-  ASSERT_TRUE(b.ma.reset(b.model, robot::panda::kHome));
+  ASSERT_TRUE(a.ma.reset(a.model, a.data, robot::panda::kHome));
+  ASSERT_TRUE(b.ma.reset(b.model, b.data, robot::panda::kHome));
   const LoadParams payload = payloadOf(2.0);
   for (int k = 0; k < 500; ++k) {
     const math::Pose target = randomNearbyPose(rng, a.ma.output().x_adapted, 0.05, 0.2);
-    const MotionAdaptationOutput& oa = a.ma.update(a.model, target, &payload);
-    const MotionAdaptationOutput& ob = b.ma.update(b.model, target, &payload);
+    const MotionAdaptationOutput& oa = a.ma.update(a.model, a.data, target, &payload);
+    const MotionAdaptationOutput& ob = b.ma.update(b.model, b.data, target, &payload);
     ASSERT_EQ(oa.q_adapted, ob.q_adapted);
     ASSERT_EQ(oa.qd_adapted, ob.qd_adapted);
   }

@@ -2,7 +2,11 @@
 // static torque computed independently of the MA, and a model wrapper that can be corrupted.
 #pragma once
 
+#include <limits>
+#include <memory>
 #include <random>
+#include <string_view>
+#include <utility>
 
 #include <fictel/replica/load_compensation.h>
 #include <fictel/replica/motion_adaptation.h>
@@ -47,41 +51,60 @@ inline LoadParams payloadOf(double mass, const Vec3& com = Vec3(0.0, 0.0, 0.05))
   return p;
 }
 
-/// g(q) + the payload's holding torque, evaluated on `model` (updated here) with
+/// g(q) + the payload's holding torque, evaluated on `model` (computed here into `data`) with
 /// loadCompensationTorque: independent of the MA's own static-torque code.
-inline JointVec exactStaticTorque(robot::MujocoArmModel& model, const JointVec& q,
-                                  const LoadParams* payload) {
-  model.update(q, JointVec::Zero());
-  JointVec tau = model.gravity();
+inline JointVec exactStaticTorque(const robot::MujocoArmModel& model, robot::ArmData& data,
+                                  const JointVec& q, const LoadParams* payload) {
+  model.compute(q, JointVec::Zero(), data);
+  JointVec tau = data.gravity();
   if (payload != nullptr && payload->payload_mass > 0.0) {
     const int flange = model.siteId("flange");
     Jacobian jf;
-    model.siteJacobian(flange, jf);
+    data.siteJacobian(flange, jf);
     LoadParams only_payload = *payload;
     only_payload.include_arm = false;
-    tau += loadCompensationTorque(only_payload, model, flange, jf);
+    tau += loadCompensationTorque(only_payload, data, flange, jf);
   }
   return tau;
 }
 
-/// Forwards to a MujocoArmModel; `corrupt = true` makes gravity() NaN (a broken model state).
+/// Forwards to a MujocoArmModel; while `corrupt` is set, every ArmData it made reports a NaN
+/// ∂g/∂q (a broken model: the MA's static-torque constraint becomes non-finite), from the next
+/// query on, as a fault would appear between two cycles.
 class CorruptibleModel final : public robot::ArmModel {
  public:
   explicit CorruptibleModel(const char* path) : inner_(path) {}
-  void update(const JointVec& q, const JointVec& qd) override { inner_.update(q, qd); }
+  robot::ArmData makeData() const override {
+    robot::ArmData data(this, std::make_unique<Workspace>(inner_.makeData(), corrupt));
+    compute(JointVec::Zero(), JointVec::Zero(), data);
+    return data;
+  }
+  void compute(const JointVec& q, const JointVec& qd,
+               robot::ArmData& data) const noexcept override {
+    robot::ArmData& inner = static_cast<Workspace&>(data.workspace()).inner;
+    inner_.compute(q, qd, inner);
+    data.terms() = inner.terms();
+  }
   int siteId(std::string_view name) const override { return inner_.siteId(name); }
-  math::Pose sitePose(int site) const override { return inner_.sitePose(site); }
-  void siteJacobian(int site, Jacobian& jac) const override { inner_.siteJacobian(site, jac); }
-  const JointMat& massMatrix() const override { return inner_.massMatrix(); }
-  const JointVec& bias() const override { return inner_.bias(); }
-  const JointVec& gravity() const override { return corrupt ? nan_ : inner_.gravity(); }
-  void gravityJacobian(JointMat& dg) const override { inner_.gravityJacobian(dg); }
   const robot::JointLimits& limits() const override { return inner_.limits(); }
   bool corrupt = false;
 
  private:
+  struct Workspace final : robot::ArmWorkspace {
+    Workspace(robot::ArmData data, const bool& corrupt_flag)
+        : inner(std::move(data)), corrupt(corrupt_flag) {}
+    math::Pose sitePose(int site) const noexcept override { return inner.sitePose(site); }
+    void siteJacobian(int site, Jacobian& jac) const noexcept override {
+      inner.siteJacobian(site, jac);
+    }
+    void gravityJacobian(JointMat& dg) const noexcept override {
+      inner.gravityJacobian(dg);
+      if (corrupt) dg.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+    robot::ArmData inner;
+    const bool& corrupt;
+  };
   robot::MujocoArmModel inner_;
-  JointVec nan_ = JointVec::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 }  // namespace fictel::replica::test

@@ -19,17 +19,18 @@ using testing::randomConfiguration;
 
 // Central differences of g(q); h = 1e-6 rad puts the truncation error (~h²·g''' ≈ 1e-11 Nm/rad)
 // and the rounding error (~ε·|g|/h ≈ 1e-9 Nm/rad) far below the tolerance.
-JointMat finiteDifferenceGravityJacobian(MujocoArmModel& model, const JointVec& q) {
+JointMat finiteDifferenceGravityJacobian(const MujocoArmModel& model, ArmData& data,
+                                         const JointVec& q) {
   constexpr double h = 1e-6;
   JointMat dg;
   for (int j = 0; j < kArmDof; ++j) {
     JointVec qp = q, qm = q;
     qp[j] += h;
     qm[j] -= h;
-    model.update(qp, JointVec::Zero());
-    const JointVec gp = model.gravity();
-    model.update(qm, JointVec::Zero());
-    const JointVec gm = model.gravity();
+    model.compute(qp, JointVec::Zero(), data);
+    const JointVec gp = data.gravity();
+    model.compute(qm, JointVec::Zero(), data);
+    const JointVec gm = data.gravity();
     dg.col(j) = (gp - gm) / (2.0 * h);
   }
   return dg;
@@ -37,15 +38,17 @@ JointMat finiteDifferenceGravityJacobian(MujocoArmModel& model, const JointVec& 
 
 TEST(GravityJacobian, MatchesCentralFiniteDifferencesOfGravity) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   MujocoArmModel fd_model(pandaModelPath());
+  ArmData fd_data = fd_model.makeData();
   std::mt19937 rng(7);
   double worst_rel = 0.0;
   for (int trial = 0; trial < 300; ++trial) {
     const JointVec q = trial == 0 ? panda::kHome : randomConfiguration(rng);
-    model.update(q, JointVec::Zero());
+    model.compute(q, JointVec::Zero(), data);
     JointMat analytic;
-    model.gravityJacobian(analytic);
-    const JointMat fd = finiteDifferenceGravityJacobian(fd_model, q);
+    data.gravityJacobian(analytic);
+    const JointMat fd = finiteDifferenceGravityJacobian(fd_model, fd_data, q);
     // Relative to the largest entry: single entries can be zero by symmetry.
     const double rel = (analytic - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff();
     worst_rel = std::max(worst_rel, rel);
@@ -56,17 +59,18 @@ TEST(GravityJacobian, MatchesCentralFiniteDifferencesOfGravity) {
 
 TEST(GravityJacobian, IsSymmetricAndIndependentOfVelocity) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   std::mt19937 rng(11);
   for (int trial = 0; trial < 100; ++trial) {
     const JointVec q = randomConfiguration(rng);
-    model.update(q, JointVec::Zero());
+    model.compute(q, JointVec::Zero(), data);
     JointMat at_rest;
-    model.gravityJacobian(at_rest);
+    data.gravityJacobian(at_rest);
     EXPECT_LE((at_rest - at_rest.transpose()).cwiseAbs().maxCoeff(),
               1e-12 * (1.0 + at_rest.cwiseAbs().maxCoeff()));
-    model.update(q, testing::randomVelocity(rng));
+    model.compute(q, testing::randomVelocity(rng), data);
     JointMat moving;
-    model.gravityJacobian(moving);
+    data.gravityJacobian(moving);
     EXPECT_EQ(moving, at_rest);
     // Joint 1 turns about the vertical: gravity does not depend on it.
     EXPECT_LE(at_rest.col(0).cwiseAbs().maxCoeff(), 1e-12);
@@ -77,18 +81,20 @@ TEST(GravityJacobian, VanishesWithoutGravity) {
   MjModelPtr weightless = loadMjModel(pandaModelPath());
   weightless->opt.gravity[2] = 0.0;
   MujocoArmModel model(*weightless);
-  model.update(panda::kHome, JointVec::Zero());
+  ArmData data = model.makeData();
+  model.compute(panda::kHome, JointVec::Zero(), data);
   JointMat dg;
-  model.gravityJacobian(dg);
+  data.gravityJacobian(dg);
   EXPECT_EQ(dg, JointMat::Zero());
 }
 
 TEST(GravityJacobian, DoesNotAllocate) {
   MujocoArmModel model(pandaModelPath());
-  model.update(panda::kHome, JointVec::Zero());
+  ArmData data = model.makeData();
+  model.compute(panda::kHome, JointVec::Zero(), data);
   JointMat dg;
   fictel::testing::AllocationGuard guard;
-  for (int i = 0; i < 100; ++i) model.gravityJacobian(dg);
+  for (int i = 0; i < 100; ++i) data.gravityJacobian(dg);
   EXPECT_EQ(guard.count(), 0u);
 }
 

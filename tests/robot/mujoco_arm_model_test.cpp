@@ -102,7 +102,9 @@ TEST(MujocoArmModel, MissingJointsThrowWithTheJointName) {
 TEST(MujocoArmModel, PrefixedArmInALargerSceneMatchesTheBareArm) {
   const std::string scene = writeSceneWithFreeBoxAndPrefix();
   MujocoArmModel bare(pandaModelPath());
+  ArmData bare_data = bare.makeData();
   MujocoArmModel in_scene(scene, "left_");
+  ArmData in_scene_data = in_scene.makeData();
   ASSERT_EQ(in_scene.model().nv, 13);
   EXPECT_EQ(in_scene.joints().qpos_adr[0], 7);  // after the box's 7 free-joint coordinates
   EXPECT_EQ(in_scene.joints().dof_adr[0], 6);
@@ -111,17 +113,18 @@ TEST(MujocoArmModel, PrefixedArmInALargerSceneMatchesTheBareArm) {
   std::mt19937 rng(31);
   for (int n = 0; n < 20; ++n) {
     const JointVec q = randomConfiguration(rng), qd = randomVelocity(rng);
-    bare.update(q, qd);
-    in_scene.update(q, qd);
-    EXPECT_LE((bare.massMatrix() - in_scene.massMatrix()).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LE((bare.bias() - in_scene.bias()).cwiseAbs().maxCoeff(), 1e-10);
-    EXPECT_LE((bare.gravity() - in_scene.gravity()).cwiseAbs().maxCoeff(), 1e-10);
+    bare.compute(q, qd, bare_data);
+    in_scene.compute(q, qd, in_scene_data);
+    EXPECT_LE((bare_data.massMatrix() - in_scene_data.massMatrix()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LE((bare_data.bias() - in_scene_data.bias()).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LE((bare_data.gravity() - in_scene_data.gravity()).cwiseAbs().maxCoeff(), 1e-10);
     Jacobian ja, jb;
-    bare.siteJacobian(bare.siteId("ee"), ja);
-    in_scene.siteJacobian(in_scene.siteId("ee"), jb);
+    bare_data.siteJacobian(bare.siteId("ee"), ja);
+    in_scene_data.siteJacobian(in_scene.siteId("ee"), jb);
     EXPECT_LE((ja - jb).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LE(
-        (bare.sitePose(bare.siteId("ee")).p - in_scene.sitePose(in_scene.siteId("ee")).p).norm(),
+        (bare_data.sitePose(bare.siteId("ee")).p - in_scene_data.sitePose(in_scene.siteId("ee")).p)
+            .norm(),
         1e-12);
   }
 }
@@ -129,32 +132,84 @@ TEST(MujocoArmModel, PrefixedArmInALargerSceneMatchesTheBareArm) {
 TEST(MujocoArmModel, CopiedModelIsIndependentOfTheOriginal) {
   MjModelPtr original = loadMjModel(pandaModelPath());
   MujocoArmModel model(*original);
+  ArmData data = model.makeData();
   MujocoArmModel reference(pandaModelPath());
+  ArmData reference_data = reference.makeData();
   original->body_mass[2] *= 10.0;  // must not leak into the copy
   original.reset();
   const JointVec q = panda::kHome;
-  model.update(q, JointVec::Zero());
-  reference.update(q, JointVec::Zero());
-  EXPECT_EQ(model.gravity(), reference.gravity());
-  EXPECT_EQ(model.massMatrix(), reference.massMatrix());
+  model.compute(q, JointVec::Zero(), data);
+  reference.compute(q, JointVec::Zero(), reference_data);
+  EXPECT_EQ(data.gravity(), reference_data.gravity());
+  EXPECT_EQ(data.massMatrix(), reference_data.massMatrix());
 }
 
 TEST(MujocoArmModel, RepeatedUpdatesAreBitwiseDeterministic) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   std::mt19937 rng(32);
   const JointVec q = randomConfiguration(rng), qd = randomVelocity(rng);
-  model.update(q, qd);
-  const JointMat m = model.massMatrix();
-  const JointVec b = model.bias(), g = model.gravity();
-  model.update(randomConfiguration(rng), randomVelocity(rng));
-  model.update(q, qd);
-  EXPECT_EQ(model.massMatrix(), m);
-  EXPECT_EQ(model.bias(), b);
-  EXPECT_EQ(model.gravity(), g);
+  model.compute(q, qd, data);
+  const JointMat m = data.massMatrix();
+  const JointVec b = data.bias(), g = data.gravity();
+  model.compute(randomConfiguration(rng), randomVelocity(rng), data);
+  model.compute(q, qd, data);
+  EXPECT_EQ(data.massMatrix(), m);
+  EXPECT_EQ(data.bias(), b);
+  EXPECT_EQ(data.gravity(), g);
+}
+
+TEST(MujocoArmModel, FreshDataIsComputedAtZero) {
+  const MujocoArmModel model(pandaModelPath());
+  const ArmData fresh = model.makeData();
+  ArmData data = model.makeData();
+  model.compute(JointVec::Zero(), JointVec::Zero(), data);
+  EXPECT_EQ(fresh.q(), JointVec::Zero());
+  EXPECT_EQ(fresh.massMatrix(), data.massMatrix());
+  EXPECT_EQ(fresh.gravity(), data.gravity());
+  EXPECT_EQ(fresh.sitePose(model.siteId("ee")).p, data.sitePose(model.siteId("ee")).p);
+}
+
+// One model, several evaluation points: computing one ArmData leaves the others as they were.
+TEST(MujocoArmModel, DataOfOneModelAreIndependent) {
+  const MujocoArmModel model(pandaModelPath());
+  ArmData a = model.makeData(), b = model.makeData();
+  std::mt19937 rng(34);
+  const JointVec qa = randomConfiguration(rng), qda = randomVelocity(rng);
+  model.compute(qa, qda, a);
+  const JointMat m = a.massMatrix();
+  const JointVec bias = a.bias();
+  const math::Pose ee = a.sitePose(model.siteId("ee"));
+  Jacobian ja, jb;
+  a.siteJacobian(model.siteId("ee"), ja);
+  model.compute(randomConfiguration(rng), randomVelocity(rng), b);
+  EXPECT_EQ(a.q(), qa);
+  EXPECT_EQ(a.qd(), qda);
+  EXPECT_EQ(a.massMatrix(), m);
+  EXPECT_EQ(a.bias(), bias);
+  EXPECT_EQ(a.sitePose(model.siteId("ee")).p, ee.p);
+  a.siteJacobian(model.siteId("ee"), jb);
+  EXPECT_EQ(ja, jb);
+  EXPECT_NE(b.massMatrix(), m);
+}
+
+// Another model's data would be another mjModel's workspace: compute() refuses it (all NaN, which
+// every consumer's finiteness check rejects) rather than writing through it.
+TEST(MujocoArmModel, ComputeRefusesAnotherModelsData) {
+  const MujocoArmModel model(pandaModelPath()), other(pandaModelPath());
+  ArmData data = other.makeData();
+  model.compute(panda::kHome, JointVec::Zero(), data);
+  EXPECT_TRUE(data.q().array().isNaN().all());
+  EXPECT_TRUE(data.massMatrix().array().isNaN().all());
+  EXPECT_TRUE(data.bias().array().isNaN().all());
+  EXPECT_TRUE(data.gravity().array().isNaN().all());
+  other.compute(panda::kHome, JointVec::Zero(), data);
+  EXPECT_TRUE(data.gravity().allFinite());
 }
 
 TEST(MujocoArmModel, CyclicCallsDoNotAllocate) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   const int ee = model.siteId("ee");
   std::mt19937 rng(33);
   const JointVec q = randomConfiguration(rng), qd = randomVelocity(rng);
@@ -162,10 +217,10 @@ TEST(MujocoArmModel, CyclicCallsDoNotAllocate) {
   double sink = 0.0;
   fictel::testing::AllocationGuard guard;
   for (int n = 0; n < 100; ++n) {
-    model.update(q, qd);
-    model.siteJacobian(ee, jac);
-    sink += model.sitePose(ee).p.x() + model.massMatrix()(0, 0) + model.bias()[0] + jac(0, 0) +
-            model.gravity()[1] + static_cast<double>(model.siteId("flange"));
+    model.compute(q, qd, data);
+    data.siteJacobian(ee, jac);
+    sink += data.sitePose(ee).p.x() + data.massMatrix()(0, 0) + data.bias()[0] + jac(0, 0) +
+            data.gravity()[1] + static_cast<double>(model.siteId("flange"));
   }
   EXPECT_EQ(guard.count(), 0u);
   EXPECT_TRUE(std::isfinite(sink));

@@ -148,12 +148,13 @@ TEST(MujocoDynamics, TotalMassIsGazLinksPlusHand) {
 
 TEST(MujocoDynamics, MassMatrixIsSymmetricPositiveDefinite) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   const JointVec arm = armature(model);
   std::mt19937 rng(21);
   double min_eig = 1e9;
   for (int n = 0; n < 200; ++n) {
-    model.update(randomConfiguration(rng, 0.0), JointVec::Zero());
-    const JointMat& m = model.massMatrix();
+    model.compute(randomConfiguration(rng, 0.0), JointVec::Zero(), data);
+    const JointMat& m = data.massMatrix();
     EXPECT_LE((m - m.transpose()).cwiseAbs().maxCoeff(), 1e-15);
     // Even without the rotor inertia, the link inertia alone must be positive definite.
     const JointMat links = m - JointMat(arm.asDiagonal());
@@ -169,14 +170,15 @@ TEST(MujocoDynamics, KineticEnergyMatchesGazTablesLinkByLink) {
   // ½ q̇ᵀ M q̇ = link kinetic energy (from the DH table and Gaz inertias) + rotor energy. Catches a
   // wrong inertia order in fullinertia, a wrong COM or a frame that is not the DH frame.
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   const JointVec arm = armature(model);
   std::mt19937 rng(22);
   double max_rel = 0.0;
   for (int n = 0; n < 100; ++n) {
     const JointVec q = randomConfiguration(rng);
     const JointVec qd = randomVelocity(rng);
-    model.update(q, qd);
-    const double from_m = 0.5 * qd.dot(model.massMatrix() * qd);
+    model.compute(q, qd, data);
+    const double from_m = 0.5 * qd.dot(data.massMatrix() * qd);
     const double expected =
         linkKineticEnergyFromTables(q, qd) + 0.5 * qd.dot(arm.asDiagonal() * qd);
     max_rel = std::max(max_rel, std::abs(from_m - expected) / expected);
@@ -193,6 +195,7 @@ TEST(MujocoDynamics, MassMatrixColumnsEqualRneWithUnitAcceleration) {
   // Pinocchio-style cross-check: CRBA (mj_crb) against RNEA with q̈ = e_i, minus the bias.
   // mj_rne covers the links only; the rotor inertia adds armature_i to the diagonal.
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   const JointVec arm = armature(model);
   const mjModel& m = model.model();
   MjDataPtr d = makeMjData(m);
@@ -202,7 +205,7 @@ TEST(MujocoDynamics, MassMatrixColumnsEqualRneWithUnitAcceleration) {
   for (int n = 0; n < 100; ++n) {
     const JointVec q = randomConfiguration(rng);
     const JointVec qd = randomVelocity(rng);
-    model.update(q, qd);
+    model.compute(q, qd, data);
     for (int i = 0; i < kArmDof; ++i) {
       d->qpos[model.joints().qpos_adr[i]] = q[i];
       d->qvel[model.joints().dof_adr[i]] = qd[i];
@@ -219,7 +222,7 @@ TEST(MujocoDynamics, MassMatrixColumnsEqualRneWithUnitAcceleration) {
       for (int i = 0; i < kArmDof; ++i) {
         const int r = model.joints().dof_adr[i];
         const double col = unit_acc[r] - zero_acc[r] + (i == j ? arm[i] : 0.0);
-        max_err = std::max(max_err, std::abs(col - model.massMatrix()(i, j)));
+        max_err = std::max(max_err, std::abs(col - data.massMatrix()(i, j)));
       }
     }
   }
@@ -229,6 +232,7 @@ TEST(MujocoDynamics, MassMatrixColumnsEqualRneWithUnitAcceleration) {
 
 TEST(MujocoDynamics, BiasEqualsInverseDynamicsAtZeroAcceleration) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   // mj_inverse also reports contact and limit forces; this check is about the rigid body only.
   MjModelPtr m = copyMjModel(model.model());
   m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
@@ -238,7 +242,7 @@ TEST(MujocoDynamics, BiasEqualsInverseDynamicsAtZeroAcceleration) {
   for (int n = 0; n < 100; ++n) {
     const JointVec q = randomConfiguration(rng);
     const JointVec qd = randomVelocity(rng);
-    model.update(q, qd);
+    model.compute(q, qd, data);
     for (int i = 0; i < kArmDof; ++i) {
       d->qpos[model.joints().qpos_adr[i]] = q[i];
       d->qvel[model.joints().dof_adr[i]] = qd[i];
@@ -247,7 +251,7 @@ TEST(MujocoDynamics, BiasEqualsInverseDynamicsAtZeroAcceleration) {
     mj_inverse(m.get(), d.get());
     for (int i = 0; i < kArmDof; ++i) {
       max_err =
-          std::max(max_err, std::abs(d->qfrc_inverse[model.joints().dof_adr[i]] - model.bias()[i]));
+          std::max(max_err, std::abs(d->qfrc_inverse[model.joints().dof_adr[i]] - data.bias()[i]));
     }
   }
   std::printf("[measured] bias vs mj_inverse(qacc = 0): max error %.3g Nm\n", max_err);
@@ -256,38 +260,40 @@ TEST(MujocoDynamics, BiasEqualsInverseDynamicsAtZeroAcceleration) {
 
 TEST(MujocoDynamics, GravityIsBiasAtRestAndVelocityTermIsQuadratic) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   std::mt19937 rng(25);
   for (int n = 0; n < 100; ++n) {
     const JointVec q = randomConfiguration(rng);
     const JointVec qd = randomVelocity(rng, 0.5);
-    model.update(q, JointVec::Zero());
-    const JointVec bias_at_rest = model.bias();
-    model.update(q, qd);
-    const JointVec g = model.gravity();
-    const JointVec c1 = model.bias() - g;
+    model.compute(q, JointVec::Zero(), data);
+    const JointVec bias_at_rest = data.bias();
+    model.compute(q, qd, data);
+    const JointVec g = data.gravity();
+    const JointVec c1 = data.bias() - g;
     EXPECT_LE((g - bias_at_rest).cwiseAbs().maxCoeff(), 1e-12);
-    model.update(q, 2.0 * qd);
-    EXPECT_LE((model.gravity() - g).cwiseAbs().maxCoeff(), 1e-12);
+    model.compute(q, 2.0 * qd, data);
+    EXPECT_LE((data.gravity() - g).cwiseAbs().maxCoeff(), 1e-12);
     // C(q, q̇)q̇ is homogeneous of degree two in q̇.
-    EXPECT_LE((model.bias() - g - 4.0 * c1).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + c1.norm()));
+    EXPECT_LE((data.bias() - g - 4.0 * c1).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + c1.norm()));
   }
 }
 
 TEST(MujocoDynamics, GravityIsTheGradientOfPotentialEnergy) {
   // V(q) = Σ m_b g z_com_b from the DH table and Gaz COMs; g(q) = ∂V/∂q by central differences.
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   std::mt19937 rng(26);
   const double h = 1e-6;
   double max_err = 0.0;
   for (int n = 0; n < 100; ++n) {
     const JointVec q = randomConfiguration(rng);
-    model.update(q, JointVec::Zero());
+    model.compute(q, JointVec::Zero(), data);
     for (int j = 0; j < kArmDof; ++j) {
       JointVec qp = q, qm = q;
       qp[j] += h;
       qm[j] -= h;
       const double dv = (potentialEnergyFromTables(qp) - potentialEnergyFromTables(qm)) / (2 * h);
-      max_err = std::max(max_err, std::abs(dv - model.gravity()[j]));
+      max_err = std::max(max_err, std::abs(dv - data.gravity()[j]));
     }
   }
   std::printf("[measured] gravity vs dV/dq (Gaz tables, FD): max error %.3g Nm\n", max_err);
@@ -297,12 +303,13 @@ TEST(MujocoDynamics, GravityIsTheGradientOfPotentialEnergy) {
 TEST(MujocoDynamics, GravityEqualsStaticMomentsOfTheOutboardLinks) {
   // Newton–Euler at rest: g_j = −z_j · Σ_{b ≥ j} (c_b − o_j) × m_b g⃗, exact (no differencing).
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   const Vec3 g_vec(0.0, 0.0, -kG);
   std::mt19937 rng(27);
   double max_err = 0.0;
   for (int n = 0; n < 100; ++n) {
     const JointVec q = randomConfiguration(rng);
-    model.update(q, JointVec::Zero());
+    model.compute(q, JointVec::Zero(), data);
     const auto frames = bodyFrames(q);
     for (int j = 0; j < kArmDof; ++j) {
       const Vec3 o = frames[j].translation();
@@ -312,7 +319,7 @@ TEST(MujocoDynamics, GravityEqualsStaticMomentsOfTheOutboardLinks) {
         const Vec3 c = frames[b] * bodyInertia(b).c;
         moment += (c - o).cross(bodyInertia(b).m * g_vec);
       }
-      max_err = std::max(max_err, std::abs(-z.dot(moment) - model.gravity()[j]));
+      max_err = std::max(max_err, std::abs(-z.dot(moment) - data.gravity()[j]));
     }
   }
   std::printf("[measured] gravity vs static moments (Gaz tables): max error %.3g Nm\n", max_err);

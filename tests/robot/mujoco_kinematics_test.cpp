@@ -22,14 +22,15 @@ double rotationAngle(const Mat3& a, const Mat3& b) {
 
 TEST(MujocoKinematics, FlangeMatchesModifiedDhProduct) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   const int flange = model.siteId("flange");
   ASSERT_GE(flange, 0);
   std::mt19937 rng(11);
   double max_p = 0.0, max_r = 0.0;
   for (int n = 0; n < 200; ++n) {
     const JointVec q = randomConfiguration(rng, 0.0);
-    model.update(q, JointVec::Zero());
-    const math::Pose pose = model.sitePose(flange);
+    model.compute(q, JointVec::Zero(), data);
+    const math::Pose pose = data.sitePose(flange);
     const Eigen::Isometry3d dh = dhFrame(q, 8);
     max_p = std::max(max_p, (pose.p - dh.translation()).norm());
     max_r = std::max(max_r, rotationAngle(pose.rotation(), dh.rotation()));
@@ -44,8 +45,9 @@ TEST(MujocoKinematics, FlangeMatchesModifiedDhProduct) {
 TEST(MujocoKinematics, ZeroConfigurationIsTheKnownUprightPose) {
   // At q = 0 the Panda stands upright: flange at (a7, 0, d1 + d3 + d5 − d_F), z pointing down.
   MujocoArmModel model(pandaModelPath());
-  model.update(JointVec::Zero(), JointVec::Zero());
-  const math::Pose flange = model.sitePose(model.siteId("flange"));
+  ArmData data = model.makeData();
+  model.compute(JointVec::Zero(), JointVec::Zero(), data);
+  const math::Pose flange = data.sitePose(model.siteId("flange"));
   EXPECT_NEAR((flange.p - Vec3(0.088, 0.0, 0.333 + 0.316 + 0.384 - 0.107)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((flange.rotation().col(2) - Vec3(0, 0, -1)).norm(), 0.0, 1e-12);
 }
@@ -54,22 +56,23 @@ TEST(MujocoKinematics, ToolSitesSitAtTheFrankaHandOffsets) {
   // ee = flange · Rot_z(−π/4) · Trans_z(0.1034); ft_sensor = flange frame; tool_mount = flange
   // point in the hand's (−π/4) orientation.
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   const int flange = model.siteId("flange"), ee = model.siteId("ee");
   const int ft = model.siteId("ft_sensor"), mount = model.siteId("tool_mount");
   ASSERT_TRUE(flange >= 0 && ee >= 0 && ft >= 0 && mount >= 0);
   std::mt19937 rng(12);
   for (int n = 0; n < 50; ++n) {
-    model.update(randomConfiguration(rng), JointVec::Zero());
-    const math::Pose f = model.sitePose(flange);
+    model.compute(randomConfiguration(rng), JointVec::Zero(), data);
+    const math::Pose f = data.sitePose(flange);
     const math::Pose hand{Vec3::Zero(), Quat(Eigen::AngleAxisd(-M_PI / 4, Vec3::UnitZ()))};
     const math::Pose tcp = f * hand * math::Pose{Vec3(0, 0, 0.1034), Quat::Identity()};
-    const math::Pose e = model.sitePose(ee);
+    const math::Pose e = data.sitePose(ee);
     EXPECT_NEAR((e.p - tcp.p).norm(), 0.0, 1e-12);
     EXPECT_NEAR(rotationAngle(e.rotation(), tcp.rotation()), 0.0, 1e-9);
-    const math::Pose s = model.sitePose(ft);
+    const math::Pose s = data.sitePose(ft);
     EXPECT_NEAR((s.p - f.p).norm(), 0.0, 1e-12);
     EXPECT_NEAR(rotationAngle(s.rotation(), f.rotation()), 0.0, 1e-9);
-    const math::Pose m = model.sitePose(mount);
+    const math::Pose m = data.sitePose(mount);
     EXPECT_NEAR((m.p - f.p).norm(), 0.0, 1e-12);
     EXPECT_NEAR(rotationAngle(m.rotation(), (f * hand).rotation()), 0.0, 1e-9);
   }
@@ -77,6 +80,7 @@ TEST(MujocoKinematics, ToolSitesSitAtTheFrankaHandOffsets) {
 
 TEST(MujocoKinematics, SiteJacobianMatchesCentralDifferences) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   std::mt19937 rng(13);
   const double h = 1e-6;
   double max_lin = 0.0, max_ang = 0.0;
@@ -85,17 +89,17 @@ TEST(MujocoKinematics, SiteJacobianMatchesCentralDifferences) {
     ASSERT_GE(site, 0);
     for (int n = 0; n < 50; ++n) {
       const JointVec q = randomConfiguration(rng);
-      model.update(q, JointVec::Zero());
+      model.compute(q, JointVec::Zero(), data);
       Jacobian jac;
-      model.siteJacobian(site, jac);
+      data.siteJacobian(site, jac);
       for (int j = 0; j < kArmDof; ++j) {
         JointVec qp = q, qm = q;
         qp[j] += h;
         qm[j] -= h;
-        model.update(qp, JointVec::Zero());
-        const math::Pose pp = model.sitePose(site);
-        model.update(qm, JointVec::Zero());
-        const math::Pose pm = model.sitePose(site);
+        model.compute(qp, JointVec::Zero(), data);
+        const math::Pose pp = data.sitePose(site);
+        model.compute(qm, JointVec::Zero(), data);
+        const math::Pose pm = data.sitePose(site);
         const Vec3 v = (pp.p - pm.p) / (2 * h);
         // World-frame angular velocity: log(R(q+h)·R(q−h)ᵀ) / 2h.
         const Vec3 w = math::quatLog(pp.q * pm.q.conjugate()) / (2 * h);
@@ -112,14 +116,15 @@ TEST(MujocoKinematics, SiteJacobianMatchesCentralDifferences) {
 
 TEST(MujocoKinematics, UnknownSitesAreHarmless) {
   MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
   EXPECT_EQ(model.siteId("no_such_site"), -1);
   EXPECT_EQ(model.siteId(std::string(400, 'x')), -1);
   Jacobian jac = Jacobian::Ones();
-  model.siteJacobian(-1, jac);
+  data.siteJacobian(-1, jac);
   EXPECT_EQ(jac, Jacobian::Zero());
-  model.siteJacobian(model.model().nsite, jac);
+  data.siteJacobian(model.model().nsite, jac);
   EXPECT_EQ(jac, Jacobian::Zero());
-  EXPECT_EQ(model.sitePose(99).p, Vec3::Zero());
+  EXPECT_EQ(data.sitePose(99).p, Vec3::Zero());
 }
 
 TEST(MujocoKinematics, SiteIdTakesNonTerminatedViews) {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/robot/mujoco_arm_joints.h>
+#include <fictel/robot/mujoco_model_mismatch.h>
 
 namespace fictel::robot {
 namespace {

@@ -70,9 +70,10 @@ TEST(ArmPlant, FallsWithoutGravityCompensation) {
 TEST(ArmPlant, MeasuredTorqueAtRestIsTheModelsGravity) {
   ArmPlant plant(defaultConfig());
   robot::MujocoArmModel model(testing::pandaModelPath());
+  robot::ArmData data = model.makeData();
   plant.step(JointVec::Zero());
-  model.update(kHome, JointVec::Zero());
-  EXPECT_LE((plant.state().tau_measured - model.gravity()).cwiseAbs().maxCoeff(), 1e-12);
+  model.compute(kHome, JointVec::Zero(), data);
+  EXPECT_LE((plant.state().tau_measured - data.gravity()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(plant.appliedTorques().friction, JointVec::Zero());  // friction is zero at rest
 }
 
@@ -198,8 +199,9 @@ TEST(ArmPlant, FrictionOpposesMotionAndDissipates) {
   ArmPlantConfig cfg = defaultConfig();
   cfg.arms[0].initial_qd << 0.4, -0.3, 0.5, 0.3, -0.6, 0.5, 0.8;
   robot::MujocoArmModel model(testing::pandaModelPath());
+  robot::ArmData data = model.makeData();
   ArmPlant plant(cfg);
-  double energy = testing::kineticEnergy(model, plant.state());
+  double energy = testing::kineticEnergy(model, data, plant.state());
   const double e0 = energy;
   for (int k = 0; k < 2000; ++k) {
     const JointVec qd = plant.state().qd;
@@ -208,7 +210,7 @@ TEST(ArmPlant, FrictionOpposesMotionAndDissipates) {
     for (int i = 0; i < kArmDof; ++i) {
       EXPECT_GE(f[i] * qd[i], 0.0) << "joint " << i + 1 << " step " << k;
     }
-    const double e = testing::kineticEnergy(model, plant.state());
+    const double e = testing::kineticEnergy(model, data, plant.state());
     // Gravity is compensated exactly: only friction (and integration error) changes the energy.
     EXPECT_LE(e, energy + 1e-4 * e0) << k;
     energy = e;
@@ -226,11 +228,13 @@ TEST(ArmPlant, TotalEnergyIsConservedWithoutFrictionInZeroGravity) {
   mju_zero(m->opt.gravity, 3);
   ArmPlant plant(*m, cfg);
   robot::MujocoArmModel model(*m);
-  const double e0 = testing::kineticEnergy(model, plant.state());
+  robot::ArmData data = model.makeData();
+  const double e0 = testing::kineticEnergy(model, data, plant.state());
   double max_rel = 0.0;
   for (int k = 0; k < 2000; ++k) {
     ASSERT_TRUE(plant.step(JointVec::Zero())) << plant.fault().message();
-    max_rel = std::max(max_rel, std::abs(testing::kineticEnergy(model, plant.state()) - e0) / e0);
+    max_rel =
+        std::max(max_rel, std::abs(testing::kineticEnergy(model, data, plant.state()) - e0) / e0);
   }
   std::printf("[measured] zero gravity, no friction, 2 s: max |E - E0|/E0 = %.3g (E0 = %.4g J)\n",
               max_rel, e0);

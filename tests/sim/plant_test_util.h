@@ -91,9 +91,10 @@ inline std::string writeBimanualScene() {
 }
 
 /// ½ q̇ᵀ M(q) q̇ of one arm [J].
-inline double kineticEnergy(robot::MujocoArmModel& model, const robot::ArmState& s) {
-  model.update(s.q, s.qd);
-  return 0.5 * s.qd.dot(model.massMatrix() * s.qd);
+inline double kineticEnergy(const robot::MujocoArmModel& model, robot::ArmData& data,
+                            const robot::ArmState& s) {
+  model.compute(s.q, s.qd, data);
+  return 0.5 * s.qd.dot(data.massMatrix() * s.qd);
 }
 
 }  // namespace fictel::testing

@@ -24,9 +24,10 @@ TEST(SensorOffsets, TauJReadsGravityPlusItsOffsetFromTheStart) {
   const ArmPlantConfig cfg = withOffsets();
   ArmPlant plant(cfg), ideal(ArmPlantConfig{});
   robot::MujocoArmModel model(plant.model());
-  model.update(plant.state().q, plant.state().qd);
-  EXPECT_LE((ideal.state().tau_measured - model.gravity()).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LE((plant.state().tau_measured - model.gravity() - cfg.sensor_noise.tau_offset)
+  robot::ArmData data = model.makeData();
+  model.compute(plant.state().q, plant.state().qd, data);
+  EXPECT_LE((ideal.state().tau_measured - data.gravity()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LE((plant.state().tau_measured - data.gravity() - cfg.sensor_noise.tau_offset)
                 .cwiseAbs()
                 .maxCoeff(),
             1e-9);

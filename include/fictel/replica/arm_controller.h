@@ -6,8 +6,9 @@
 //   MA off: IC.x_d = command.x_d, IC.twist_d = command.twist_d, IC.q_ref = q at reset()
 //
 // When the MA's QP fails, x_adapted/q_adapted stay at the last feasible state (twist 0), so the
-// IC holds it. The controller owns no model: it is given two ArmModels, one evaluated at the MA's
-// adapted state and one at the measured state, and evaluates both itself every cycle.
+// IC holds it. The controller is given the robot's model (constants) and owns two evaluations of
+// it (robot::ArmData), one at the MA's adapted state and one at the measured state, which it
+// computes itself every cycle.
 #pragma once
 
 #include <string>
@@ -46,11 +47,10 @@ struct ArmControllerOutput {
 
 class ArmController {
  public:
-  /// `ma_model` is evaluated at the MA's adapted state, `ic_model` at the measured state: two
-  /// distinct objects of the same robot, both outliving the controller.
-  ArmController(robot::ArmModel& ma_model, robot::ArmModel& ic_model);
+  /// `model` outlives the controller. Allocates its two ArmData here (the only allocation).
+  explicit ArmController(const robot::ArmModel& model);
 
-  /// Validates and configures MA (with `ma_model`'s joint limits) and IC (docs/contract.md); the
+  /// Validates and configures MA (with the model's joint limits) and IC (docs/contract.md); the
   /// message names the bad field.
   Status configure(const ArmControllerParams& params);
   /// Starts from the measured state (IC target = current pose, τ = 0, MA at the measured q).
@@ -66,10 +66,15 @@ class ArmController {
   const InteractionController& ic() const { return ic_; }
   const JointVec& startQ() const { return start_q_; }
   const math::Pose& startPose() const { return start_pose_; }
+  const robot::ArmModel& model() const { return model_; }
+  /// The model at the MA's adapted state (q_a, q̇_a) of the last cycle.
+  const robot::ArmData& maData() const { return ma_data_; }
+  /// The model at the measured state of the last reset() or update().
+  const robot::ArmData& icData() const { return ic_data_; }
 
  private:
-  robot::ArmModel& ma_model_;
-  robot::ArmModel& ic_model_;
+  const robot::ArmModel& model_;
+  robot::ArmData ma_data_, ic_data_;
   ArmControllerParams params_;
   MotionAdaptation ma_;
   InteractionController ic_;

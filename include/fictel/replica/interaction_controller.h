@@ -76,12 +76,12 @@ class InteractionController {
   /// nothing is applied and the message names the field ("interaction.…").
   Status configure(const InteractionParams& params, const robot::ArmModel& model);
   /// Starts from the measured state: target = current pose, posture reference = q, τ = 0 (no
-  /// jump at activation). `model` must have been updated at `state`. Refuses a non-finite q or
-  /// q̇, or a missing configure; update() then keeps commanding zero torque.
-  Status reset(const robot::ArmState& state, const robot::ArmModel& model,
+  /// jump at activation). `data` is the configured model computed at `state`. Refuses a
+  /// non-finite q or q̇, or a missing configure; update() then keeps commanding zero torque.
+  Status reset(const robot::ArmState& state, const robot::ArmData& data,
                const InteractionSwitches& switches);
-  /// One 1 kHz cycle. `model` must have been updated at `state`. No allocation, no throw.
-  void update(const robot::ArmState& state, const robot::ArmModel& model,
+  /// One 1 kHz cycle. `data` is the configured model computed at `state`. No allocation, no throw.
+  void update(const robot::ArmState& state, const robot::ArmData& data,
               const InteractionInput& input, InteractionOutput& out);
 
   const InteractionParams& params() const { return params_; }

@@ -6,7 +6,7 @@
 #include <string>
 
 #include <fictel/math/se3.h>
-#include <fictel/robot/arm_model.h>
+#include <fictel/robot/arm_data.h>
 
 namespace fictel::replica {
 
@@ -19,7 +19,7 @@ struct LoadParams {
 };
 
 /// τ = J_c(q)ᵀ·(−m·g) for the payload COM c, (+ g(q) when include_arm). Allocation-free.
-JointVec loadCompensationTorque(const LoadParams& params, const robot::ArmModel& model,
+JointVec loadCompensationTorque(const LoadParams& params, const robot::ArmData& data,
                                 int flange_site, const Jacobian& jac_flange);
 
 /// 6×7 Jacobian of a point rigidly attached to a site, offset r_W (world frame) from the site.

@@ -26,7 +26,7 @@
 
 #include <fictel/math/status.h>
 #include <fictel/math/types.h>
-#include <fictel/robot/arm_model.h>
+#include <fictel/robot/arm_data.h>
 
 namespace fictel::replica {
 
@@ -43,13 +43,13 @@ class MomentumObserver {
   /// Validates everything, then applies (docs/contract.md); dt [s] is the update period.
   Status configure(const MomentumObserverParams& params, double dt,
                    std::string_view prefix = "wrench_observer");
-  /// Starts from the measured state, `model` evaluated at it: the residual starts at the static
+  /// Starts from the measured state, `data` computed at it: the residual starts at the static
   /// estimate β(q, q̇) − τ_J (no start transient), untared. Refuses a non-finite state.
-  Status reset(const robot::ArmModel& model, const robot::ArmState& state);
-  /// One period; `model` must have been updated at (state.q, state.qd). Returns the tared
+  Status reset(const robot::ArmData& data, const robot::ArmState& state);
+  /// One period; `data` is the model computed at (state.q, state.qd). Returns the tared
   /// external torque [Nm]. A non-finite state is skipped (the last estimate is kept and
   /// counted); before a successful reset it returns zero.
-  const JointVec& update(const robot::ArmModel& model, const robot::ArmState& state) noexcept;
+  const JointVec& update(const robot::ArmData& data, const robot::ArmState& state) noexcept;
 
   /// Zeroes the estimate now and refines the offset as the mean residual over the next
   /// tare_window_s (the arm at rest and free meanwhile). No allocation.

@@ -85,13 +85,14 @@ class MotionAdaptation {
   /// then needs a reset().
   Status configure(const MotionAdaptationParams& params, const robot::JointLimits& limits,
                    const robot::ArmModel& model);
-  /// Starts the adapted state at the measured q (evaluates `model` there). Refuses (and stays not
-  /// reset) a non-finite q or a missing configure.
-  Status reset(robot::ArmModel& model, const JointVec& q_measured);
+  /// Starts the adapted state at the measured q (computes `model` there into `data`, the MA's own
+  /// evaluation point). Refuses (and stays not reset) a non-finite q or a missing configure.
+  Status reset(const robot::ArmModel& model, robot::ArmData& data, const JointVec& q_measured);
   /// One tick towards `x_target` (control site, world). `payload` (may be null) is the declared
-  /// payload whose weight the motors must hold. `model` must be the one given to reset(), left
-  /// untouched in between. No allocation, no throw.
-  const MotionAdaptationOutput& update(robot::ArmModel& model, const math::Pose& x_target,
+  /// payload whose weight the motors must hold. `data` is left at q_a for the next tick (it is
+  /// recomputed there when found elsewhere). No allocation, no throw.
+  const MotionAdaptationOutput& update(const robot::ArmModel& model, robot::ArmData& data,
+                                       const math::Pose& x_target,
                                        const LoadParams* payload = nullptr);
 
   /// Changes the posture reference (finite values only; others are ignored).

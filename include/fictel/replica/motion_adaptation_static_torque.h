@@ -5,7 +5,7 @@
 #pragma once
 
 #include <fictel/replica/load_compensation.h>
-#include <fictel/robot/arm_model.h>
+#include <fictel/robot/arm_data.h>
 
 namespace fictel::replica {
 
@@ -22,10 +22,10 @@ struct StaticTorque {
   JointVec payload = JointVec::Zero();  ///< τ_payload(q) alone [Nm]
 };
 
-/// Evaluates StaticTorque on `model` at its last update. `payload` may be null (no payload);
-/// its include_arm flag is irrelevant here (the arm's weight is always part of the motor torque).
-/// `jac_flange` is scratch. Allocation-free.
-void computeStaticTorque(const robot::ArmModel& model, int flange_site, const LoadParams* payload,
+/// Evaluates StaticTorque from `data` (at the state it was computed at). `payload` may be null (no
+/// payload); its include_arm flag is irrelevant here (the arm's weight is always part of the motor
+/// torque). `jac_flange` is scratch. Allocation-free.
+void computeStaticTorque(const robot::ArmData& data, int flange_site, const LoadParams* payload,
                          Jacobian& jac_flange, StaticTorque& out);
 
 }  // namespace fictel::replica

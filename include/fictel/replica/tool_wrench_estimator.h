@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include <fictel/replica/momentum_observer.h>
+#include <fictel/robot/arm_model.h>
 
 namespace fictel::replica {
 
@@ -29,10 +30,10 @@ class ToolWrenchEstimator {
   /// Validates everything and resolves the site in `model`, then applies.
   Status configure(const ToolWrenchParams& params, const robot::ArmModel& model, double dt,
                    std::string_view prefix = "wrench_observer");
-  /// Starts from the measured state, `model` evaluated at it (the observer's reset; untared).
-  Status reset(const robot::ArmModel& model, const robot::ArmState& state);
-  /// One period; `model` must have been updated at (state.q, state.qd). Returns h_e [N, Nm].
-  const Vec6& update(const robot::ArmModel& model, const robot::ArmState& state) noexcept;
+  /// Starts from the measured state, `data` computed at it (the observer's reset; untared).
+  Status reset(const robot::ArmData& data, const robot::ArmState& state);
+  /// One period; `data` is the model computed at (state.q, state.qd). Returns h_e [N, Nm].
+  const Vec6& update(const robot::ArmData& data, const robot::ArmState& state) noexcept;
 
   /// Zeroes the estimate and re-averages its offset over the tare window (at rest, free).
   void startTare() noexcept;
@@ -43,7 +44,7 @@ class ToolWrenchEstimator {
   const ToolWrenchParams& params() const { return params_; }
 
  private:
-  void mapToSite(const robot::ArmModel& model) noexcept;
+  void mapToSite(const robot::ArmData& data) noexcept;
 
   ToolWrenchParams params_;
   MomentumObserver observer_;

@@ -1,12 +1,11 @@
-// ArmModel backed by MuJoCo: kinematics and rigid-body dynamics of one Panda evaluated on a private
-// mjModel/mjData pair (never the plant's), so a controller can query its model at any time.
+// ArmModel backed by MuJoCo: kinematics and rigid-body dynamics of one Panda. The model owns a
+// private mjModel (never the plant's); each ArmData it makes owns an mjData evaluated on it.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include <fictel/robot/arm_model.h>
 #include <fictel/robot/mujoco_arm_joints.h>
@@ -18,9 +17,18 @@ namespace fictel::robot {
 /// Quantities are for the arm's seven DoF only: M is the 7×7 block of the full mass matrix
 /// (including the joints' armature), bias and gravity are the arm's rows of C(q,q̇)q̇ + g(q).
 ///
-/// Not thread-safe: const queries write to a private scratch buffer.
+/// ∂g/∂q (ArmData::gravityJacobian) is analytic, from the subtree masses and COMs and the joint
+/// anchors and axes: with f_k = −M_k·g⃗ the force that holds the subtree of joint k (mass M_k,
+/// COM c_k) and r_k = c_k − p_k, g_k = z_k·(r_k × f_k), and turning joint j rotates everything
+/// outboard of it about z_j:
+///   j inboard of (or at) k:  ∂g_k/∂q_j = −z_k·(r_k × (z_j × f_k))
+///   j outboard of k:         ∂g_k/∂q_j =  z_k·((z_j × r_j) × f_j)
 class MujocoArmModel final : public ArmModel {
  public:
+  /// How joint j moves joint k's subtree: 1 = j is inboard of (or at) k, 2 = j is outboard of k,
+  /// 0 = different branches. Indexed [k][j].
+  using JointRelation = std::array<std::array<std::uint8_t, kArmDof>, kArmDof>;
+
   /// Loads the MJCF at `mjcf_path`. Throws std::runtime_error when the file does not load or the
   /// arm's joints/motors are missing or malformed.
   explicit MujocoArmModel(const std::string& mjcf_path, std::string_view joint_prefix = {});
@@ -30,23 +38,11 @@ class MujocoArmModel final : public ArmModel {
   MujocoArmModel& operator=(const MujocoArmModel&) = delete;
   ~MujocoArmModel() override = default;
 
-  void update(const JointVec& q, const JointVec& qd) override;
+  /// Throws std::runtime_error when MuJoCo cannot allocate the mjData.
+  ArmData makeData() const override;
+  void compute(const JointVec& q, const JointVec& qd, ArmData& data) const noexcept override;
 
   int siteId(std::string_view name) const override;
-  /// Identity pose for an unknown site id.
-  math::Pose sitePose(int site) const override;
-  /// Zero Jacobian for an unknown site id.
-  void siteJacobian(int site, Jacobian& jac) const override;
-
-  const JointMat& massMatrix() const override { return mass_; }
-  const JointVec& bias() const override { return bias_; }
-  const JointVec& gravity() const override { return gravity_; }
-  /// Analytic, from the subtree masses and COMs and the joint anchors and axes: with f_k = −M_k·g⃗
-  /// the force that holds the subtree of joint k (mass M_k, COM c_k) and r_k = c_k − p_k,
-  /// g_k = z_k·(r_k × f_k), and turning joint j rotates everything outboard of it about z_j:
-  ///   j inboard of (or at) k:  ∂g_k/∂q_j = −z_k·(r_k × (z_j × f_k))
-  ///   j outboard of k:         ∂g_k/∂q_j =  z_k·((z_j × r_j) × f_j)
-  void gravityJacobian(JointMat& dg_dq) const override;
   const JointLimits& limits() const override { return limits_; }
 
   /// The private model (for inspection: masses, names, …).
@@ -57,20 +53,9 @@ class MujocoArmModel final : public ArmModel {
   MujocoArmModel(MjModelPtr model, std::string_view joint_prefix);
 
   MjModelPtr model_;
-  MjDataPtr data_;
   MujocoArmJoints joints_;
   JointLimits limits_;
-  // How joint j moves joint k's subtree: 1 = j is inboard of (or at) k, 2 = j is outboard of k,
-  // 0 = different branches. Indexed [k][j].
-  std::array<std::array<std::uint8_t, kArmDof>, kArmDof> relation_{};
-
-  JointMat mass_ = JointMat::Identity();
-  JointVec bias_ = JointVec::Zero();
-  JointVec gravity_ = JointVec::Zero();
-
-  std::vector<mjtNum> full_mass_;     // nv × nv, row-major
-  mutable std::vector<mjtNum> jacp_;  // 3 × nv, row-major
-  mutable std::vector<mjtNum> jacr_;  // 3 × nv, row-major
+  JointRelation relation_{};
 };
 
 }  // namespace fictel::robot

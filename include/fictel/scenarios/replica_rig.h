@@ -74,13 +74,15 @@ class ReplicaRig {
   sim::ArmPlant& plant() { return *plant_; }
   replica::ArmController& controller() { return *controller_; }
   const replica::ArmController& controller() const { return *controller_; }
-  /// The IC's model, evaluated at the measured state of the last step (mass matrix, FK).
-  const robot::ArmModel& icModel() const { return *ic_model_; }
+  /// The controller's model (constants).
+  const robot::ArmModel& model() const { return *model_; }
+  /// The IC's evaluation of the model at the measured state of the last step (mass matrix, FK).
+  const robot::ArmData& icData() const { return controller_->icData(); }
   const replica::InteractionSwitches& initialSwitches() const { return initial_switches_; }
 
  private:
   std::unique_ptr<sim::ArmPlant> plant_;
-  std::unique_ptr<robot::MujocoArmModel> ma_model_, ic_model_;
+  std::unique_ptr<robot::MujocoArmModel> model_;
   std::unique_ptr<replica::ArmController> controller_;
   replica::ArmControllerParams params_;
   replica::InteractionSwitches initial_switches_;
