@@ -12,7 +12,7 @@
 // e_r = clampNorm(log(R_ref Rᵀ), c_r), (p_ref, R_ref) the target re-projected into a sphere
 // around the adapted pose (anti-wind-up), e_post = clamp(q_posture − q_a, ±c_post), and the
 // static equilibrium τ(q_a + Δq) ≈ τ₀ + T·Δq, τ₀ = g(q_a) + τ_payload(q_a), T = ∂τ₀/∂q (exact:
-// ArmModel::gravityJacobian() and pointForceTorqueJacobian()). τ_lim = torque_factor·τ_max
+// ArmData::gravityJacobian() and pointForceTorqueJacobian()). τ_lim = torque_factor·τ_max
 // applies to the *motor* torque, which on the Panda includes the gravity the firmware adds.
 // N = I − J_wᵀ(J_w J_wᵀ + μI)⁻¹J_w (J_w the weighted task Jacobian) confines the secondary
 // posture and torque terms to the task's null space plus its near-singular directions. Without
@@ -28,7 +28,7 @@
 // the QP has a solution; a q_a outside [q_min, q_max] makes the bounds inconsistent and the QP
 // fails (the MA never plans from a state the robot cannot be in).
 //
-// The model passed in is dedicated to the MA: it is evaluated at q_a, never at the measured q
+// The ArmData passed in is dedicated to the MA: it is computed at q_a, never at the measured q
 // (the IC has its own). reset() and every successful update() leave it at the new q_a, which is
 // what the next update() reads, so one model evaluation serves each tick.
 #pragma once
