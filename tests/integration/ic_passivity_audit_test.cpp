@@ -100,10 +100,10 @@ Audit runAudit(std::uint32_t seed) {
       replica::PosturalParams springs = ic_params.posture;
       springs.damping.setZero();
       Jacobian jac;
-      rig.icModel().siteJacobian(rig.controller().ic().controlSite(), jac);
+      rig.icData().siteJacobian(rig.controller().ic().controlSite(), jac);
       const JointVec projected =
           o.w_posture * replica::posturalTorque(springs, before.q, before.qd, q_ref, jac,
-                                                rig.icModel().massMatrix());
+                                                rig.icData().massMatrix());
       a.posture_bound += std::abs(qd.dot(projected - spring)) * dt;
     }
     a.dynamics.add(o.tau_dynamics.dot(qd) * dt, 0.0);

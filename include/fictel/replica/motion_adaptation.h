@@ -12,7 +12,7 @@
 // e_r = clampNorm(log(R_ref Rᵀ), c_r), (p_ref, R_ref) the target re-projected into a sphere
 // around the adapted pose (anti-wind-up), e_post = clamp(q_posture − q_a, ±c_post), and the
 // static equilibrium τ(q_a + Δq) ≈ τ₀ + T·Δq, τ₀ = g(q_a) + τ_payload(q_a), T = ∂τ₀/∂q (exact:
-// ArmModel::gravityJacobian() and pointForceTorqueJacobian()). τ_lim = torque_factor·τ_max
+// ArmData::gravityJacobian() and pointForceTorqueJacobian()). τ_lim = torque_factor·τ_max
 // applies to the *motor* torque, which on the Panda includes the gravity the firmware adds.
 // N = I − J_wᵀ(J_w J_wᵀ + μI)⁻¹J_w (J_w the weighted task Jacobian) confines the secondary
 // posture and torque terms to the task's null space plus its near-singular directions. Without
@@ -28,7 +28,7 @@
 // the QP has a solution; a q_a outside [q_min, q_max] makes the bounds inconsistent and the QP
 // fails (the MA never plans from a state the robot cannot be in).
 //
-// The model passed in is dedicated to the MA: it is evaluated at q_a, never at the measured q
+// The ArmData passed in is dedicated to the MA: it is computed at q_a, never at the measured q
 // (the IC has its own). reset() and every successful update() leave it at the new q_a, which is
 // what the next update() reads, so one model evaluation serves each tick.
 #pragma once
@@ -85,13 +85,14 @@ class MotionAdaptation {
   /// then needs a reset().
   Status configure(const MotionAdaptationParams& params, const robot::JointLimits& limits,
                    const robot::ArmModel& model);
-  /// Starts the adapted state at the measured q (evaluates `model` there). Refuses (and stays not
-  /// reset) a non-finite q or a missing configure.
-  Status reset(robot::ArmModel& model, const JointVec& q_measured);
+  /// Starts the adapted state at the measured q (computes `model` there into `data`, the MA's own
+  /// evaluation point). Refuses (and stays not reset) a non-finite q or a missing configure.
+  Status reset(const robot::ArmModel& model, robot::ArmData& data, const JointVec& q_measured);
   /// One tick towards `x_target` (control site, world). `payload` (may be null) is the declared
-  /// payload whose weight the motors must hold. `model` must be the one given to reset(), left
-  /// untouched in between. No allocation, no throw.
-  const MotionAdaptationOutput& update(robot::ArmModel& model, const math::Pose& x_target,
+  /// payload whose weight the motors must hold. `data` is left at q_a for the next tick (it is
+  /// recomputed there when found elsewhere). No allocation, no throw.
+  const MotionAdaptationOutput& update(const robot::ArmModel& model, robot::ArmData& data,
+                                       const math::Pose& x_target,
                                        const LoadParams* payload = nullptr);
 
   /// Changes the posture reference (finite values only; others are ignored).
