@@ -46,7 +46,36 @@ void collectLeaves(const YAML::Node& n, const std::string& prefix, std::vector<s
   }
 }
 
+// Every map key must be a plain name: YAML also allows a list, a map or null as a key ("? [a]: 1"),
+// which no config field has and which the dotted-key code cannot name (it would throw yaml-cpp's
+// own conversion error instead of a ConfigError).
+void requireNamedKeys(const YAML::Node& n, const std::string& path, const std::string& source) {
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      requireNamedKeys(n[i], path + "[" + std::to_string(i) + "]", source);
+    }
+    return;
+  }
+  if (!n.IsMap()) return;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) {
+      throw ConfigError(source + ": a key in '" + (path.empty() ? "<top level>" : path) +
+                        "' is not a name (a YAML list, map or null used as a key)");
+    }
+    const std::string& k = kv.first.Scalar();
+    requireNamedKeys(kv.second, path.empty() ? k : path + "." + k, source);
+  }
+}
+
 }  // namespace
+
+Config::Config(const Config& other)
+    : root_(YAML::Clone(other.root_)), source_(other.source_), base_dirs_(other.base_dirs_) {}
+
+Config& Config::operator=(const Config& other) {
+  if (this != &other) *this = Config(other);
+  return *this;
+}
 
 Config Config::loadFile(const std::string& path) {
   std::ifstream in(path);
@@ -69,6 +98,7 @@ Config Config::parse(const std::string& yaml_text, const std::string& source) {
   }
   if (c.root_.IsNull()) c.root_ = YAML::Node(YAML::NodeType::Map);
   if (!c.root_.IsMap()) throw ConfigError(source + ": the top level must be a map of sections");
+  requireNamedKeys(c.root_, "", source);
   return c;
 }
 
@@ -311,6 +341,11 @@ void Config::set(const std::string& key, const std::string& value_text) {
   try {
     value = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
+    throw ConfigError("bad value for config key '" + key + "': " + e.what());
+  }
+  try {
+    requireNamedKeys(value, key, "--set");
+  } catch (const ConfigError& e) {
     throw ConfigError("bad value for config key '" + key + "': " + e.what());
   }
   checkReplacement(key, old, value, true, value_text);

@@ -1,1 +1,2 @@
-fictel_add_test(test_config SOURCES config_test.cpp gains_test.cpp config_path_test.cpp LABELS unit)
+fictel_add_test(test_config SOURCES config_test.cpp gains_test.cpp config_path_test.cpp
+                 config_bad_input_test.cpp LABELS unit)

@@ -77,6 +77,21 @@ TEST(Config, SetOverridesExistingKeysOnlyAndKeepsTypes) {
   EXPECT_DOUBLE_EQ(c.number("fic.linear.stiffness"), 800.0);
 }
 
+TEST(Config, CopiesAreIndependent) {
+  // yaml-cpp nodes are handles: a shallow copy would share (and change) the original's tree.
+  const Config base = Config::parse(kYaml);
+  Config copy = base;
+  copy.set("fic.linear.stiffness", "900");
+  copy.overlay(Config::parse("fic: {enabled: false}"));
+  EXPECT_DOUBLE_EQ(base.number("fic.linear.stiffness"), 500.0);
+  EXPECT_TRUE(base.flag("fic.enabled"));
+  Config assigned;
+  assigned = base;
+  assigned.set("fic.name", "flange");
+  EXPECT_EQ(base.text("fic.name"), "ee");
+  EXPECT_EQ(copy.text("fic.name"), "ee");
+}
+
 TEST(Config, LookupDoesNotCreateKeys) {
   const Config c = Config::parse(kYaml);
   const auto before = c.leafKeys();

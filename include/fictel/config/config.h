@@ -22,6 +22,13 @@ class ConfigError : public std::runtime_error {
 class Config {
  public:
   Config() = default;
+  /// A copy is a deep one: yaml-cpp nodes are handles, and a copy that shared the tree would see
+  /// (and make) every later change of the original.
+  Config(const Config& other);
+  Config& operator=(const Config& other);
+  Config(Config&&) noexcept = default;
+  Config& operator=(Config&&) noexcept = default;
+  ~Config() = default;
 
   /// Loads a YAML file; `source` names it in errors.
   static Config loadFile(const std::string& path);
