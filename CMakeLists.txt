@@ -12,8 +12,20 @@ endif()
 option(FICTEL_WERROR "Treat compiler warnings as errors" ON)
 option(FICTEL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FICTEL_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(FICTEL_FUZZ "Build the libFuzzer targets in fuzz/ (Clang; instruments every module)" OFF)
 
 include(cmake/FictelModule.cmake)
+
+if(FICTEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FICTEL_FUZZ needs Clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for the fuzzer and both sanitizers in everything the targets link; a UBSan report
+  # aborts like an ASan one, so the fuzzer records it as a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
@@ -77,6 +89,9 @@ if(FICTEL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(apps/fictel)
+if(FICTEL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 include(cmake/Install.cmake)
 
 if(FICTEL_BUILD_TESTS)

@@ -1,8 +1,9 @@
-// libFuzzer target for the link decoder (built with -DFICTEL_LINK_FUZZ=ON and Clang):
-//   ./fuzz_link_codec -max_total_time=60
+// libFuzzer target for the link decoder, Command and Feedback frames (FICTEL_FUZZ=ON, Clang):
+//   build-fuzz/fuzz/fuzz_link_codec fuzz/corpus/link_codec -runs=100000
 // The first input byte picks how the rest is used: even → decoded as it is (frame checks);
 // odd → wrapped in a valid header and checksum first, so the fuzzer reaches the field checks
-// instead of dying on the CRC. Aborts if anything accepted does not round-trip.
+// instead of dying on the CRC. Aborts on any broken property of
+// link/codec_fuzz_body.h: an unnamed rejection, an accepted invalid message, a broken round trip.
 #include <array>
 #include <cstdlib>
 #include <cstring>
@@ -10,7 +11,7 @@
 #include <fictel/link/codec.h>
 #include <fictel/link/crc32.h>
 
-#include "codec_fuzz_body.h"
+#include "link/codec_fuzz_body.h"
 
 namespace {
 

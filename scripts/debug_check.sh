@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
 # A second build with assertions on (no NDEBUG: Eigen checks every index, size and aliasing it can)
-# that runs the fast labelled subset: unit, property, maros and layers tests. The closed-loop
-# simulation tests run in the Release build only (they would take ~10× longer here).
-#   scripts/debug_check.sh        build into ./build-debug and run the subset
+# and AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the test), running the fast
+# labelled subset: unit, property, maros and layers tests. The closed-loop simulation tests run in
+# the Release build only (under the sanitizers they would take far longer than CI allows).
+#   scripts/debug_check.sh                 build into ./build-debug and run the subset
+#   DEBUG_LABELS='.*' scripts/debug_check.sh   every label
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${DEBUG_BUILD_DIR:-build-debug}
+LABELS=${DEBUG_LABELS:-unit|property|maros|layers}
+SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 # -O1 keeps the suite fast; the assertions depend on NDEBUG, not on the optimisation level. GCC 12
 # at -O1 reports -Wnull-dereference inside libstdc++'s std::string (a false positive the Release
 # build does not show): a warning there, not an error.
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1 -Wno-error=null-dereference" \
+  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1 $SAN -Wno-error=null-dereference" \
+  -DCMAKE_EXE_LINKER_FLAGS="$SAN" -DCMAKE_SHARED_LINKER_FLAGS="$SAN" \
   -DFICTEL_WERROR=ON -DFICTEL_BUILD_BENCH=OFF
 cmake --build "$BUILD_DIR" --parallel "$(nproc)"
-ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" -L 'unit|property|maros|layers'
+# Every report aborts the test that caused it, with a stack trace.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" -L "$LABELS"

@@ -11,6 +11,7 @@ PACKAGES=(
   libeigen3-dev libmujoco-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev gnuplot-nox
   dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps finds the package's library dependencies
+  clang libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz_smoke.sh): Clang and libFuzzer
 )
 
 missing=()

@@ -1,5 +1,6 @@
 // One fuzz iteration, shared by the GoogleTest fuzz test and the libFuzzer target: decode the
-// bytes as each message type; whatever is accepted must re-encode to the very same bytes.
+// bytes as each message type; whatever is rejected must name the field that failed, whatever is
+// accepted must pass validate() (finite, in range) and re-encode to the very same bytes.
 #pragma once
 
 #include <array>
@@ -10,12 +11,19 @@
 
 namespace fictel::link::testing {
 
+/// kRoundTripBroken is every property violation (the name is the first one it stood for).
 enum class FuzzOutcome { kRejected, kAccepted, kRoundTripBroken };
 
 template <typename Msg>
 FuzzOutcome fuzzDecodeAs(std::span<const std::uint8_t> bytes) {
   Msg msg{};
-  if (!decode(bytes, msg).ok()) return FuzzOutcome::kRejected;
+  const CodecStatus status = decode(bytes, msg);
+  if (!status.ok()) {
+    // An unnamed rejection would leave an operator with nothing to look at.
+    const bool named = status.field != nullptr && status.field[0] != '\0';
+    return named ? FuzzOutcome::kRejected : FuzzOutcome::kRoundTripBroken;
+  }
+  if (!validate(msg).ok()) return FuzzOutcome::kRoundTripBroken;
   std::array<std::uint8_t, kMaxFrameBytes> again{};
   const EncodeResult enc = encode(msg, again);
   if (!enc.ok() || enc.size != bytes.size() ||

@@ -1,0 +1,70 @@
+// The bad-input corpus at the replica's last gate before the arm: NaN, +Inf or −Inf in any double
+// of the addressed arm's command (what a buggy or hostile local sender could hand it without the
+// codec in between) is never followed. The arm holds the pose it had, and the target and
+// feed-forward twist it passes on stay finite, for every field and every value.
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <fictel/link/message_conversions.h>
+#include <fictel/replica/command_gate.h>
+
+namespace fictel::replica {
+namespace {
+
+link::Command followedCommand() {
+  link::Command c;
+  c.operator_state = link::OperatorState::kEnabled;
+  c.target_arms = 0x01;
+  link::setDesiredPose(c.arms[0], math::Pose{Vec3(0.5, 0.0, 0.5), Quat::Identity()});
+  return c;
+}
+
+// Every double of arm 0's command the gate could pass on.
+std::vector<std::pair<std::string, double*>> doublesOf(link::Command& c) {
+  std::vector<std::pair<std::string, double*>> out;
+  link::ArmCommand& a = c.arms[0];
+  for (std::size_t i = 0; i < 3; ++i) out.emplace_back("p_W_ee_d", &a.p_W_ee_d[i]);
+  for (std::size_t i = 0; i < 4; ++i) out.emplace_back("q_W_ee_d", &a.q_W_ee_d[i]);
+  for (std::size_t i = 0; i < 6; ++i) out.emplace_back("v_W_ee_d", &a.v_W_ee_d[i]);
+  return out;
+}
+
+TEST(CommandGateBadInput, NoNonFiniteFieldIsEverPassedOnToTheArm) {
+  const std::array<double, 3> bad = {std::numeric_limits<double>::quiet_NaN(),
+                                     std::numeric_limits<double>::infinity(),
+                                     -std::numeric_limits<double>::infinity()};
+  const math::Pose x{Vec3(0.51, 0.01, 0.5), Quat::Identity()};
+  const std::size_t fields = [] {
+    link::Command probe;
+    return doublesOf(probe).size();
+  }();
+  for (std::size_t f = 0; f < fields; ++f) {
+    for (const double v : bad) {
+      CommandGate gate;
+      ASSERT_TRUE(gate.configure({}, 0, 1e-3).ok());
+      gate.reset(x, {});
+      GateOutput out;
+      link::Command good = followedCommand();
+      for (int k = 0; k < 1000; ++k) gate.update(&good, true, x, out);
+      ASSERT_EQ(out.state, GateState::kFollowing);
+      link::Command c = followedCommand();
+      const auto [name, at] = doublesOf(c)[f];
+      *at = v;
+      for (int k = 0; k < 10; ++k) {
+        gate.update(&c, true, x, out);
+        EXPECT_EQ(out.reason, HoldReason::kBadCommand) << name << " = " << v;
+        EXPECT_TRUE(out.x_d.p.allFinite()) << name << " = " << v;
+        EXPECT_TRUE(out.x_d.q.coeffs().allFinite()) << name << " = " << v;
+        EXPECT_TRUE(out.twist_d.allFinite()) << name << " = " << v;
+        EXPECT_LT((out.x_d.p - x.p).norm(), 1e-12) << name << ": holds where the arm was";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fictel::replica
