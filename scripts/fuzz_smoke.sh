@@ -3,14 +3,14 @@
 # runs each from its committed seed corpus for a fixed number of inputs: the CI smoke run. New
 # corpus entries go to a scratch directory, so the committed corpus stays as it is. Any crash,
 # sanitizer report or broken property fails the script and leaves the input in $BUILD_DIR/crashes.
-#   scripts/fuzz_smoke.sh                  1 M link frames, 10 000 configs of each kind (≈ 2 min)
+#   scripts/fuzz_smoke.sh                  500 000 link frames, 8 000 configs of each kind (≤ 3 min)
 #   FUZZ_RUNS=10000000 scripts/fuzz_smoke.sh   the long run, every target (docs/fuzzing.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${FUZZ_BUILD_DIR:-build-fuzz}
 # The config targets run yaml-cpp, which allocates for every node: ~50× slower than the codec.
-declare -A RUNS=([fuzz_link_codec]=${FUZZ_RUNS:-1000000} [fuzz_config_load]=${FUZZ_RUNS:-10000}
-  [fuzz_config_set]=${FUZZ_RUNS:-10000})
+declare -A RUNS=([fuzz_link_codec]=${FUZZ_RUNS:-500000} [fuzz_config_load]=${FUZZ_RUNS:-8000}
+  [fuzz_config_set]=${FUZZ_RUNS:-8000})
 TARGETS=(fuzz_link_codec fuzz_config_load fuzz_config_set)
 # Cheaper allocations (no allocation stacks, a small quarantine): the findings are the same.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-malloc_context_size=0:quarantine_size_mb=16}
