@@ -13,6 +13,20 @@ inline void note() {
 }
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer (scripts/debug_check.sh) the allocator is ASan's: interposing malloc here
+// would hand its pointers to glibc. ASan calls a hook on every allocation, new included, instead.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*,
+                                                                  std::size_t),
+                                                         void (*)(const volatile void*));
+namespace {
+void onMalloc(const volatile void*, std::size_t) {
+  note();
+}
+void onFree(const volatile void*) {}
+[[maybe_unused]] const int g_hooks = __sanitizer_install_malloc_and_free_hooks(&onMalloc, &onFree);
+}  // namespace
+#else
 // glibc's own entry points; defining malloc & co. in the executable interposes them process-wide.
 extern "C" {
 void* __libc_malloc(std::size_t size);
@@ -72,6 +86,7 @@ void operator delete(void* p, std::size_t) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
   __libc_free(p);
 }
+#endif
 
 namespace fictel::testing {
 
