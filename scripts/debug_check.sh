@@ -12,9 +12,11 @@ LABELS=${DEBUG_LABELS:-unit|property|maros|layers}
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 # -O1 keeps the suite fast; the assertions depend on NDEBUG, not on the optimisation level. GCC 12
 # at -O1 reports -Wnull-dereference inside libstdc++'s std::string (a false positive the Release
-# build does not show): a warning there, not an error.
+# build does not show): a warning there, not an error. The sanitizers make GCC 12 report
+# -Wmaybe-uninitialized inside libstdc++'s <regex> (std::function copies in tests/layers): the
+# same.
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1 $SAN -Wno-error=null-dereference" \
+  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1 $SAN -Wno-error=null-dereference -Wno-error=maybe-uninitialized" \
   -DCMAKE_EXE_LINKER_FLAGS="$SAN" -DCMAKE_SHARED_LINKER_FLAGS="$SAN" \
   -DFICTEL_WERROR=ON -DFICTEL_BUILD_BENCH=OFF
 cmake --build "$BUILD_DIR" --parallel "$(nproc)"
