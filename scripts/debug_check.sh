@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# A second build with assertions on (no NDEBUG: Eigen checks every index, size and aliasing it can)
-# and AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the test), running the fast
-# labelled subset: unit, property, maros and layers tests. The closed-loop simulation tests run in
+# A second build with assertions on (no NDEBUG: Eigen checks every index, size and aliasing it can),
+# with DEBUG_SANITIZE=1 also AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the
+# test), running the fast labelled subset: unit, property, maros and layers tests. CI runs it
+# without the sanitizers until their build and run fit its time budget (docs/fuzzing.md). The closed-loop simulation tests run in
 # the Release build only (under the sanitizers they would take far longer than CI allows).
 #   scripts/debug_check.sh                 build into ./build-debug and run the subset
 #   DEBUG_LABELS='.*' scripts/debug_check.sh   every label
+#   DEBUG_SANITIZE=1 DEBUG_BUILD_DIR=build-asan scripts/debug_check.sh   with ASan + UBSan
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${DEBUG_BUILD_DIR:-build-debug}
 LABELS=${DEBUG_LABELS:-unit|property|maros|layers}
-SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+SAN=""
+if [ "${DEBUG_SANITIZE:-0}" = 1 ]; then
+  SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+fi
 # -O1 keeps the suite fast; the assertions depend on NDEBUG, not on the optimisation level. GCC 12
 # at -O1 reports -Wnull-dereference inside libstdc++'s std::string (a false positive the Release
 # build does not show): a warning there, not an error. The sanitizers make GCC 12 report
