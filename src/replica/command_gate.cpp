@@ -1,19 +1,26 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fictel/link/codec.h>
 #include <fictel/link/message_conversions.h>
 #include <fictel/replica/command_gate.h>
 
 namespace fictel::replica {
 namespace {
 
-bool finite(const link::ArmCommand& a) {
+// What the codec's validate() would accept of one arm's command (link/validation.cpp), checked
+// here too: a command handed over in-process, without the codec in between, is held to the same
+// rules. Finite everywhere, a unit quaternion, a position within the bound. No allocation.
+bool acceptable(const link::ArmCommand& a) {
   for (double v : a.p_W_ee_d) {
-    if (!std::isfinite(v)) return false;
+    if (!std::isfinite(v) || std::abs(v) > link::kMaxAbsPosition_m) return false;
   }
+  double q2 = 0.0;
   for (double v : a.q_W_ee_d) {
     if (!std::isfinite(v)) return false;
+    q2 += v * v;
   }
+  if (!(std::abs(std::sqrt(q2) - 1.0) <= link::kUnitQuaternionTolerance)) return false;
   for (double v : a.v_W_ee_d) {
     if (!std::isfinite(v)) return false;
   }
@@ -65,7 +72,7 @@ void CommandGate::update(const link::Command* cmd, bool fresh, const math::Pose&
     reason = HoldReason::kStale;
   } else if (!link::armSelected(cmd->target_arms, arm_)) {
     reason = HoldReason::kNotAddressed;
-  } else if (!finite(*arm)) {
+  } else if (!acceptable(*arm)) {
     reason = HoldReason::kBadCommand;
   } else if (cmd->operator_state != link::OperatorState::kEnabled) {
     reason = HoldReason::kNotEngaged;

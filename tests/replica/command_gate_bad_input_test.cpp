@@ -3,12 +3,14 @@
 // codec in between) is never followed. The arm holds the pose it had, and the target and
 // feed-forward twist it passes on stay finite, for every field and every value.
 #include <array>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include <fictel/link/codec.h>
 #include <fictel/link/message_conversions.h>
 #include <fictel/replica/command_gate.h>
 
@@ -64,6 +66,51 @@ TEST(CommandGateBadInput, NoNonFiniteFieldIsEverPassedOnToTheArm) {
       }
     }
   }
+}
+
+TEST(CommandGateBadInput, AFiniteButInvalidPoseIsHeldToTheCodecsRules) {
+  // Finite values the codec's validate() refuses: a zero, a scaled or a slightly off quaternion,
+  // a position beyond the bound. The gate holds where the arm was, as for NaN.
+  const math::Pose x{Vec3(0.51, 0.01, 0.5), Quat::Identity()};
+  const std::vector<std::pair<std::string, std::function<void(link::ArmCommand&)>>> cases = {
+      {"zero quaternion",
+       [](link::ArmCommand& a) {
+         a.q_W_ee_d = {0.0, 0.0, 0.0, 0.0};
+       }},
+      {"scaled quaternion",
+       [](link::ArmCommand& a) {
+         a.q_W_ee_d = {2.0, 0.0, 0.0, 0.0};
+       }},
+      {"off by 1e-5",
+       [](link::ArmCommand& a) {
+         a.q_W_ee_d = {1.0 + 1e-5, 0.0, 0.0, 0.0};
+       }},
+      {"far position", [](link::ArmCommand& a) { a.p_W_ee_d[1] = -2.0 * link::kMaxAbsPosition_m; }},
+  };
+  for (const auto& [name, spoil] : cases) {
+    CommandGate gate;
+    ASSERT_TRUE(gate.configure({}, 0, 1e-3).ok());
+    gate.reset(x, {});
+    GateOutput out;
+    link::Command good = followedCommand();
+    for (int k = 0; k < 1000; ++k) gate.update(&good, true, x, out);
+    ASSERT_EQ(out.state, GateState::kFollowing);
+    link::Command c = followedCommand();
+    spoil(c.arms[0]);
+    gate.update(&c, true, x, out);
+    EXPECT_EQ(out.reason, HoldReason::kBadCommand) << name;
+    EXPECT_LT((out.x_d.p - x.p).norm(), 1e-12) << name << ": holds where the arm was";
+    EXPECT_NEAR(out.x_d.q.norm(), 1.0, 1e-12) << name;
+  }
+  // A quaternion within the codec's tolerance is followed.
+  CommandGate gate;
+  ASSERT_TRUE(gate.configure({}, 0, 1e-3).ok());
+  gate.reset(x, {});
+  GateOutput out;
+  link::Command c = followedCommand();
+  c.arms[0].q_W_ee_d = {1.0 + 1e-7, 0.0, 0.0, 0.0};
+  for (int k = 0; k < 1000; ++k) gate.update(&c, true, x, out);
+  EXPECT_EQ(out.reason, HoldReason::kNone);
 }
 
 }  // namespace
