@@ -49,6 +49,23 @@ wrench_observer:            # h_e from the joint torques (momentum observer, rep
   tare_window_s: 0.2        # [s] a tare averages the estimate at rest over this window
   jacobian_damping: 0.005   # λ of h_e = (J Jᵀ + λ²I)⁻¹ J τ_ext at interaction.control_site
 
+force_control:              # FC: admittance on the wrench error before the MA (replica/force_control.h)
+  mass_kg: 1.0              # M [kg]: virtual mass
+  damping_ns_m: 100.0       # D [N·s/m]: in contact the force settles in ≈ D/k (0.2 s on a stiff face)
+  max_force_n: 40.0         # [N] per axis: h_d is clipped to this (the clinician's contact limit)
+  max_speed_m_s: 0.1        # [m/s] the offset's rate
+  max_offset_m: 0.05        # [m] how far the FC may hold the target from the operator's command
+                            # on a force axis (beyond, the command drags it: pull away to lift)
+  release_time_s: 0.3       # [s] an axis leaving the FC returns its offset over this time
+  release_speed_m_s: 0.02   # [m/s] and at most this fast: under the IC's rate deadband (0.03),
+                            # so the FIC eases off along its profile (no contact lost)
+  contact_bandwidth_rad_s: 5.0  # ω_c [rad/s]: D is raised to k̂_s/ω_c where the series stiffness
+                            # exceeds D·ω_c (the IC profile steepens past 10 N): the force loop
+                            # stays at ω_c, well under the wrench estimate's 40 rad/s
+  yield_window_s: 0.2       # [s] memory of ρ̂, how far the tool yields as the target moves (soft
+                            # surfaces: k̂_s = k̄·(1 − ρ̂), so the loop keeps ω_c on gel too)
+  max_yield: 0.95           # ρ̂ ≤ this: k̂_s never below 5 % of the IC spring's
+
 retarget:                   # motion adaptation (MA): one SEIKO-style QP per 1 kHz tick
   enabled: true
   position_weight: 1000.0   # pose task, linear rows [1/m²]

@@ -70,6 +70,9 @@ master:                # the master side (other fields: MasterParams defaults)
       bound_margin_n: 3.0    # [N] force beyond the replica's linear spring taken as sensor bias
 teleop:
   duration: 37.0       # [s] simulated: last keyframe + 2·(2 s delay) + the 3 s end window
+  # The operator's FC switches (a pedal): rows [t s, on 0/1, axes (x 1, y 2, z 4), f_x, f_y, f_z N:
+  # the force the tool is to exert, world]. None: the FC stays off (the therapist leads).
+  force_control: []
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]
   # buttons: 2 = engage. Stiff table top 2 cm under the tool at y < 0, soft block top 1 cm under
   # it at y > 0 (translation scale 1): the operator intends 3 cm into each and keeps that intent.

@@ -69,6 +69,9 @@ master:                # the master side (other fields: MasterParams defaults)
       bound_margin_n: 3.0    # [N] force beyond the replica's linear spring taken as sensor bias
 teleop:
   duration: 18.5       # [s] simulated; ≥ last keyframe + 2·delay + 3 s (fits 2 s one way)
+  # The operator's FC switches (a pedal): rows [t s, on 0/1, axes (x 1, y 2, z 4), f_x, f_y, f_z N:
+  # the force the tool is to exert, world]. None: the FC stays off (the therapist leads).
+  force_control: []
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]
   # buttons: 2 = engage. The handle stays inside the 6 cm boundary onset of the device.
   keyframes:

@@ -271,7 +271,10 @@ void checkReplacement(const std::string& key, const YAML::Node& old, const YAML:
     if (!value.IsSequence()) {
       throw ConfigError("config key '" + key + "' needs a list, got '" + shown + "'");
     }
-    if (same_length && value.size() != old.size()) {
+    // A vector keeps its length (a force has three components); a table (a list of rows, or an
+    // empty list: no rows yet, e.g. teleop.force_control) takes any number of rows.
+    const bool table = old.size() == 0 || old[0].IsSequence();
+    if (same_length && !table && value.size() != old.size()) {
       throw ConfigError("config key '" + key + "' needs a list of " + std::to_string(old.size()) +
                         " values, got '" + shown + "'");
     }

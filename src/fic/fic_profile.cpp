@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <fictel/math/param_check.h>
 #include <fictel/fic/fic_profile.h>
+#include <fictel/math/param_check.h>
 
 namespace fictel::fic {
 namespace {
@@ -92,6 +92,16 @@ double FicProfile::stiffness(double e) const {
   const double a = std::abs(e);
   if (a < linear_limit) return k0;
   return force(a) / a;
+}
+
+double FicProfile::slope(double e) const {
+  const double a = std::abs(e);
+  if (a < linear_limit) return k0;
+  if (a >= saturation) return 0.0;
+  const double b = (saturation - linear_limit) / kDecayLengths;
+  const double exp_slope =
+      (max_force - k0 * linear_limit) / (b * kRenorm) * std::exp(-(a - linear_limit) / b);
+  return a == linear_limit ? std::max(k0, exp_slope) : exp_slope;
 }
 
 double FicProfile::maxSlope() const {

@@ -176,6 +176,14 @@ double FicSpring3::storedEnergy() const {
   return conv_energy_ - (lineEnergy(x_max_ - half) - lineEnergy(r_ - half));
 }
 
+double FicSpring3::stiffnessBound() const {
+  // ∂h_i/∂x̃_j = (F/r)(δ_ij − u_i u_j) + F'·u_i u_j with u = x̃/r: a blend of the secant and the
+  // slope, so their larger one bounds it. The convergence line has slope K_c (0 where clamped)
+  // and secant below K_c.
+  if (converging_) return k_conv_;
+  return std::max(profile_.slope(r_), profile_.stiffness(r_));
+}
+
 double FicSpring3::effectiveStiffness() const {
   return converging_ ? k_conv_ : profile_.stiffness(r_);
 }

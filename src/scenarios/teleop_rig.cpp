@@ -153,8 +153,28 @@ TeleopRig::TeleopRig(const config::Config& c)
       !s.ok()) {
     throw config::ConfigError(s.message());
   }
+  const replica::ForceControlParams fc{
+      .mass_kg = c.positive("force_control.mass_kg"),
+      .damping_ns_m = c.positive("force_control.damping_ns_m"),
+      .max_force_n = c.positive("force_control.max_force_n"),
+      .max_speed_m_s = c.positive("force_control.max_speed_m_s"),
+      .max_offset_m = c.positive("force_control.max_offset_m"),
+      .release_time_s = c.positive("force_control.release_time_s"),
+      .release_speed_m_s = c.positive("force_control.release_speed_m_s"),
+      .contact_bandwidth_rad_s = c.positive("force_control.contact_bandwidth_rad_s"),
+      .yield_window_s = c.positive("force_control.yield_window_s"),
+      .max_yield = c.positive("force_control.max_yield")};
+  if (Status s = fc_.configure(fc, kTick_s, "force_control"); !s.ok()) {
+    throw config::ConfigError(s.message());
+  }
   x_measured_ = replica_.startPose();
   before_ = replica_.state();
+}
+
+bool TeleopRig::setForceControl(const link::ForceControlCommand& fc) {
+  master::MasterSwitches s = master_.switches();
+  s.force[0] = fc;
+  return master_.setSwitches(s);
 }
 
 bool TeleopRig::tick(const sim::OperatorIntent& intent) {
@@ -201,6 +221,27 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
     wave_active_ = false;
   }
   if (cmd != nullptr) last_command_sequence_ = cmd->header.sequence;
+  // FC before the MA (after the channel's own command stages): on the axes the operator switched
+  // to force, the target yields until the tool presses with h_d (h_e: the last reading of the h_e
+  // source). A holding gate (stale or no command) switches it off: its offset returns to the held
+  // pose continuously.
+  {
+    replica::ForceControlInput fc_in;
+    if (cmd != nullptr && gate_out_.state == replica::GateState::kFollowing) {
+      const link::ForceControlCommand& f = cmd->arms[0].force;
+      fc_in.enabled = f.enabled;
+      fc_in.axes = f.axes;
+      fc_in.h_d_W = Eigen::Map<const Vec6>(f.h_d_W.data());
+    }
+    fc_in.h_e_W = replica_.wrench();
+    fc_in.p_d_W = ac.x_d.p;
+    fc_in.v_d_W = ac.twist_d.head<3>();
+    fc_in.tool_W = x_measured_.p;
+    fc_in.stiffness_W.setConstant(replica_.controller().ic().nlpd().linear().stiffnessBound());
+    const replica::ForceControlOutput& fc = fc_.update(fc_in);
+    ac.x_d.p += fc.offset_W;
+    ac.twist_d.head<3>() += fc.velocity_W;
+  }
   before_ = replica_.state();
   ok_ = replica_.step(ac) && ok_;
   x_measured_ = replica_.output().ic.x;
@@ -228,6 +269,7 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
     arm.status |= link::kArmMaInfeasible;
   }
   if (replica_.plant().faulted()) arm.status |= link::kArmPlantFault;
+  if (fc_.output().active()) arm.status |= link::kArmForceControlActive;
   feedback_tx_.publish(feedback_, t);
   return ok_;
 }

@@ -14,33 +14,11 @@
 #include <fictel/scenarios/teleop_log_row.h>
 #include <fictel/scenarios/teleop_metrics.h>
 #include <fictel/scenarios/teleop_rig.h>
+#include <fictel/scenarios/teleop_script.h>
 #include <fictel/sim/recorder.h>
 
 namespace fictel::scenarios {
 namespace {
-
-/// Rows [time s, x, y, z (handle position in the device frame, m), grasp 0…1, buttons bits].
-sim::KeyframeScript readScript(const config::Config& c) {
-  const auto rows = c.rows("teleop.keyframes", 6);
-  std::vector<sim::IntentKeyframe> frames;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& r = rows[i];
-    sim::IntentKeyframe k;
-    k.time_s = r[0];
-    k.pose_D.p = Vec3(r[1], r[2], r[3]);
-    k.grasp = r[4];
-    if (!(r[5] >= 0.0) || r[5] != std::floor(r[5])) {
-      throw config::ConfigError("config field 'teleop.keyframes[" + std::to_string(i) +
-                                "][5]' (buttons) must be a non-negative integer");
-    }
-    k.buttons = static_cast<std::uint32_t>(r[5]);
-    frames.push_back(k);
-  }
-  sim::KeyframeScript script;
-  const std::string err = script.configure(std::move(frames));
-  if (!err.empty()) throw config::ConfigError("config field 'teleop.keyframes': " + err);
-  return script;
-}
 
 // The log row of this cycle, from the rig after its tick. p_prev: the TCP position one cycle
 // before (for the speed).
@@ -77,6 +55,8 @@ TeleopLogRow logRow(const TeleopRig& rig, double t, const Vec3& p0, const Vec3& 
   r.model_depth_m = lm.penetration_m;
   r.dx_d = r.x_d - p0;  // relative to the start pose, for the figure
   r.dx = r.x - p0;
+  r.fc_active = rig.forceControl().output().active() ? 1.0 : 0.0;
+  r.fc_offset = rig.forceControl().output().offset_W;
   return r;
 }
 
@@ -153,9 +133,11 @@ void writeRigSummary(nlohmann::json& s, const TeleopRig& rig) {
 
 nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name) {
   TeleopRig rig(c);
-  const sim::KeyframeScript script = readScript(c);
+  const sim::KeyframeScript script = readKeyframeScript(c);
   const double dt = 1e-3;
   const TeleopRunSpec run_spec = runSpec(c, rig, script, dt);
+  const std::vector<ForceControlEvent> fc_events = readForceControlEvents(c);
+  std::size_t next_fc_event = 0;
   const double duration = run_spec.duration_s;
   const auto cycles = static_cast<std::size_t>(std::ceil(duration / dt));
   // Sweeps may keep every n-th row only: the metrics see every cycle either way.
@@ -178,6 +160,13 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   for (std::size_t k = 0; k < cycles; ++k) {
     if (stopRequested()) break;  // SIGINT / SIGTERM: stop here, report what ran
     const double t = rig.time();
+    for (; next_fc_event < fc_events.size() && fc_events[next_fc_event].time_s <= t;
+         ++next_fc_event) {
+      if (!rig.setForceControl(fc_events[next_fc_event].command)) {
+        throw config::ConfigError("config field 'teleop.force_control[" +
+                                  std::to_string(next_fc_event) + "]' is not a valid FC command");
+      }
+    }
     ok = rig.tick(script.at(t)) && ok;
     const TeleopLogRow row = logRow(rig, t, p0, p_prev, dt);
     p_prev = row.x;

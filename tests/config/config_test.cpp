@@ -92,6 +92,18 @@ TEST(Config, CopiesAreIndependent) {
   EXPECT_EQ(copy.text("fic.name"), "ee");
 }
 
+TEST(Config, SetTakesATableOfAnyNumberOfRowsButAVectorOfItsLength) {
+  Config c = Config::parse("t: {rows: [[0, 1], [2, 3]], none: [], v: [1, 2, 3]}");
+  c.set("t.rows", "[[0, 1], [2, 3], [4, 5]]");
+  EXPECT_EQ(c.rows("t.rows", 2).size(), 3u);
+  c.set("t.none", "[[7, 8, 9]]");
+  EXPECT_EQ(c.rows("t.none", 3).size(), 1u);
+  c.set("t.none", "[]");
+  EXPECT_TRUE(c.rows("t.none", 3).empty());
+  EXPECT_NE(errorOf([&] { c.set("t.v", "[1, 2]"); }).find("list of 3"), std::string::npos);
+  EXPECT_NE(errorOf([&] { c.set("t.rows", "5"); }).find("needs a list"), std::string::npos);
+}
+
 TEST(Config, LookupDoesNotCreateKeys) {
   const Config c = Config::parse(kYaml);
   const auto before = c.leafKeys();

@@ -185,5 +185,25 @@ TEST(FicProfile, StiffnessIsTheSecant) {
   }
 }
 
+TEST(FicProfile, SlopeIsTheDerivativeAndMaxSlopeItsBound) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const FicProfile& p : someProfiles(rng, 50)) {
+    for (int i = 0; i < 500; ++i) {
+      const double e = 2.0 * p.saturation * u(rng);
+      const double h = 1e-7 * p.saturation;
+      const double a = std::abs(e);
+      if (std::abs(a - p.linear_limit) < 2 * h || std::abs(a - p.saturation) < 2 * h) continue;
+      const double fd = (p.force(a + h) - p.force(a - h)) / (2 * h);
+      EXPECT_NEAR(p.slope(e), fd, 1e-5 * p.maxSlope()) << e;
+      EXPECT_LE(p.slope(e), p.maxSlope() * (1 + 1e-12));
+      EXPECT_GE(p.slope(e), 0.0);
+    }
+    EXPECT_EQ(p.slope(0.5 * p.linear_limit), p.k0);
+    EXPECT_NEAR(p.slope(p.linear_limit), p.maxSlope(), 1e-9 * p.maxSlope());  // the knee
+    EXPECT_EQ(p.slope(2.0 * p.saturation), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace fictel::fic

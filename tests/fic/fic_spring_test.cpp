@@ -465,5 +465,39 @@ TEST(FicSpring3, OnlineProfileChangeNeverRaisesTheStoredEnergy) {
   }
 }
 
+TEST(FicSpring3, StiffnessBoundBoundsEveryEntryOfTheForceJacobian) {
+  // What an outer loop moving the target (the FC) relies on: at any error, in either phase, a
+  // small move of the target changes no force component by more than the bound times the move.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const FicProfile& p : {test::replicaLinear(), test::kukaLinear(), test::slowSaturating(),
+                              FicProfile{500.0, 0.02, 0.06, 50.0}}) {
+    for (int trial = 0; trial < 200; ++trial) {
+      // Reach the state at rest (divergence) or after a retreat (convergence), then probe the
+      // law with the same state: plain hold, zero rate, so the force is the law at the sample.
+      const Vec3 e = 1.5 * p.saturation * test::draw3(u, rng);
+      const bool converge = trial % 2 == 1;
+      FicSpring3 s = makeSpring(p, ConvergenceForm::kEnergy, 0.0);
+      s.update(1.2 * e, Vec3::Zero());
+      s.update(e, converge ? Vec3(-e.normalized()) : Vec3::Zero());
+      if (!converge) s.update(e, Vec3::Zero());
+      ASSERT_EQ(s.converging(), converge);
+      const double bound = s.stiffnessBound();
+      const double h = 1e-7;
+      for (int j = 0; j < 3; ++j) {
+        FicSpring3 plus = s, minus = s;
+        Vec3 d = Vec3::Zero();
+        d[j] = h;
+        // The probes keep the phase (a shrinking error in convergence, none in divergence) and
+        // see the law of this state at e ± h.
+        const Vec3 rate = converge ? Vec3(-e.normalized()) : Vec3::Zero();
+        const Vec3 df = (plus.update(e + d, rate) - minus.update(e - d, rate)) / (2 * h);
+        EXPECT_LE(df.cwiseAbs().maxCoeff(), bound * (1 + 1e-4) + 1e-6)
+            << "profile k0 " << p.k0 << ", |e| " << e.norm() << ", converging " << converge;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fictel::fic

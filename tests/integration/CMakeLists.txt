@@ -8,3 +8,5 @@ fictel_add_test(test_held_contact SOURCES held_contact_test.cpp LIBS fictel_test
 fictel_add_test(test_ic_passivity_audit SOURCES ic_passivity_audit_test.cpp LABELS integration
                 TIMEOUT 600)
 fictel_add_test(test_wrench_sensing SOURCES wrench_sensing_test.cpp LABELS integration TIMEOUT 600)
+fictel_add_test(test_force_control_loop SOURCES force_control_loop_test.cpp LABELS integration
+                TIMEOUT 600)

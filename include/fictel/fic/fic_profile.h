@@ -36,6 +36,9 @@ struct FicProfile {
   double storedEnergy(double e_abs) const;
   /// Secant stiffness F(e)/e [N/m]; K0 in the linear range (and at e = 0).
   double stiffness(double e) const;
+  /// dF/de at |e| [N/m]: K0 in the linear range, the exponential's slope from x̃0 on (the larger
+  /// one-sided value at the knee), 0 once saturated.
+  double slope(double e) const;
   /// The steepest slope of F [N/m]: max(K0, 20·ΔF/((x̃b − x̃0)·c)). A Lipschitz constant of F.
   double maxSlope() const;
 };

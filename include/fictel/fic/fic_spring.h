@@ -103,6 +103,10 @@ class FicSpring3 {
   double storedEnergy() const;
   /// K_c [N/m] while converging; the profile's secant stiffness F(|x̃|)/|x̃| while diverging.
   double effectiveStiffness() const;
+  /// An upper bound of every entry of ∂h/∂x̃ at the last sample [N/m]: how stiffly the force
+  /// answers a move of the target (an outer loop that moves it, such as the FC, sizes its gain on
+  /// this). Diverging: max(F'(|x̃|), F(|x̃|)/|x̃|); converging: K_c.
+  double stiffnessBound() const;
   /// d [J]: the divergence deficit (0 in the published case).
   double deficit() const { return converging_ ? 0.0 : deficit_; }
   std::uint64_t faultCount() const { return faults_; }

@@ -34,8 +34,10 @@ struct TeleopLogRow {
   double fb_age = 0.0;
   double model_plane = 0.0;
   double model_depth_m = 0.0;
-  Vec3 dx_d = Vec3::Zero();  ///< command relative to the start pose
-  Vec3 dx = Vec3::Zero();    ///< TCP relative to the start pose
+  Vec3 dx_d = Vec3::Zero();       ///< command relative to the start pose
+  Vec3 dx = Vec3::Zero();         ///< TCP relative to the start pose
+  double fc_active = 0.0;         ///< 1 while the replica's FC tracks a force
+  Vec3 fc_offset = Vec3::Zero();  ///< the FC's displacement of the target [m]
 
   /// Calls f(stem, index, value) for every column in log order; index 0: the column is `stem`,
   /// index i ≥ 1: the column is stem followed by i (q1…q7).
@@ -69,6 +71,8 @@ struct TeleopLogRow {
     f("model_depth_m", 0, model_depth_m);
     xyz(f, "dx_d", "dy_d", "dz_d", dx_d);
     xyz(f, "dx", "dy", "dz", dx);
+    f("fc_active", 0, fc_active);
+    xyz(f, "fc_dx", "fc_dy", "fc_dz", fc_offset);
   }
 
   /// The header: every column's name, in log order.

@@ -15,6 +15,7 @@
 #include <fictel/link/simulated_channel.h>
 #include <fictel/master/master_controller.h>
 #include <fictel/replica/command_gate.h>
+#include <fictel/replica/force_control.h>
 #include <fictel/replica/two_port_tdpa.h>
 #include <fictel/replica/wave_command.h>
 #include <fictel/scenarios/replica_rig.h>
@@ -69,6 +70,10 @@ class TeleopRig {
   const replica::TwoPortTdpaReplica& replicaTdpa() const { return tdpa_; }
   /// The replica side of the wave variables (active while commands ask for them).
   const replica::WaveCommand& replicaWave() const { return wave_; }
+  /// The replica's FC (configs/gains.yaml `force_control`): acts while commands switch it on.
+  const replica::ForceControl& forceControl() const { return fc_; }
+  /// The operator switches arm 0's FC (a pedal on the master side): sent with the next command.
+  bool setForceControl(const link::ForceControlCommand& fc);
 
   /// Total mechanical energy of the loop [J]: replica kinetic ½q̇ᵀM(q)q̇ + NLPD stored energy +
   /// device handle kinetic energy ½m|v|².
@@ -91,6 +96,7 @@ class TeleopRig {
   replica::GateOutput gate_out_;
   replica::TwoPortTdpaReplica tdpa_;
   replica::WaveCommand wave_;
+  replica::ForceControl fc_;
   bool wave_active_ = false;
   std::uint64_t last_command_sequence_ = 0;
   link::Feedback feedback_{};

@@ -1,0 +1,55 @@
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include <fictel/scenarios/teleop_script.h>
+
+namespace fictel::scenarios {
+
+sim::KeyframeScript readKeyframeScript(const config::Config& c) {
+  const auto rows = c.rows("teleop.keyframes", 6);
+  std::vector<sim::IntentKeyframe> frames;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    sim::IntentKeyframe k;
+    k.time_s = r[0];
+    k.pose_D.p = Vec3(r[1], r[2], r[3]);
+    k.grasp = r[4];
+    if (!(r[5] >= 0.0) || r[5] != std::floor(r[5])) {
+      throw config::ConfigError("config field 'teleop.keyframes[" + std::to_string(i) +
+                                "][5]' (buttons) must be a non-negative integer");
+    }
+    k.buttons = static_cast<std::uint32_t>(r[5]);
+    frames.push_back(k);
+  }
+  sim::KeyframeScript script;
+  const std::string err = script.configure(std::move(frames));
+  if (!err.empty()) throw config::ConfigError("config field 'teleop.keyframes': " + err);
+  return script;
+}
+
+std::vector<ForceControlEvent> readForceControlEvents(const config::Config& c) {
+  std::vector<ForceControlEvent> events;
+  if (!c.has("teleop.force_control")) return events;
+  const auto rows = c.rows("teleop.force_control", 6);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    const std::string field = "config field 'teleop.force_control[" + std::to_string(i) + "]";
+    if (i > 0 && !(r[0] >= rows[i - 1][0])) {
+      throw config::ConfigError(field + "[0]' (time) must not be before the previous row's");
+    }
+    if (r[1] != 0.0 && r[1] != 1.0) throw config::ConfigError(field + "[1]' (on) must be 0 or 1");
+    if (!(r[2] >= 0.0 && r[2] <= 7.0) || r[2] != std::floor(r[2])) {
+      throw config::ConfigError(field + "[2]' (axes) must be an integer in [0, 7] (x 1, y 2, z 4)");
+    }
+    ForceControlEvent e;
+    e.time_s = r[0];
+    e.command.enabled = r[1] == 1.0;
+    e.command.axes = static_cast<link::AxisMask>(r[2]);
+    e.command.h_d_W = {r[3], r[4], r[5], 0.0, 0.0, 0.0};
+    events.push_back(e);
+  }
+  return events;
+}
+
+}  // namespace fictel::scenarios
