@@ -396,6 +396,18 @@ void Config::erase(const std::string& key) {
   }
 }
 
+Config Config::section(const std::string& key) const {
+  Config out;
+  out.source_ = source_;
+  const YAML::Node& root = root_;  // a const lookup adds no key
+  if (!root[key]) return out;
+  out.root_[key] = YAML::Clone(root[key]);
+  for (const auto& [leaf, dir] : base_dirs_) {
+    if (leaf == key || leaf.rfind(key + ".", 0) == 0) out.base_dirs_.emplace(leaf, dir);
+  }
+  return out;
+}
+
 std::vector<std::string> Config::leafKeys() const {
   std::vector<std::string> out;
   collectLeaves(root_, "", out);

@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <cstdio>
+
 #include <fictel/config/gains.h>
 #include <fictel/robot/panda_limits.h>
 
@@ -106,11 +109,45 @@ replica::MotionAdaptationParams readMotionAdaptation(const Config& c,
   return p;
 }
 
+replica::WorkspaceEnvelope readWorkspaceEnvelope(const Config& c) {
+  replica::WorkspaceEnvelope env;
+  env.box = c.flag("safety.workspace.enabled");
+  env.box_min = c.vec3("safety.workspace.min");
+  env.box_max = c.vec3("safety.workspace.max");
+  for (const auto& row : c.rows("safety.forbidden_spheres", 4)) {
+    env.forbidden.push_back({Vec3(row[0], row[1], row[2]), row[3]});
+  }
+  if (auto err = env.validate("safety"); !err.empty()) throw ConfigError("config: " + err);
+  return env;
+}
+
+double readContactForceLimit(const Config& c, const fic::FicProfile& ic_linear) {
+  const double limit = c.nonNegative("safety.max_contact_force_n");
+  if (limit == 0.0 || limit >= ic_linear.max_force) return ic_linear.max_force;  // none binding
+  if (limit <= ic_linear.k0 * ic_linear.linear_limit) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "config field 'safety.max_contact_force_n' (%g N) must be 0 (none) or above the "
+                  "IC's linear-range force K0·x̃0 = %g N: below it the ceiling would change the "
+                  "IC's stiffness, a gain",
+                  limit, ic_linear.k0 * ic_linear.linear_limit);
+    throw ConfigError(msg);
+  }
+  return limit;
+}
+
 ArmControllerConfig readArmController(const Config& c, double dt) {
-  const InteractionConfig ic = readInteraction(c, dt);
+  InteractionConfig ic = readInteraction(c, dt);
+  if (c.has("safety")) {
+    // The per-patient ceiling lowers the FIC's Fmax (never raises it): a profile with a lower
+    // saturation force, passive like the configured one.
+    fic::FicProfile& lin = ic.params.nlpd.linear;
+    lin.max_force = readContactForceLimit(c, lin);
+  }
   ArmControllerConfig out;
   out.params.ic = ic.params;
   out.params.ma = readMotionAdaptation(c, ic.params);
+  if (c.has("safety")) out.params.ma.envelope = readWorkspaceEnvelope(c);
   out.params.ma_enabled = c.flag("retarget.enabled");
   out.initial_switches = ic.initial_switches;
   if (auto err = out.params.validate(); !err.empty()) throw ConfigError("config: " + err);

@@ -1,11 +1,19 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 
 #include <fictel/replica/motion_adaptation.h>
 
 namespace fictel::replica {
+namespace {
+
+// [1/m²] the weight of the pull back into the envelope: a thousand times the pose task's, so a
+// target outside cannot hold the pose out.
+constexpr double kEnvelopeRecoveryWeight = 1e6;
+
+}  // namespace
 
 const char* toString(MotionAdaptationStatus status) {
   switch (status) {
@@ -45,8 +53,9 @@ Status MotionAdaptation::configure(const MotionAdaptationParams& params,
   qp::Settings settings;
   settings.warm_start = true;  // consecutive ticks differ little: start from the last active set
   settings.compute_kkt_residuals = false;
-  solver_.configure(kArmDof, 0, kArmDof, settings);
-  problem_.resize(kArmDof, 0, kArmDof);
+  const int rows = kArmDof + params.envelope.rows();
+  solver_.configure(kArmDof, 0, rows, settings);
+  problem_.resize(kArmDof, 0, rows);
   dq_ = Eigen::VectorXd::Zero(kArmDof);
   configured_ = true;
   reset_ = false;
@@ -120,6 +129,11 @@ const MotionAdaptationOutput& MotionAdaptation::update(const robot::ArmModel& mo
     if (side != 0) (from_limit ? active.joint_limit : active.velocity) |= bit;
     if (solver_.rowSide(i) != 0) active.torque |= bit;
   }
+  for (int r = kArmDof; r < problem_.numIneq(); ++r) {
+    if (solver_.rowSide(r) != 0)
+      active.envelope |=
+          static_cast<std::uint16_t>(1u << (r - kArmDof + (params_.envelope.box ? 0 : 3)));
+  }
   q_a_ += dq;
   const JointVec qd = dq / params_.dt;
   model.compute(q_a_, qd, data);
@@ -181,7 +195,7 @@ void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& tar
   // an over-limit state the MA was handed (a reset or a payload declared at a heavy pose), and it
   // only shrinks as the overload is worked off. Being stored rather than re-read from τ₀, it
   // also pulls back the O(Δq²) linearisation excess of the last step instead of ratcheting up.
-  problem_.C = static_.dtau;
+  problem_.C.topRows<kArmDof>() = static_.dtau;
   for (int i = 0; i < kArmDof; ++i) {
     const double over = std::max(tau_limit_[i], std::abs(static_.tau[i]));
     tau_allowance_[i] = allowance_set_ ? std::min(tau_allowance_[i], over) : over;
@@ -189,6 +203,7 @@ void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& tar
     problem_.u[i] = tau_allowance_[i] - static_.tau[i];
   }
   allowance_set_ = true;
+  buildEnvelopeRows(x_a.p);
 
   // Joint bounds: speed, and a fraction of the distance to the limits moved in by the margin.
   lower_from_limit_ = upper_from_limit_ = 0;
@@ -208,6 +223,44 @@ void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& tar
     if (hi < v) upper_from_limit_ |= bit;
     problem_.lb[i] = std::max(-v, lo);
     problem_.ub[i] = std::min(v, hi);
+  }
+}
+
+void MotionAdaptation::buildEnvelopeRows(const Vec3& p) {
+  // Linearised at the adapted pose. A side that would exclude Δq = 0 (the pose already outside:
+  // a reset there, or the O(Δq²) excess of the last step) is relaxed to 0 — never further out, so
+  // the QP stays feasible — and a cost pulls the pose back in. Without the pull the excess of a
+  // pose pressed against a face by its target would ratchet outwards, tick after tick (0.3 mm
+  // was measured at a corner of the box).
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const WorkspaceEnvelope& env = params_.envelope;
+  auto pullBack = [&](const auto& row, double needed) {  // ½w(row·Δq − needed)²
+    const double step = std::clamp(needed, -params_.position_clamp, params_.position_clamp);
+    problem_.H.noalias() += kEnvelopeRecoveryWeight * (row.transpose() * row);
+    problem_.g.noalias() -= kEnvelopeRecoveryWeight * step * row.transpose();
+  };
+  int row = kArmDof;
+  if (env.box) {
+    for (int a = 0; a < 3; ++a, ++row) {
+      problem_.C.row(row) = jac_.row(a);
+      const double lo = env.box_min[a] - p[a], hi = env.box_max[a] - p[a];
+      problem_.l[row] = std::min(lo, 0.0);
+      problem_.u[row] = std::max(hi, 0.0);
+      if (lo > 0.0) pullBack(jac_.row(a), lo);
+      if (hi < 0.0) pullBack(jac_.row(a), hi);
+    }
+  }
+  for (const ForbiddenSphere& s : env.forbidden) {
+    const Vec3 d = p - s.center;
+    const double dist = d.norm();
+    // At the centre any direction is outward; the row then only forbids going deeper along it.
+    const Vec3 n = dist > 1e-12 ? Vec3(d / dist) : Vec3::UnitZ();
+    const Eigen::Matrix<double, 1, kArmDof> c = n.transpose() * jac_.topRows<3>();
+    problem_.C.row(row) = c;
+    problem_.l[row] = std::min(s.radius - dist, 0.0);
+    problem_.u[row] = kInf;
+    if (dist < s.radius) pullBack(c, s.radius - dist);
+    ++row;
   }
 }
 

@@ -58,6 +58,7 @@ std::string MotionAdaptationParams::validate(const std::string& prefix) const {
   for (const auto& f : fractions) {
     if (!inUnitInterval(f.value)) return p + f.name + " must be in (0, 1]";
   }
+  if (auto err = envelope.validate(prefix + ".envelope"); !err.empty()) return err;
   if (!posture_from_reset && !q_posture.allFinite()) return p + "q_posture must be finite";
   return {};
 }

@@ -46,24 +46,15 @@ double get(const nlohmann::json& s, const char* key) {
 }
 
 // The per-run columns of sweep.csv, in order, read from each run's summary.
-constexpr const char* kMetrics[] = {"energy_growth_ratio",
-                                    "tracking_rms_m",
-                                    "tracking_rms_undelayed_m",
-                                    "force_tracking_rms_n",
-                                    "force_tracking_rel",
-                                    "final_error_m",
-                                    "max_device_force_n",
-                                    "force_feedback_rms_n",
-                                    "max_contact_force_n",
-                                    "max_contact_force_after_impact_n",
-                                    "contact_episodes",
-                                    "holds",
-                                    "bounces_during_hold",
-                                    "oscillation_index",
-                                    "hold_min_within_band",
-                                    "steady_force_error_n",
-                                    "steady_force_error_rel",
-                                    "still_speed_rms_m_s",
+constexpr const char* kMetrics[] = {"energy_growth_ratio",      "tracking_rms_m",
+                                    "tracking_rms_undelayed_m", "force_tracking_rms_n",
+                                    "force_tracking_rel",       "final_error_m",
+                                    "max_device_force_n",       "force_feedback_rms_n",
+                                    "max_contact_force_n",      "max_contact_force_after_impact_n",
+                                    "contact_episodes",         "holds",
+                                    "bounces_during_hold",      "oscillation_index",
+                                    "hold_min_within_band",     "steady_force_error_n",
+                                    "steady_force_error_rel",   "still_speed_rms_m_s",
                                     "limit_violations"};
 
 std::string csvHeader() {
@@ -263,7 +254,8 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
-      const bool interrupted = summary.value("interrupted", false);
+      // A run that threw has no summary (null): its error is reported after the pool joins.
+      const bool interrupted = summary.is_object() && summary.value("interrupted", false);
       const std::lock_guard<std::mutex> lock(print);
       if (errors[i].empty() && !interrupted) {
         summaries[i] = summary;

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,13 @@ namespace {
 
 constexpr double kTick_s = 1e-3;
 constexpr double kCommandRate_hz = 1000.0;
+
+// The per-patient ceiling of configs/safety.yaml on what the FC may ask (0 or absent: none).
+double fcCeiling(const config::Config& c) {
+  const double limit =
+      c.has("safety.max_contact_force_n") ? c.nonNegative("safety.max_contact_force_n") : 0.0;
+  return limit > 0.0 ? limit : std::numeric_limits<double>::infinity();
+}
 
 link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std::uint64_t seed) {
   link::SimulatedChannelParams w;
@@ -156,7 +164,8 @@ TeleopRig::TeleopRig(const config::Config& c)
   const replica::ForceControlParams fc{
       .mass_kg = c.positive("force_control.mass_kg"),
       .damping_ns_m = c.positive("force_control.damping_ns_m"),
-      .max_force_n = c.positive("force_control.max_force_n"),
+      // The per-patient ceiling (configs/safety.yaml) caps what the FC may ask.
+      .max_force_n = std::min(c.positive("force_control.max_force_n"), fcCeiling(c)),
       .max_speed_m_s = c.positive("force_control.max_speed_m_s"),
       .max_offset_m = c.positive("force_control.max_offset_m"),
       .release_time_s = c.positive("force_control.release_time_s"),

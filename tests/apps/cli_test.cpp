@@ -192,6 +192,19 @@ TEST(Cli, TheTeleopLogIsAllNumericWithTheDocumentedColumns) {
   EXPECT_EQ(rows, 1000);
 }
 
+TEST(Cli, ASweepWhoseRunsFailSaysWhichAndWhyInsteadOfAborting) {
+  // The value passes the sweep's up-front check (the config loads) but every run's replica
+  // refuses it: a worker thread that met a run's error used to read the null summary and abort.
+  const fs::path d = tempDir("sweep_failing_runs");
+  const Result r =
+      run("sweep delay --quiet --scenario free-space --delays 0.1 --feedback 10 --loss 0 "
+          "--set teleop.duration=1 --set safety.max_contact_force_n=5 --out " +
+          d.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("sweep run"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("safety.max_contact_force_n"), std::string::npos) << r.output;
+}
+
 TEST(Cli, SweepPeersRunsEveryFeedbackMethodOnTheSameGrid) {
   const fs::path d = tempDir("peers");
   const Result r =

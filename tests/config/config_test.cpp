@@ -104,6 +104,18 @@ TEST(Config, SetTakesATableOfAnyNumberOfRowsButAVectorOfItsLength) {
   EXPECT_NE(errorOf([&] { c.set("t.rows", "5"); }).find("needs a list"), std::string::npos);
 }
 
+TEST(Config, SectionCopiesOneTopLevelSectionToOverlayIt) {
+  Config c = Config::parse(kYaml);
+  const Config fic = c.section("fic");
+  EXPECT_DOUBLE_EQ(fic.number("fic.linear.stiffness"), 500.0);
+  EXPECT_TRUE(c.section("absent").leafKeys().empty());
+  for (const std::string& k : fic.leafKeys()) EXPECT_EQ(k.rfind("fic.", 0), 0u) << k;
+  Config other = Config::parse("fic: {linear: {stiffness: 700}}");
+  c.overlay(other.section("fic"));
+  EXPECT_DOUBLE_EQ(c.number("fic.linear.stiffness"), 700.0);
+  EXPECT_DOUBLE_EQ(fic.number("fic.linear.stiffness"), 500.0);  // a deep copy
+}
+
 TEST(Config, LookupDoesNotCreateKeys) {
   const Config c = Config::parse(kYaml);
   const auto before = c.leafKeys();

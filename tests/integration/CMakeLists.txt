@@ -10,3 +10,5 @@ fictel_add_test(test_ic_passivity_audit SOURCES ic_passivity_audit_test.cpp LABE
 fictel_add_test(test_wrench_sensing SOURCES wrench_sensing_test.cpp LABELS integration TIMEOUT 600)
 fictel_add_test(test_force_control_loop SOURCES force_control_loop_test.cpp LABELS integration
                 TIMEOUT 600)
+fictel_add_test(test_safety_envelope_loop SOURCES safety_envelope_loop_test.cpp LABELS integration
+                TIMEOUT 600)

@@ -5,6 +5,8 @@ fictel_add_test(test_arm_controller SOURCES arm_controller_test.cpp LIBS mujoco:
 # Allocation counting interposes the heap functions, so it lives in its own executable.
 fictel_add_test(test_motion_adaptation_alloc SOURCES motion_adaptation_alloc_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit)
+fictel_add_test(test_workspace_envelope SOURCES workspace_envelope_test.cpp
+                LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit property)
 fictel_add_test(test_command_gate SOURCES command_gate_test.cpp command_gate_bad_input_test.cpp
                 LABELS unit)
 fictel_add_test(test_momentum_observer SOURCES momentum_observer_test.cpp

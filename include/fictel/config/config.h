@@ -69,6 +69,9 @@ class Config {
   void resolvePath(const std::string& key);
   /// Removes a top-level key if present (a user's scenario file's `scenario:`).
   void erase(const std::string& key);
+  /// A config holding only the top-level section `key` of this one (empty when absent): a
+  /// scenario's own values for a section the defaults already define, to overlay them.
+  Config section(const std::string& key) const;
 
   /// Every leaf key ("a.b.c"), sorted, for listing and for tests.
   std::vector<std::string> leafKeys() const;

@@ -20,11 +20,19 @@ InteractionConfig readInteraction(const Config& c, double dt);
 replica::MotionAdaptationParams readMotionAdaptation(const Config& c,
                                                      const replica::InteractionParams& ic);
 
+/// Section `safety` (configs/safety.yaml): the box and forbidden spheres the MA keeps the tool
+/// out of. Throws ConfigError naming the key.
+replica::WorkspaceEnvelope readWorkspaceEnvelope(const Config& c);
+/// The IC's force ceiling: min(Fmax, `safety.max_contact_force_n`), the key 0 for none. A
+/// ceiling below Fmax must lie above the IC's linear-range force K0·x̃0 (ConfigError otherwise).
+double readContactForceLimit(const Config& c, const fic::FicProfile& ic_linear);
+
 struct ArmControllerConfig {
   replica::ArmControllerParams params;
   replica::InteractionSwitches initial_switches;
 };
-/// Sections `interaction` and `retarget` together: one arm's whole replica pipeline.
+/// Sections `interaction` and `retarget` together: one arm's whole replica pipeline; with a
+/// `safety` section, its envelope in the MA and its force ceiling on the IC's FIC.
 ArmControllerConfig readArmController(const Config& c, double dt);
 
 }  // namespace fictel::config

@@ -7,6 +7,7 @@
 //        + ½ w_post‖N(Δq − e_post)‖² + ½ w_τ‖τ₀ + T N Δq‖²
 //   s.t. lb ≤ Δq ≤ ub                                   (joint limits and joint speed)
 //        −τ_lim ≤ τ₀ + T Δq ≤ τ_lim                     (static torque, linearised)
+//        the safety envelope's rows (replica/workspace_envelope.h): a box, forbidden spheres
 //
 // with J = [J_p; J_r] the control site's Jacobian at q_a, e_p = clampNorm(p_ref − p, c_p),
 // e_r = clampNorm(log(R_ref Rᵀ), c_r), (p_ref, R_ref) the target re-projected into a sphere
@@ -58,7 +59,9 @@ struct MotionAdaptationActiveSet {
   std::uint8_t joint_limit = 0;  ///< Δq on its joint-limit bound
   std::uint8_t velocity = 0;     ///< Δq on its speed bound
   std::uint8_t torque = 0;       ///< static torque on its limit
-  bool any() const { return (joint_limit | velocity | torque) != 0; }
+  /// Envelope rows on their bound: bits 0–2 the box's x, y, z faces, bit 3 + k sphere k.
+  std::uint16_t envelope = 0;
+  bool any() const { return (joint_limit | velocity | torque) != 0 || envelope != 0; }
 };
 
 struct MotionAdaptationOutput {
@@ -109,6 +112,7 @@ class MotionAdaptation {
 
  private:
   void buildProblem(const math::Pose& x_a, const math::Pose& target);
+  void buildEnvelopeRows(const Vec3& p);
   void failTick();
 
   MotionAdaptationParams params_;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <fictel/math/types.h>
+#include <fictel/replica/workspace_envelope.h>
 #include <fictel/robot/arm_state.h>
 
 namespace fictel::replica {
@@ -46,6 +47,9 @@ struct MotionAdaptationParams {
   double joint_limit_margin = 0.05;
   double velocity_factor = 0.9;  ///< |Δq| ≤ dt·q̇_max·factor
   double torque_factor = 0.9;    ///< |g(q) + τ_payload(q)| ≤ τ_max·factor, linearised
+
+  /// The safety envelope the adapted pose stays in (hard rows; none by default).
+  WorkspaceEnvelope envelope;
 
   /// Posture reference: the q given to reset() when true, else `q_posture`.
   bool posture_from_reset = true;
