@@ -10,32 +10,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "run_cli.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr together
-};
+using Result = fictel::testing::CliResult;
+using fictel::testing::slurp;
 
 Result run(const std::string& args) {
-  Result r;
-  const std::string cmd = std::string(FICTEL_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return fictel::testing::runCli(args);
 }
 
 fs::path tempDir(const std::string& name) {
@@ -192,14 +177,17 @@ TEST(Cli, TheTeleopLogIsAllNumericWithTheDocumentedColumns) {
   EXPECT_EQ(rows, 1000);
 }
 
+// A one-point delay sweep of free space (0.1 s one way, 10 Hz, no loss) with `extra` options.
+Result oneCellSweep(const std::string& extra, const fs::path& out) {
+  return run("sweep delay --quiet --scenario free-space --delays 0.1 --feedback 10 --loss 0 " +
+             extra + " --out " + out.string());
+}
+
 TEST(Cli, ASweepWhoseRunsFailSaysWhichAndWhyInsteadOfAborting) {
   // The value passes the sweep's up-front check (the config loads) but every run's replica
   // refuses it: a worker thread that met a run's error used to read the null summary and abort.
-  const fs::path d = tempDir("sweep_failing_runs");
-  const Result r =
-      run("sweep delay --quiet --scenario free-space --delays 0.1 --feedback 10 --loss 0 "
-          "--set teleop.duration=1 --set safety.max_contact_force_n=5 --out " +
-          d.string());
+  const Result r = oneCellSweep("--set teleop.duration=1 --set safety.max_contact_force_n=5",
+                                tempDir("sweep_failing_runs"));
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("sweep run"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("safety.max_contact_force_n"), std::string::npos) << r.output;
@@ -236,10 +224,7 @@ TEST(Cli, SweepPeersRunsEveryFeedbackMethodOnTheSameGrid) {
 
 TEST(Cli, SweepRunLogsCanKeepEveryCycle) {
   const fs::path d = tempDir("sweep_full_logs");
-  const Result r =
-      run("sweep delay --quiet --scenario free-space --delays 0.1 --feedback 10 --loss 0 "
-          "--run-log-every 1 --set teleop.duration=1 --out " +
-          d.string());
+  const Result r = oneCellSweep("--run-log-every 1 --set teleop.duration=1", d);
   EXPECT_NE(r.code, 2) << r.output;
   std::ifstream summary(d / "d100_f10_l0" / "summary.json");
   const auto s = nlohmann::json::parse(summary, nullptr, false);

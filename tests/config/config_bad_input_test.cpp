@@ -12,6 +12,8 @@
 #include <fictel/config/config.h>
 #include <fictel/config/gains.h>
 
+#include "config_error_of.h"
+
 namespace fictel::config {
 namespace {
 
@@ -31,14 +33,7 @@ Config assembled(const std::string& scenario_file) {
   return c;
 }
 
-std::string errorOf(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 bool isNumber(const Config& c, const std::string& key) {
   return errorOf([&] { (void)c.number(key); }).empty();

@@ -4,6 +4,8 @@
 
 #include <fictel/config/config.h>
 
+#include "config_error_of.h"
+
 namespace fictel::config {
 namespace {
 
@@ -15,14 +17,7 @@ fic:
   q: [0, 0, 0, -1.57, 0, 1.57, 0.78]
 )";
 
-std::string errorOf(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 TEST(Config, ReadsTypedValues) {
   const Config c = Config::parse(kYaml);

@@ -25,6 +25,15 @@ link::Command followedCommand() {
   return c;
 }
 
+// A gate configured, reset at the arm's pose x and following good commands for 1 s.
+bool following(CommandGate& gate, const math::Pose& x, GateOutput& out) {
+  if (!gate.configure({}, 0, 1e-3).ok()) return false;
+  gate.reset(x, {});
+  link::Command good = followedCommand();
+  for (int k = 0; k < 1000; ++k) gate.update(&good, true, x, out);
+  return out.state == GateState::kFollowing;
+}
+
 // Every double of arm 0's command the gate could pass on.
 std::vector<std::pair<std::string, double*>> doublesOf(link::Command& c) {
   std::vector<std::pair<std::string, double*>> out;
@@ -47,12 +56,8 @@ TEST(CommandGateBadInput, NoNonFiniteFieldIsEverPassedOnToTheArm) {
   for (std::size_t f = 0; f < fields; ++f) {
     for (const double v : bad) {
       CommandGate gate;
-      ASSERT_TRUE(gate.configure({}, 0, 1e-3).ok());
-      gate.reset(x, {});
       GateOutput out;
-      link::Command good = followedCommand();
-      for (int k = 0; k < 1000; ++k) gate.update(&good, true, x, out);
-      ASSERT_EQ(out.state, GateState::kFollowing);
+      ASSERT_TRUE(following(gate, x, out));
       link::Command c = followedCommand();
       const auto [name, at] = doublesOf(c)[f];
       *at = v;
@@ -89,12 +94,8 @@ TEST(CommandGateBadInput, AFiniteButInvalidPoseIsHeldToTheCodecsRules) {
   };
   for (const auto& [name, spoil] : cases) {
     CommandGate gate;
-    ASSERT_TRUE(gate.configure({}, 0, 1e-3).ok());
-    gate.reset(x, {});
     GateOutput out;
-    link::Command good = followedCommand();
-    for (int k = 0; k < 1000; ++k) gate.update(&good, true, x, out);
-    ASSERT_EQ(out.state, GateState::kFollowing);
+    ASSERT_TRUE(following(gate, x, out));
     link::Command c = followedCommand();
     spoil(c.arms[0]);
     gate.update(&c, true, x, out);

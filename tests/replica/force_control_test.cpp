@@ -6,6 +6,7 @@
 // offset is bounded and continuous whatever the switch does, a lost contact moves the target no
 // further than the envelope, and bad input never moves it.
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <string>
@@ -25,6 +26,15 @@ ForceControl makeFc(const ForceControlParams& p = {}) {
   ForceControl fc;
   EXPECT_TRUE(fc.configure(p, kDt).ok());
   return fc;
+}
+
+// The FC switched on for `axes`, asking the tool to press down (−z) with `h_d` [N].
+ForceControlInput pressing(std::uint8_t axes, double h_d) {
+  ForceControlInput in;
+  in.enabled = true;
+  in.axes = axes;
+  in.h_d_W[2] = -h_d;
+  return in;
 }
 
 // z up; the surface face at z = 0; the operator's command `depth` below it; the target the
@@ -55,10 +65,8 @@ struct Contact {
     const double p = penetration(-offset_z);  // an offset down (negative z) presses harder
     measured += kDt * lag_rad_s * (k_surface * p - measured);
     const double ic_error = depth - offset_z - p;
-    ForceControlInput in;
+    ForceControlInput in = pressing(0x04, h_d);  // z: the tool pushes down with h_d
     in.enabled = on;
-    in.axes = 0x04;      // z
-    in.h_d_W[2] = -h_d;  // the tool pushes down on the surface with h_d
     in.h_e_W[2] = measured + noise(rng);
     in.p_d_W[2] = -depth;
     in.tool_W[2] = p > 0.0 ? -p : -depth + offset_z;  // in free space the tool reaches the target
@@ -72,10 +80,7 @@ struct Contact {
 TEST(ForceControl, RejectsBadParametersByNameAndDoesNothingUnconfigured) {
   ForceControl fc;
   EXPECT_FALSE(fc.reset().ok());
-  ForceControlInput in;
-  in.enabled = true;
-  in.axes = 0x07;
-  in.h_d_W[2] = -10.0;
+  ForceControlInput in = pressing(0x07, 10.0);
   EXPECT_EQ(fc.update(in).offset_W, Vec3::Zero());
   EXPECT_EQ(fc.output().status, ForceControlStatus::kNotConfigured);
   for (const char* field :
@@ -198,10 +203,7 @@ TEST(ForceControl, TheYieldEstimateFindsHowFarTheSurfaceGives) {
 TEST(ForceControl, OnATrackedAxisTheTargetHoldsAgainstTheOperatorWithinTheEnvelope) {
   const ForceControlParams p;
   ForceControl fc = makeFc(p);
-  ForceControlInput in;
-  in.enabled = true;
-  in.axes = 0x04;
-  in.h_d_W[2] = -10.0;
+  ForceControlInput in = pressing(0x04, 10.0);
   in.h_e_W[2] = 10.0;  // already pressing with h_d: the admittance has nothing to do
   in.p_d_W = {0.3, 0.1, 0.5};
   fc.update(in);
@@ -253,10 +255,7 @@ TEST(ForceControl, SwitchingAtRandomInstantsKeepsTheOffsetContinuousAndBounded) 
 TEST(ForceControl, ALostContactMovesTheTargetNoFurtherThanTheEnvelope) {
   const ForceControlParams p;
   ForceControl fc = makeFc(p);
-  ForceControlInput in;
-  in.enabled = true;
-  in.axes = 0x04;
-  in.h_d_W[2] = -20.0;  // nothing to press on
+  ForceControlInput in = pressing(0x04, 20.0);  // nothing to press on
   double last = 0.0;
   for (int k = 0; k < 3000; ++k) {
     const double z = fc.update(in).offset_W.z();
@@ -280,10 +279,7 @@ TEST(ForceControl, ALostContactMovesTheTargetNoFurtherThanTheEnvelope) {
 TEST(ForceControl, NonFiniteInputStopsTrackingAndNeverMovesTheTargetUnsafely) {
   const ForceControlParams p;
   ForceControl fc = makeFc(p);
-  ForceControlInput in;
-  in.enabled = true;
-  in.axes = 0x07;
-  in.h_d_W[2] = -20.0;
+  ForceControlInput in = pressing(0x07, 20.0);
   for (int k = 0; k < 200; ++k) fc.update(in);
   const double before = fc.output().offset_W.z();
   in.h_e_W[1] = std::numeric_limits<double>::quiet_NaN();
