@@ -130,12 +130,14 @@ const ForceControlOutput& ForceControl::update(const ForceControlInput& in) noex
       rate_[i] = step / dt_;
     }
   }
-  p_d_prev_ = in.p_d_W;  // used only while an axis stays tracked, i.e. after a finite tick
-  const Vec3 target = in.p_d_W + x_;
-  target_step_ = primed_ ? Vec3(target - target_prev_) : Vec3::Zero();
-  primed_ = true;
-  target_prev_ = target;
-  tool_prev_ = in.tool_W;
+  if (finite) {  // the previous tick's command, target and tool: kept finite
+    p_d_prev_ = in.p_d_W;
+    const Vec3 target = in.p_d_W + x_;
+    target_step_ = primed_ ? Vec3(target - target_prev_) : Vec3::Zero();
+    target_prev_ = target;
+    tool_prev_ = in.tool_W;
+  }
+  primed_ = finite;
   out_.yield_W = yield_;
   tracked_axes_ = axes;
   out_.offset_W = x_;

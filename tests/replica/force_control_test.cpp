@@ -289,6 +289,22 @@ TEST(ForceControl, NonFiniteInputStopsTrackingAndNeverMovesTheTargetUnsafely) {
     ASSERT_EQ(o.status, ForceControlStatus::kInvalidInput);
     ASSERT_LE(std::abs(o.offset_W.z()), std::abs(before) + 1e-15);  // only back towards zero
   }
+  // A NaN in the operator's command or the tool position stops tracking the same way, and
+  // leaves nothing non-finite behind for the next engagement.
+  in.h_e_W[1] = 0.0;
+  in.p_d_W[0] = std::numeric_limits<double>::quiet_NaN();
+  in.tool_W[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(fc.update(in).status, ForceControlStatus::kInvalidInput);
+  in.p_d_W[0] = 0.0;
+  in.tool_W[2] = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    in.tool_W[2] = 0.5 * fc.output().offset_W.z();  // a surface that gives half the move
+    const ForceControlOutput& o = fc.update(in);
+    ASSERT_TRUE(o.offset_W.allFinite() && o.velocity_W.allFinite() && o.yield_W.allFinite() &&
+                o.damping_W.allFinite())
+        << k;
+  }
+  EXPECT_GT(fc.output().yield_W.z(), 0.3);  // the estimate works again
   in.h_d_W[3] = 1.0;
   in.h_e_W[1] = 0.0;
   in.axes = 0x3f;
