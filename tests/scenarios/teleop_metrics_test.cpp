@@ -61,23 +61,34 @@ TEST(TeleopLogRow, EveryColumnIsDocumented) {
   });
 }
 
-// A run of `seconds` at 1 kHz, engaged from the start, the tool resting with h_e = 10 N and K_H
-// 0.5; felt(t, k) gives the device force at cycle k.
-template <typename Felt>
-nlohmann::json run(double delay_s, double seconds, Felt felt) {
+// The run the metrics are told of: `seconds` long, a 20 N device, Fmax 50 N.
+TeleopRunSpec specOf(double seconds, double delay_s = 0.0) {
   TeleopRunSpec spec;
   spec.duration_s = seconds;
   spec.delay_s = delay_s;
   spec.device_force_limit_n = 20.0;
   spec.f_max_n = 50.0;
-  TeleopMetrics m(spec);
+  return spec;
+}
+
+// Cycle k of a run engaged from the start, the replica following its commands.
+TeleopLogRow engagedRow(long k) {
+  TeleopLogRow r;
+  r.time = static_cast<double>(k) * 1e-3;
+  r.op_state = static_cast<double>(link::OperatorState::kEnabled);
+  r.gate = 1.0;
+  return r;
+}
+
+// A run of `seconds` at 1 kHz, engaged from the start, the tool resting with h_e = 10 N and K_H
+// 0.5; felt(t, k) gives the device force at cycle k.
+template <typename Felt>
+nlohmann::json run(double delay_s, double seconds, Felt felt) {
+  TeleopMetrics m(specOf(seconds, delay_s));
   RunMetrics run(pandaLimits(), 1e-3);
   const auto cycles = static_cast<long>(std::lround(seconds / 1e-3));
   for (long k = 0; k < cycles; ++k) {
-    TeleopLogRow r;
-    r.time = static_cast<double>(k) * 1e-3;
-    r.op_state = static_cast<double>(link::OperatorState::kEnabled);
-    r.gate = 1.0;
+    TeleopLogRow r = engagedRow(k);
     r.contact_force_n = 10.0;
     r.h_e_norm = 10.0;
     r.k_h = 0.5;
@@ -121,19 +132,9 @@ TEST(TeleopMetrics, ARenderedForceAboveTheDeviceLimitIsNotStable) {
 }
 
 TEST(TeleopMetrics, ASimulatorThatDroppedContactsIsNeverTrusted) {
-  TeleopRunSpec spec;
-  spec.duration_s = 8.0;
-  spec.f_max_n = 50.0;
-  spec.device_force_limit_n = 20.0;
-  TeleopMetrics m(spec);
+  TeleopMetrics m(specOf(8.0));
   RunMetrics run(pandaLimits(), 1e-3);
-  for (int k = 0; k < 8000; ++k) {
-    TeleopLogRow r;
-    r.time = k * 1e-3;
-    r.op_state = static_cast<double>(link::OperatorState::kEnabled);
-    r.gate = 1.0;
-    m.add(r, 0.0, false);
-  }
+  for (long k = 0; k < 8000; ++k) m.add(engagedRow(k), 0.0, false);
   EXPECT_EQ(m.verdict(run, {}).verdict, "stable");
   const TeleopMetrics::Verdict v = m.verdict(run, {.simulator_overflows = 3});
   EXPECT_EQ(v.verdict, "unstable");
@@ -141,11 +142,7 @@ TEST(TeleopMetrics, ASimulatorThatDroppedContactsIsNeverTrusted) {
 }
 
 TEST(TeleopMetrics, ContactEpisodesCountMakeAndBreakWithHysteresis) {
-  TeleopRunSpec spec;
-  spec.duration_s = 3.0;
-  spec.f_max_n = 50.0;
-  spec.device_force_limit_n = 20.0;
-  TeleopMetrics m(spec);
+  TeleopMetrics m(specOf(3.0));
   RunMetrics run(pandaLimits(), 1e-3);
   for (int k = 0; k < 3000; ++k) {
     TeleopLogRow r;
