@@ -54,8 +54,6 @@ force_control:              # FC: admittance on the wrench error before the MA (
   damping_ns_m: 100.0       # D [N·s/m]: in contact the force settles in ≈ D/k (0.2 s on a stiff face)
   max_force_n: 40.0         # [N] per axis: h_d is clipped to this (the clinician's contact limit)
   max_speed_m_s: 0.1        # [m/s] the offset's rate
-  max_offset_m: 0.05        # [m] how far the FC may hold the target from the operator's command
-                            # on a force axis (beyond, the command drags it: pull away to lift)
   release_time_s: 0.3       # [s] an axis leaving the FC returns its offset over this time
   release_speed_m_s: 0.02   # [m/s] and at most this fast: under the IC's rate deadband (0.03),
                             # so the FIC eases off along its profile (no contact lost)

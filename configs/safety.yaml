@@ -7,5 +7,8 @@ safety:
     min: [0.25, -0.45, 0.25]  # [m] world
     max: [0.85, 0.45, 0.95]   # [m] world
   forbidden_spheres: []     # rows [cx, cy, cz, r] [m] world: the tool never enters them (≤ 8)
+  force_control_reach_m: 0.05  # [m] how far the FC may hold the target from the operator's
+                            # command on a force axis (beyond, the command drags it: pull away to
+                            # lift). What the patient may move the robot away from the therapist.
   max_contact_force_n: 0.0  # [N] 0: none. Else the FC never asks more, and the IC's force
                             # ceiling is min(Fmax, this), which must lie above K0·x̃0 (10 N)

@@ -73,6 +73,23 @@ teleop:
   # The operator's FC switches (a pedal): rows [t s, on 0/1, axes (x 1, y 2, z 4), f_x, f_y, f_z N:
   # the force the tool is to exert, world]. None: the FC stays off (the therapist leads).
   force_control: []
+  # An operator who regulates what they feel (sim/reactive_operator.h): off, the hand is the
+  # passive spring of the keyframes (the worst case). On, it leans along each force goal's
+  # direction until the handle pushes back with the felt force asked, with a human's reaction
+  # time and bandwidth, and stiffens its grip when the handle moves on its own.
+  operator:
+    enabled: false
+    reaction_time_s: 0.2     # [s] humans 0.15–0.25
+    bandwidth_hz: 1.5        # [Hz] voluntary force control ≈ 1–2
+    force_gain: 0.01         # [m/(N·s)] lean rate per newton short of the goal
+    max_offset_m: 0.06       # [m] the lean's reach
+    release_s: 0.5           # [s] the lean eases off over this without a goal
+    max_grip: 4.0            # co-contraction: hand stiffness 300 → 1200 N/m at most
+    grip_onset_speed: 0.05   # [m/s] the handle moving on its own this fast
+    grip_rise_s: 0.1         # [s]
+    grip_relax_s: 1.0        # [s]
+  # Rows [t s, on 0/1, n_x, n_y, n_z (device frame), felt force N], each held until the next.
+  force_goals: []
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]
   # buttons: 2 = engage. Stiff table top 2 cm under the tool at y < 0, soft block top 1 cm under
   # it at y > 0 (translation scale 1): the operator intends 3 cm into each and keeps that intent.

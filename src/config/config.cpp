@@ -211,6 +211,19 @@ std::vector<double> Config::numbers(const std::string& key) const {
   return out;
 }
 
+std::vector<std::string> Config::texts(const std::string& key) const {
+  const YAML::Node n = lookup(key);
+  if (!n.IsSequence()) throw ConfigError("config field '" + key + "' must be a list of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) {
+      throw ConfigError("config field '" + key + "[" + std::to_string(i) + "]' must be a string");
+    }
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
 std::vector<std::vector<double>> Config::rows(const std::string& key, std::size_t columns) const {
   const YAML::Node n = lookup(key);
   if (!n.IsSequence()) throw ConfigError("config field '" + key + "' must be a list of rows");

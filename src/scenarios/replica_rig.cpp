@@ -1,6 +1,7 @@
 #include <chrono>
 
 #include <fictel/robot/mujoco_model_mismatch.h>
+#include <fictel/scenarios/environment_config.h>
 #include <fictel/scenarios/replica_rig.h>
 
 namespace fictel::scenarios {
@@ -89,6 +90,9 @@ ReplicaRig::ReplicaRig(const config::Config& c) {
   } catch (const std::runtime_error& e) {
     throw config::ConfigError(std::string("plant: ") + e.what());
   }
+  // A patient strapped on (it moves its body onto the tool before the controller starts).
+  environment_ = readEnvironment(c, *plant_);
+  plant_->setEnvironment(environment_.get());
   const config::ArmControllerConfig ac = config::readArmController(c, plant_->timestep());
   params_ = ac.params;
   initial_switches_ = ac.initial_switches;

@@ -28,6 +28,8 @@ constexpr std::array kScenarios{
                  "bilateral teleoperation: hold the tool 10 s on a stiff table, 10 s in a soft "
                  "block, under delay",
                  &runContactHold},
+    ScenarioInfo{"rehab", "occupational therapy: a braced forearm leads, is assisted, is perturbed",
+                 &runRehab},
 };
 
 std::atomic<bool> g_stop{false};

@@ -167,7 +167,8 @@ TeleopRig::TeleopRig(const config::Config& c)
       // The per-patient ceiling (configs/safety.yaml) caps what the FC may ask.
       .max_force_n = std::min(c.positive("force_control.max_force_n"), fcCeiling(c)),
       .max_speed_m_s = c.positive("force_control.max_speed_m_s"),
-      .max_offset_m = c.positive("force_control.max_offset_m"),
+      // A virtual fixture, not a gain: how far the patient or the surface may take the tool.
+      .max_offset_m = c.positive("safety.force_control_reach_m"),
       .release_time_s = c.positive("force_control.release_time_s"),
       .release_speed_m_s = c.positive("force_control.release_speed_m_s"),
       .contact_bandwidth_rad_s = c.positive("force_control.contact_bandwidth_rad_s"),

@@ -8,11 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <fictel/scenarios/phase_metrics.h>
 #include <fictel/scenarios/plot.h>
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/teleop_log_row.h>
 #include <fictel/scenarios/teleop_metrics.h>
+#include <fictel/scenarios/teleop_operator.h>
 #include <fictel/scenarios/teleop_rig.h>
 #include <fictel/scenarios/teleop_script.h>
 #include <fictel/sim/recorder.h>
@@ -22,7 +24,8 @@ namespace {
 
 // The log row of this cycle, from the rig after its tick. p_prev: the TCP position one cycle
 // before (for the speed).
-TeleopLogRow logRow(const TeleopRig& rig, double t, const Vec3& p0, const Vec3& p_prev, double dt) {
+TeleopLogRow logRow(const TeleopRig& rig, const TeleopOperator& op, double t, const Vec3& p0,
+                    const Vec3& p_prev, double dt) {
   const master::MasterController& m = rig.master();
   const ReplicaRig& replica = rig.replica();
   TeleopLogRow r;
@@ -57,6 +60,11 @@ TeleopLogRow logRow(const TeleopRig& rig, double t, const Vec3& p0, const Vec3& 
   r.dx = r.x - p0;
   r.fc_active = rig.forceControl().output().active() ? 1.0 : 0.0;
   r.fc_offset = rig.forceControl().output().offset_W;
+  if (op.reactive()) {
+    r.op_push_n = op.reactiveOperator().perceivedPush();
+    r.op_lean_m = op.reactiveOperator().lean().norm();
+    r.op_grip = op.reactiveOperator().grip();
+  }
   return r;
 }
 
@@ -75,6 +83,9 @@ TeleopRunSpec runSpec(const config::Config& c, const TeleopRig& rig,
     kz.push_back(f.pose_D.p.z());
   }
   spec.still = stillIntervals(kt, kx, ky, kz, spec.criteria.min_still_s);
+  // A still script is no still loop when a patient moves the tool or the hand guides an exercise:
+  // no holds are judged then (the phases are, phase_metrics.h).
+  if (c.has("patient") || c.has("teleop.guidance")) spec.still.clear();
   spec.device_force_limit_n = rig.device().limits().max_force_N;
   spec.f_max_n = c.positive("interaction.nlpd.linear.max_force");
   return spec;
@@ -133,9 +144,10 @@ void writeRigSummary(nlohmann::json& s, const TeleopRig& rig) {
 
 nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name) {
   TeleopRig rig(c);
-  const sim::KeyframeScript script = readKeyframeScript(c);
   const double dt = 1e-3;
-  const TeleopRunSpec run_spec = runSpec(c, rig, script, dt);
+  TeleopOperator op(c, dt);
+  const TeleopRunSpec run_spec = runSpec(c, rig, op.script(), dt);
+  PhaseMetrics phases(readPhases(c), dt);
   const std::vector<ForceControlEvent> fc_events = readForceControlEvents(c);
   std::size_t next_fc_event = 0;
   const double duration = run_spec.duration_s;
@@ -167,12 +179,13 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
                                   std::to_string(next_fc_event) + "]' is not a valid FC command");
       }
     }
-    ok = rig.tick(script.at(t)) && ok;
-    const TeleopLogRow row = logRow(rig, t, p0, p_prev, dt);
+    ok = rig.tick(op.intent(t, rig)) && ok;
+    const TeleopLogRow row = logRow(rig, op, t, p0, p_prev, dt);
     p_prev = row.x;
     const double h_e_error =
         (rig.replica().wrench().head<3>() - rig.replica().plant().contactForce()).norm();
     teleop.add(row, h_e_error, rig.replica().plant().faulted());
+    phases.add(t, row.contact_force_n, row.h_e_norm);
     metrics.addCycle(rig.replicaStateBefore(), row.tau_cmd, row.err_norm,
                      rig.replica().lastCycleUs());
     if (k % log_every == 0) row.writeTo(rec);
@@ -191,7 +204,12 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const TeleopMetrics::End end{.faulted = fault,
                                .interrupted = interrupted,
                                .simulator_overflows = rig.replica().plant().simulatorOverflows()};
-  const TeleopMetrics::Verdict verdict = teleop.verdict(metrics, end);
+  TeleopMetrics::Verdict verdict = teleop.verdict(metrics, end);
+  // A limit cycle within a phase is no stable run either.
+  if (const std::vector<std::string> r = phases.reasons(); !r.empty() && !end.interrupted) {
+    verdict.reasons.insert(verdict.reasons.end(), r.begin(), r.end());
+    if (verdict.verdict != "no teleoperation") verdict.verdict = "unstable";
+  }
 
   const std::string png = std::string(name) + ".png";
   const std::string plot_error =
@@ -202,6 +220,10 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   nlohmann::json s;
   metrics.writeTo(s);
   teleop.writeTo(s, metrics, end);  // over metrics' tracking_rms_m: the delayed one
+  s["verdict"] = verdict.verdict;
+  s["stable"] = verdict.stable();
+  s["unstable_reasons"] = verdict.reasons;
+  if (!phases.empty()) phases.writeTo(s);
   writeRigSummary(s, rig);
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
   s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";
@@ -228,6 +250,10 @@ nlohmann::json runContact(const config::Config& c, const ScenarioContext& ctx) {
 
 nlohmann::json runContactHold(const config::Config& c, const ScenarioContext& ctx) {
   return runTeleop(c, ctx, "contact-hold");
+}
+
+nlohmann::json runRehab(const config::Config& c, const ScenarioContext& ctx) {
+  return runTeleop(c, ctx, "rehab");
 }
 
 }  // namespace fictel::scenarios

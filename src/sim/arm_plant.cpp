@@ -365,6 +365,7 @@ bool ArmPlant::step(std::span<const JointVec> tau_cmd) {
     }
     arm.state.tau_measured = t.motor + t.gravity_compensation - t.friction + t.brake;
   }
+  if (environment_ != nullptr) environment_->apply(*this);
   applyExternalWrenches();
 
   // Actuation, acceleration, constraints, F/T sensors at the current state; then integrate.
@@ -402,6 +403,8 @@ void ArmPlant::readContactForce(Arm& arm) {
     const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> frame(c.frame);
     f += sign * (frame.transpose() * Eigen::Map<const Vec3>(local));
   }
+  const int index = static_cast<int>(&arm - arms_.data());
+  if (environment_ != nullptr) f += environment_->forceOnArm(index);
   arm.contact_force = f;
   const double dt = model_->opt.timestep;
   const double tau = config_.collision.filter_s;

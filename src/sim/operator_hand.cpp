@@ -11,7 +11,8 @@ namespace fictel::sim {
 namespace {
 
 bool finiteIntent(const OperatorIntent& in) {
-  return math::isFinite(in.pose_D) && in.twist_D.allFinite() && std::isfinite(in.grasp);
+  return math::isFinite(in.pose_D) && in.twist_D.allFinite() && std::isfinite(in.grasp) &&
+         std::isfinite(in.grip) && in.grip >= 1.0;
 }
 
 bool finiteState(const master::HapticDeviceState& s) {
@@ -57,12 +58,15 @@ HandAction OperatorHand::update(const OperatorIntent& intent,
     return last_;
   }
   const OperatorHandParams& p = params_;
+  const double k = intent.grip, d = std::sqrt(intent.grip);
   const Vec3 dp = intent.pose_D.p - device.pose_D_handle.p;
   const Vec3 dr = math::quatLog(intent.pose_D.q * device.pose_D_handle.q.conjugate());
-  const Vec3 f = p.stiffness_linear * dp +
-                 p.damping_linear * (intent.twist_D.head<3>() - device.twist_D_handle.head<3>());
-  const Vec3 tau = p.stiffness_angular * dr +
-                   p.damping_angular * (intent.twist_D.tail<3>() - device.twist_D_handle.tail<3>());
+  const Vec3 f =
+      k * p.stiffness_linear * dp +
+      d * p.damping_linear * (intent.twist_D.head<3>() - device.twist_D_handle.head<3>());
+  const Vec3 tau =
+      k * p.stiffness_angular * dr +
+      d * p.damping_angular * (intent.twist_D.tail<3>() - device.twist_D_handle.tail<3>());
   HandAction a;
   a.wrench_D.head<3>() = math::clampNorm(f, p.max_force_N);
   a.wrench_D.tail<3>() = math::clampNorm(tau, p.max_torque_Nm);
@@ -70,8 +74,8 @@ HandAction OperatorHand::update(const OperatorIntent& intent,
   a.grasp_force_N = std::clamp(p.grasp_stiffness * p.gripper_travel_m * ds, -p.max_grasp_force_N,
                                p.max_grasp_force_N);
   a.buttons = intent.buttons;
-  spring_energy_ = 0.5 * p.stiffness_linear * dp.squaredNorm() +
-                   0.5 * p.stiffness_angular * dr.squaredNorm() +
+  spring_energy_ = 0.5 * k * p.stiffness_linear * dp.squaredNorm() +
+                   0.5 * k * p.stiffness_angular * dr.squaredNorm() +
                    0.5 * p.grasp_stiffness * (p.gripper_travel_m * ds) * (p.gripper_travel_m * ds);
   last_ = a;
   return a;

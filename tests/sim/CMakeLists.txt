@@ -9,3 +9,10 @@ fictel_add_test(test_haptic_device_sim
                 LABELS unit sim)
 fictel_add_test(test_sensor_offsets SOURCES sensor_offsets_test.cpp LIBS mujoco::mujoco
                 LABELS unit sim)
+# The operator and patient models of the clinical scenarios (no MuJoCo for the first two).
+fictel_add_test(test_operator_models
+                SOURCES reactive_operator_test.cpp exercise_motion_test.cpp
+                LIBS fictel_test_alloc_counter
+                LABELS unit sim)
+fictel_add_test(test_braced_forearm SOURCES braced_forearm_test.cpp LIBS mujoco::mujoco
+                LABELS unit sim)

@@ -60,6 +60,7 @@ class Config {
   Vec3 vec3(const std::string& key) const;
   JointVec joints(const std::string& key) const;  ///< exactly 7 finite numbers
   std::vector<double> numbers(const std::string& key) const;
+  std::vector<std::string> texts(const std::string& key) const;  ///< a list of strings
   /// A list of rows, each exactly `columns` finite numbers (e.g. timed waypoints).
   std::vector<std::vector<double>> rows(const std::string& key, std::size_t columns) const;
   /// A file path, absolute: relative to the directory of the config file that set the value (so a

@@ -16,6 +16,7 @@
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/sim/arm_plant.h>
+#include <fictel/sim/environment.h>
 
 namespace fictel::scenarios {
 
@@ -80,9 +81,12 @@ class ReplicaRig {
   /// The IC's evaluation of the model at the measured state of the last step (mass matrix, FK).
   const robot::ArmData& icData() const { return controller_->icData(); }
   const replica::InteractionSwitches& initialSwitches() const { return initial_switches_; }
+  /// The environment of section `patient` (environment_config.h), or nullptr.
+  const sim::Environment* environment() const { return environment_.get(); }
 
  private:
   std::unique_ptr<sim::ArmPlant> plant_;
+  std::unique_ptr<sim::Environment> environment_;  // acts on plant_ (which does not own it)
   std::unique_ptr<robot::MujocoArmModel> model_;
   std::unique_ptr<replica::ArmController> controller_;
   replica::ArmControllerParams params_;

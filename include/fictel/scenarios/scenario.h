@@ -111,5 +111,8 @@ nlohmann::json runFreeSpace(const config::Config& config, const ScenarioContext&
 nlohmann::json runContact(const config::Config& config, const ScenarioContext& ctx);
 /// Contact held for seconds on each surface (the case every medical scenario shares).
 nlohmann::json runContactHold(const config::Config& config, const ScenarioContext& ctx);
+/// Rehabilitation: a braced forearm, the FC switched between the phases (configs/scenarios/
+/// rehab.yaml), `phases` in the summary.
+nlohmann::json runRehab(const config::Config& config, const ScenarioContext& ctx);
 
 }  // namespace fictel::scenarios

@@ -38,6 +38,9 @@ struct TeleopLogRow {
   Vec3 dx = Vec3::Zero();         ///< TCP relative to the start pose
   double fc_active = 0.0;         ///< 1 while the replica's FC tracks a force
   Vec3 fc_offset = Vec3::Zero();  ///< the FC's displacement of the target [m]
+  double op_push_n = 0.0;         ///< reactive operator: the push it perceives [N] (0: passive)
+  double op_lean_m = 0.0;         ///< its lean from the script [m]
+  double op_grip = 1.0;           ///< its co-contraction (1 relaxed)
 
   /// Calls f(stem, index, value) for every column in log order; index 0: the column is `stem`,
   /// index i ≥ 1: the column is stem followed by i (q1…q7).
@@ -73,6 +76,9 @@ struct TeleopLogRow {
     xyz(f, "dx", "dy", "dz", dx);
     f("fc_active", 0, fc_active);
     xyz(f, "fc_dx", "fc_dy", "fc_dz", fc_offset);
+    f("op_push_n", 0, op_push_n);
+    f("op_lean_m", 0, op_lean_m);
+    f("op_grip", 0, op_grip);
   }
 
   /// The header: every column's name, in log order.

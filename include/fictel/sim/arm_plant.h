@@ -55,6 +55,7 @@
 #include <fictel/robot/arm_state.h>
 #include <fictel/robot/mujoco_arm_joints.h>
 #include <fictel/robot/panda_limits.h>
+#include <fictel/sim/environment.h>
 #include <fictel/sim/joint_friction.h>
 #include <fictel/sim/plant_fault.h>
 
@@ -136,8 +137,9 @@ class ArmPlant {
   const AppliedTorques& appliedTorques(int arm = 0) const { return arms_[arm].torques; }
   const robot::JointLimits& limits() const { return limits_; }
   const robot::MujocoArmJoints& joints(int arm = 0) const { return arms_[arm].joints; }
-  /// True force the environment (geoms of the world body) applied to the arm in the last step
-  /// [N], world frame: ground truth for metrics, never a controller input.
+  /// True force the environment (geoms of the world body, and the Environment if one is set)
+  /// applied to the arm in the last step [N], world frame: ground truth for metrics, never a
+  /// controller input. The collision reflex watches it.
   const Vec3& contactForce(int arm = 0) const { return arms_[arm].contact_force; }
   /// The collision reflex's filtered contact force magnitude [N].
   double filteredContactForce(int arm = 0) const { return arms_[arm].contact_filtered; }
@@ -148,6 +150,10 @@ class ArmPlant {
   /// site's current position, from the next step on until changed. Returns false for a bad site.
   bool setExternalWrench(int site, const Vec6& wrench_world);
   void clearExternalWrenches();
+  /// An environment acting on the arms every step from now on (nullptr: none). Not owned: it must
+  /// outlive the plant's steps.
+  void setEnvironment(Environment* env) { environment_ = env; }
+  const Environment* environment() const { return environment_; }
 
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
@@ -202,6 +208,7 @@ class ArmPlant {
   std::vector<Arm> arms_;
   std::vector<Vec6> pushes_;     // per site, world [f; m]
   std::vector<int> push_sites_;  // sites with a push (capacity nsite, reserved)
+  Environment* environment_ = nullptr;
 };
 
 }  // namespace fictel::sim

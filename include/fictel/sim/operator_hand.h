@@ -3,8 +3,9 @@
 // button presses. What the operator intends is a scripted function of time supplied by the
 // scenario (KeyframeScript below, or any function returning an OperatorIntent).
 //
-//   f_hand = K·(p_int − p) + D·(v_int − v)                 (capped at max_force_N)
-//   τ_hand = K_r·log(R_int·Rᵀ) + D_r·(ω_int − ω)           (capped at max_torque_Nm)
+//   f_hand = g·K·(p_int − p) + √g·D·(v_int − v)            (capped at max_force_N)
+//   τ_hand = g·K_r·log(R_int·Rᵀ) + √g·D_r·(ω_int − ω)      (capped at max_torque_Nm)
+// g ≥ 1 is the intent's grip (co-contraction; 1 relaxed).
 //   F_grasp = K_g·L·(s_int − s)                            (L: the device's finger travel; the
 //                                                          device's gripper damping damps it)
 //
@@ -29,6 +30,9 @@ struct OperatorIntent {
   Vec6 twist_D = Vec6::Zero();  ///< its rate [m/s; rad/s] (the damper's reference)
   double grasp = 0.0;           ///< intended grasp, 0 open … 1 closed
   std::uint32_t buttons = 0;    ///< master::DeviceButton bits held down
+  /// Co-contraction ≥ 1: the hand's stiffnesses × grip, its dampers × √grip (the damping ratio
+  /// kept); 1 relaxed (reactive_operator.h sets it).
+  double grip = 1.0;
 };
 
 struct OperatorHandParams {
@@ -54,7 +58,8 @@ class OperatorHand {
   [[nodiscard]] std::string configure(const OperatorHandParams& params);
 
   /// One tick: the hand's action on the device given the intent and the device's current state.
-  /// A non-finite intent or state gives no action (zero wrench, buttons released) and a fault.
+  /// A non-finite intent or state, or a grip below 1, gives no action (zero wrench, buttons
+  /// released) and a fault.
   HandAction update(const OperatorIntent& intent, const master::HapticDeviceState& device);
 
   /// Wrench the handle exerts on the hand [N; N·m] in D (= −the hand's action).
