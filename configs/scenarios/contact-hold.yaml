@@ -83,6 +83,7 @@ teleop:
     bandwidth_hz: 1.5        # [Hz] voluntary force control ≈ 1–2
     force_gain: 0.01         # [m/(N·s)] lean rate per newton short of the goal
     max_offset_m: 0.06       # [m] the lean's reach
+    max_lean_speed_m_s: 0.05  # [m/s] how fast it leans at most
     release_s: 0.5           # [s] the lean eases off over this without a goal
     max_grip: 4.0            # co-contraction: hand stiffness 300 → 1200 N/m at most
     grip_onset_speed: 0.05   # [m/s] the handle moving on its own this fast

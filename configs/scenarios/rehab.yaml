@@ -132,6 +132,7 @@ teleop:
     bandwidth_hz: 1.5
     force_gain: 0.01   # [m/(N·s)]
     max_offset_m: 0.12
+    max_lean_speed_m_s: 0.1  # [m/s] a push can be quick
     release_s: 0.5
     max_grip: 4.0      # 300 → 1200 N/m when the handle moves on its own
     grip_onset_speed: 0.05

@@ -47,6 +47,9 @@ InteractionConfig readInteraction(const Config& c, double dt) {
   p.load.include_arm = c.flag(s + ".load_compensation.include_arm");
   p.load.payload_mass = c.nonNegative(s + ".load_compensation.payload_mass");
   p.load.payload_com_flange = c.vec3(s + ".load_compensation.payload_com");
+  // A scenario's tool declares what it weighs (section `tool`): a tool, not a gain.
+  if (c.has("tool.payload_mass")) p.load.payload_mass = c.nonNegative("tool.payload_mass");
+  if (c.has("tool.payload_com")) p.load.payload_com_flange = c.vec3("tool.payload_com");
 
   out.initial_switches.postural = c.flag(s + ".postural.enabled");
   p.posture.stiffness = c.joints(s + ".postural.stiffness");

@@ -30,6 +30,10 @@ constexpr std::array kScenarios{
                  &runContactHold},
     ScenarioInfo{"rehab", "occupational therapy: a braced forearm leads, is assisted, is perturbed",
                  &runRehab},
+    ScenarioInfo{
+        "ultrasound",
+        "remote ultrasound: lean the probe onto a layered gel phantom, scan a line, B-mode",
+        &runUltrasound},
 };
 
 std::atomic<bool> g_stop{false};

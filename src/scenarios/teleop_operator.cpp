@@ -39,6 +39,7 @@ sim::ReactiveOperatorParams readReactiveOperator(const config::Config& c) {
   p.bandwidth_hz = c.positive("teleop.operator.bandwidth_hz");
   p.force_gain = c.positive("teleop.operator.force_gain");
   p.max_offset_m = c.positive("teleop.operator.max_offset_m");
+  p.max_lean_speed_m_s = c.positive("teleop.operator.max_lean_speed_m_s");
   p.release_s = c.positive("teleop.operator.release_s");
   p.max_grip = c.positive("teleop.operator.max_grip");
   p.grip_onset_speed = c.positive("teleop.operator.grip_onset_speed");

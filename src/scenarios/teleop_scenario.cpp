@@ -16,6 +16,7 @@
 #include <fictel/scenarios/teleop_metrics.h>
 #include <fictel/scenarios/teleop_operator.h>
 #include <fictel/scenarios/teleop_rig.h>
+#include <fictel/scenarios/teleop_run.h>
 #include <fictel/scenarios/teleop_script.h>
 #include <fictel/sim/recorder.h>
 
@@ -60,6 +61,7 @@ TeleopLogRow logRow(const TeleopRig& rig, const TeleopOperator& op, double t, co
   r.dx = r.x - p0;
   r.fc_active = rig.forceControl().output().active() ? 1.0 : 0.0;
   r.fc_offset = rig.forceControl().output().offset_W;
+  r.k_eff = replica.controller().ic().nlpd().linear().effectiveStiffness();
   if (op.reactive()) {
     r.op_push_n = op.reactiveOperator().perceivedPush();
     r.op_lean_m = op.reactiveOperator().lean().norm();
@@ -83,9 +85,11 @@ TeleopRunSpec runSpec(const config::Config& c, const TeleopRig& rig,
     kz.push_back(f.pose_D.p.z());
   }
   spec.still = stillIntervals(kt, kx, ky, kz, spec.criteria.min_still_s);
-  // A still script is no still loop when a patient moves the tool or the hand guides an exercise:
-  // no holds are judged then (the phases are, phase_metrics.h).
-  if (c.has("patient") || c.has("teleop.guidance")) spec.still.clear();
+  // A still script is no still loop when a patient moves the tool, the hand guides an exercise or
+  // leans to a force goal: no holds are judged then (the phases are, phase_metrics.h).
+  const bool leans = c.has("teleop.force_goals") && !c.rows("teleop.force_goals", 6).empty() &&
+                     c.flag("teleop.operator.enabled");
+  if (c.has("patient") || c.has("teleop.guidance") || leans) spec.still.clear();
   spec.device_force_limit_n = rig.device().limits().max_force_N;
   spec.f_max_n = c.positive("interaction.nlpd.linear.max_force");
   return spec;
@@ -94,7 +98,7 @@ TeleopRunSpec runSpec(const config::Config& c, const TeleopRig& rig,
 // The run's figure: command, replica position, forces, energy. Returns gnuplot's error, if any.
 std::string plotTeleopRun(const TeleopRig& rig, const char* name, const std::string& verdict,
                           const std::string& csv, const std::vector<std::string>& columns,
-                          const std::string& png) {
+                          const std::string& png, const std::vector<PlotPanel>& panels) {
   PlotSpec spec;
   char title[200];
   std::snprintf(title, sizeof title,
@@ -111,6 +115,7 @@ std::string plotTeleopRun(const TeleopRig& rig, const char* name, const std::str
         {"device_force_n", "|f| device (felt)"}}},
       {"energy [J]", {{"e_total", "E total"}, {"e_nlpd", "E NLPD"}}},
   };
+  if (!panels.empty()) spec.panels = panels;
   return plotCsv(csv, columns, png, spec);
 }
 
@@ -142,7 +147,10 @@ void writeRigSummary(nlohmann::json& s, const TeleopRig& rig) {
   s["qp_failures"] = rig.replica().output().ma.failures;
 }
 
-nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name) {
+}  // namespace
+
+nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name,
+                         const TeleopExtras& extras) {
   TeleopRig rig(c);
   const double dt = 1e-3;
   TeleopOperator op(c, dt);
@@ -186,6 +194,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
         (rig.replica().wrench().head<3>() - rig.replica().plant().contactForce()).norm();
     teleop.add(row, h_e_error, rig.replica().plant().faulted());
     phases.add(t, row.contact_force_n, row.h_e_norm);
+    if (extras.after_tick) extras.after_tick(rig, t);
     metrics.addCycle(rig.replicaStateBefore(), row.tau_cmd, row.err_norm,
                      rig.replica().lastCycleUs());
     if (k % log_every == 0) row.writeTo(rec);
@@ -205,8 +214,11 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
                                .interrupted = interrupted,
                                .simulator_overflows = rig.replica().plant().simulatorOverflows()};
   TeleopMetrics::Verdict verdict = teleop.verdict(metrics, end);
-  // A limit cycle within a phase is no stable run either.
-  if (const std::vector<std::string> r = phases.reasons(); !r.empty() && !end.interrupted) {
+  // A limit cycle within a phase is no stable run either, nor what the scenario refuses.
+  nlohmann::json own = nlohmann::json::object();
+  std::vector<std::string> r = phases.reasons();
+  if (extras.finish) extras.finish(own, r);
+  if (!r.empty() && !end.interrupted) {
     verdict.reasons.insert(verdict.reasons.end(), r.begin(), r.end());
     if (verdict.verdict != "no teleoperation") verdict.verdict = "unstable";
   }
@@ -214,7 +226,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const std::string png = std::string(name) + ".png";
   const std::string plot_error =
       ctx.plot ? plotTeleopRun(rig, name, verdict.verdict, rec.thinned() ? plot_data : rec.path(),
-                               rec.columns(), (dir / png).string())
+                               rec.columns(), (dir / png).string(), extras.panels)
                : std::string();
 
   nlohmann::json s;
@@ -224,6 +236,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["stable"] = verdict.stable();
   s["unstable_reasons"] = verdict.reasons;
   if (!phases.empty()) phases.writeTo(s);
+  s.update(own);
   writeRigSummary(s, rig);
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
   s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";
@@ -237,8 +250,6 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   if (!plot_error.empty()) s["plot_error"] = plot_error;
   return s;
 }
-
-}  // namespace
 
 nlohmann::json runFreeSpace(const config::Config& c, const ScenarioContext& ctx) {
   return runTeleop(c, ctx, "free-space");

@@ -13,6 +13,7 @@ std::string ReactiveOperatorParams::validate(const std::string& prefix) const {
                                               {"bandwidth_hz", bandwidth_hz, true},
                                               {"force_gain", force_gain, true},
                                               {"max_offset_m", max_offset_m, true},
+                                              {"max_lean_speed_m_s", max_lean_speed_m_s, true},
                                               {"release_s", release_s, true},
                                               {"max_grip", max_grip, true},
                                               {"grip_onset_speed", grip_onset_speed, true},
@@ -78,7 +79,9 @@ OperatorIntent ReactiveOperator::update(const OperatorIntent& scripted, const Fo
     const double a = 2.0 * std::numbers::pi * params_.bandwidth_hz * dt_;
     error_filtered_ += std::min(a, 1.0) * (error - error_filtered_);
     // Along n the lean integrates the filtered error; across n it eases off (a new direction).
-    const double along = offset_.dot(n) + params_.force_gain * error_filtered_ * dt_;
+    const double rate = std::clamp(params_.force_gain * error_filtered_,
+                                   -params_.max_lean_speed_m_s, params_.max_lean_speed_m_s);
+    const double along = offset_.dot(n) + rate * dt_;
     const Vec3 across = (offset_ - offset_.dot(n) * n) * (1.0 - dt_ / params_.release_s);
     offset_ = math::clampNorm(along * n + across, params_.max_offset_m);
   } else {

@@ -13,3 +13,4 @@ fictel_add_test(test_force_control_loop SOURCES force_control_loop_test.cpp LABE
 fictel_add_test(test_safety_envelope_loop SOURCES safety_envelope_loop_test.cpp LABELS integration
                 TIMEOUT 600)
 fictel_add_test(test_rehab SOURCES rehab_test.cpp LABELS integration TIMEOUT 600)
+fictel_add_test(test_ultrasound SOURCES ultrasound_test.cpp LABELS integration TIMEOUT 600)

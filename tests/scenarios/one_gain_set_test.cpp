@@ -1,8 +1,8 @@
 // One set of gains for every scenario, as in the paper: each registered scenario's configuration
 // (gains.yaml, the safety defaults, the scenario file) holds every value of configs/gains.yaml
 // unchanged — the FIC/NLPD gains, the postural gains, the torque limits, the MA's `retarget`
-// section, the FC, the wrench observer. Scenarios change tools, environments, links and which
-// terms are on (the `enabled` switches), never a gain.
+// section, the FC, the wrench observer. Scenarios change tools (a `tool` section declares its
+// payload), environments, links and which terms are on (the `enabled` switches), never a gain.
 #include <filesystem>
 #include <string>
 
@@ -48,7 +48,7 @@ TEST(OneGainSet, EveryScenarioRunsWithTheGainsFileUnchanged) {
       ++compared;
     }
   }
-  EXPECT_GE(compared, 4 * 50);
+  EXPECT_GE(compared, 6 * 50);  // reach … rehab, ultrasound
   // The check can fail: a scenario override of a gain is seen.
   const config::Config changed =
       loadScenarioConfig("contact", {"interaction.nlpd.linear.stiffness=600"}, {});

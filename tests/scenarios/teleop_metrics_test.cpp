@@ -25,11 +25,11 @@ robot::JointLimits pandaLimits() {
 
 TEST(TeleopLogRow, HeaderAndRowsComeFromOneListOfUniqueColumns) {
   const std::vector<std::string> cols = TeleopLogRow::columns();
-  EXPECT_EQ(cols.size(), 13u + 3u * kArmDof + 6u + 20u + 4u + 3u);
+  EXPECT_EQ(cols.size(), 13u + 3u * kArmDof + 6u + 20u + 4u + 4u);
   EXPECT_EQ(std::set<std::string>(cols.begin(), cols.end()).size(), cols.size());
   EXPECT_EQ(cols.front(), "time");
   EXPECT_EQ(cols[13], "q1");
-  EXPECT_EQ(cols.back(), "op_grip");
+  EXPECT_EQ(cols.back(), "k_eff");
   TeleopLogRow row;
   row.time = 0.25;
   row.q[6] = 1.5;

@@ -46,7 +46,8 @@ TEST(TeleopOperatorConfig, AnOperatorOutsideHumanRangeIsNamed) {
   using config::test::errorOf;
   const std::string base =
       "teleop: {operator: {enabled: true, reaction_time_s: R, bandwidth_hz: 1.5, force_gain: "
-      "0.01, max_offset_m: 0.1, release_s: 0.5, max_grip: G, grip_onset_speed: 0.05, "
+      "0.01, max_offset_m: 0.1, max_lean_speed_m_s: 0.05, release_s: 0.5, max_grip: G, "
+      "grip_onset_speed: 0.05, "
       "grip_rise_s: 0.1, grip_relax_s: 1.0}}";
   const auto with = [&](const std::string& r, const std::string& g) {
     std::string y = base;

@@ -16,3 +16,5 @@ fictel_add_test(test_operator_models
                 LABELS unit sim)
 fictel_add_test(test_braced_forearm SOURCES braced_forearm_test.cpp LIBS mujoco::mujoco
                 LABELS unit sim)
+fictel_add_test(test_gel_phantom SOURCES gel_phantom_test.cpp bmode_image_test.cpp
+                LIBS mujoco::mujoco LABELS unit sim)

@@ -8,6 +8,7 @@ namespace fictel {
 
 inline constexpr int kArmDof = 7;
 
+using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;  // twist [v; ω] or wrench [f; τ]: linear part first
 using Mat3 = Eigen::Matrix3d;

@@ -1,5 +1,6 @@
 // The scenario's environment beyond MuJoCo's contacts (sim/environment.h), from its config:
-// section `patient` (a forearm in a brace, sim/braced_forearm.h), or none.
+// section `patient` (a forearm in a brace, sim/braced_forearm.h), section `phantom` (a layered
+// gel phantom under an ultrasound probe, sim/gel_phantom.h), or none.
 #pragma once
 
 #include <memory>

@@ -114,5 +114,8 @@ nlohmann::json runContactHold(const config::Config& config, const ScenarioContex
 /// Rehabilitation: a braced forearm, the FC switched between the phases (configs/scenarios/
 /// rehab.yaml), `phases` in the summary.
 nlohmann::json runRehab(const config::Config& config, const ScenarioContext& ctx);
+/// Ultrasound: a probe on a layered gel phantom (configs/scenarios/ultrasound.yaml): contact
+/// fraction, force error and ceiling over the scan, B-mode images.
+nlohmann::json runUltrasound(const config::Config& config, const ScenarioContext& ctx);
 
 }  // namespace fictel::scenarios

@@ -41,6 +41,7 @@ struct TeleopLogRow {
   double op_push_n = 0.0;         ///< reactive operator: the push it perceives [N] (0: passive)
   double op_lean_m = 0.0;         ///< its lean from the script [m]
   double op_grip = 1.0;           ///< its co-contraction (1 relaxed)
+  double k_eff = 0.0;             ///< the replica's FIC: effective translational stiffness [N/m]
 
   /// Calls f(stem, index, value) for every column in log order; index 0: the column is `stem`,
   /// index i ≥ 1: the column is stem followed by i (q1…q7).
@@ -79,6 +80,7 @@ struct TeleopLogRow {
     f("op_push_n", 0, op_push_n);
     f("op_lean_m", 0, op_lean_m);
     f("op_grip", 0, op_grip);
+    f("k_eff", 0, k_eff);
   }
 
   /// The header: every column's name, in log order.

@@ -24,7 +24,8 @@ struct ForceGoalEvent {
 
 /// `teleop.force_goals` (none when absent); throws config::ConfigError naming the row and column.
 std::vector<ForceGoalEvent> readForceGoals(const config::Config& c);
-/// `teleop.operator` (reaction_time_s, bandwidth_hz, force_gain, max_offset_m, release_s,
+/// `teleop.operator` (reaction_time_s, bandwidth_hz, force_gain, max_offset_m,
+/// max_lean_speed_m_s, release_s,
 /// max_grip, grip_onset_speed, grip_rise_s, grip_relax_s).
 sim::ReactiveOperatorParams readReactiveOperator(const config::Config& c);
 

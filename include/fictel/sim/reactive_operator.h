@@ -6,7 +6,8 @@
 //   push(t) = −n·f_felt(t − T_r)                what the hand felt T_r ago (reaction time)
 //   e_f'    = 2π f_b · ((F* − push) − e_f)      voluntary force control is slow (bandwidth f_b)
 //   o'      = k_f · e_f · n                     lean in while the push is short of F*, ease off
-//                                               beyond it; |o| ≤ max_offset (the arm's reach)
+//                                               beyond it, |k_f·e_f| ≤ max_lean_speed (a hand
+//                                               nearing tissue goes slowly); |o| ≤ max_offset
 //
 // Without a force goal the lean o returns to zero over release_s. Grip: when the handle moves on
 // its own (|v_handle − v_intended| above grip_onset_speed, as felt T_r ago) the arm co-contracts:
@@ -34,11 +35,12 @@ struct ForceGoal {
 };
 
 struct ReactiveOperatorParams {
-  double reaction_time_s = 0.2;    ///< T_r [s] in [0, 1]: humans 0.15–0.25 s
-  double bandwidth_hz = 1.5;       ///< f_b [Hz] > 0: voluntary force control ≈ 1–2 Hz
-  double force_gain = 0.01;        ///< k_f [m/(N·s)] > 0: how fast the hand leans per newton short
-  double max_offset_m = 0.1;       ///< [m] > 0: the lean's reach from the scripted path
-  double release_s = 0.5;          ///< [s] > 0: the lean returns over this once the goal is off
+  double reaction_time_s = 0.2;  ///< T_r [s] in [0, 1]: humans 0.15–0.25 s
+  double bandwidth_hz = 1.5;     ///< f_b [Hz] > 0: voluntary force control ≈ 1–2 Hz
+  double force_gain = 0.01;      ///< k_f [m/(N·s)] > 0: how fast the hand leans per newton short
+  double max_offset_m = 0.1;     ///< [m] > 0: the lean's reach from the scripted path
+  double max_lean_speed_m_s = 0.05;  ///< [m/s] > 0: how fast the hand leans at most
+  double release_s = 0.5;            ///< [s] > 0: the lean returns over this once the goal is off
   double max_grip = 4.0;           ///< ≥ 1: co-contracted stiffness / relaxed (300 → 1200 N/m)
   double grip_onset_speed = 0.05;  ///< [m/s] > 0: the handle moving on its own this fast
   double grip_rise_s = 0.1;        ///< [s] > 0: co-contraction time constant
