@@ -43,6 +43,7 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
                                                 "${_mujoco_existing_includes}")
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)  # the headless snapshots (sim/offscreen_renderer.h)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -12,6 +12,7 @@ PACKAGES=(
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev gnuplot-nox
   dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps finds the package's library dependencies
   clang libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz_smoke.sh): Clang and libFuzzer
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1  # headless snapshots: EGL, Mesa's software GL
 )
 
 missing=()

@@ -49,6 +49,7 @@ int runCommand(const std::string& name, const std::string& out_dir,
   fictel::scenarios::ScenarioContext ctx;
   ctx.out_dir = out_dir.empty() ? "runs/" + source.label : out_dir;
   ctx.progress = !quiet;
+  ctx.snapshots = true;  // a run writes the scene's snapshots (sweeps opt in with --snapshots)
   ctx.out_dir_policy =
       force ? fictel::scenarios::OutDirPolicy::kClear : fictel::scenarios::OutDirPolicy::kRefuse;
   const nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx, config_files);
@@ -198,6 +199,8 @@ int main(int argc, char** argv) {
                   "Clear an output directory that holds another run's outputs (else refused)");
   sweep->add_flag("--run-plots", sweep_spec.run_plots,
                   "Draw every run's own figure too (slower: gnuplot per run)");
+  sweep->add_flag("--snapshots", sweep_spec.run_snapshots,
+                  "Write every run's scene snapshots too (slower: offscreen rendering per run)");
   sweep
       ->add_option("--run-log-every", sweep_spec.run_log_every,
                    "Each run's log.csv keeps every N-th 1 ms cycle (default 10: 100 Hz; 1: all)")

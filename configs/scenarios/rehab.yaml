@@ -38,6 +38,15 @@ plant:
   collision:           # Cartesian collision reflex (fault, brakes) like the Panda's
     force_limit_n: 100.0  # [N] on the filtered true contact force
     filter_s: 0.005       # [s]
+snapshots:              # MuJoCo offscreen (EGL, headless) at these instants: snapshot_<t>s.png
+  times_s: [12.0, 40.0, 58.0]
+  width_px: 640
+  height_px: 480
+  camera:
+    lookat: [0.5, 0.0, 0.45]  # [m] world
+    distance_m: 1.3
+    azimuth_deg: 150.0
+    elevation_deg: -20.0
 link:
   delay_s: 0.1         # [s] one way, each direction
   jitter_s: 0.002      # [s] uniform bound (capped at delay_s)

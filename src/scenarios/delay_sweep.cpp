@@ -249,7 +249,8 @@ nlohmann::json runDelaySweep(const DelaySweepSpec& spec, const std::string& out_
                                .progress = false,
                                .out_dir_policy = OutDirPolicy::kClear,
                                .plot = spec.run_plots,
-                               .log_every = spec.run_log_every},
+                               .log_every = spec.run_log_every,
+                               .snapshots = spec.run_snapshots},
                               spec.config_files);
       } catch (const std::exception& e) {
         errors[i] = e.what();

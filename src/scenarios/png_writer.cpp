@@ -24,19 +24,20 @@ void chunk(std::string& out, const char type[4], const std::string& data) {
 
 }  // namespace
 
-std::string encodeGrayPng(int width, int height, std::span<const std::uint8_t> pixels) {
-  if (width <= 0 || height <= 0 ||
-      pixels.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+std::string encodePng(int width, int height, int channels, std::span<const std::uint8_t> pixels) {
+  if (channels != 1 && channels != 3) throw std::invalid_argument("png: 1 or 3 channels");
+  const std::size_t stride = static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
+  if (width <= 0 || height <= 0 || pixels.size() != stride * static_cast<std::size_t>(height)) {
     throw std::invalid_argument("png: the pixels do not make a " + std::to_string(width) + " x " +
                                 std::to_string(height) + " image");
   }
   // Scanlines: filter type 0 (none) then the row.
   std::string raw;
-  raw.reserve(static_cast<std::size_t>(height) * (width + 1));
+  raw.reserve(static_cast<std::size_t>(height) * (stride + 1));
   for (int r = 0; r < height; ++r) {
     raw.push_back('\0');
-    const auto* row = pixels.data() + static_cast<std::size_t>(r) * width;
-    raw.append(reinterpret_cast<const char*>(row), static_cast<std::size_t>(width));
+    const auto* row = pixels.data() + static_cast<std::size_t>(r) * stride;
+    raw.append(reinterpret_cast<const char*>(row), stride);
   }
   // zlib: header (deflate, 32 K window, no preset dictionary; FCHECK makes it divisible by 31),
   // stored blocks of at most 65535 bytes, Adler-32 of the raw data.
@@ -64,7 +65,8 @@ std::string encodeGrayPng(int width, int height, std::span<const std::uint8_t> p
   std::string header;
   put32(header, static_cast<std::uint32_t>(width));
   put32(header, static_cast<std::uint32_t>(height));
-  header += std::string{'\x08', '\x00', '\x00', '\x00', '\x00'};  // 8 bit, gray, deflate, ..
+  // 8 bits, colour type 0 (gray) or 2 (RGB), deflate, adaptive filtering, no interlace.
+  header += std::string{'\x08', channels == 1 ? '\x00' : '\x02', '\x00', '\x00', '\x00'};
   chunk(out, "IHDR", header);
   chunk(out, "IDAT", z);
   chunk(out, "IEND", "");
@@ -73,7 +75,12 @@ std::string encodeGrayPng(int width, int height, std::span<const std::uint8_t> p
 
 void writeGrayPng(const std::string& path, int width, int height,
                   std::span<const std::uint8_t> pixels) {
-  writeFileAtomically(path, encodeGrayPng(width, height, pixels));
+  writeFileAtomically(path, encodePng(width, height, 1, pixels));
+}
+
+void writeRgbPng(const std::string& path, int width, int height,
+                 std::span<const std::uint8_t> pixels) {
+  writeFileAtomically(path, encodePng(width, height, 3, pixels));
 }
 
 }  // namespace fictel::scenarios

@@ -12,6 +12,7 @@
 #include <fictel/scenarios/plot.h>
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
+#include <fictel/scenarios/snapshots.h>
 #include <fictel/scenarios/teleop_log_row.h>
 #include <fictel/scenarios/teleop_metrics.h>
 #include <fictel/scenarios/teleop_operator.h>
@@ -156,6 +157,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   TeleopOperator op(c, dt);
   const TeleopRunSpec run_spec = runSpec(c, rig, op.script(), dt);
   PhaseMetrics phases(readPhases(c), dt);
+  Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
   const std::vector<ForceControlEvent> fc_events = readForceControlEvents(c);
   std::size_t next_fc_event = 0;
   const double duration = run_spec.duration_s;
@@ -195,6 +197,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     teleop.add(row, h_e_error, rig.replica().plant().faulted());
     phases.add(t, row.contact_force_n, row.h_e_norm);
     if (extras.after_tick) extras.after_tick(rig, t);
+    snapshots.update(rig.replica().plant(), t);
     metrics.addCycle(rig.replicaStateBefore(), row.tau_cmd, row.err_norm,
                      rig.replica().lastCycleUs());
     if (k % log_every == 0) row.writeTo(rec);
@@ -237,6 +240,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["unstable_reasons"] = verdict.reasons;
   if (!phases.empty()) phases.writeTo(s);
   s.update(own);
+  snapshots.writeTo(s);
   writeRigSummary(s, rig);
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
   s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";

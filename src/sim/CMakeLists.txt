@@ -2,4 +2,5 @@ fictel_add_module(sim
                   SOURCES arm_plant.cpp joint_friction.cpp recorder.cpp haptic_device_sim.cpp
                           operator_hand.cpp reactive_operator.cpp exercise_motion.cpp
                           braced_forearm.cpp gel_phantom.cpp bmode_image.cpp
-                  DEPS fictel_robot mujoco::mujoco Eigen3::Eigen)
+                          offscreen_renderer.cpp
+                  DEPS fictel_robot mujoco::mujoco OpenGL::EGL Eigen3::Eigen)

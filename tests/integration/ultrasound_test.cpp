@@ -2,6 +2,7 @@
 // 5–15 N over a 10 cm scan across two inclusions, under 0.1 s of delay and 10 Hz feedback, the
 // clinical ceiling never reached; B-mode images at the chosen instants, dark before contact.
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -76,6 +77,37 @@ TEST(Ultrasound, AnApproachThatRingsUnderHalfASecondAndLossIsNotCalledStable) {
             reasons.end())
       << s["unstable_reasons"].dump();
   EXPECT_LE(s["max_force_n"].get<double>(), 35.0);  // the ceiling holds even so
+}
+
+TEST(Ultrasound, SnapshotsOfTheSceneAreRenderedHeadless) {
+  // MuJoCo offscreen through EGL (Mesa's surfaceless platform: no display, no GPU needed).
+  const auto dir = dirOf("snapshots");
+  const nlohmann::json s =
+      runScenario("ultrasound", {"teleop.duration=8"},
+                  {.out_dir = dir.string(), .progress = false, .plot = false, .snapshots = true});
+  ASSERT_FALSE(s.contains("snapshot_error")) << s["snapshot_error"];
+  const nlohmann::json& shots = s["snapshots"];
+  ASSERT_EQ(shots.size(), 1u);  // 7 s (the others fall after the run's end)
+  const auto file = dir / shots[0]["file"].get<std::string>();
+  std::string png(std::filesystem::file_size(file), '\0');
+  std::ifstream(file, std::ios::binary).read(png.data(), static_cast<std::streamsize>(png.size()));
+  ASSERT_GT(png.size(), 640u * 480u);  // stored blocks: ≈ 3 bytes a pixel
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(png[25], '\x02');  // IHDR colour type: RGB
+  // Not a blank frame: the bytes of the image vary (robot, phantom, floor, sky).
+  std::size_t distinct = 0;
+  std::array<bool, 256> seen{};
+  for (std::size_t i = 100; i < png.size(); ++i) {
+    const auto b = static_cast<unsigned char>(png[i]);
+    if (!seen[b]) ++distinct;
+    seen[b] = true;
+  }
+  EXPECT_GT(distinct, 100u);
+}
+
+TEST(Ultrasound, SweepsTakeNoSnapshotsUnlessAsked) {
+  const nlohmann::json s = scan("no_snapshots", {"teleop.duration=8"});
+  EXPECT_TRUE(s["snapshots"].empty());
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ const std::set<std::string> kCore = {"math", "qp", "fic", "robot", "link", "repl
 const std::map<std::string, std::set<std::string>>& allowedExternal() {
   static const std::map<std::string, std::set<std::string>> table = {
       {"robot_mujoco", {"mujoco"}},
-      {"sim", {"mujoco"}},
+      {"sim", {"mujoco", "EGL"}},  // EGL: the headless snapshots (offscreen_renderer.cpp)
       {"config", {"yaml-cpp"}},
       {"scenarios", {"nlohmann", "posix"}},  // posix: spawning gnuplot without a shell
   };

@@ -27,7 +27,8 @@ struct DelaySweepSpec {
   bool resume = false;
   /// Clear an out_dir that holds another run's or sweep's outputs (else it is refused).
   bool force = false;
-  bool run_plots = false;  ///< draw every run's own figure (off: the sweep's figures only)
+  bool run_plots = false;      ///< draw every run's own figure (off: the sweep's figures only)
+  bool run_snapshots = false;  ///< write every run's scene snapshots (off: sweeps stay fast)
   /// Every run's log.csv keeps every n-th cycle (10: 100 Hz; 1: all). A full 1 kHz log is ≈ 0.7 MB
   /// per simulated second and most of a point's cost; the metrics see every cycle either way.
   std::size_t run_log_every = 10;

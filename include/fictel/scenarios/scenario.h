@@ -30,6 +30,9 @@ struct ScenarioContext {
   /// log.csv keeps every n-th cycle (1: all). The metrics see every cycle whatever it is; sweeps
   /// thin their runs' logs, which would otherwise be most of a point's time and disk.
   std::size_t log_every = 1;
+  /// Write the scene's snapshots at the config's `snapshots.times_s` (MuJoCo offscreen, EGL):
+  /// `fictel run` does; sweeps opt in (--snapshots); off for the library's other callers (tests).
+  bool snapshots = false;
   /// Set by runScenario: prepares out_dir and writes config.yaml. A scenario calls ready() once
   /// its configuration is fully checked (its rig built), before it writes anything, so a config
   /// error is reported as such whatever the directory holds.
