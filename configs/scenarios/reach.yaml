@@ -20,6 +20,15 @@ plant:
     seed: 11
     wrench_source: observer  # h_e (logged): observer (momentum observer on τ_J) | ft, as the
                              # teleoperation scenarios
+snapshots:              # MuJoCo offscreen (EGL, headless) at these instants: snapshot_<t>s.png
+  times_s: [2.0, 6.0]
+  width_px: 640
+  height_px: 480
+  camera:
+    lookat: [0.5, 0.0, 0.45]  # [m] world
+    distance_m: 1.3
+    azimuth_deg: 150.0
+    elevation_deg: -20.0
 reach:
   duration: 16.0               # [s] simulated
   # Each waypoint: [time s, dx, dy, dz m, rx, ry, rz rad (rotation vector)], relative to the start

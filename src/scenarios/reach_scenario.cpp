@@ -9,6 +9,7 @@
 #include <fictel/scenarios/replica_rig.h>
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
+#include <fictel/scenarios/snapshots.h>
 #include <fictel/scenarios/trajectory.h>
 #include <fictel/sim/recorder.h>
 
@@ -72,6 +73,7 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
   sim::Recorder rec(logColumns(), (dir / "log.csv").string(),
                     {.thin_every = plotThinning(cycles), .thin_path = plot_data});
   RunMetrics metrics(rig.plant().limits(), dt);
+  Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
   std::size_t cycles_run = 0;
   replica::ArmCommand cmd = rig.holdCommand();
   double max_push_displacement = 0.0;
@@ -90,6 +92,7 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
 
     const robot::ArmState before = rig.state();
     ok = rig.step(cmd) && ok;
+    snapshots.update(rig.plant(), t);
     const replica::InteractionOutput& o = rig.output().ic;
     const Vec6 error = math::poseError(cmd.x_d, o.x);  // to the operator's command, not MA's
     const double err = error.head<3>().norm();
@@ -167,6 +170,7 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
   s["log_rows"] = rec.rows();
   s["plot"] = plot_error.empty() && ctx.plot ? "reach.png" : "";
   if (!plot_error.empty()) s["plot_error"] = plot_error;
+  snapshots.writeTo(s);
   return s;
 }
 

@@ -9,15 +9,10 @@ namespace fictel::scenarios {
 
 std::vector<ForceGoalEvent> readForceGoals(const config::Config& c) {
   std::vector<ForceGoalEvent> events;
-  if (!c.has("teleop.force_goals")) return events;
-  const auto rows = c.rows("teleop.force_goals", 6);
+  const auto rows = readSwitchRows(c, "teleop.force_goals", 6);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
     const std::string field = "config field 'teleop.force_goals[" + std::to_string(i) + "]";
-    if (i > 0 && !(r[0] >= rows[i - 1][0])) {
-      throw config::ConfigError(field + "[0]' (time) must not be before the previous row's");
-    }
-    if (r[1] != 0.0 && r[1] != 1.0) throw config::ConfigError(field + "[1]' (on) must be 0 or 1");
     ForceGoalEvent e;
     e.time_s = r[0];
     e.goal.active = r[1] == 1.0;

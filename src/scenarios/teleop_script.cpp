@@ -28,17 +28,28 @@ sim::KeyframeScript readKeyframeScript(const config::Config& c) {
   return script;
 }
 
+std::vector<std::vector<double>> readSwitchRows(const config::Config& c, const std::string& key,
+                                                std::size_t columns) {
+  if (!c.has(key)) return {};
+  const auto rows = c.rows(key, columns);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string field = "config field '" + key + "[" + std::to_string(i) + "]";
+    if (i > 0 && !(rows[i][0] >= rows[i - 1][0])) {
+      throw config::ConfigError(field + "[0]' (time) must not be before the previous row's");
+    }
+    if (rows[i][1] != 0.0 && rows[i][1] != 1.0) {
+      throw config::ConfigError(field + "[1]' (on) must be 0 or 1");
+    }
+  }
+  return rows;
+}
+
 std::vector<ForceControlEvent> readForceControlEvents(const config::Config& c) {
   std::vector<ForceControlEvent> events;
-  if (!c.has("teleop.force_control")) return events;
-  const auto rows = c.rows("teleop.force_control", 6);
+  const auto rows = readSwitchRows(c, "teleop.force_control", 6);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
     const std::string field = "config field 'teleop.force_control[" + std::to_string(i) + "]";
-    if (i > 0 && !(r[0] >= rows[i - 1][0])) {
-      throw config::ConfigError(field + "[0]' (time) must not be before the previous row's");
-    }
-    if (r[1] != 0.0 && r[1] != 1.0) throw config::ConfigError(field + "[1]' (on) must be 0 or 1");
     if (!(r[2] >= 0.0 && r[2] <= 7.0) || r[2] != std::floor(r[2])) {
       throw config::ConfigError(field + "[2]' (axes) must be an integer in [0, 7] (x 1, y 2, z 4)");
     }

@@ -11,6 +11,8 @@
 #include <fictel/sim/bmode_image.h>
 #include <fictel/sim/gel_phantom.h>
 
+#include "plant_test_util.h"
+
 namespace fictel::sim {
 namespace {
 
@@ -30,11 +32,7 @@ double meanOver(const GrayImage& img, int x0, int x1, int y0, int y1) {
 }
 
 struct Pressed {
-  ArmPlant plant{[] {
-    ArmPlantConfig c;
-    c.model_path = FICTEL_SOURCE_DIR "/models/scenes/ultrasound.xml";
-    return c;
-  }()};
+  ArmPlant plant{testing::sceneConfig("ultrasound")};
   std::unique_ptr<GelPhantom> gel;
 
   // The phantom placed so that the probe is `depth` into it, the inclusion at `inclusion_y`

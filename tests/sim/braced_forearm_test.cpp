@@ -11,13 +11,13 @@
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/braced_forearm.h>
 
+#include "plant_test_util.h"
+
 namespace fictel::sim {
 namespace {
 
 ArmPlantConfig rehabScene() {
-  ArmPlantConfig c;
-  c.model_path = FICTEL_SOURCE_DIR "/models/scenes/rehab.xml";
-  return c;
+  return testing::sceneConfig("rehab");
 }
 
 ExerciseMotion exercise(const Vec3& amplitude, double period_s) {

@@ -8,13 +8,13 @@
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/gel_phantom.h>
 
+#include "plant_test_util.h"
+
 namespace fictel::sim {
 namespace {
 
 ArmPlantConfig ultrasoundScene() {
-  ArmPlantConfig c;
-  c.model_path = FICTEL_SOURCE_DIR "/models/scenes/ultrasound.xml";
-  return c;
+  return testing::sceneConfig("ultrasound");
 }
 
 // configs/scenarios/ultrasound.yaml's phantom, its top `top_z`.

@@ -20,6 +20,13 @@ inline const char* pandaModelPath() {
   return FICTEL_SOURCE_DIR "/models/panda.xml";
 }
 
+/// The plant of a shipped scene (models/scenes/<name>.xml), its defaults otherwise.
+inline sim::ArmPlantConfig sceneConfig(const std::string& name) {
+  sim::ArmPlantConfig c;
+  c.model_path = std::string(FICTEL_SOURCE_DIR "/models/scenes/") + name + ".xml";
+  return c;
+}
+
 /// Joint PD towards q_ref, its output moved at most `max_step` [Nm] per call (stays under the
 /// 1000 Nm/s rate limit) and clipped to the torque limits.
 class HoldController {

@@ -3,6 +3,7 @@
 // row is a config::ConfigError naming the row and column.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <fictel/config/config.h>
@@ -10,6 +11,11 @@
 #include <fictel/sim/operator_hand.h>
 
 namespace fictel::scenarios {
+
+/// The rows of a timed switch list `key` (`columns` wide, [t s, on 0/1, …]): times in order, `on`
+/// 0 or 1, else a ConfigError naming the row and column. None when the key is absent.
+std::vector<std::vector<double>> readSwitchRows(const config::Config& c, const std::string& key,
+                                                std::size_t columns);
 
 /// Rows [time s, x, y, z (handle position in the device frame, m), grasp 0…1, buttons bits].
 sim::KeyframeScript readKeyframeScript(const config::Config& c);
