@@ -14,7 +14,7 @@ fictel_add_test(test_operator_models
                 SOURCES reactive_operator_test.cpp exercise_motion_test.cpp
                 LIBS fictel_test_alloc_counter
                 LABELS unit sim)
-fictel_add_test(test_braced_forearm SOURCES braced_forearm_test.cpp LIBS mujoco::mujoco
-                LABELS unit sim)
+fictel_add_test(test_braced_forearm SOURCES braced_forearm_test.cpp
+                LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit sim)
 fictel_add_test(test_gel_phantom SOURCES gel_phantom_test.cpp bmode_image_test.cpp
-                LIBS mujoco::mujoco LABELS unit sim)
+                LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit sim)

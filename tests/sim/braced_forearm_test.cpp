@@ -11,6 +11,7 @@
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/braced_forearm.h>
 
+#include "alloc_counter.h"
 #include "plant_test_util.h"
 
 namespace fictel::sim {
@@ -99,6 +100,16 @@ TEST(BracedForearm, TheStrengthCapsTheMusclesForce) {
   run(plant, 10.0);
   EXPECT_LE(arm.muscleForce().norm(), 5.0 + 1e-12);
   EXPECT_NEAR(arm.forceOnArm(0).y(), 5.0, 0.1);
+}
+
+TEST(BracedForearm, ItsStepAllocatesNothing) {
+  ArmPlant plant(rehabScene());
+  BracedForearm arm(plant, {}, exercise(Vec3(0.02, 0.06, 0.0), 4.5), "patient.forearm");
+  plant.setEnvironment(&arm);
+  brake(plant);
+  testing::AllocationGuard guard;
+  run(plant, 1.0);
+  EXPECT_EQ(guard.count(), 0u);
 }
 
 TEST(BracedForearm, AMissingBodyOrSiteIsNamed) {

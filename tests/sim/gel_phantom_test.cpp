@@ -8,6 +8,7 @@
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/gel_phantom.h>
 
+#include "alloc_counter.h"
 #include "plant_test_util.h"
 
 namespace fictel::sim {
@@ -101,6 +102,18 @@ TEST(GelPhantom, OutsideItsFootprintThereIsNoGel) {
   brake(plant);
   EXPECT_FALSE(gel.contact().in_contact);
   EXPECT_EQ(plant.contactForce().norm(), 0.0);
+}
+
+TEST(GelPhantom, ItsStepAllocatesNothing) {
+  ArmPlant plant(ultrasoundScene());
+  const int ee = plant.siteId("ee");
+  GelPhantom gel(plant, phantom(plant.data().site_xpos[3 * ee + 2] + 0.01), "phantom");
+  plant.setEnvironment(&gel);
+  brake(plant);
+  testing::AllocationGuard guard;
+  for (int k = 0; k < 1000; ++k) plant.step(JointVec::Zero());
+  EXPECT_EQ(guard.count(), 0u);
+  EXPECT_TRUE(gel.contact().in_contact);
 }
 
 TEST(GelPhantom, BadLayersAndInclusionsAreNamed) {
