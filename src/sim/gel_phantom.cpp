@@ -87,10 +87,16 @@ double GelPhantom::layerModulus(std::size_t i, double x, double y) const {
   return e;
 }
 
-double GelPhantom::compression(double force,
-                               const std::array<double, GelPhantomParams::kMaxLayers>& k,
-                               double* slope,
-                               std::array<double, GelPhantomParams::kMaxLayers>* parts) const {
+GelPhantom::LayerArray GelPhantom::columnStiffness(double x, double y) const {
+  LayerArray k{};
+  for (std::size_t i = 0; i < params_.layers.size(); ++i) {
+    k[i] = layerModulus(i, x, y) * area_ / params_.layers[i].thickness_m;
+  }
+  return k;
+}
+
+double GelPhantom::compression(double force, const LayerArray& k, double* slope,
+                               LayerArray* parts) const {
   double total = 0.0, d_total = 0.0;
   for (std::size_t i = 0; i < params_.layers.size(); ++i) {
     const double h = params_.layers[i].thickness_m;
@@ -104,12 +110,8 @@ double GelPhantom::compression(double force,
   return total;
 }
 
-double GelPhantom::normalForce(double indentation, double x, double y) const {
+double GelPhantom::solve(double indentation, const LayerArray& k, LayerArray* parts) const {
   if (!(indentation > 0.0)) return 0.0;
-  std::array<double, GelPhantomParams::kMaxLayers> k{};
-  for (std::size_t i = 0; i < params_.layers.size(); ++i) {
-    k[i] = layerModulus(i, x, y) * area_ / params_.layers[i].thickness_m;
-  }
   const double limit = kMaxSquash * thickness_;
   const double depth = std::min(indentation, limit);
   // Σ δ_i(F) is increasing and concave in F: Newton from below converges monotonically.
@@ -120,7 +122,12 @@ double GelPhantom::normalForce(double indentation, double x, double y) const {
     if (std::abs(g) < 1e-12 || !(slope > 0.0)) break;
     f = std::max(0.0, f - g / slope);
   }
+  if (parts != nullptr) compression(f, k, nullptr, parts);
   return f + (indentation > limit ? kTableStiffness * (indentation - limit) : 0.0);
+}
+
+double GelPhantom::normalForce(double indentation, double x, double y) const {
+  return solve(indentation, columnStiffness(x, y), nullptr);
 }
 
 void GelPhantom::apply(ArmPlant& plant) {
@@ -137,7 +144,7 @@ void GelPhantom::apply(ArmPlant& plant) {
   contact_.probe_W = p;
   force_.setZero();
   if (depth > 0.0 && std::abs(rel.x()) <= q.half_x_m && std::abs(rel.y()) <= q.half_y_m) {
-    double f = normalForce(depth, p.x(), p.y());
+    double f = solve(depth, columnStiffness(p.x(), p.y()), &contact_.layer_compression_m);
     // Kelvin–Voigt dampers in series: c = 1 / Σ (h_i / (η_i A)), on the indentation rate.
     double inv_c = 0.0;
     for (const PhantomLayer& l : q.layers) {
@@ -152,11 +159,6 @@ void GelPhantom::apply(ArmPlant& plant) {
     contact_.in_contact = f > 0.0;
     contact_.indentation_m = depth;
     contact_.normal_force_n = f;
-    std::array<double, GelPhantomParams::kMaxLayers> k{};
-    for (std::size_t i = 0; i < q.layers.size(); ++i) {
-      k[i] = layerModulus(i, p.x(), p.y()) * area_ / q.layers[i].thickness_m;
-    }
-    compression(normalForce(depth, p.x(), p.y()), k, nullptr, &contact_.layer_compression_m);
   }
   // The probe's weight at its centre of mass (taken above the face), and the gel's force.
   const Vec3 weight = q.probe_mass_kg * Eigen::Map<const Vec3>(m.opt.gravity);

@@ -82,9 +82,13 @@ class GelPhantom final : public Environment {
   double totalThickness() const { return thickness_; }
 
  private:
+  using LayerArray = std::array<double, GelPhantomParams::kMaxLayers>;
+  // The layers' column stiffnesses k_i under a probe centred at (x, y).
+  LayerArray columnStiffness(double x, double y) const;
   // Compression of every layer under force F; returns Σ δ_i and its derivative in F.
-  double compression(double force, const std::array<double, GelPhantomParams::kMaxLayers>& k,
-                     double* slope, std::array<double, GelPhantomParams::kMaxLayers>* parts) const;
+  double compression(double force, const LayerArray& k, double* slope, LayerArray* parts) const;
+  // The normal force at indentation δ for stiffnesses k, and each layer's share of δ (parts).
+  double solve(double indentation, const LayerArray& k, LayerArray* parts) const;
 
   GelPhantomParams params_;
   int tool_site_ = -1;
