@@ -5,6 +5,7 @@
 #include <fictel/link/simulated_channel.h>
 
 #include "latency_stats.h"
+#include "must_succeed.h"
 
 namespace fictel::bench {
 namespace {
@@ -64,7 +65,8 @@ void BM_ChannelTick(benchmark::State& state) {
   p.jitter = link::JitterModel::kUniform;
   p.jitter_bound_s = 0.005;
   p.allow_reordering = true;
-  link::SimulatedChannel wire(p);
+  link::SimulatedChannel wire;
+  mustSucceed(wire.configure(p));
   link::Channel<link::Command> tx(wire);
   link::Channel<link::Command> rx(wire);
   const link::Command c = benchCommand();

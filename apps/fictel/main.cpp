@@ -9,11 +9,13 @@
 #include <CLI/CLI.hpp>
 
 #include <fictel/config/config.h>
+#include <fictel/robot/model_error.h>
 #include <fictel/scenarios/delay_sweep.h>
 #include <fictel/scenarios/feedback_peers.h>
 #include <fictel/scenarios/provenance.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/scenario_source.h>
+#include <fictel/sim/sim_error.h>
 
 #include "exit_codes.h"
 
@@ -255,6 +257,12 @@ int main(int argc, char** argv) {
     return kExitUsage;
 #endif
   } catch (const fictel::config::ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const fictel::sim::SimError& e) {  // the simulated set-up refused a value or a model
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const fictel::robot::ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitUsage;
   } catch (const std::exception& e) {

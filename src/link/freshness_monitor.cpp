@@ -17,10 +17,11 @@ std::string FreshnessParams::validate() const {
   return os.str();
 }
 
-void FreshnessMonitor::configure(const FreshnessParams& params) {
-  if (const std::string err = params.validate(); !err.empty()) throw std::invalid_argument(err);
+Status FreshnessMonitor::configure(const FreshnessParams& params) {
+  if (std::string err = params.validate(); !err.empty()) return Status::invalid(std::move(err));
   params_ = params;
   reset();
+  return {};
 }
 
 void FreshnessMonitor::reset() {

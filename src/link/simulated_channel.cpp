@@ -23,15 +23,12 @@ constexpr int kMaxNormalTries = 1000;
 }  // namespace
 
 SimulatedChannel::SimulatedChannel() {
-  configure(SimulatedChannelParams{});
+  const Status defaults = configure(SimulatedChannelParams{});
+  (void)defaults;  // the defaults are valid (tested)
 }
 
-SimulatedChannel::SimulatedChannel(const SimulatedChannelParams& params) {
-  configure(params);
-}
-
-void SimulatedChannel::configure(const SimulatedChannelParams& params) {
-  if (const std::string err = params.validate(); !err.empty()) throw std::invalid_argument(err);
+Status SimulatedChannel::configure(const SimulatedChannelParams& params) {
+  if (std::string err = params.validate(); !err.empty()) return Status::invalid(std::move(err));
   params_ = params;
   capacity_ = params.effectiveCapacity();
   storage_.assign(capacity_ * params.max_datagram_bytes, 0);
@@ -39,6 +36,7 @@ void SimulatedChannel::configure(const SimulatedChannelParams& params) {
   free_.resize(capacity_);
   order_.assign(capacity_, 0);
   reset();
+  return {};
 }
 
 void SimulatedChannel::reset() {

@@ -6,6 +6,7 @@
 #include <fictel/link/message_conversions.h>
 #include <fictel/master/master_controller.h>
 #include <fictel/math/param_check.h>
+#include <fictel/math/tolerances.h>
 
 namespace fictel::master {
 namespace {
@@ -130,14 +131,16 @@ Status MasterController::reset(const math::Pose& x_d_W) {
   return reset(poses);
 }
 
-bool MasterController::reseed(const std::array<math::Pose, link::kMaxArms>& x_d_W) {
-  if (states_.state() != OperatorState::kDisabled) return false;
+Status MasterController::reseed(const std::array<math::Pose, link::kMaxArms>& x_d_W) {
+  if (states_.state() != OperatorState::kDisabled) {
+    return Status::invalid("master.reseed: only while the operator state is Disabled");
+  }
   const link::TeleopMode mode = mapping_.mode();
   // The mapping refuses a bad pose without changing anything.
-  if (!mapping_.reset(x_d_W, params_.driven_arms).ok()) return false;
+  if (Status s = mapping_.reset(x_d_W, params_.driven_arms); !s.ok()) return s;
   mapping_.setMode(mode, math::Pose{});
   fillCommand();
-  return true;
+  return {};
 }
 
 bool MasterController::setSwitches(const MasterSwitches& switches) {
@@ -153,7 +156,7 @@ bool MasterController::readDevice(HapticDeviceState& s) {
     return false;
   }
   const double qn = s.pose_D_handle.q.norm();
-  if (!(std::abs(qn - 1.0) < 1e-3)) return false;
+  if (!(std::abs(qn - 1.0) < math::kDeviceQuaternionTolerance)) return false;
   s.pose_D_handle.q.normalize();
   s.grasp = std::clamp(s.grasp, 0.0, 1.0);
   return true;

@@ -4,6 +4,7 @@
 #include <fictel/link/message_conversions.h>
 #include <fictel/master/teleop_mapping.h>
 #include <fictel/math/param_check.h>
+#include <fictel/math/tolerances.h>
 
 namespace fictel::master {
 namespace {
@@ -60,7 +61,7 @@ Status TeleopMapping::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W,
                             link::ArmMask driven_arms) {
   // The references are seeded from the replica's poses: a bad one is refused, not replaced.
   for (std::size_t i = 0; i < x_d_W.size(); ++i) {
-    if (!math::isFinite(x_d_W[i]) || !(x_d_W[i].q.norm() > 1e-12)) {
+    if (!math::isFinite(x_d_W[i]) || !(x_d_W[i].q.norm() > math::kDegenerateQuaternionNorm)) {
       return Status::invalid(
           "master.mapping: reset() with a non-finite or zero-quaternion pose "
           "for arm " +

@@ -3,6 +3,7 @@
 
 #include <fictel/master/virtual_feedback.h>
 #include <fictel/math/param_check.h>
+#include <fictel/math/tolerances.h>
 
 namespace fictel::master {
 namespace {
@@ -169,7 +170,8 @@ Status VirtualFeedback::configure(const VirtualFeedbackParams& params,
       !std::isfinite(limits.max_torque_Nm) || !std::isfinite(limits.workspace_radius_m)) {
     return Status::fromMessage(params::join(prefix, "device limits must be finite and positive"));
   }
-  if (!R_WD.allFinite() || (R_WD * R_WD.transpose() - Mat3::Identity()).norm() > 1e-9 ||
+  if (!R_WD.allFinite() ||
+      (R_WD * R_WD.transpose() - Mat3::Identity()).norm() > math::kRotationMatrixTolerance ||
       R_WD.determinant() < 0.0) {
     return Status::fromMessage(params::join(prefix, "R_WD must be a rotation matrix"));
   }
@@ -256,7 +258,7 @@ double VirtualFeedback::storedEnergy() const {
 void VirtualFeedback::update(const VirtualFeedbackInput& in, VirtualFeedbackOutput& out) {
   out = VirtualFeedbackOutput{};
   if (!configured_ || !math::isFinite(in.handle_D) || !in.twist_D.allFinite() ||
-      in.handle_D.q.norm() < 1e-12) {
+      in.handle_D.q.norm() < math::kDegenerateQuaternionNorm) {
     ++counters_.handle_faults;
     out.input_rejected = true;
     return;

@@ -3,6 +3,7 @@
 
 #include <fictel/link/codec.h>
 #include <fictel/link/message_conversions.h>
+#include <fictel/math/tolerances.h>
 #include <fictel/replica/command_gate.h>
 
 namespace fictel::replica {
@@ -20,7 +21,7 @@ bool acceptable(const link::ArmCommand& a) {
     if (!std::isfinite(v)) return false;
     q2 += v * v;
   }
-  if (!(std::abs(std::sqrt(q2) - 1.0) <= link::kUnitQuaternionTolerance)) return false;
+  if (!(std::abs(std::sqrt(q2) - 1.0) <= math::kUnitQuaternionTolerance)) return false;
   for (double v : a.v_W_ee_d) {
     if (!std::isfinite(v)) return false;
   }
@@ -55,11 +56,18 @@ Status CommandGate::configure(const CommandGateParams& params, int arm_index, do
   return {};
 }
 
-void CommandGate::reset(const math::Pose& x_measured, const InteractionSwitches& switches) {
+Status CommandGate::reset(const math::Pose& x_measured, const InteractionSwitches& switches) {
+  // The hold pose is the arm's measured one: a bad one is refused, never replaced.
+  if (!math::isFinite(x_measured) ||
+      !(std::abs(x_measured.q.norm() - 1.0) <= math::kUnitQuaternionTolerance)) {
+    return Status::invalid("command_gate.reset: the measured pose (arm " + std::to_string(arm_) +
+                           ") must be finite with a unit quaternion");
+  }
   state_ = GateState::kHolding;
   hold_ = x_measured;
   switches_ = switches;
   blend_ = 0.0;
+  return {};
 }
 
 void CommandGate::update(const link::Command* cmd, bool fresh, const math::Pose& x_measured,

@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <fictel/math/tolerances.h>
 #include <fictel/replica/motion_adaptation.h>
 
 namespace fictel::replica {
@@ -100,7 +101,8 @@ const MotionAdaptationOutput& MotionAdaptation::update(const robot::ArmModel& mo
     out_.status = MotionAdaptationStatus::not_reset;
     return out_;
   }
-  out_.target_rejected = !math::isFinite(x_target) || x_target.q.norm() < 1e-6;
+  out_.target_rejected =
+      !math::isFinite(x_target) || x_target.q.norm() < math::kDegenerateQuaternionNorm;
   if (!out_.target_rejected) last_target_ = {x_target.p, x_target.q.normalized()};
 
   // `data` sits at q_a (left there by reset() or the previous update()) unless someone else

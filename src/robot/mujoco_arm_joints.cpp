@@ -2,6 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fictel/robot/model_error.h>
 #include <fictel/robot/mujoco_arm_joints.h>
 #include <fictel/robot/panda_limits.h>
 
@@ -11,20 +12,20 @@ MjModelPtr loadMjModel(const std::string& mjcf_path) {
   char error[1000] = "";
   MjModelPtr model(mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error)));
   if (!model) {
-    throw std::runtime_error("cannot load MuJoCo model '" + mjcf_path + "': " + error);
+    throw ModelError("cannot load MuJoCo model '" + mjcf_path + "': " + error);
   }
   return model;
 }
 
 MjModelPtr copyMjModel(const mjModel& model) {
   MjModelPtr copy(mj_copyModel(nullptr, &model));
-  if (!copy) throw std::runtime_error("cannot copy MuJoCo model");
+  if (!copy) throw ModelError("cannot copy MuJoCo model");
   return copy;
 }
 
 MjDataPtr makeMjData(const mjModel& model) {
   MjDataPtr data(mj_makeData(&model));
-  if (!data) throw std::runtime_error("cannot allocate MuJoCo data");
+  if (!data) throw ModelError("cannot allocate MuJoCo data");
   return data;
 }
 
@@ -33,12 +34,12 @@ MujocoArmJoints MujocoArmJoints::resolve(const mjModel& model, std::string_view 
   for (int i = 0; i < kArmDof; ++i) {
     const std::string name = std::string(prefix) + "joint" + std::to_string(i + 1);
     const int jid = mj_name2id(&model, mjOBJ_JOINT, name.c_str());
-    if (jid < 0) throw std::runtime_error("MuJoCo model has no joint '" + name + "'");
+    if (jid < 0) throw ModelError("MuJoCo model has no joint '" + name + "'");
     if (model.jnt_type[jid] != mjJNT_HINGE) {
-      throw std::runtime_error("joint '" + name + "' is not a hinge");
+      throw ModelError("joint '" + name + "' is not a hinge");
     }
     if (!model.jnt_limited[jid]) {
-      throw std::runtime_error("joint '" + name + "' has no range (limited=false)");
+      throw ModelError("joint '" + name + "' has no range (limited=false)");
     }
     arm.joint_id[i] = jid;
     arm.qpos_adr[i] = model.jnt_qposadr[jid];
@@ -52,18 +53,18 @@ MujocoArmJoints MujocoArmJoints::resolve(const mjModel& model, std::string_view 
       }
     }
     const int aid = arm.actuator_id[i];
-    if (aid < 0) throw std::runtime_error("joint '" + name + "' has no actuator");
+    if (aid < 0) throw ModelError("joint '" + name + "' has no actuator");
     // A torque motor: force = gear[0] · ctrl, no activation dynamics, no bias.
     if (model.actuator_dyntype[aid] != mjDYN_NONE || model.actuator_gaintype[aid] != mjGAIN_FIXED ||
         model.actuator_biastype[aid] != mjBIAS_NONE ||
         model.actuator_gainprm[aid * mjNGAIN] != 1.0) {
-      throw std::runtime_error("actuator of joint '" + name + "' is not a <motor>");
+      throw ModelError("actuator of joint '" + name + "' is not a <motor>");
     }
     if (!model.actuator_ctrllimited[aid]) {
-      throw std::runtime_error("motor of joint '" + name + "' has no ctrlrange");
+      throw ModelError("motor of joint '" + name + "' has no ctrlrange");
     }
     arm.gear[i] = model.actuator_gear[aid * 6];
-    if (arm.gear[i] == 0.0) throw std::runtime_error("motor of joint '" + name + "' has gear 0");
+    if (arm.gear[i] == 0.0) throw ModelError("motor of joint '" + name + "' has gear 0");
   }
   return arm;
 }

@@ -3,6 +3,7 @@
 #include <fictel/scenarios/environment_config.h>
 #include <fictel/sim/braced_forearm.h>
 #include <fictel/sim/gel_phantom.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::scenarios {
 
@@ -16,9 +17,7 @@ sim::ExerciseMotion readExercise(const config::Config& c, const std::string& key
       p.effort.emplace_back(r[0], r[1]);
   }
   sim::ExerciseMotion e;
-  if (std::string err = e.configure(std::move(p), key); !err.empty()) {
-    throw config::ConfigError(err);
-  }
+  if (Status s = e.configure(std::move(p), key); !s.ok()) throw config::ConfigError(s.message());
   return e;
 }
 
@@ -43,7 +42,7 @@ std::unique_ptr<sim::Environment> readPhantom(const config::Config& c, sim::ArmP
   p.slip_speed_m_s = c.positive("phantom.slip_speed_m_s");
   try {
     return std::make_unique<sim::GelPhantom>(plant, p, "phantom");
-  } catch (const std::invalid_argument& e) {
+  } catch (const sim::SimError& e) {
     throw config::ConfigError(e.what());
   }
 }
@@ -69,7 +68,7 @@ std::unique_ptr<sim::Environment> readEnvironment(const config::Config& c, sim::
   try {
     return std::make_unique<sim::BracedForearm>(plant, p, readExercise(c, "patient.exercise"),
                                                 "patient.forearm");
-  } catch (const std::invalid_argument& e) {
+  } catch (const sim::SimError& e) {
     throw config::ConfigError(e.what());
   }
 }

@@ -1,8 +1,10 @@
 #include <chrono>
 
+#include <fictel/robot/model_error.h>
 #include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/scenarios/environment_config.h>
 #include <fictel/scenarios/replica_rig.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::scenarios {
 
@@ -87,7 +89,9 @@ ReplicaRig::ReplicaRig(const config::Config& c) {
     const int root = m.body_rootid[m.jnt_bodyid[plant_->joints().joint_id[0]]];
     robot::perturbArmInertia(*identified, root, mismatch);
     model_ = std::make_unique<robot::MujocoArmModel>(*identified);
-  } catch (const std::runtime_error& e) {
+  } catch (const sim::SimError& e) {
+    throw config::ConfigError(std::string("plant: ") + e.what());
+  } catch (const robot::ModelError& e) {
     throw config::ConfigError(std::string("plant: ") + e.what());
   }
   // A patient strapped on (it moves its body onto the tool before the controller starts).

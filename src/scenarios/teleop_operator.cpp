@@ -51,8 +51,8 @@ TeleopOperator::TeleopOperator(const config::Config& c, double dt)
   if (c.has("teleop.guidance")) guidance_ = readExercise(c, "teleop.guidance");
   if (c.has("teleop.operator") && c.flag("teleop.operator.enabled")) {
     reactive_.emplace();
-    if (std::string err = reactive_->configure(readReactiveOperator(c), dt); !err.empty()) {
-      throw config::ConfigError(err);
+    if (Status s = reactive_->configure(readReactiveOperator(c), dt); !s.ok()) {
+      throw config::ConfigError(s.message());
     }
   } else if (!goals_.empty()) {
     throw config::ConfigError(

@@ -129,18 +129,22 @@ LinkConfig readLinkConfig(const config::Config& c) {
 }
 
 TeleopRig::TeleopRig(const config::Config& c)
-    : link_(readLinkConfig(c)),
-      replica_(c),
-      replica_in_(command_rx_, {.silence_timeout_s = link_.command_timeout_s}),
-      master_in_(feedback_rx_, {.silence_timeout_s = std::max(0.3, 3.0 / link_.feedback_hz)}) {
+    : link_(readLinkConfig(c)), replica_(c), replica_in_(command_rx_), master_in_(feedback_rx_) {
   if (std::abs(replica_.dt() - kTick_s) > 1e-12) {
     throw config::ConfigError("plant.model: the teleoperation rig needs a 1 ms timestep");
   }
-  try {
-    command_wire_.configure(wireParams(link_, kCommandRate_hz, link_.seed));
-    feedback_wire_.configure(wireParams(link_, link_.feedback_hz, link_.seed + 1));
-  } catch (const std::invalid_argument& e) {
-    throw config::ConfigError(std::string("link: ") + e.what());
+  for (auto [wire, rate, seed] : {std::tuple{&command_wire_, kCommandRate_hz, link_.seed},
+                                  std::tuple{&feedback_wire_, link_.feedback_hz, link_.seed + 1}}) {
+    if (Status s = wire->configure(wireParams(link_, rate, seed)); !s.ok()) {
+      throw config::ConfigError("link: " + s.message());
+    }
+  }
+  if (Status s = replica_in_.configure({.silence_timeout_s = link_.command_timeout_s}); !s.ok()) {
+    throw config::ConfigError("link.command_timeout_s: " + s.message());
+  }
+  const double feedback_silence_s = std::max(0.3, 3.0 / link_.feedback_hz);
+  if (Status s = master_in_.configure({.silence_timeout_s = feedback_silence_s}); !s.ok()) {
+    throw config::ConfigError("link.feedback_hz: " + s.message());
   }
   if (Status s = master_.configure(masterParams(c, link_, replica_.startPose(),
                                                 replica_.controller().ic().nlpd().params().linear));
@@ -151,7 +155,9 @@ TeleopRig::TeleopRig(const config::Config& c)
     throw config::ConfigError("plant.initial_q: " + s.message());
   }
   if (Status s = gate_.configure({}, 0, kTick_s); !s.ok()) throw config::ConfigError(s.message());
-  gate_.reset(replica_.startPose(), replica_.initialSwitches());
+  if (Status s = gate_.reset(replica_.startPose(), replica_.initialSwitches()); !s.ok()) {
+    throw config::ConfigError("plant.initial_q: " + s.message());
+  }
   if (Status s = tdpa_.configure({}, kTick_s, "replica.two_port_tdpa"); !s.ok()) {
     throw config::ConfigError(s.message());
   }

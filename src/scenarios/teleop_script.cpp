@@ -23,8 +23,9 @@ sim::KeyframeScript readKeyframeScript(const config::Config& c) {
     frames.push_back(k);
   }
   sim::KeyframeScript script;
-  const std::string err = script.configure(std::move(frames));
-  if (!err.empty()) throw config::ConfigError("config field 'teleop.keyframes': " + err);
+  if (Status s = script.configure(std::move(frames)); !s.ok()) {
+    throw config::ConfigError("config field 'teleop.keyframes': " + s.message());
+  }
   return script;
 }
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include <fictel/sim/arm_plant.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 namespace {
@@ -44,9 +45,7 @@ ArmPlant::ArmPlant(robot::MjModelPtr model, const ArmPlantConfig& config)
       data_(robot::makeMjData(*model_)),
       gravity_data_(robot::makeMjData(*model_)),
       config_(config) {
-  const auto fail = [](const std::string& what) {
-    throw std::runtime_error("ArmPlant config: " + what);
-  };
+  const auto fail = [](const std::string& what) { throw SimError("ArmPlant config: " + what); };
   if (config_.arms.empty()) fail("arms must name at least one arm");
   if (!(model_->opt.timestep > 0.0)) fail("model timestep must be > 0");
   if (model_->opt.integrator != mjINT_EULER) {

@@ -5,6 +5,7 @@
 #include <fictel/math/param_check.h>
 #include <fictel/math/se3.h>
 #include <fictel/sim/braced_forearm.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 namespace {
@@ -36,29 +37,29 @@ std::string BracedForearmParams::validate(const std::string& prefix) const {
 BracedForearm::BracedForearm(ArmPlant& plant, const BracedForearmParams& params,
                              ExerciseMotion exercise, const std::string& prefix)
     : params_(params), exercise_(std::move(exercise)) {
-  if (std::string err = params.validate(prefix); !err.empty()) throw std::invalid_argument(err);
+  if (std::string err = params.validate(prefix); !err.empty()) throw SimError(err);
   const mjModel& m = plant.model();
   mjData& d = plant.data();
   body_ = mj_name2id(&m, mjOBJ_BODY, params.body.c_str());
   brace_site_ = mj_name2id(&m, mjOBJ_SITE, params.brace_site.c_str());
   tool_site_ = mj_name2id(&m, mjOBJ_SITE, params.tool_site.c_str());
-  if (body_ < 0) throw std::invalid_argument(prefix + ".body: no body '" + params.body + "'");
+  if (body_ < 0) throw SimError(prefix + ".body: no body '" + params.body + "'");
   if (brace_site_ < 0 || m.site_bodyid[brace_site_] != body_) {
-    throw std::invalid_argument(prefix + ".brace_site: no site '" + params.brace_site +
-                                "' on body '" + params.body + "'");
+    throw SimError(prefix + ".brace_site: no site '" + params.brace_site + "' on body '" +
+                   params.body + "'");
   }
   if (tool_site_ < 0) {
-    throw std::invalid_argument(prefix + ".tool_site: no site '" + params.tool_site + "'");
+    throw SimError(prefix + ".tool_site: no site '" + params.tool_site + "'");
   }
   // Three slide joints, the body's parent the world: its qpos is the displacement from body_pos.
   if (m.body_jntnum[body_] != 3 || m.body_parentid[body_] != 0) {
-    throw std::invalid_argument(prefix + ".body: '" + params.body +
-                                "' must be a child of the world with three slide joints");
+    throw SimError(prefix + ".body: '" + params.body +
+                   "' must be a child of the world with three slide joints");
   }
   const int j0 = m.body_jntadr[body_];
   for (int j = j0; j < j0 + 3; ++j) {
     if (m.jnt_type[j] != mjJNT_SLIDE) {
-      throw std::invalid_argument(prefix + ".body: '" + params.body + "' joints must be slides");
+      throw SimError(prefix + ".body: '" + params.body + "' joints must be slides");
     }
   }
   mass_ = m.body_subtreemass[body_];
@@ -76,8 +77,8 @@ BracedForearm::BracedForearm(ArmPlant& plant, const BracedForearmParams& params,
   p_start_ = Eigen::Map<const Vec3>(d.site_xpos + 3 * brace_site_);
   p_forearm_ = p_intended_ = p_start_;
   if ((p_start_ - Eigen::Map<const Vec3>(d.site_xpos + 3 * tool_site_)).norm() > 1e-9) {
-    throw std::invalid_argument(prefix + ".body: '" + params.body +
-                                "' slide axes must be the world's x, y and z");
+    throw SimError(prefix + ".body: '" + params.body +
+                   "' slide axes must be the world's x, y and z");
   }
 }
 

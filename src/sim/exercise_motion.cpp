@@ -28,8 +28,9 @@ std::string ExerciseParams::validate(const std::string& prefix) const {
   return {};
 }
 
-std::string ExerciseMotion::configure(ExerciseParams params, const std::string& prefix) {
-  if (std::string err = params.validate(prefix); !err.empty()) return err;
+Status ExerciseMotion::configure(ExerciseParams params, const std::string& prefix) {
+  if (std::string err = params.validate(prefix); !err.empty())
+    return Status::invalid(std::move(err));
   params_ = std::move(params);
   return {};
 }

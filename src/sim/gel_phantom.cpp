@@ -5,6 +5,7 @@
 
 #include <fictel/math/param_check.h>
 #include <fictel/sim/gel_phantom.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 namespace {
@@ -60,10 +61,10 @@ std::string GelPhantomParams::validate(const std::string& prefix) const {
 
 GelPhantom::GelPhantom(ArmPlant& plant, GelPhantomParams params, const std::string& prefix)
     : params_(std::move(params)) {
-  if (std::string err = params_.validate(prefix); !err.empty()) throw std::invalid_argument(err);
+  if (std::string err = params_.validate(prefix); !err.empty()) throw SimError(err);
   tool_site_ = plant.siteId(params_.tool_site);
   if (tool_site_ < 0) {
-    throw std::invalid_argument(prefix + ".tool_site: no site '" + params_.tool_site + "'");
+    throw SimError(prefix + ".tool_site: no site '" + params_.tool_site + "'");
   }
   const double s = params_.spread_m;
   area_ = (params_.probe_length_m + s) * (params_.probe_width_m + s);

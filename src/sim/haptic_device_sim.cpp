@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include <fictel/math/param_check.h>
+#include <fictel/math/tolerances.h>
 #include <fictel/sim/haptic_device_sim.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 namespace {
@@ -48,7 +50,8 @@ std::string HapticDeviceSimParams::validate(const std::string& prefix) const {
     return params::fieldMessage(prefix, "rotation_limit_rad", rotation_limit_rad,
                                 "must be below pi");
   }
-  if (!math::isFinite(initial_pose_D) || std::abs(initial_pose_D.q.norm() - 1.0) > 1e-9) {
+  if (!math::isFinite(initial_pose_D) ||
+      std::abs(initial_pose_D.q.norm() - 1.0) > math::kUnitQuaternionTolerance) {
     return prefix + ".initial_pose_D must be finite with a unit quaternion";
   }
   if (initial_pose_D.p.norm() > limits.workspace_radius_m) {
@@ -67,16 +70,16 @@ std::string HapticDeviceSimParams::validate(const std::string& prefix) const {
 }
 
 HapticDeviceSim::HapticDeviceSim() {
-  const std::string err = configure(HapticDeviceSimParams{});
-  (void)err;  // the defaults are valid (tested)
+  const Status defaults = configure(HapticDeviceSimParams{});
+  (void)defaults;  // the defaults are valid (tested)
 }
 
 HapticDeviceSim::HapticDeviceSim(const HapticDeviceSimParams& params) {
-  if (std::string err = configure(params); !err.empty()) throw std::invalid_argument(err);
+  if (Status s = configure(params); !s.ok()) throw SimError(s.message());
 }
 
-std::string HapticDeviceSim::configure(const HapticDeviceSimParams& params) {
-  if (std::string err = params.validate(); !err.empty()) return err;
+Status HapticDeviceSim::configure(const HapticDeviceSimParams& params) {
+  if (std::string err = params.validate(); !err.empty()) return Status::invalid(std::move(err));
   params_ = params;
   reset();
   return {};
@@ -127,7 +130,9 @@ void HapticDeviceSim::write(const master::HapticDeviceCommand& command) {
 }
 
 bool HapticDeviceSim::setState(const math::Pose& pose_D, const Vec6& twist_D) {
-  if (!math::isFinite(pose_D) || !twist_D.allFinite() || pose_D.q.norm() < 1e-12) return false;
+  if (!math::isFinite(pose_D) || !twist_D.allFinite() ||
+      pose_D.q.norm() < math::kDegenerateQuaternionNorm)
+    return false;
   pose_ = {pose_D.p, pose_D.q.normalized()};
   twist_ = twist_D;
   return true;

@@ -5,7 +5,9 @@
 #include <utility>
 
 #include <fictel/math/param_check.h>
+#include <fictel/math/tolerances.h>
 #include <fictel/sim/operator_hand.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 namespace {
@@ -38,11 +40,11 @@ std::string OperatorHandParams::validate(const std::string& prefix) const {
 }
 
 OperatorHand::OperatorHand(const OperatorHandParams& params) {
-  if (std::string err = configure(params); !err.empty()) throw std::invalid_argument(err);
+  if (Status s = configure(params); !s.ok()) throw SimError(s.message());
 }
 
-std::string OperatorHand::configure(const OperatorHandParams& params) {
-  if (std::string err = params.validate(); !err.empty()) return err;
+Status OperatorHand::configure(const OperatorHandParams& params) {
+  if (std::string err = params.validate(); !err.empty()) return Status::invalid(std::move(err));
   params_ = params;
   last_ = {};
   spring_energy_ = 0.0;
@@ -82,12 +84,13 @@ HandAction OperatorHand::update(const OperatorIntent& intent,
 }
 
 KeyframeScript::KeyframeScript(std::vector<IntentKeyframe> keyframes) {
-  if (std::string err = configure(std::move(keyframes)); !err.empty()) {
-    throw std::invalid_argument(err);
-  }
+  if (Status s = configure(std::move(keyframes)); !s.ok()) throw SimError(s.message());
 }
 
-std::string KeyframeScript::configure(std::vector<IntentKeyframe> keyframes) {
+namespace {
+
+// "" when the keyframes make a script, else the first bad one named.
+std::string keyframeError(const std::vector<IntentKeyframe>& keyframes) {
   if (keyframes.empty()) return "keyframes must not be empty";
   for (std::size_t i = 0; i < keyframes.size(); ++i) {
     const IntentKeyframe& k = keyframes[i];
@@ -97,10 +100,20 @@ std::string KeyframeScript::configure(std::vector<IntentKeyframe> keyframes) {
     if (i > 0 && !(k.time_s > keyframes[i - 1].time_s)) {
       return std::string(name) + ".time_s must be greater than the previous keyframe's";
     }
-    if (!math::isFinite(k.pose_D) || std::abs(k.pose_D.q.norm() - 1.0) > 1e-9) {
+    if (!math::isFinite(k.pose_D) ||
+        std::abs(k.pose_D.q.norm() - 1.0) > math::kUnitQuaternionTolerance) {
       return std::string(name) + ".pose_D must be finite with a unit quaternion";
     }
     if (!(k.grasp >= 0.0 && k.grasp <= 1.0)) return std::string(name) + ".grasp must be in [0, 1]";
+  }
+  return {};
+}
+
+}  // namespace
+
+Status KeyframeScript::configure(std::vector<IntentKeyframe> keyframes) {
+  if (std::string err = keyframeError(keyframes); !err.empty()) {
+    return Status::invalid(std::move(err));
   }
   frames_ = std::move(keyframes);
   return {};

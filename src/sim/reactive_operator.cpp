@@ -29,9 +29,9 @@ std::string ReactiveOperatorParams::validate(const std::string& prefix) const {
   return {};
 }
 
-std::string ReactiveOperator::configure(const ReactiveOperatorParams& params, double dt) {
-  if (std::string err = params.validate(); !err.empty()) return err;
-  if (!(dt > 0.0 && std::isfinite(dt))) return "operator: dt must be positive";
+Status ReactiveOperator::configure(const ReactiveOperatorParams& params, double dt) {
+  if (std::string err = params.validate(); !err.empty()) return Status::invalid(std::move(err));
+  if (!(dt > 0.0 && std::isfinite(dt))) return Status::invalid("operator: dt must be positive");
   params_ = params;
   dt_ = dt;
   // What is read this tick was felt reaction_time_s ago: a buffer of that many ticks (+ now).

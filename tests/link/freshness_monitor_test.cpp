@@ -21,7 +21,7 @@ TEST(FreshnessParams, BadValuesAreNamed) {
   FreshnessParams p;
   p.silence_timeout_s = 0.0;
   EXPECT_NE(p.validate().find("silence_timeout_s"), std::string::npos);
-  EXPECT_THROW(FreshnessMonitor{p}, std::invalid_argument);
+  EXPECT_FALSE(FreshnessMonitor{}.configure(p).ok());
   p = FreshnessParams{};
   p.max_age_s = -1.0;
   EXPECT_NE(p.validate().find("max_age_s"), std::string::npos);
@@ -30,7 +30,8 @@ TEST(FreshnessParams, BadValuesAreNamed) {
 }
 
 TEST(FreshnessMonitor, StaleUntilTheFirstMessage) {
-  FreshnessMonitor m(FreshnessParams{});
+  FreshnessMonitor m;
+  ASSERT_TRUE(m.configure(FreshnessParams{}).ok());
   EXPECT_TRUE(m.stale(0.0));
   EXPECT_FALSE(m.hasAccepted());
   // Any sequence number is fine for the first message (the sender may have started earlier).
@@ -41,7 +42,8 @@ TEST(FreshnessMonitor, StaleUntilTheFirstMessage) {
 }
 
 TEST(FreshnessMonitor, RejectsDuplicatesAndOlderSequenceNumbers) {
-  FreshnessMonitor m(FreshnessParams{});
+  FreshnessMonitor m;
+  ASSERT_TRUE(m.configure(FreshnessParams{}).ok());
   ASSERT_EQ(m.offer(header(10, 1.0), 1.01), FreshnessVerdict::kAccepted);
   EXPECT_EQ(m.offer(header(10, 1.0), 1.02), FreshnessVerdict::kDuplicate);
   EXPECT_EQ(m.offer(header(9, 0.999), 1.03), FreshnessVerdict::kOutOfOrder);
@@ -56,7 +58,8 @@ TEST(FreshnessMonitor, RejectsDuplicatesAndOlderSequenceNumbers) {
 }
 
 TEST(FreshnessMonitor, AcceptedSequenceIsStrictlyIncreasingForAnyInput) {
-  FreshnessMonitor m(FreshnessParams{});
+  FreshnessMonitor m;
+  ASSERT_TRUE(m.configure(FreshnessParams{}).ok());
   std::mt19937_64 rng(5);
   std::uint64_t last = 0;
   bool any = false;
@@ -77,7 +80,8 @@ TEST(FreshnessMonitor, AcceptedSequenceIsStrictlyIncreasingForAnyInput) {
 TEST(FreshnessMonitor, SilenceTimeout) {
   FreshnessParams p;
   p.silence_timeout_s = 0.05;
-  FreshnessMonitor m(p);
+  FreshnessMonitor m;
+  ASSERT_TRUE(m.configure(p).ok());
   ASSERT_EQ(m.offer(header(1, 0.0), 0.125), FreshnessVerdict::kAccepted);
   EXPECT_FALSE(m.stale(0.125 + 0.05));  // exactly at the timeout: still fresh
   EXPECT_TRUE(m.stale(0.125 + 0.0501));
@@ -91,14 +95,16 @@ TEST(FreshnessMonitor, MaxAgeUsesTheSendTime) {
   FreshnessParams p;
   p.silence_timeout_s = 1.0;
   p.max_age_s = 0.2;
-  FreshnessMonitor m(p);
+  FreshnessMonitor m;
+  ASSERT_TRUE(m.configure(p).ok());
   ASSERT_EQ(m.offer(header(1, 1.0), 1.15), FreshnessVerdict::kAccepted);
   EXPECT_FALSE(m.stale(1.2));
   EXPECT_TRUE(m.stale(1.2001));  // 200 ms after sending, though only 50 ms after arrival
 }
 
 TEST(FreshnessMonitor, NonFiniteTimesAreRejectedAndResetForgets) {
-  FreshnessMonitor m(FreshnessParams{});
+  FreshnessMonitor m;
+  ASSERT_TRUE(m.configure(FreshnessParams{}).ok());
   EXPECT_EQ(m.offer(header(1, std::nan("")), 0.0), FreshnessVerdict::kBadTime);
   EXPECT_EQ(m.offer(header(1, 0.0), INFINITY), FreshnessVerdict::kBadTime);
   EXPECT_FALSE(m.hasAccepted());

@@ -22,7 +22,8 @@ using testing::MessageGenerator;
 TEST(Channel, MessagesArriveIntactAndStampedInOrder) {
   SimulatedChannelParams p;
   p.delay_s = 0.02;
-  SimulatedChannel wire(p);
+  SimulatedChannel wire;
+  ASSERT_TRUE(wire.configure(p).ok());
   Channel<Command> tx(wire);
   Channel<Command> rx(wire);
   MessageGenerator gen(31);
@@ -66,7 +67,8 @@ TEST(Channel, EveryCorruptedFrameIsRejectedAndCounted) {
   p.delay_s = 0.005;
   p.corrupt_probability = 0.2;
   p.seed = 32;
-  SimulatedChannel wire(p);
+  SimulatedChannel wire;
+  ASSERT_TRUE(wire.configure(p).ok());
   Channel<Command> tx(wire);
   Channel<Command> rx(wire);
   MessageGenerator gen(33);
@@ -106,10 +108,12 @@ TEST(Channel, DuplicatesCarryTheSameSequenceAndTheMonitorRejectsThem) {
     p.duplicate_probability = 0.3;
     p.allow_reordering = reorder;
     p.seed = 34;
-    SimulatedChannel wire(p);
+    SimulatedChannel wire;
+    ASSERT_TRUE(wire.configure(p).ok());
     Channel<Command> tx(wire);
     Channel<Command> rx(wire);
-    FreshnessMonitor monitor(FreshnessParams{});
+    FreshnessMonitor monitor;
+    ASSERT_TRUE(monitor.configure(FreshnessParams{}).ok());
     std::map<std::uint64_t, int> copies;
     std::uint64_t accepted_last = 0;
     std::uint64_t accepted = 0;
@@ -159,12 +163,14 @@ TEST(LatestReceiver, HoldsTheLastFeedbackBetweenTenHertzSamples) {
   SimulatedChannelParams p;
   p.delay_s = 0.03;
   p.max_rate_hz = 10.0;
-  SimulatedChannel wire(p);
+  SimulatedChannel wire;
+  ASSERT_TRUE(wire.configure(p).ok());
   Channel<Feedback> tx(wire);
   Channel<Feedback> rx_ch(wire);
   FreshnessParams fp;
   fp.silence_timeout_s = 0.25;  // 2.5 feedback periods
-  LatestReceiver<Feedback> rx(rx_ch, fp);
+  LatestReceiver<Feedback> rx(rx_ch);
+  ASSERT_TRUE(rx.configure(fp).ok());
   EXPECT_TRUE(rx.stale(0.0));
   int changes = 0;
   double last_change = -1.0;
@@ -199,16 +205,20 @@ TEST(Link, MasterMeasuresTheRoundTripThroughTheFeedbackEcho) {
   down.delay_s = 0.05;
   SimulatedChannelParams up = down;
   up.max_rate_hz = 10.0;
-  SimulatedChannel down_wire(down);
-  SimulatedChannel up_wire(up);
+  SimulatedChannel down_wire;
+  ASSERT_TRUE(down_wire.configure(down).ok());
+  SimulatedChannel up_wire;
+  ASSERT_TRUE(up_wire.configure(up).ok());
   Channel<Command> cmd_tx(down_wire);
   Channel<Command> cmd_rx_ch(down_wire);
   Channel<Feedback> fb_tx(up_wire);
   Channel<Feedback> fb_rx_ch(up_wire);
-  LatestReceiver<Command> replica_in(cmd_rx_ch, FreshnessParams{});
+  LatestReceiver<Command> replica_in(cmd_rx_ch);
+  ASSERT_TRUE(replica_in.configure(FreshnessParams{}).ok());
   FreshnessParams fb_fresh;
   fb_fresh.silence_timeout_s = 0.3;
-  LatestReceiver<Feedback> master_in(fb_rx_ch, fb_fresh);
+  LatestReceiver<Feedback> master_in(fb_rx_ch);
+  ASSERT_TRUE(master_in.configure(fb_fresh).ok());
 
   std::vector<double> rtts;
   int replica_stale_ticks = 0;

@@ -138,7 +138,7 @@ TEST(SimulatedChannelParams, BadValuesAreNamed) {
     const std::string err = p.validate();
     EXPECT_NE(err.find(std::string("SimulatedChannelParams.") + c.field), std::string::npos)
         << c.field << " → " << err;
-    EXPECT_THROW(SimulatedChannel{p}, std::invalid_argument) << c.field;
+    EXPECT_FALSE(SimulatedChannel{}.configure(p).ok()) << c.field;
   }
 }
 
@@ -172,7 +172,8 @@ TEST(SimulatedChannel, UniformJitterStatisticsMatchTheConfiguration) {
   p.jitter_bound_s = 0.02;
   p.allow_reordering = true;  // FIFO would hold back early arrivals and bias the delay
   p.seed = 21;
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   const std::vector<Arrival> got = run(ch, 10'000, 1e-3, 0.2);
   ASSERT_EQ(got.size(), 10'000u);
   const std::vector<double> d = delays(got);
@@ -206,7 +207,8 @@ TEST(SimulatedChannel, TruncatedNormalJitterStatisticsMatchTheConfiguration) {
   p.jitter_bound_s = 0.02;  // ±2σ
   p.allow_reordering = true;
   p.seed = 22;
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   const std::vector<Arrival> got = run(ch, 10'000, 1e-3, 0.1);
   ASSERT_EQ(got.size(), 10'000u);
   const std::vector<double> d = delays(got);
@@ -231,7 +233,8 @@ TEST(SimulatedChannel, SinusoidalDelayIsFollowed) {
   p.delay_sine_amplitude_s = 0.1;
   p.delay_sine_period_s = 2.0;
   p.allow_reordering = true;
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   const std::vector<Arrival> got = run(ch, 10'000, 1e-3, 0.5);  // 5 whole periods
   ASSERT_EQ(got.size(), 10'000u);
   for (const Arrival& a : got) {
@@ -247,7 +250,8 @@ TEST(SimulatedChannel, DelayScheduleSteps) {
   p.delay_schedule_size = 2;
   p.delay_schedule[0] = {1.0, 0.02};
   p.delay_schedule[1] = {1.5, 1.0};
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   const std::vector<Arrival> got = run(ch, 3000, 1e-3, 1.1);
   ASSERT_EQ(got.size(), 3000u);
   for (const Arrival& a : got) {
@@ -268,7 +272,8 @@ TEST(SimulatedChannel, LossRateIsWithinThreeSigma) {
     p.delay_s = 0.01;
     p.loss_probability = loss;
     p.seed = 23;
-    SimulatedChannel ch(p);
+    SimulatedChannel ch;
+    ASSERT_TRUE(ch.configure(p).ok());
     const int n = 10'000;
     const std::vector<Arrival> got = run(ch, n, 1e-3, 0.05);
     const ChannelCounters& c = ch.counters();
@@ -291,7 +296,8 @@ TEST(SimulatedChannel, FifoWhenReorderingIsOff) {
   p.seed = 24;
   for (const bool reorder : {false, true}) {
     p.allow_reordering = reorder;
-    SimulatedChannel ch(p);
+    SimulatedChannel ch;
+    ASSERT_TRUE(ch.configure(p).ok());
     const std::vector<Arrival> got = run(ch, 5000, 1e-3, 0.2);
     int inversions = 0;
     for (std::size_t i = 1; i < got.size(); ++i) {
@@ -319,7 +325,8 @@ std::vector<Arrival> stressRun(std::uint64_t seed) {
   p.corrupt_probability = 0.01;
   p.allow_reordering = true;
   p.seed = seed;
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  EXPECT_TRUE(ch.configure(p).ok());
   return run(ch, 3000, 1e-3, 0.2);
 }
 
@@ -351,7 +358,8 @@ TEST(SimulatedChannel, ResetReplaysTheRun) {
   p.jitter_bound_s = 0.01;
   p.loss_probability = 0.2;
   p.allow_reordering = true;
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   const std::vector<Arrival> first = run(ch, 2000, 1e-3, 0.1);
   const ChannelCounters c1 = ch.counters();
   ch.reset();
@@ -369,9 +377,11 @@ TEST(SimulatedChannel, ChangingLossKeepsTheJitterSequence) {
   p.jitter = JitterModel::kUniform;
   p.jitter_bound_s = 0.02;
   p.allow_reordering = true;
-  SimulatedChannel clean(p);
+  SimulatedChannel clean;
+  ASSERT_TRUE(clean.configure(p).ok());
   p.loss_probability = 0.3;
-  SimulatedChannel lossy(p);
+  SimulatedChannel lossy;
+  ASSERT_TRUE(lossy.configure(p).ok());
   std::map<std::uint64_t, double> delay_clean;
   for (const Arrival& a : run(clean, 2000, 1e-3, 0.1)) delay_clean[a.index] = a.arrival_s;
   const std::vector<Arrival> kept = run(lossy, 2000, 1e-3, 0.1);
@@ -388,7 +398,8 @@ TEST(SimulatedChannel, RateLimitSpacesAcceptedSendsByThePeriod) {
   p.jitter_bound_s = 0.04;
   p.allow_reordering = true;
   p.max_rate_hz = 10.0;
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   std::vector<Arrival> got = run(ch, 10'000, 1e-3, 0.2);  // the sender tries every 1 ms for 10 s
   std::sort(got.begin(), got.end(),
             [](const Arrival& a, const Arrival& b) { return a.send_s < b.send_s; });
@@ -415,7 +426,8 @@ TEST(SimulatedChannel, OverflowDropsTheOldestOrTheNewestAndCounts) {
     p.delay_s = 1.0;
     p.capacity = 10;
     p.overflow = policy;
-    SimulatedChannel ch(p);
+    SimulatedChannel ch;
+    ASSERT_TRUE(ch.configure(p).ok());
     int refused = 0;
     for (int k = 0; k < 30; ++k) {
       refused +=
@@ -440,7 +452,8 @@ TEST(SimulatedChannel, AutomaticCapacityHoldsTheWorstCase) {
   p.jitter_bound_s = 0.05;
   p.duplicate_probability = 1.0;
   p.allow_reordering = true;
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   std::size_t peak = 0;
   std::vector<Arrival> got;
   for (int k = 0; k < 4100; ++k) {  // the last datagram arrives by 2.999 + 1.05 s
@@ -464,7 +477,8 @@ TEST(SimulatedChannel, CountersBalanceAtEveryStep) {
   p.duplicate_probability = 0.2;
   p.allow_reordering = true;
   p.capacity = 20;  // small: overflow happens too
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   std::vector<Arrival> got;
   for (int k = 0; k < 5000; ++k) {
     const double t = k * 1e-3;
@@ -483,7 +497,8 @@ TEST(SimulatedChannel, CountersBalanceAtEveryStep) {
 TEST(SimulatedChannel, RefusesOversizeAndNonFiniteTime) {
   SimulatedChannelParams p;
   p.max_datagram_bytes = 16;
-  SimulatedChannel ch(p);
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
   std::array<std::uint8_t, 17> big{};
   EXPECT_EQ(ch.send(big, 0.0), SendResult::kOversize);
   EXPECT_EQ(ch.send(std::span(big).first(16), std::nan("")), SendResult::kBadTime);

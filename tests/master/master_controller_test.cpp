@@ -469,5 +469,29 @@ TEST(MasterController, ResetRefusesABadPoseAndChangesNothing) {
   EXPECT_EQ(link::desiredPose(m.command().arms[0]).p, good.p);
 }
 
+// reseed() follows the same contract, and only while Disabled: once the operator is engaged a
+// re-seed would move the target under the operator's hand.
+TEST(MasterController, ReseedRefusesABadPoseAndAnEngagedOperator) {
+  MasterRig rig(MasterParams{});
+  std::array<math::Pose, link::kMaxArms> poses;
+  poses.fill(math::Pose{Vec3(0.45, 0.05, 0.35), Quat::Identity()});
+  ASSERT_TRUE(rig.master.reseed(poses).ok());
+  EXPECT_EQ(rig.master.mapping().desired(0).p, poses[0].p);
+  std::array<math::Pose, link::kMaxArms> bad = poses;
+  bad[1].q = Quat(0.0, 0.0, 0.0, 0.0);
+  const Status s = rig.master.reseed(bad);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("arm 1"), std::string::npos) << s.message();
+  EXPECT_EQ(rig.master.mapping().desired(0).p, poses[0].p);
+  rig.engage();
+  ASSERT_EQ(rig.master.state(), OperatorState::kEnabled);
+  const math::Pose engaged = rig.master.mapping().desired(0);
+  poses.fill(math::Pose{Vec3(0.3, 0.0, 0.3), Quat::Identity()});
+  const Status e = rig.master.reseed(poses);
+  EXPECT_FALSE(e.ok());
+  EXPECT_NE(e.message().find("Disabled"), std::string::npos) << e.message();
+  EXPECT_EQ(rig.master.mapping().desired(0).p, engaged.p);
+}
+
 }  // namespace
 }  // namespace fictel::master

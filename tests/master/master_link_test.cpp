@@ -51,8 +51,8 @@ struct LinkedMaster {
   link::SimulatedChannel command_wire, feedback_wire;
   link::Channel<link::Command> command_tx{command_wire}, command_rx{command_wire};
   link::Channel<link::Feedback> feedback_tx{feedback_wire}, feedback_rx{feedback_wire};
-  link::LatestReceiver<link::Command> replica_in{command_rx, {.silence_timeout_s = 0.1}};
-  link::LatestReceiver<link::Feedback> master_in{feedback_rx, {.silence_timeout_s = 0.3}};
+  link::LatestReceiver<link::Command> replica_in{command_rx};
+  link::LatestReceiver<link::Feedback> master_in{feedback_rx};
   StandInReplica replica;
   bool feedback_on = true;
 
@@ -69,10 +69,12 @@ struct LinkedMaster {
     w.max_rate_hz = rate_hz;
     return w;
   }
-  LinkedMaster()
-      : rig(params(), {Vec3(0.4, 0.0, 0.3), Quat::Identity()}),
-        command_wire(wire(0.0)),
-        feedback_wire(wire(10.0)) {}
+  LinkedMaster() : rig(params(), {Vec3(0.4, 0.0, 0.3), Quat::Identity()}) {
+    EXPECT_TRUE(command_wire.configure(wire(0.0)).ok());
+    EXPECT_TRUE(feedback_wire.configure(wire(10.0)).ok());
+    EXPECT_TRUE(replica_in.configure({.silence_timeout_s = 0.1}).ok());
+    EXPECT_TRUE(master_in.configure({.silence_timeout_s = 0.3}).ok());
+  }
 
   void tick() {
     const double t = rig.time();

@@ -63,7 +63,7 @@ LoopFigures runLoop(std::mt19937_64& rng, TeleopMode mode) {
   hp.damping_linear = in(3.0, 20.0);
   hp.stiffness_angular = in(0.5, 2.0);
   hp.damping_angular = in(0.01, 0.04);
-  EXPECT_EQ(rig.hand.configure(hp), "");
+  EXPECT_EQ(rig.hand.configure(hp).message(), "");
   rig.intent.pose_D = {test::randomVector(rng, 0.05), test::randomRotation(rng, 0.4)};
   Vec6 twist0;
   twist0 << test::randomVector(rng, 0.4), test::randomVector(rng, 3.0);

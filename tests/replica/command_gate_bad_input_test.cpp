@@ -28,7 +28,7 @@ link::Command followedCommand() {
 // A gate configured, reset at the arm's pose x and following good commands for 1 s.
 bool following(CommandGate& gate, const math::Pose& x, GateOutput& out) {
   if (!gate.configure({}, 0, 1e-3).ok()) return false;
-  gate.reset(x, {});
+  if (!gate.reset(x, {}).ok()) return false;
   link::Command good = followedCommand();
   for (int k = 0; k < 1000; ++k) gate.update(&good, true, x, out);
   return out.state == GateState::kFollowing;
@@ -106,12 +106,34 @@ TEST(CommandGateBadInput, AFiniteButInvalidPoseIsHeldToTheCodecsRules) {
   // A quaternion within the codec's tolerance is followed.
   CommandGate gate;
   ASSERT_TRUE(gate.configure({}, 0, 1e-3).ok());
-  gate.reset(x, {});
+  ASSERT_TRUE(gate.reset(x, {}).ok());
   GateOutput out;
   link::Command c = followedCommand();
   c.arms[0].q_W_ee_d = {1.0 + 1e-7, 0.0, 0.0, 0.0};
   for (int k = 0; k < 1000; ++k) gate.update(&c, true, x, out);
   EXPECT_EQ(out.reason, HoldReason::kNone);
+}
+
+// reset() seeds the hold from the arm's measured pose: a NaN or a non-unit quaternion there is
+// refused and the gate keeps holding where it was (it used to take any pose as the hold).
+TEST(CommandGate, ResetRefusesABadMeasuredPoseAndKeepsTheHold) {
+  CommandGate gate;
+  ASSERT_TRUE(gate.configure({}, 0, 1e-3).ok());
+  const math::Pose x{Vec3(0.5, 0.0, 0.5), Quat::Identity()};
+  ASSERT_TRUE(gate.reset(x, {}).ok());
+  math::Pose nan_pose = x;
+  nan_pose.p.z() = std::numeric_limits<double>::quiet_NaN();
+  math::Pose long_q = x;
+  long_q.q = Quat(1.0 + 1e-3, 0.0, 0.0, 0.0);
+  for (const math::Pose& bad : {nan_pose, long_q}) {
+    const Status s = gate.reset(bad, {});
+    EXPECT_FALSE(s.ok());
+    EXPECT_NE(s.message().find("command_gate.reset"), std::string::npos) << s.message();
+  }
+  GateOutput out;
+  gate.update(nullptr, false, x, out);
+  EXPECT_EQ(out.state, GateState::kHolding);
+  EXPECT_EQ(out.x_d.p, x.p);
 }
 
 }  // namespace

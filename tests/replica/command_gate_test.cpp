@@ -22,7 +22,7 @@ struct Gate {
   CommandGate gate;
   Gate() {
     EXPECT_TRUE(gate.configure({}, 0, 1e-3).ok());
-    gate.reset(math::Pose{Vec3(0.5, 0, 0.5), Quat::Identity()}, {});
+    EXPECT_TRUE(gate.reset(math::Pose{Vec3(0.5, 0, 0.5), Quat::Identity()}, {}).ok());
   }
 };
 

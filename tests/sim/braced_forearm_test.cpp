@@ -10,6 +10,7 @@
 
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/braced_forearm.h>
+#include <fictel/sim/sim_error.h>
 
 #include "alloc_counter.h"
 #include "plant_test_util.h"
@@ -26,7 +27,7 @@ ExerciseMotion exercise(const Vec3& amplitude, double period_s) {
   p.amplitude = amplitude;
   p.period_s = period_s;
   ExerciseMotion e;
-  EXPECT_EQ(e.configure(p, "exercise"), "");
+  EXPECT_EQ(e.configure(p, "exercise").message(), "");
   return e;
 }
 
@@ -119,17 +120,15 @@ TEST(BracedForearm, AMissingBodyOrSiteIsNamed) {
   try {
     BracedForearm arm(plant, p, exercise(Vec3::Zero(), 5.0), "patient.forearm");
     FAIL() << "accepted a missing body";
-  } catch (const std::invalid_argument& e) {
+  } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("patient.forearm.body"), std::string::npos) << e.what();
   }
   p = {};
   p.brace_site = "ee";  // a site, but on the arm
-  EXPECT_THROW(BracedForearm(plant, p, exercise(Vec3::Zero(), 5.0), "patient.forearm"),
-               std::invalid_argument);
+  EXPECT_THROW(BracedForearm(plant, p, exercise(Vec3::Zero(), 5.0), "patient.forearm"), SimError);
   p = {};
   p.support = 1.5;
-  EXPECT_THROW(BracedForearm(plant, p, exercise(Vec3::Zero(), 5.0), "patient.forearm"),
-               std::invalid_argument);
+  EXPECT_THROW(BracedForearm(plant, p, exercise(Vec3::Zero(), 5.0), "patient.forearm"), SimError);
 }
 
 }  // namespace

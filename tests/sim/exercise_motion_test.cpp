@@ -14,7 +14,7 @@ ExerciseMotion exercise(std::vector<std::pair<double, double>> effort = {}) {
   p.period_s = 4.0;
   p.start_s = 1.0;
   p.effort = std::move(effort);
-  EXPECT_EQ(e.configure(p, "exercise"), "");
+  EXPECT_EQ(e.configure(p, "exercise").message(), "");
   return e;
 }
 
@@ -46,14 +46,14 @@ TEST(ExerciseMotion, BadRowsAreNamed) {
   ExerciseMotion e;
   ExerciseParams p;
   p.effort = {{1.0, 1.0}, {0.5, 1.0}};
-  EXPECT_NE(e.configure(p, "patient.exercise").find("patient.exercise.effort[1][0]"),
+  EXPECT_NE(e.configure(p, "patient.exercise").message().find("patient.exercise.effort[1][0]"),
             std::string::npos);
   p.effort = {{1.0, -1.0}};
-  EXPECT_NE(e.configure(p, "patient.exercise").find("patient.exercise.effort[0][1]"),
+  EXPECT_NE(e.configure(p, "patient.exercise").message().find("patient.exercise.effort[0][1]"),
             std::string::npos);
   p.effort = {};
   p.period_s = 0.0;
-  EXPECT_NE(e.configure(p, "patient.exercise").find("patient.exercise.period_s"),
+  EXPECT_NE(e.configure(p, "patient.exercise").message().find("patient.exercise.period_s"),
             std::string::npos);
 }
 

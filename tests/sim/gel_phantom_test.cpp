@@ -7,6 +7,7 @@
 
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/gel_phantom.h>
+#include <fictel/sim/sim_error.h>
 
 #include "alloc_counter.h"
 #include "plant_test_util.h"
@@ -123,18 +124,18 @@ TEST(GelPhantom, BadLayersAndInclusionsAreNamed) {
   try {
     GelPhantom gel(plant, p, "phantom");
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("phantom.layers[1].youngs_pa"), std::string::npos);
   }
   p = phantom();
   p.layers.clear();
-  EXPECT_THROW(GelPhantom(plant, p, "phantom"), std::invalid_argument);
+  EXPECT_THROW(GelPhantom(plant, p, "phantom"), SimError);
   p = phantom();
   p.inclusions[0].radius_m = 0.0;
   try {
     GelPhantom gel(plant, p, "phantom");
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("phantom.inclusions[0].radius_m"), std::string::npos);
   }
 }

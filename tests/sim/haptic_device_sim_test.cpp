@@ -10,6 +10,7 @@
 #include <fictel/math/se3.h>
 #include <fictel/sim/haptic_device_sim.h>
 #include <fictel/sim/operator_hand.h>
+#include <fictel/sim/sim_error.h>
 
 #include "alloc_counter.h"
 
@@ -54,20 +55,20 @@ TEST(HapticDeviceSim, ConfigureNamesTheBadField) {
   HapticDeviceSim dev;
   HapticDeviceSimParams p;
   p.mass_kg = 0.0;
-  EXPECT_EQ(dev.configure(p), "haptic_device.mass_kg (0) must be positive");
+  EXPECT_EQ(dev.configure(p).message(), "haptic_device.mass_kg (0) must be positive");
   p = {};
   p.stop_damping = -1.0;
-  EXPECT_EQ(dev.configure(p), "haptic_device.stop_damping (-1) must be >= 0");
+  EXPECT_EQ(dev.configure(p).message(), "haptic_device.stop_damping (-1) must be >= 0");
   p = {};
   p.substeps = 0;
-  EXPECT_EQ(dev.configure(p), "haptic_device.substeps (0) must be >= 1");
+  EXPECT_EQ(dev.configure(p).message(), "haptic_device.substeps (0) must be >= 1");
   p = {};
   p.initial_pose_D.p = Vec3(0.1, 0.0, 0.0);
-  EXPECT_NE(dev.configure(p).find("haptic_device.initial_pose_D.p"), std::string::npos);
+  EXPECT_NE(dev.configure(p).message().find("haptic_device.initial_pose_D.p"), std::string::npos);
   p = {};
   p.limits.max_force_N = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(dev.configure(p), "haptic_device.limits.max_force_N (nan) must be finite");
-  EXPECT_THROW(HapticDeviceSim{p}, std::invalid_argument);
+  EXPECT_EQ(dev.configure(p).message(), "haptic_device.limits.max_force_N (nan) must be finite");
+  EXPECT_THROW(HapticDeviceSim{p}, SimError);
   EXPECT_DOUBLE_EQ(dev.params().mass_kg, 0.2);  // unchanged
 }
 
@@ -351,10 +352,10 @@ TEST(OperatorHand, ConfigureNamesTheBadField) {
   OperatorHand hand;
   OperatorHandParams p;
   p.stiffness_linear = -3.0;
-  EXPECT_EQ(hand.configure(p), "operator_hand.stiffness_linear (-3) must be positive");
+  EXPECT_EQ(hand.configure(p).message(), "operator_hand.stiffness_linear (-3) must be positive");
   p = {};
   p.damping_angular = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(hand.configure(p), "operator_hand.damping_angular (nan) must be finite");
+  EXPECT_EQ(hand.configure(p).message(), "operator_hand.damping_angular (nan) must be finite");
 }
 
 TEST(OperatorHand, IsASpringDamperTowardTheIntentCappedAtHumanStrength) {
@@ -408,9 +409,9 @@ TEST(KeyframeScript, InterpolatesPosesGraspAndStepsButtons) {
       (math::quatLog(b.pose_D.q * a.pose_D.q.conjugate()) / (2 * h) - mid.twist_D.tail<3>()).norm(),
       1e-6);
   KeyframeScript bad;
-  EXPECT_EQ(bad.configure({{1.0, {}, 0.0, 0}, {1.0, {}, 0.0, 0}}),
+  EXPECT_EQ(bad.configure({{1.0, {}, 0.0, 0}, {1.0, {}, 0.0, 0}}).message(),
             "keyframes[1].time_s must be greater than the previous keyframe's");
-  EXPECT_EQ(bad.configure({{0.0, {}, 1.5, 0}}), "keyframes[0].grasp must be in [0, 1]");
+  EXPECT_EQ(bad.configure({{0.0, {}, 1.5, 0}}).message(), "keyframes[0].grasp must be in [0, 1]");
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ constexpr double kDt = 1e-3;
 
 ReactiveOperator configured(const ReactiveOperatorParams& p = {}) {
   ReactiveOperator op;
-  EXPECT_EQ(op.configure(p, kDt), "");
+  EXPECT_EQ(op.configure(p, kDt).message(), "");
   return op;
 }
 
@@ -178,13 +178,13 @@ TEST(ReactiveOperator, BadParametersAreNamed) {
   ReactiveOperator op;
   ReactiveOperatorParams p;
   p.reaction_time_s = 2.0;
-  EXPECT_NE(op.configure(p, kDt).find("operator.reaction_time_s"), std::string::npos);
+  EXPECT_NE(op.configure(p, kDt).message().find("operator.reaction_time_s"), std::string::npos);
   p = {};
   p.max_grip = 0.5;
-  EXPECT_NE(op.configure(p, kDt).find("operator.max_grip"), std::string::npos);
+  EXPECT_NE(op.configure(p, kDt).message().find("operator.max_grip"), std::string::npos);
   p = {};
   p.bandwidth_hz = std::numeric_limits<double>::infinity();
-  EXPECT_NE(op.configure(p, kDt).find("operator.bandwidth_hz"), std::string::npos);
+  EXPECT_NE(op.configure(p, kDt).message().find("operator.bandwidth_hz"), std::string::npos);
 }
 
 TEST(ReactiveOperator, UpdateDoesNotAllocate) {

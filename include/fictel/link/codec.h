@@ -26,6 +26,7 @@
 #include <string>
 
 #include <fictel/link/messages.h>
+#include <fictel/math/tolerances.h>
 
 namespace fictel::link {
 
@@ -41,9 +42,8 @@ inline constexpr std::size_t kFeedbackFrameBytes =
 inline constexpr std::size_t kMaxFrameBytes =
     kCommandFrameBytes > kFeedbackFrameBytes ? kCommandFrameBytes : kFeedbackFrameBytes;
 
-/// Accepted deviation of a quaternion norm from 1 (|‖q‖ − 1| ≤ tol). Generous enough for a
-/// quaternion normalised in float, tight enough that no controller needs to renormalise.
-inline constexpr double kUnitQuaternionTolerance = 1e-6;
+/// Accepted deviation of a quaternion norm from 1: the one every module uses (math/tolerances.h).
+inline constexpr double kUnitQuaternionTolerance = math::kUnitQuaternionTolerance;
 // Sanity bounds against absurd values (not robot limits; the replica enforces those).
 inline constexpr double kMaxAbsPosition_m = 1e3;
 inline constexpr double kMaxAbsTwist = 1e3;         ///< per component [m/s] or [rad/s]

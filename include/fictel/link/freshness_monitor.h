@@ -11,6 +11,7 @@
 #include <string>
 
 #include <fictel/link/messages.h>
+#include <fictel/math/status.h>
 
 namespace fictel::link {
 
@@ -41,12 +42,12 @@ struct FreshnessCounters {
 
 class FreshnessMonitor {
  public:
+  /// Configured with the default parameters.
   FreshnessMonitor() = default;
-  /// Throws std::invalid_argument naming the bad field.
-  explicit FreshnessMonitor(const FreshnessParams& params) { configure(params); }
 
-  /// Validates (throws std::invalid_argument naming the field) and resets.
-  void configure(const FreshnessParams& params);
+  /// Validates every field (naming the bad one), then applies them and resets; on failure the
+  /// previous configuration is kept.
+  Status configure(const FreshnessParams& params);
   /// Forgets every message (e.g. when the sender restarts its sequence numbers).
   void reset();
 

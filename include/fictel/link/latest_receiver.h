@@ -14,9 +14,15 @@ namespace fictel::link {
 template <typename Msg>
 class LatestReceiver {
  public:
-  /// `channel` must outlive the receiver. Throws std::invalid_argument on bad params.
-  LatestReceiver(Channel<Msg>& channel, const FreshnessParams& params)
-      : channel_(&channel), monitor_(params) {}
+  /// `channel` must outlive the receiver. The freshness rules are the defaults until configure().
+  explicit LatestReceiver(Channel<Msg>& channel) : channel_(&channel) {}
+
+  /// The freshness rules (FreshnessMonitor::configure): forgets the held message on success.
+  Status configure(const FreshnessParams& params) {
+    Status s = monitor_.configure(params);
+    if (s.ok()) held_ = Msg{};
+    return s;
+  }
 
   /// Drains every message that has arrived by now_s [s]. Returns how many were accepted (newer
   /// than the held one); when > 0 latest() has changed.

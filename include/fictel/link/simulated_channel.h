@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <fictel/link/channel.h>
+#include <fictel/math/status.h>
 
 namespace fictel::link {
 
@@ -89,11 +90,10 @@ class SimulatedChannel final : public ByteChannel {
  public:
   /// Configured with default parameters (no delay, no loss).
   SimulatedChannel();
-  /// Throws std::invalid_argument naming the bad field.
-  explicit SimulatedChannel(const SimulatedChannelParams& params);
 
-  /// Validates (throws std::invalid_argument naming the field), allocates the queue, resets.
-  void configure(const SimulatedChannelParams& params);
+  /// Validates every field (naming the bad one), then allocates the queue and resets; on failure
+  /// the previous configuration is kept.
+  Status configure(const SimulatedChannelParams& params);
   /// Empties the queue, zeroes the counters and re-seeds: the run replays identically.
   void reset();
 

@@ -107,8 +107,8 @@ class MasterController {
   /// Same x_d for every arm.
   Status reset(const math::Pose& x_d_W);
   /// Re-seeds x_d while Disabled (e.g. from the replica's measured pose in the first feedback).
-  /// Returns false (nothing changed) in any other state or for non-finite poses.
-  bool reseed(const std::array<math::Pose, link::kMaxArms>& x_d_W);
+  /// Refuses, changing nothing, in any other state or for a non-finite or zero-quaternion pose.
+  Status reseed(const std::array<math::Pose, link::kMaxArms>& x_d_W);
 
   /// One 1 kHz tick. `feedback` is the latest feedback received (nullptr: none yet) and
   /// feedback_age_s its age [s] (now − arrival, receiver clock). No allocation, never throws.

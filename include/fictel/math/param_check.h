@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/math/tolerances.h>
 #include <fictel/math/types.h>
 
 namespace fictel::params {
@@ -56,9 +57,9 @@ inline std::string checkFields(std::string_view prefix, std::initializer_list<Fi
   return {};
 }
 
-/// "" when q is finite and unit within 1e-9.
+/// "" when q is finite and unit within kUnitQuaternionTolerance.
 inline std::string checkUnitQuaternion(std::string_view prefix, const char* field, const Quat& q) {
-  if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-9) {
+  if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > math::kUnitQuaternionTolerance) {
     return fieldMessage(prefix, field, q.norm(), "(norm) must be a finite unit quaternion");
   }
   return {};

@@ -43,10 +43,11 @@ struct GateOutput {
 
 class CommandGate {
  public:
-  /// Throws std::invalid_argument naming the bad field.
+  /// Validates every field (naming the bad one), then applies them.
   Status configure(const CommandGateParams& params, int arm_index, double dt);
-  /// Starts holding `x_measured` with the given switches.
-  void reset(const math::Pose& x_measured, const InteractionSwitches& switches);
+  /// Starts holding `x_measured` with the given switches. Refuses, changing nothing, a
+  /// non-finite pose or a quaternion that is not unit (math::kUnitQuaternionTolerance).
+  Status reset(const math::Pose& x_measured, const InteractionSwitches& switches);
   /// cmd: the latest accepted command, or nullptr before the first; fresh: the watchdog's verdict.
   void update(const link::Command* cmd, bool fresh, const math::Pose& x_measured, GateOutput& out);
 

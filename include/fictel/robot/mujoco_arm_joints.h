@@ -10,6 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include <fictel/robot/arm_state.h>
+#include <fictel/robot/model_error.h>
 
 namespace fictel::robot {
 
@@ -22,11 +23,11 @@ struct MjDataDeleter {
 using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
 using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
-/// Compiles an MJCF file. Throws std::runtime_error naming the file and MuJoCo's message.
+/// Compiles an MJCF file. Throws robot::ModelError naming the file and MuJoCo's message.
 MjModelPtr loadMjModel(const std::string& mjcf_path);
 /// Deep copy of a compiled model.
 MjModelPtr copyMjModel(const mjModel& model);
-/// Fresh data for `model` (at qpos0). Throws std::runtime_error when MuJoCo cannot allocate it.
+/// Fresh data for `model` (at qpos0). Throws robot::ModelError when MuJoCo cannot allocate it.
 MjDataPtr makeMjData(const mjModel& model);
 
 /// Where one arm lives in a MuJoCo model: joints `<prefix>joint1` … `<prefix>joint7` (hinges) and
@@ -38,7 +39,7 @@ struct MujocoArmJoints {
   std::array<int, kArmDof> actuator_id{};
   std::array<double, kArmDof> gear{};  ///< joint torque = gear · ctrl
 
-  /// Resolves the arm's joints and motors by name. Throws std::runtime_error naming what is
+  /// Resolves the arm's joints and motors by name. Throws robot::ModelError naming what is
   /// missing or malformed (not a hinge, not limited, no motor, motor without a ctrlrange).
   static MujocoArmJoints resolve(const mjModel& model, std::string_view prefix);
 };

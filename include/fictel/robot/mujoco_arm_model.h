@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include <fictel/robot/arm_model.h>
+#include <fictel/robot/model_error.h>
 #include <fictel/robot/mujoco_arm_joints.h>
 
 namespace fictel::robot {
@@ -29,7 +30,7 @@ class MujocoArmModel final : public ArmModel {
   /// 0 = different branches. Indexed [k][j].
   using JointRelation = std::array<std::array<std::uint8_t, kArmDof>, kArmDof>;
 
-  /// Loads the MJCF at `mjcf_path`. Throws std::runtime_error when the file does not load or the
+  /// Loads the MJCF at `mjcf_path`. Throws robot::ModelError when the file does not load or the
   /// arm's joints/motors are missing or malformed.
   explicit MujocoArmModel(const std::string& mjcf_path, std::string_view joint_prefix = {});
   /// Copies `model` (the caller keeps ownership of its own). Throws like the other constructor.
@@ -38,7 +39,7 @@ class MujocoArmModel final : public ArmModel {
   MujocoArmModel& operator=(const MujocoArmModel&) = delete;
   ~MujocoArmModel() override = default;
 
-  /// Throws std::runtime_error when MuJoCo cannot allocate the mjData.
+  /// Throws robot::ModelError when MuJoCo cannot allocate the mjData.
   ArmData makeData() const override;
   void compute(const JointVec& q, const JointVec& qd, ArmData& data) const noexcept override;
 

@@ -58,6 +58,7 @@
 #include <fictel/sim/environment.h>
 #include <fictel/sim/joint_friction.h>
 #include <fictel/sim/plant_fault.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 
@@ -116,7 +117,7 @@ struct AppliedTorques {
 
 class ArmPlant {
  public:
-  /// Loads the model and places every arm at its initial state. Throws std::runtime_error naming
+  /// Loads the model and places every arm at its initial state. Throws SimError naming
   /// the bad field (model file, prefix, initial_q outside the limits, timestep, …).
   explicit ArmPlant(const ArmPlantConfig& config);
   /// Same, on a copy of an already compiled model (config.model_path is ignored).

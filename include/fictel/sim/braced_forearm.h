@@ -19,6 +19,7 @@
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/environment.h>
 #include <fictel/sim/exercise_motion.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 
@@ -41,7 +42,7 @@ class BracedForearm final : public Environment {
  public:
   /// Finds the body, its joints and the sites in the plant's model, puts the forearm's brace
   /// point on the tool (no force at the start) and keeps the intended exercise. Throws
-  /// std::invalid_argument naming what is missing or bad (prefix: the config section).
+  /// SimError naming what is missing or bad (prefix: the config section).
   BracedForearm(ArmPlant& plant, const BracedForearmParams& params, ExerciseMotion exercise,
                 const std::string& prefix);
 

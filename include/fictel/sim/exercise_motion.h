@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <fictel/math/status.h>
 #include <fictel/math/types.h>
 
 namespace fictel::sim {
@@ -32,7 +33,7 @@ struct ExerciseSample {
 class ExerciseMotion {
  public:
   ExerciseMotion() = default;
-  [[nodiscard]] std::string configure(ExerciseParams params, const std::string& prefix);
+  Status configure(ExerciseParams params, const std::string& prefix);
   ExerciseSample at(double t) const;
   const ExerciseParams& params() const { return params_; }
 

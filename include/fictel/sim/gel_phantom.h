@@ -21,6 +21,7 @@
 
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/environment.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 
@@ -67,7 +68,7 @@ struct PhantomContact {
 
 class GelPhantom final : public Environment {
  public:
-  /// Throws std::invalid_argument naming the bad field (prefix: the config section).
+  /// Throws SimError naming the bad field (prefix: the config section).
   GelPhantom(ArmPlant& plant, GelPhantomParams params, const std::string& prefix);
 
   void apply(ArmPlant& plant) override;

@@ -25,6 +25,8 @@
 
 #include <fictel/master/haptic_device.h>
 #include <fictel/math/se3.h>
+#include <fictel/math/status.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 
@@ -75,11 +77,11 @@ class HapticDeviceSim final : public master::HapticDevice {
  public:
   /// Sigma.7-like defaults.
   HapticDeviceSim();
-  /// Throws std::invalid_argument naming the bad field.
+  /// Throws SimError naming the bad field.
   explicit HapticDeviceSim(const HapticDeviceSimParams& params);
 
   /// Validates ("" or the message; unchanged on error) and resets.
-  [[nodiscard]] std::string configure(const HapticDeviceSimParams& params);
+  Status configure(const HapticDeviceSimParams& params);
   /// Handle at params.initial_pose_D at rest, time 0, command zero, counters zero.
   void reset();
 

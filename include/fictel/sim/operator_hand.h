@@ -20,7 +20,9 @@
 
 #include <fictel/master/haptic_device.h>
 #include <fictel/math/se3.h>
+#include <fictel/math/status.h>
 #include <fictel/sim/haptic_device_sim.h>
+#include <fictel/sim/sim_error.h>
 
 namespace fictel::sim {
 
@@ -53,9 +55,9 @@ struct OperatorHandParams {
 class OperatorHand {
  public:
   OperatorHand() = default;
-  /// Throws std::invalid_argument naming the bad field.
+  /// Throws SimError naming the bad field.
   explicit OperatorHand(const OperatorHandParams& params);
-  [[nodiscard]] std::string configure(const OperatorHandParams& params);
+  Status configure(const OperatorHandParams& params);
 
   /// One tick: the hand's action on the device given the intent and the device's current state.
   /// A non-finite intent or state, or a grip below 1, gives no action (zero wrench, buttons
@@ -91,10 +93,10 @@ struct IntentKeyframe {
 class KeyframeScript {
  public:
   KeyframeScript() = default;
-  /// Throws std::invalid_argument naming the bad keyframe (times strictly increasing, finite,
+  /// Throws SimError naming the bad keyframe (times strictly increasing, finite,
   /// unit quaternions, grasp in [0, 1], at least one keyframe).
   explicit KeyframeScript(std::vector<IntentKeyframe> keyframes);
-  [[nodiscard]] std::string configure(std::vector<IntentKeyframe> keyframes);
+  Status configure(std::vector<IntentKeyframe> keyframes);
 
   OperatorIntent at(double t) const;
   const std::vector<IntentKeyframe>& keyframes() const { return frames_; }

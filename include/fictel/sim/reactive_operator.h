@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <fictel/master/haptic_device.h>
+#include <fictel/math/status.h>
 #include <fictel/math/types.h>
 #include <fictel/sim/operator_hand.h>
 
@@ -54,7 +55,7 @@ class ReactiveOperator {
  public:
   ReactiveOperator() = default;
   /// Validates and sizes the reaction-time buffer (the only allocation); "" or the message.
-  [[nodiscard]] std::string configure(const ReactiveOperatorParams& params, double dt);
+  Status configure(const ReactiveOperatorParams& params, double dt);
   /// Forgets what was felt; no lean, relaxed grip.
   void reset();
 
