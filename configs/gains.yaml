@@ -64,7 +64,7 @@ force_control:              # FC: admittance on the wrench error before the MA (
                             # surfaces: k̂_s = k̄·(1 − ρ̂), so the loop keeps ω_c on gel too)
   max_yield: 0.95           # ρ̂ ≤ this: k̂_s never below 5 % of the IC spring's
 
-retarget:                   # motion adaptation (MA): one SEIKO-style QP per 1 kHz tick
+motion_adaptation:          # motion adaptation (MA): one SEIKO-style QP per 1 kHz tick
   enabled: true
   position_weight: 1000.0   # pose task, linear rows [1/m²]
   rotation_weight: 100.0    # pose task, angular rows [1/rad²]

@@ -70,7 +70,7 @@ const std::set<std::string>& baseNumberKeys(std::size_t index) {
 }
 
 bool checkedByARun(const std::string& key) {
-  return key.rfind("interaction.", 0) == 0 || key.rfind("retarget.", 0) == 0;
+  return key.rfind("interaction.", 0) == 0 || key.rfind("motion_adaptation.", 0) == 0;
 }
 
 void checkLikeARun(const config::Config& c) {

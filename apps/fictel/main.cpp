@@ -9,6 +9,8 @@
 #include <CLI/CLI.hpp>
 
 #include <fictel/config/config.h>
+#include <fictel/config/data_dir.h>
+#include <fictel/config/declared_params.h>
 #include <fictel/robot/model_error.h>
 #include <fictel/scenarios/delay_sweep.h>
 #include <fictel/scenarios/feedback_peers.h>
@@ -42,6 +44,16 @@ void installStopHandlers() {
   sa.sa_flags = SA_RESETHAND;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+}
+
+// The gain set as its structs declare it: docs/parameters.md is this output.
+int paramsCommand(const std::vector<std::string>& overrides) {
+  fictel::config::Config gains = fictel::config::Config::loadFile(
+      (fictel::config::dataDir() / "configs" / "gains.yaml").string());
+  for (const std::string& o : overrides) gains.setAssignment(o);
+  std::printf("%s",
+              fictel::config::parametersMarkdown(fictel::config::gainParameters(gains)).c_str());
+  return kExitOk;
 }
 
 int runCommand(const std::string& name, const std::string& out_dir,
@@ -209,6 +221,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
 
   auto* list = app.add_subcommand("list", "List the scenarios `fictel run` knows");
+  auto* params = app.add_subcommand(
+      "params",
+      "Print every gain as declared (key, unit, allowed values, value, meaning) as Markdown");
+  std::vector<std::string> params_overrides;
+  params->add_option("--set", params_overrides,
+                     "Show the gains with key=value applied (repeatable)");
 
 #ifdef FICTEL_WITH_BENCH
   auto* bench = app.add_subcommand("bench", "Run the latency benchmarks and print a table");
@@ -237,6 +255,7 @@ int main(int argc, char** argv) {
   // any --set than without, whatever the run's length (docs/logs.md).
   mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   try {
+    if (*params) return paramsCommand(params_overrides);
     if (*list) {
       for (const auto& s : fictel::scenarios::registeredScenarios()) {
         std::printf("%-14s %s\n", s.name, s.description);

@@ -18,20 +18,8 @@ using params::fieldMessage;
 }  // namespace
 
 std::string FicProfile::validate(std::string_view prefix) const {
-  const struct {
-    const char* name;
-    double value;
-  } fields[] = {{"k0", k0},
-                {"linear_limit", linear_limit},
-                {"saturation", saturation},
-                {"max_force", max_force}};
-  for (const auto& f : fields) {
-    if (!std::isfinite(f.value)) return fieldMessage(prefix, f.name, f.value, "must be finite");
-  }
-  if (!(k0 > 0.0)) return fieldMessage(prefix, "k0", k0, "must be positive");
-  if (!(linear_limit > 0.0)) {
-    return fieldMessage(prefix, "linear_limit", linear_limit, "must be positive");
-  }
+  // Each field against its declaration, then the relations between them.
+  if (std::string err = params::checkDeclared(*this, prefix); !err.empty()) return err;
   if (!(saturation > linear_limit)) {
     char req[160];
     std::snprintf(req, sizeof req, "must be greater than %.*s.linear_limit (%g)",
@@ -41,11 +29,12 @@ std::string FicProfile::validate(std::string_view prefix) const {
   const double linear_end_force = k0 * linear_limit;
   if (!(max_force > linear_end_force) || !std::isfinite(linear_end_force)) {
     char req[200];
-    std::snprintf(req, sizeof req,
-                  "must be greater than %.*s.k0 * %.*s.linear_limit (%g), the force at the end of "
-                  "the linear range",
-                  static_cast<int>(prefix.size()), prefix.data(), static_cast<int>(prefix.size()),
-                  prefix.data(), linear_end_force);
+    std::snprintf(
+        req, sizeof req,
+        "must be greater than %.*s.stiffness * %.*s.linear_limit (%g), the force at the end "
+        "of the linear range",
+        static_cast<int>(prefix.size()), prefix.data(), static_cast<int>(prefix.size()),
+        prefix.data(), linear_end_force);
     return fieldMessage(prefix, "max_force", max_force, req);
   }
   return {};

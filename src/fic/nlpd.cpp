@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include <fictel/fic/nlpd.h>
+#include <fictel/math/param_check.h>
 
 namespace fictel::fic {
 namespace {
@@ -41,23 +42,12 @@ Vec3 addBoundedDamping(const Vec3& spring, const Vec3& damping, double limit) {
 }  // namespace
 
 std::string NlpdParams::validate(std::string_view prefix) const {
+  // The profiles' relations first (their own validate), then every declared field.
   if (std::string err = linear.validate(join(prefix, "linear")); !err.empty()) return err;
   if (std::string err = angular.validate(join(prefix, "angular")); !err.empty()) return err;
-  const struct {
-    const char* name;
-    double value;
-  } gains[] = {{"damping_linear", damping_linear},
-               {"damping_angular", damping_angular},
-               {"sample_period", sample_period},
-               {"deadband_linear", deadband_linear},
-               {"deadband_angular", deadband_angular}};
-  for (const auto& g : gains) {
-    if (!std::isfinite(g.value) || g.value < 0.0) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "%.*s.%s (%g) must be finite and >= 0",
-                    static_cast<int>(prefix.size()), prefix.data(), g.name, g.value);
-      return buf;
-    }
+  if (std::string err = params::checkDeclared(*this, prefix); !err.empty()) return err;
+  if (!std::isfinite(sample_period) || !(sample_period > 0.0)) {
+    return params::fieldMessage(prefix, "sample_period", sample_period, "must be positive");
   }
   if (form != ConvergenceForm::kEnergy && form != ConvergenceForm::kPaper) {
     return join(prefix, "form") + " is not a known convergence form";

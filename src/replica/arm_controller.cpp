@@ -4,14 +4,14 @@ namespace fictel::replica {
 
 std::string ArmControllerParams::validate() const {
   if (auto err = ic.validate("interaction"); !err.empty()) return err;
-  if (auto err = ma.validate("retarget"); !err.empty()) return err;
+  if (auto err = ma.validate("motion_adaptation"); !err.empty()) return err;
   if (ma.control_site != ic.control_site) {
-    return "retarget.control_site must be the IC's control site '" + ic.control_site + "'";
+    return "motion_adaptation.control_site must be the IC's control site '" + ic.control_site + "'";
   }
   if (ma.flange_site != ic.flange_site) {
-    return "retarget.flange_site must be the IC's flange site '" + ic.flange_site + "'";
+    return "motion_adaptation.flange_site must be the IC's flange site '" + ic.flange_site + "'";
   }
-  if (ma.dt != ic.dt) return "retarget.dt must equal interaction.dt";
+  if (ma.dt != ic.dt) return "motion_adaptation.dt must equal interaction.dt";
   return {};
 }
 

@@ -14,22 +14,9 @@ constexpr double kMinExcitation_m2 = 1e-10;
 }  // namespace
 
 Status ForceControl::configure(const ForceControlParams& p, double dt, std::string_view prefix) {
-  if (auto e =
-          params::checkFields(prefix, {{"mass_kg", p.mass_kg, true},
-                                       {"damping_ns_m", p.damping_ns_m, true},
-                                       {"max_force_n", p.max_force_n, true},
-                                       {"max_speed_m_s", p.max_speed_m_s, true},
-                                       {"max_offset_m", p.max_offset_m, true},
-                                       {"release_time_s", p.release_time_s, true},
-                                       {"contact_bandwidth_rad_s", p.contact_bandwidth_rad_s, true},
-                                       {"release_speed_m_s", p.release_speed_m_s, true},
-                                       {"yield_window_s", p.yield_window_s, true}});
-      !e.empty()) {
+  if (auto e = params::checkDeclared(p, prefix); !e.empty()) return Status::fromMessage(e);
+  if (auto e = params::checkNonNegative(prefix, "max_offset_m", p.max_offset_m, true); !e.empty()) {
     return Status::fromMessage(e);
-  }
-  if (!(p.max_yield > 0.0 && p.max_yield < 1.0)) {
-    return Status::fromMessage(
-        params::fieldMessage(prefix, "max_yield", p.max_yield, "must be in (0, 1)"));
   }
   if (auto e = params::checkNonNegative(prefix, "dt", dt, true); !e.empty()) {
     return Status::fromMessage(e);

@@ -5,18 +5,15 @@
 namespace fictel::replica {
 
 std::string InteractionParams::validate(const std::string& prefix) const {
+  // Each part's own relations (and its fields set by code), then every declared field.
   if (auto e = nlpd.validate(prefix + ".nlpd"); !e.empty()) return e;
   if (auto e = load.validate(prefix + ".load_compensation"); !e.empty()) return e;
   if (auto e = posture.validate(prefix + ".postural"); !e.empty()) return e;
   if (auto e = shaper.validate(prefix + ".torque"); !e.empty()) return e;
   if (auto e = speed_guard.validate(prefix + ".speed_guard"); !e.empty()) return e;
   if (auto e = limit_guard.validate(prefix + ".limit_guard"); !e.empty()) return e;
-  if (!std::isfinite(switch_ramp_s) || switch_ramp_s < 0.0) {
-    return prefix + ".switch_ramp_s must be finite and >= 0";
-  }
+  if (auto e = params::checkDeclared(*this, prefix); !e.empty()) return e;
   if (!std::isfinite(dt) || dt <= 0.0) return prefix + ".dt must be finite and > 0";
-  if (control_site.empty()) return prefix + ".control_site must name a site";
-  if (flange_site.empty()) return prefix + ".flange_site must name a site";
   return {};
 }
 

@@ -1,12 +1,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fictel/math/param_check.h>
 #include <fictel/replica/joint_limit_guard.h>
 
 namespace fictel::replica {
 
 std::string JointLimitGuardParams::validate(const std::string& prefix) const {
-  if (!(std::isfinite(zone) && zone > 0.0)) return prefix + ".zone must be finite and > 0";
+  if (std::string err = params::checkDeclared(*this, prefix); !err.empty()) return err;
   for (int i = 0; i < kArmDof; ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";
     if (!(std::isfinite(q_min[i]) && std::isfinite(q_max[i]) && q_max[i] - q_min[i] > 2.0 * zone)) {

@@ -1,16 +1,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fictel/math/param_check.h>
 #include <fictel/replica/joint_speed_guard.h>
 
 namespace fictel::replica {
 
 std::string JointSpeedGuardParams::validate(const std::string& prefix) const {
-  if (!(std::isfinite(onset_ratio) && onset_ratio > 0.0 && onset_ratio < full_ratio)) {
-    return prefix + ".onset_ratio must be in (0, full_ratio)";
-  }
-  if (!(std::isfinite(full_ratio) && full_ratio <= 1.0)) {
-    return prefix + ".full_ratio must be in (onset_ratio, 1]";
+  if (std::string err = params::checkDeclared(*this, prefix); !err.empty()) return err;
+  if (!(onset_ratio < full_ratio)) {
+    return params::fieldMessage(prefix, "onset_ratio", onset_ratio, "must be below full_ratio");
   }
   for (int i = 0; i < kArmDof; ++i) {
     if (!(std::isfinite(qd_max[i]) && qd_max[i] > 0.0)) {

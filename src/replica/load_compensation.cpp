@@ -1,14 +1,12 @@
 #include <cmath>
 
+#include <fictel/math/param_check.h>
 #include <fictel/replica/load_compensation.h>
 
 namespace fictel::replica {
 
 std::string LoadParams::validate(const std::string& prefix) const {
-  if (!std::isfinite(payload_mass) || payload_mass < 0.0) {
-    return prefix + ".payload_mass must be finite and >= 0";
-  }
-  if (!payload_com_flange.allFinite()) return prefix + ".payload_com must be finite";
+  if (std::string err = params::checkDeclared(*this, prefix); !err.empty()) return err;
   if (!gravity_W.allFinite()) return prefix + ".gravity must be finite";
   return {};
 }

@@ -7,9 +7,7 @@
 namespace fictel::replica {
 
 std::string MomentumObserverParams::validate(std::string_view prefix) const {
-  return params::checkFields(prefix, {{"gain", gain, true},
-                                      {"filter_gain", filter_gain, false},
-                                      {"tare_window_s", tare_window_s, true}});
+  return params::checkDeclared(*this, prefix);
 }
 
 Status MomentumObserver::configure(const MomentumObserverParams& params, double dt,

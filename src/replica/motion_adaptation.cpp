@@ -36,13 +36,13 @@ Status MotionAdaptation::configure(const MotionAdaptationParams& params,
   }
   const int control = model.siteId(params.control_site);
   if (control < 0) {
-    return Status::invalid("retarget.control_site: the model has no site '" + params.control_site +
-                           "'");
+    return Status::invalid("motion_adaptation.control_site: the model has no site '" +
+                           params.control_site + "'");
   }
   const int flange = model.siteId(params.flange_site);
   if (flange < 0) {
-    return Status::invalid("retarget.flange_site: the model has no site '" + params.flange_site +
-                           "'");
+    return Status::invalid("motion_adaptation.flange_site: the model has no site '" +
+                           params.flange_site + "'");
   }
   params_ = params;
   limits_ = limits;
@@ -69,8 +69,9 @@ Status MotionAdaptation::reset(const robot::ArmModel& model, robot::ArmData& dat
   if (!configured_ || !q_measured.allFinite()) {
     reset_ = false;
     out_.status = MotionAdaptationStatus::not_reset;
-    return Status::invalid(configured_ ? "retarget: reset() with a non-finite measured q"
-                                       : "retarget: reset() before a successful configure()");
+    return Status::invalid(configured_
+                               ? "motion_adaptation: reset() with a non-finite measured q"
+                               : "motion_adaptation: reset() before a successful configure()");
   }
   q_a_ = q_measured;
   model.compute(q_a_, JointVec::Zero(), data);

@@ -9,12 +9,6 @@ namespace {
 bool positiveFinite(double v) {
   return std::isfinite(v) && v > 0.0;
 }
-bool nonNegativeFinite(double v) {
-  return std::isfinite(v) && v >= 0.0;
-}
-bool inUnitInterval(double v) {
-  return std::isfinite(v) && v > 0.0 && v <= 1.0;
-}
 
 std::string at(const std::string& field, int i) {
   return field + "[" + std::to_string(i) + "]";
@@ -27,37 +21,7 @@ std::string MotionAdaptationParams::validate(const std::string& prefix) const {
   if (!positiveFinite(dt)) return p + "dt must be finite and > 0";
   if (control_site.empty()) return p + "control_site must name a site";
   if (flange_site.empty()) return p + "flange_site must name a site";
-  const struct {
-    const char* name;
-    double value;
-  } positive[] = {{"position_weight", position_weight},
-                  {"rotation_weight", rotation_weight},
-                  {"position_clamp", position_clamp},
-                  {"rotation_clamp", rotation_clamp},
-                  {"posture_clamp", posture_clamp},
-                  {"step_weight", step_weight},
-                  {"reference_radius_position", reference_radius_position},
-                  {"reference_radius_rotation", reference_radius_rotation}};
-  for (const auto& f : positive) {
-    if (!positiveFinite(f.value)) return p + f.name + " must be finite and > 0";
-  }
-  if (!nonNegativeFinite(posture_weight)) return p + "posture_weight must be finite and >= 0";
-  if (!nonNegativeFinite(torque_weight)) return p + "torque_weight must be finite and >= 0";
-  if (!nonNegativeFinite(null_space_damping)) {
-    return p + "null_space_damping must be finite and >= 0";
-  }
-  if (!nonNegativeFinite(joint_limit_margin)) {
-    return p + "joint_limit_margin must be finite and >= 0";
-  }
-  const struct {
-    const char* name;
-    double value;
-  } fractions[] = {{"joint_limit_fraction", joint_limit_fraction},
-                   {"velocity_factor", velocity_factor},
-                   {"torque_factor", torque_factor}};
-  for (const auto& f : fractions) {
-    if (!inUnitInterval(f.value)) return p + f.name + " must be in (0, 1]";
-  }
+  if (std::string err = params::checkDeclared(*this, prefix); !err.empty()) return err;
   if (auto err = envelope.validate(prefix + ".envelope"); !err.empty()) return err;
   if (!posture_from_reset && !q_posture.allFinite()) return p + "q_posture must be finite";
   return {};

@@ -2,19 +2,13 @@
 
 #include <Eigen/Cholesky>
 
+#include <fictel/math/param_check.h>
 #include <fictel/replica/postural_pd.h>
 
 namespace fictel::replica {
 
 std::string PosturalParams::validate(const std::string& prefix) const {
-  for (int i = 0; i < kArmDof; ++i) {
-    if (!std::isfinite(stiffness[i]) || stiffness[i] < 0.0) {
-      return prefix + ".stiffness[" + std::to_string(i) + "] must be finite and >= 0";
-    }
-    if (!std::isfinite(damping[i]) || damping[i] < 0.0) {
-      return prefix + ".damping[" + std::to_string(i) + "] must be finite and >= 0";
-    }
-  }
+  if (std::string err = params::checkDeclared(*this, prefix); !err.empty()) return err;
   if (!std::isfinite(singular_damping) || singular_damping < 0.0) {
     return prefix + ".singular_damping must be finite and >= 0";
   }

@@ -6,11 +6,7 @@
 namespace fictel::replica {
 
 std::string ToolWrenchParams::validate(std::string_view prefix) const {
-  if (auto e = observer.validate(prefix); !e.empty()) return e;
-  if (auto e = params::checkNonNegative(prefix, "jacobian_damping", jacobian_damping, false);
-      !e.empty()) {
-    return e;
-  }
+  if (auto e = params::checkDeclared(*this, prefix); !e.empty()) return e;
   if (site.empty()) return params::join(prefix, "site must name a site");
   return {};
 }

@@ -1,18 +1,12 @@
 #include <cmath>
 
+#include <fictel/math/param_check.h>
 #include <fictel/replica/torque_shaper.h>
 
 namespace fictel::replica {
 
 std::string TorqueShaperParams::validate(const std::string& prefix) const {
-  for (int i = 0; i < kArmDof; ++i) {
-    if (!std::isfinite(tau_max[i]) || tau_max[i] <= 0.0) {
-      return prefix + ".tau_max[" + std::to_string(i) + "] must be finite and > 0";
-    }
-  }
-  if (!std::isfinite(tau_rate_max) || tau_rate_max <= 0.0) {
-    return prefix + ".tau_rate_max must be finite and > 0";
-  }
+  if (std::string err = params::checkDeclared(*this, prefix); !err.empty()) return err;
   if (!std::isfinite(dt) || dt <= 0.0) return prefix + ".dt must be finite and > 0";
   return {};
 }

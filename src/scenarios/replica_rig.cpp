@@ -1,5 +1,6 @@
 #include <chrono>
 
+#include <fictel/config/param_loader.h>
 #include <fictel/robot/model_error.h>
 #include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/scenarios/environment_config.h>
@@ -55,10 +56,7 @@ replica::ToolWrenchParams readWrenchObserver(const config::Config& c) {
   replica::ToolWrenchParams p;
   p.site = c.text("interaction.control_site");
   if (!c.has("wrench_observer")) return p;
-  p.observer.gain = c.positive("wrench_observer.gain");
-  p.observer.filter_gain = c.nonNegative("wrench_observer.filter_gain");
-  p.observer.tare_window_s = c.positive("wrench_observer.tare_window_s");
-  p.jacobian_damping = c.nonNegative("wrench_observer.jacobian_damping");
+  config::loadDeclared(c, "wrench_observer", p);
   return p;
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <fictel/config/param_loader.h>
 #include <fictel/link/message_conversions.h>
 #include <fictel/master/teleop_mapping.h>
 #include <fictel/scenarios/teleop_rig.h>
@@ -167,19 +168,12 @@ TeleopRig::TeleopRig(const config::Config& c)
       !s.ok()) {
     throw config::ConfigError(s.message());
   }
-  const replica::ForceControlParams fc{
-      .mass_kg = c.positive("force_control.mass_kg"),
-      .damping_ns_m = c.positive("force_control.damping_ns_m"),
-      // The per-patient ceiling (configs/safety.yaml) caps what the FC may ask.
-      .max_force_n = std::min(c.positive("force_control.max_force_n"), fcCeiling(c)),
-      .max_speed_m_s = c.positive("force_control.max_speed_m_s"),
-      // A virtual fixture, not a gain: how far the patient or the surface may take the tool.
-      .max_offset_m = c.positive("safety.force_control_reach_m"),
-      .release_time_s = c.positive("force_control.release_time_s"),
-      .release_speed_m_s = c.positive("force_control.release_speed_m_s"),
-      .contact_bandwidth_rad_s = c.positive("force_control.contact_bandwidth_rad_s"),
-      .yield_window_s = c.positive("force_control.yield_window_s"),
-      .max_yield = c.positive("force_control.max_yield")};
+  replica::ForceControlParams fc;
+  config::loadDeclared(c, "force_control", fc);
+  // The per-patient ceiling (configs/safety.yaml) caps what the FC may ask.
+  fc.max_force_n = std::min(fc.max_force_n, fcCeiling(c));
+  // A virtual fixture, not a gain: how far the patient or the surface may take the tool.
+  fc.max_offset_m = c.positive("safety.force_control_reach_m");
   if (Status s = fc_.configure(fc, kTick_s, "force_control"); !s.ok()) {
     throw config::ConfigError(s.message());
   }

@@ -137,7 +137,7 @@ TEST(ConfigBadInput, EveryGainTheArmControllerReadsIsRequiredAndNamedWhenMissing
   ASSERT_TRUE(errorOf([&] { readArmController(base, 1e-3); }).empty());
   int required = 0;
   for (const std::string& key : base.leafKeys()) {
-    if (key.rfind("interaction.", 0) != 0 && key.rfind("retarget.", 0) != 0) continue;
+    if (key.rfind("interaction.", 0) != 0 && key.rfind("motion_adaptation.", 0) != 0) continue;
     const std::string e = errorOf([&] { readArmController(without(base, key), 1e-3); });
     EXPECT_NE(e.find("missing config field '" + key + "'"), std::string::npos)
         << key << " removed -> '" << e << "'";
@@ -152,7 +152,7 @@ TEST(ConfigBadInput, GainsOutOfRangeAreErrorsNamingTheKeyOrItsSection) {
   const Config base = Config::loadFile(kData + "/gains.yaml");
   int rejected = 0;
   for (const std::string& key : base.leafKeys()) {
-    if (key.rfind("interaction.", 0) != 0 && key.rfind("retarget.", 0) != 0) continue;
+    if (key.rfind("interaction.", 0) != 0 && key.rfind("motion_adaptation.", 0) != 0) continue;
     if (!isNumber(base, key)) continue;
     for (const char* bad : {"0", "-1e9"}) {
       Config c = base;

@@ -35,19 +35,19 @@ TEST(FicProfile, ValidateNamesTheBadField) {
     const char* expected;
   };
   const std::array<Case, 10> cases = {{
-      {{nan, 0.02, 0.05, 17.5}, "fic.linear.k0 (nan) must be finite"},
+      {{nan, 0.02, 0.05, 17.5}, "fic.linear.stiffness (nan) must be finite"},
       {{100.0, inf, 0.05, 17.5}, "fic.linear.linear_limit (inf) must be finite"},
       {{100.0, 0.02, -inf, 17.5}, "fic.linear.saturation (-inf) must be finite"},
       {{100.0, 0.02, 0.05, nan}, "fic.linear.max_force (nan) must be finite"},
-      {{0.0, 0.02, 0.05, 17.5}, "fic.linear.k0 (0) must be positive"},
-      {{-5.0, 0.02, 0.05, 17.5}, "fic.linear.k0 (-5) must be positive"},
+      {{0.0, 0.02, 0.05, 17.5}, "fic.linear.stiffness (0) must be positive"},
+      {{-5.0, 0.02, 0.05, 17.5}, "fic.linear.stiffness (-5) must be positive"},
       {{100.0, 0.0, 0.05, 17.5}, "fic.linear.linear_limit (0) must be positive"},
       {{100.0, 0.02, 0.01, 17.5},
        "fic.linear.saturation (0.01) must be greater than fic.linear.linear_limit (0.02)"},
       {{100.0, 0.02, 0.02, 17.5},
        "fic.linear.saturation (0.02) must be greater than fic.linear.linear_limit (0.02)"},
       {{100.0, 0.02, 0.05, 2.0},
-       "fic.linear.max_force (2) must be greater than fic.linear.k0 * "
+       "fic.linear.max_force (2) must be greater than fic.linear.stiffness * "
        "fic.linear.linear_limit (2), the force at the end of the linear "
        "range"},
   }};

@@ -40,21 +40,21 @@ TEST(Nlpd, ConfigureNamesTheBadFieldAndKeepsTheOldSetup) {
   Nlpd n = makeNlpd(replicaParams());
   NlpdParams p = replicaParams();
   p.damping_linear = -1.0;
-  EXPECT_EQ(n.configure(p).message(), "nlpd.damping_linear (-1) must be finite and >= 0");
+  EXPECT_EQ(n.configure(p).message(), "nlpd.linear_damping (-1) must be >= 0");
   p = replicaParams();
   p.damping_angular = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(n.configure(p, "master.cm").message(),
-            "master.cm.damping_angular (nan) must be finite and >= 0");
+            "master.cm.angular_damping (nan) must be finite");
   p = replicaParams();
   p.angular.saturation = 0.5;
   EXPECT_EQ(n.configure(p).message(),
             "nlpd.angular.saturation (0.5) must be greater than nlpd.angular.linear_limit (0.6)");
   p = replicaParams();
   p.linear.k0 = 0.0;
-  EXPECT_EQ(n.configure(p).message(), "nlpd.linear.k0 (0) must be positive");
+  EXPECT_EQ(n.configure(p).message(), "nlpd.linear.stiffness (0) must be positive");
   p = replicaParams();
   p.deadband_angular = -1e-3;
-  EXPECT_NE(n.configure(p).message().find("nlpd.deadband_angular"), std::string::npos);
+  EXPECT_NE(n.configure(p).message().find("nlpd.rate_deadband_angular"), std::string::npos);
   EXPECT_EQ(n.params().damping_linear, 2.5);
   EXPECT_EQ(n.linear().profile().k0, 100.0);
   EXPECT_EQ(n.angular().profile().saturation, 0.785);

@@ -13,7 +13,7 @@ namespace {
 
 // These tests are about the interaction controller: the motion adaptation is off.
 config::Config rigConfig() {
-  return loadScenarioConfig("reach", {"retarget.enabled=false"});
+  return loadScenarioConfig("reach", {"motion_adaptation.enabled=false"});
 }
 
 // Runs until `t_end` with a fixed target, calling `each(rig)` after every step.
@@ -88,7 +88,7 @@ TEST(IcClosedLoop, ThirtyNewtonPushGivesBoundedDisplacementAndTheArmReturns) {
 constexpr double kPayloadKg = 1.0;
 config::Config payloadConfig() {
   return loadScenarioConfig(
-      "reach", {"retarget.enabled=false", "interaction.load_compensation.payload_mass=1.0",
+      "reach", {"motion_adaptation.enabled=false", "interaction.load_compensation.payload_mass=1.0",
                 "interaction.load_compensation.payload_com=[0, 0, 0.1034]"});
 }
 void hangPayload(ReplicaRig& rig) {

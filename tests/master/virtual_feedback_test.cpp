@@ -55,7 +55,7 @@ TEST(VirtualFeedback, ConfigureNamesTheBadField) {
   p = {};
   p.centring.linear.k0 = -1.0;
   EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0).message(),
-            "virtual_feedback.centring.linear.k0 (-1) must be positive");
+            "virtual_feedback.centring.linear.stiffness (-1) must be positive");
   p = {};
   p.k_h.grasp_at_full = 0.05;
   EXPECT_EQ(cm.configure(p, kSigma7Limits, Mat3::Identity(), 1.0).message(),

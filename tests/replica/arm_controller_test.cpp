@@ -61,16 +61,16 @@ TEST(ArmController, BadSetUpsAreNamed) {
   EXPECT_NE(configureError(p).find("interaction.nlpd"), std::string::npos) << configureError(p);
   p = gains();
   p.ma.step_weight = 0.0;
-  EXPECT_NE(configureError(p).find("retarget.step_weight"), std::string::npos);
+  EXPECT_NE(configureError(p).find("motion_adaptation.step_weight"), std::string::npos);
   p = gains();
   p.ma.control_site = "tool_mount";
-  EXPECT_NE(configureError(p).find("retarget.control_site"), std::string::npos);
+  EXPECT_NE(configureError(p).find("motion_adaptation.control_site"), std::string::npos);
   p = gains();
   p.ma.flange_site = "ft_sensor";
-  EXPECT_NE(configureError(p).find("retarget.flange_site"), std::string::npos);
+  EXPECT_NE(configureError(p).find("motion_adaptation.flange_site"), std::string::npos);
   p = gains();
   p.ma.dt = 2e-3;
-  EXPECT_NE(configureError(p).find("retarget.dt"), std::string::npos);
+  EXPECT_NE(configureError(p).find("motion_adaptation.dt"), std::string::npos);
 }
 
 TEST(ArmController, RejectsANonFiniteResetAndCommandsNothingUntilReset) {

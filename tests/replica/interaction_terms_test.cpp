@@ -65,10 +65,10 @@ TEST(TorqueShaper, PassesFeasibleCommandsUnchangedAndStartsFromZero) {
 TEST(TorqueShaper, RejectsBadParametersByName) {
   TorqueShaperParams p;
   p.tau_rate_max = -1.0;
-  EXPECT_NE(p.validate("torque").find("torque.tau_rate_max"), std::string::npos);
+  EXPECT_NE(p.validate("torque").find("torque.rate_max"), std::string::npos);
   p = {};
   p.tau_max[3] = std::numeric_limits<double>::infinity();
-  EXPECT_NE(p.validate("torque").find("torque.tau_max[3]"), std::string::npos);
+  EXPECT_NE(p.validate("torque").find("torque.max[3]"), std::string::npos);
 }
 
 TEST(TermSwitch, RampsMonotonicallyWithinTheRampTime) {

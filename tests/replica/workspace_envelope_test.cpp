@@ -89,7 +89,7 @@ TEST(WorkspaceEnvelope, BadEnvelopesAreRefusedByName) {
   EXPECT_NE(env.validate("safety").find("at most 8"), std::string::npos);
   MotionAdaptationParams p;
   p.envelope = env;
-  EXPECT_NE(p.validate().find("retarget.envelope.forbidden_spheres"), std::string::npos);
+  EXPECT_NE(p.validate().find("motion_adaptation.envelope.forbidden_spheres"), std::string::npos);
 }
 
 TEST(WorkspaceEnvelope, ClearanceIsSignedDistanceToTheAllowedSet) {

@@ -1,8 +1,9 @@
 // One set of gains for every scenario, as in the paper: each registered scenario's configuration
 // (gains.yaml, the safety defaults, the scenario file) holds every value of configs/gains.yaml
-// unchanged — the FIC/NLPD gains, the postural gains, the torque limits, the MA's `retarget`
-// section, the FC, the wrench observer. Scenarios change tools (a `tool` section declares its
-// payload), environments, links and which terms are on (the `enabled` switches), never a gain.
+// unchanged — the FIC/NLPD gains, the postural gains, the torque limits, the MA's
+// `motion_adaptation` section, the FC, the wrench observer. Scenarios change tools (a `tool`
+// section declares its payload), environments, links and which terms are on (the `enabled`
+// switches), never a gain.
 #include <filesystem>
 #include <string>
 

@@ -16,7 +16,7 @@ struct InteractionConfig {
 /// Reads section `interaction`. Throws ConfigError naming the key of the first bad value.
 InteractionConfig readInteraction(const Config& c, double dt);
 
-/// Reads section `retarget` (motion adaptation) for the IC's sites and period. Throws ConfigError.
+/// Reads section `motion_adaptation` for the IC's sites and period. Throws ConfigError.
 replica::MotionAdaptationParams readMotionAdaptation(const Config& c,
                                                      const replica::InteractionParams& ic);
 
@@ -31,8 +31,8 @@ struct ArmControllerConfig {
   replica::ArmControllerParams params;
   replica::InteractionSwitches initial_switches;
 };
-/// Sections `interaction` and `retarget` together: one arm's whole replica pipeline; with a
-/// `safety` section, its envelope in the MA and its force ceiling on the IC's FIC.
+/// Sections `interaction` and `motion_adaptation` together: one arm's whole replica pipeline; with
+/// a `safety` section, its envelope in the MA and its force ceiling on the IC's FIC.
 ArmControllerConfig readArmController(const Config& c, double dt);
 
 }  // namespace fictel::config

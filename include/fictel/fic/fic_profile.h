@@ -18,6 +18,8 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/math/param_table.h>
+
 namespace fictel::fic {
 
 struct FicProfile {
@@ -26,8 +28,9 @@ struct FicProfile {
   double saturation = 0.0;    ///< x̃b, error from which the force is Fmax [m] or [rad]
   double max_force = 0.0;     ///< Fmax, the force ceiling [N] or [Nm]
 
-  /// Empty when the profile is usable; otherwise a message naming the first bad field as
-  /// "<prefix>.<field>". Requires finite values, K0 > 0, x̃0 > 0, x̃b > x̃0 and Fmax > K0·x̃0.
+  /// Empty when the profile is usable; otherwise a message naming the first bad field by its
+  /// YAML key ("<prefix>.stiffness"). Requires finite values, K0 > 0, x̃0 > 0, x̃b > x̃0 and
+  /// Fmax > K0·x̃0.
   std::string validate(std::string_view prefix) const;
 
   /// F(e) [N] for a signed error e [m]: odd, continuous, monotone, |F| ≤ Fmax.
@@ -42,5 +45,27 @@ struct FicProfile {
   /// The steepest slope of F [N/m]: max(K0, 20·ΔF/((x̃b − x̃0)·c)). A Lipschitz constant of F.
   double maxSlope() const;
 };
+
+/// The units of a profile's four parameters: a translation's or a rotation's.
+struct ProfileUnits {
+  const char* stiffness;
+  const char* length;
+  const char* force;
+};
+inline constexpr ProfileUnits kLinearProfileUnits{"N/m", "m", "N"};
+inline constexpr ProfileUnits kAngularProfileUnits{"Nm/rad", "rad", "Nm"};
+
+/// The profile's parameters (math/param_table.h). The relations between them (x̃b > x̃0,
+/// Fmax > K0·x̃0) are checked by validate().
+template <class P, class V>
+requires params::Describes<P, FicProfile>
+void describeParams(P& p, V& v, const ProfileUnits& u = kLinearProfileUnits) {
+  using params::kPositive;
+  v(p.k0, {"stiffness", u.stiffness, kPositive, "K0: the spring's stiffness in the linear range"});
+  v(p.linear_limit, {"linear_limit", u.length, kPositive, "x̃0: the end of the linear range"});
+  v(p.saturation,
+    {"saturation", u.length, kPositive, "x̃b: the error from which the force is Fmax (> x̃0)"});
+  v(p.max_force, {"max_force", u.force, kPositive, "Fmax: the force ceiling (> K0·x̃0)"});
+}
 
 }  // namespace fictel::fic

@@ -31,10 +31,35 @@ struct NlpdParams {
   double deadband_linear = 1e-3;   ///< ε [m/s], see FicSpringOptions
   double deadband_angular = 1e-3;  ///< ε [rad/s], see FicSpringOptions
 
-  /// Empty when usable; otherwise a message naming "<prefix>.<field>" (e.g. "nlpd.linear.k0",
-  /// "nlpd.damping_angular").
+  /// Empty when usable; otherwise a message naming the field by its YAML key (e.g.
+  /// "nlpd.linear.stiffness", "nlpd.angular_damping").
   std::string validate(std::string_view prefix) const;
 };
+
+/// The NLPD's parameters (math/param_table.h); the sample period and the convergence form are
+/// set by code, not by users.
+template <class P, class V>
+requires params::Describes<P, NlpdParams>
+void describeParams(P& p, V& v) {
+  using params::kNonNegative;
+  using params::kPositive;
+  {
+    params::Section s(v, "linear");
+    describeParams(p.linear, v, kLinearProfileUnits);
+  }
+  {
+    params::Section s(v, "angular");
+    describeParams(p.angular, v, kAngularProfileUnits);
+  }
+  v(p.damping_linear,
+    {"linear_damping", "Ns/m", kNonNegative, "D_lin: damping on the measured linear velocity"});
+  v(p.damping_angular,
+    {"angular_damping", "Nms/rad", kNonNegative, "D_ang: on the measured angular velocity"});
+  v(p.deadband_linear, {"rate_deadband_linear", "m/s", kPositive,
+                        "the FIC converges while the error shrinks faster than this"});
+  v(p.deadband_angular,
+    {"rate_deadband_angular", "rad/s", kPositive, "the same for the rotation error"});
+}
 
 class Nlpd {
  public:

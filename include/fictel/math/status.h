@@ -1,7 +1,7 @@
 // The result of configure() and reset() in every controller (docs/contract.md): ok, or why not,
-// naming the offending field by its configuration path ("interaction.nlpd.linear.k0 (0) must be
-// positive"). Building a message allocates: configure and reset run outside the 1 kHz loop. The
-// loop's update() reports through its module's status enum instead, which never allocates.
+// naming the offending field by its configuration path ("interaction.nlpd.linear.stiffness (0)
+// must be positive"). Building a message allocates: configure and reset run outside the 1 kHz loop.
+// The loop's update() reports through its module's status enum instead, which never allocates.
 #pragma once
 
 #include <string>

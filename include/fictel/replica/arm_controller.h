@@ -26,9 +26,23 @@ struct ArmControllerParams {
   /// on a 10 cm step it raises the overshoot from 3 % to 6 % (tests/integration).
   bool feed_forward_twist = true;
   /// Empty when valid; otherwise a message naming the first bad field ("interaction.…",
-  /// "retarget.…"). The MA must act on the IC's control and flange sites at the IC's period.
+  /// "motion_adaptation.…"). The MA must act on the IC's control and flange sites at the IC's
+  /// period.
   std::string validate() const;
 };
+
+/// One arm's pipeline: sections `interaction` and `motion_adaptation` (math/param_table.h).
+template <class P, class V>
+requires params::Describes<P, ArmControllerParams>
+void describeParams(P& p, V& v) {
+  {
+    params::Section s(v, "interaction");
+    describeParams(p.ic, v);
+  }
+  params::Section s(v, "motion_adaptation");
+  v(p.ma_enabled, {"enabled", "", {}, "the MA on (off: the IC tracks the target as sent)"});
+  describeParams(p.ma, v);
+}
 
 /// What the operator side asks of one arm each cycle.
 struct ArmCommand {

@@ -44,6 +44,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/status.h>
 #include <fictel/math/types.h>
 
@@ -61,6 +62,27 @@ struct ForceControlParams {
   double yield_window_s = 0.2;           ///< [s] > 0: the memory of the yield estimate ρ̂
   double max_yield = 0.95;  ///< in (0, 1): ρ̂ ≤ this, k̂_s ≥ (1 − max_yield)·k̄
 };
+
+/// The FC's parameters (math/param_table.h). max_offset_m is the safety section's
+/// `force_control_reach_m`, and max_force_n is lowered to its contact-force ceiling.
+template <class P, class V>
+requires params::Describes<P, ForceControlParams>
+void describeParams(P& p, V& v) {
+  using params::kPositive;
+  v(p.mass_kg, {"mass_kg", "kg", kPositive, "M: the admittance's virtual mass"});
+  v(p.damping_ns_m, {"damping_ns_m", "Ns/m", kPositive, "D: its damping, the floor of D_i"});
+  v(p.max_force_n, {"max_force_n", "N", kPositive, "|h_d| per axis is clipped to this"});
+  v(p.max_speed_m_s, {"max_speed_m_s", "m/s", kPositive, "the offset's rate bound"});
+  v(p.release_time_s,
+    {"release_time_s", "s", kPositive, "an axis leaving the FC returns its offset over this"});
+  v(p.release_speed_m_s,
+    {"release_speed_m_s", "m/s", kPositive, "and at most this fast (under the FIC's deadband)"});
+  v(p.contact_bandwidth_rad_s, {"contact_bandwidth_rad_s", "rad/s", kPositive,
+                                "ω_c: D_i = max(D, k̂_s/ω_c) keeps the force loop at ω_c"});
+  v(p.yield_window_s,
+    {"yield_window_s", "s", kPositive, "memory of ρ̂, how far the tool yields as it moves"});
+  v(p.max_yield, {"max_yield", "", params::kOpenUnitInterval, "ρ̂ ≤ this: k̂_s ≥ (1 − max_yield)·k̄"});
+}
 
 /// Per-tick input: the switch as commanded (link::ForceControlCommand), the operator's desired
 /// motion and the measured wrench.

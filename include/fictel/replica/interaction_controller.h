@@ -47,6 +47,37 @@ struct InteractionSwitches {
   bool dynamics_compensation = true;
 };
 
+/// The IC's parameters, section by section (math/param_table.h). The period, the robot's
+/// limits (q, q̇, τ) in the guards and the gravity are set by code from the model.
+template <class P, class V>
+requires params::Describes<P, InteractionParams>
+void describeParams(P& p, V& v) {
+  v(p.control_site, {"control_site", "", {}, "the frame the Cartesian controller acts on (TCP)"});
+  v(p.flange_site, {"flange_site", "", {}, "the frame payloads are declared in"});
+  v(p.switch_ramp_s,
+    {"switch_ramp_s", "s", params::kNonNegative, "a term switched online ramps over this time"});
+  const auto section = [&](const char* key, auto& part) {
+    params::Section s(v, key);
+    describeParams(part, v);
+  };
+  section("nlpd", p.nlpd);
+  section("load_compensation", p.load);
+  section("postural", p.posture);
+  section("torque", p.shaper);
+  section("speed_guard", p.speed_guard);
+  section("limit_guard", p.limit_guard);
+}
+
+/// The switches' state at start-up (each term's `enabled` in its section of `interaction`).
+template <class P, class V>
+requires params::Describes<P, InteractionSwitches>
+void describeParams(P& p, V& v) {
+  v(p.load_compensation, {"load_compensation.enabled", "", {}, "load compensation on at start"});
+  v(p.postural, {"postural.enabled", "", {}, "the postural PD on at start"});
+  v(p.dynamics_compensation,
+    {"dynamics_compensation.enabled", "", {}, "the Coriolis feed-forward on at start"});
+}
+
 struct InteractionInput {
   math::Pose x_d;                     ///< desired pose of the control site, world
   Vec6 twist_d = Vec6::Zero();        ///< desired twist [m/s, rad/s], world

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/types.h>
 
 namespace fictel::replica {
@@ -24,5 +25,14 @@ struct JointLimitGuardParams {
 /// τ_i = ±τ_max,i·s² (away from the limit) − D_i·s·q̇_i when q̇_i points at the limit.
 JointVec jointLimitGuardTorque(const JointLimitGuardParams& params, const JointVec& q,
                                const JointVec& qd);
+
+/// The limit guard's parameters (math/param_table.h); the limits and τ_max are the robot's.
+template <class P, class V>
+requires params::Describes<P, JointLimitGuardParams>
+void describeParams(P& p, V& v) {
+  v(p.zone, {"zone", "rad", params::kPositive, "the barrier acts this close to a joint limit"});
+  v(p.damping,
+    {"damping", "Nms/rad", params::kNonNegative, "its damping at the limit, toward it only"});
+}
 
 }  // namespace fictel::replica

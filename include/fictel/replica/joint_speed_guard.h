@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/types.h>
 
 namespace fictel::replica {
@@ -21,5 +22,15 @@ struct JointSpeedGuardParams {
 
 /// τ_i = −τ_max,i · s²·sign(q̇_i), s = clamp((|q̇_i|/q̇_max,i − onset)/(full − onset), 0, 1).
 JointVec jointSpeedGuardTorque(const JointSpeedGuardParams& params, const JointVec& qd);
+
+/// The speed guard's parameters (math/param_table.h); q̇_max and τ_max are the robot's.
+template <class P, class V>
+requires params::Describes<P, JointSpeedGuardParams>
+void describeParams(P& p, V& v) {
+  v(p.onset_ratio, {"onset_ratio", "", params::kOpenUnitInterval,
+                    "|q̇|/q̇_max where the damping starts (< full_ratio)"});
+  v(p.full_ratio,
+    {"full_ratio", "", params::kFraction, "|q̇|/q̇_max where it reaches the joint's torque limit"});
+}
 
 }  // namespace fictel::replica

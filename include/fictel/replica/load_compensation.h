@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/se3.h>
 #include <fictel/robot/arm_data.h>
 
@@ -24,5 +25,15 @@ JointVec loadCompensationTorque(const LoadParams& params, const robot::ArmData& 
 
 /// 6×7 Jacobian of a point rigidly attached to a site, offset r_W (world frame) from the site.
 Jacobian pointJacobian(const Jacobian& jac_site, const Vec3& r_W);
+
+/// The load compensation's parameters (math/param_table.h); gravity is the model's.
+template <class P, class V>
+requires params::Describes<P, LoadParams>
+void describeParams(P& p, V& v) {
+  v(p.include_arm, {"include_arm", "", {}, "add the arm's own g(q) (the Panda firmware has it)"});
+  v(p.payload_mass, {"payload_mass", "kg", params::kNonNegative, "the declared payload's mass"});
+  v(p.payload_com_flange,
+    {"payload_com", "m", params::kAnyFinite, "its centre of mass in the flange frame"});
+}
 
 }  // namespace fictel::replica

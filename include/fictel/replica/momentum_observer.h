@@ -24,6 +24,7 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/status.h>
 #include <fictel/math/types.h>
 #include <fictel/robot/arm_data.h>
@@ -37,6 +38,17 @@ struct MomentumObserverParams {
 
   std::string validate(std::string_view prefix = "wrench_observer") const;
 };
+
+/// The observer's parameters (math/param_table.h).
+template <class P, class V>
+requires params::Describes<P, MomentumObserverParams>
+void describeParams(P& p, V& v) {
+  v(p.gain, {"gain", "1/s", params::kPositive, "K_O: the observer's first-order pole"});
+  v(p.filter_gain,
+    {"filter_gain", "1/s", params::kNonNegative, "K_F: a low-pass on its residual (0: none)"});
+  v(p.tare_window_s,
+    {"tare_window_s", "s", params::kPositive, "a tare averages the estimate at rest this long"});
+}
 
 class MomentumObserver {
  public:

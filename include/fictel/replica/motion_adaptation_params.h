@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/types.h>
 #include <fictel/replica/workspace_envelope.h>
 #include <fictel/robot/arm_state.h>
@@ -56,8 +57,42 @@ struct MotionAdaptationParams {
   JointVec q_posture = JointVec::Zero();  ///< [rad]
 
   /// Empty when valid; otherwise a message naming the first bad field.
-  std::string validate(const std::string& prefix = "retarget") const;
+  std::string validate(const std::string& prefix = "motion_adaptation") const;
 };
+
+/// The MA's parameters (math/param_table.h); the period and the sites are the IC's, the envelope
+/// is the `safety` section's, the posture reference is the start pose.
+template <class P, class V>
+requires params::Describes<P, MotionAdaptationParams>
+void describeParams(P& p, V& v) {
+  using params::kFraction;
+  using params::kNonNegative;
+  using params::kPositive;
+  v(p.position_weight, {"position_weight", "1/m²", kPositive, "the pose task's linear rows"});
+  v(p.rotation_weight, {"rotation_weight", "1/rad²", kPositive, "its angular rows"});
+  v(p.position_clamp,
+    {"position_clamp", "m", kPositive, "the largest position error handed to one QP"});
+  v(p.rotation_clamp,
+    {"rotation_clamp", "rad", kPositive, "the largest rotation error handed to one QP"});
+  v(p.posture_weight, {"posture_weight", "", kNonNegative, "Δq ≈ clamp(q_posture − q)"});
+  v(p.posture_clamp, {"posture_clamp", "rad", kPositive, "that clamp, per joint"});
+  v(p.step_weight,
+    {"step_weight", "", kPositive, "‖Δq‖²: Levenberg–Marquardt damping of singular directions"});
+  v(p.torque_weight, {"torque_weight", "1/Nm²", kNonNegative,
+                      "‖τ_static‖²: prefers postures that hold loads cheaply"});
+  v(p.null_space_damping, {"null_space_damping", "", kNonNegative,
+                           "μ of the null-space projector of the posture and torque terms"});
+  v(p.reference_radius_position, {"reference_radius_position", "m", kPositive,
+                                  "the target is re-projected into this sphere (anti-wind-up)"});
+  v(p.reference_radius_rotation,
+    {"reference_radius_rotation", "rad", kPositive, "the same for the rotation"});
+  v(p.joint_limit_fraction, {"joint_limit_fraction", "", kFraction,
+                             "a step covers at most this fraction of the way to a limit"});
+  v(p.joint_limit_margin,
+    {"joint_limit_margin", "rad", kNonNegative, "the adapted joints stay this far inside"});
+  v(p.velocity_factor, {"velocity_factor", "", kFraction, "|Δq| ≤ dt·q̇_max·factor"});
+  v(p.torque_factor, {"torque_factor", "", kFraction, "|static torque| ≤ τ_max·factor"});
+}
 
 /// Empty when `limits` are usable by the MA with `margin` [rad] inside the position range;
 /// otherwise a message naming the first bad field (e.g. "limits.q_max[3] ...").

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/types.h>
 
 namespace fictel::replica {
@@ -23,5 +24,13 @@ struct PosturalParams {
 /// tests/integration/ic_passivity_audit_test.cpp measures it). Allocation-free.
 JointVec posturalTorque(const PosturalParams& params, const JointVec& q, const JointVec& qd,
                         const JointVec& q_ref, const Jacobian& jac, const JointMat& mass);
+
+/// The postural PD's parameters (math/param_table.h).
+template <class P, class V>
+requires params::Describes<P, PosturalParams>
+void describeParams(P& p, V& v) {
+  v(p.stiffness, {"stiffness", "Nm/rad", params::kNonNegative, "joint-space spring per joint"});
+  v(p.damping, {"damping", "Nms/rad", params::kNonNegative, "its damper, in the null space"});
+}
 
 }  // namespace fictel::replica

@@ -25,6 +25,16 @@ struct ToolWrenchParams {
   std::string validate(std::string_view prefix = "wrench_observer") const;
 };
 
+/// The estimator's parameters: the observer's and λ, in one section (math/param_table.h); the
+/// site is the IC's control site.
+template <class P, class V>
+requires params::Describes<P, ToolWrenchParams>
+void describeParams(P& p, V& v) {
+  describeParams(p.observer, v);
+  v(p.jacobian_damping, {"jacobian_damping", "", params::kNonNegative,
+                         "λ of h_e = (J Jᵀ + λ²I)⁻¹ J τ_ext at the control site"});
+}
+
 class ToolWrenchEstimator {
  public:
   /// Validates everything and resolves the site in `model`, then applies.

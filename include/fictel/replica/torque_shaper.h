@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/status.h>
 #include <fictel/math/types.h>
 
@@ -39,5 +40,14 @@ class TorqueShaper {
   double max_step_ = 0.0;  // [Nm] per cycle
   JointVec tau_ = JointVec::Zero();
 };
+
+/// The torque shaper's parameters (math/param_table.h); the period is the controller's.
+template <class P, class V>
+requires params::Describes<P, TorqueShaperParams>
+void describeParams(P& p, V& v) {
+  v(p.tau_max, {"max", "Nm", params::kPositive, "|τ| per joint is clipped to this"});
+  v(p.tau_rate_max,
+    {"rate_max", "Nm/s", params::kPositive, "|dτ/dt| bound, under the robot's 1000 Nm/s reflex"});
+}
 
 }  // namespace fictel::replica

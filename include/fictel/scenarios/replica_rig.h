@@ -40,8 +40,8 @@ robot::InertiaMismatch readModelMismatch(const config::Config& c);
 
 class ReplicaRig {
  public:
-  /// Builds plant, models and controller from sections `plant`, `interaction` and `retarget`;
-  /// throws config::ConfigError naming the bad field.
+  /// Builds plant, models and controller from sections `plant`, `interaction` and
+  /// `motion_adaptation`; throws config::ConfigError naming the bad field.
   explicit ReplicaRig(const config::Config& c);
 
   /// One control cycle: controller at the measured state → plant step. Returns false once the

@@ -39,8 +39,8 @@ LinkConfig readLinkConfig(const config::Config& c);
 
 class TeleopRig {
  public:
-  /// Builds both sides from the scenario config (plant, interaction, retarget, link). Throws
-  /// config::ConfigError naming the bad field.
+  /// Builds both sides from the scenario config (plant, interaction, motion_adaptation, link).
+  /// Throws config::ConfigError naming the bad field.
   explicit TeleopRig(const config::Config& c);
   TeleopRig(const TeleopRig&) = delete;
   TeleopRig& operator=(const TeleopRig&) = delete;
