@@ -27,6 +27,25 @@ bool allFinite(const Dense& m) {
   return m.size() == 0 || !std::isnan((m.array() * 0.0).sum());
 }
 
+// Squared norms of the rows of m (column-major: column by column, so the loop is contiguous; each
+// row's sum runs over the columns in order, as Eigen's row(i).squaredNorm() does, so the bits
+// match) and, in the same pass, whether every entry is finite: a NaN or ±∞ entry makes its row's
+// sum NaN or +∞. A finite row whose sum overflows is told apart by the exact check (cold path).
+bool rowSquaredNormsFinite(const Eigen::MatrixXd& m, double* sq) {
+  const auto rows = static_cast<int>(m.rows());
+  const auto cols = static_cast<int>(m.cols());
+  if (rows == 0) return true;
+  const double* c = m.data();
+  for (int i = 0; i < rows; ++i) sq[i] = c[i] * c[i];
+  for (int j = 1; j < cols; ++j) {
+    c += rows;
+    for (int i = 0; i < rows; ++i) sq[i] += c[i] * c[i];
+  }
+  double any = 0.0;
+  for (int i = 0; i < rows; ++i) any += sq[i] * 0.0;
+  return !std::isnan(any) || allFinite(m);
+}
+
 // True when lo ≤ hi, lo < +∞ and hi > −∞ everywhere (NaN fails the first test). Non-short-circuit
 // so that the loop has no branches.
 bool sidesValid(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
@@ -115,6 +134,7 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   restart_side_.assign(static_cast<std::size_t>(n_), 0);
   cx_.setZero(n_ineq_);
   inv_norm_.setOnes(n_eq_ + n_ineq_);
+  row_sq_.setZero(n_eq_ + n_ineq_);
   y_eq_.setZero(n_eq_);
   y_in_.setZero(n_ineq_);
   y_bd_.setZero(n_);
@@ -128,7 +148,7 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   configured_ = true;
 }
 
-bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
+bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) {
   auto fail = [&](const char* what) {
     report.message = what;
     return false;
@@ -145,8 +165,11 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
   if (p.lb.size() != n_ || p.ub.size() != n_) return fail("lb or ub has the wrong size");
   if (!allFinite(p.H)) return fail("H is not finite");
   if (!allFinite(p.g)) return fail("g is not finite");
-  if (!allFinite(p.A) || !allFinite(p.b)) return fail("A or b is not finite");
-  if (!allFinite(p.C)) return fail("C is not finite");
+  // The finiteness checks of A and C also give their squared row norms (computeRowNorms).
+  if (!rowSquaredNormsFinite(p.A, row_sq_.data()) || !allFinite(p.b)) {
+    return fail("A or b is not finite");
+  }
+  if (!rowSquaredNormsFinite(p.C, row_sq_.data() + n_eq_)) return fail("C is not finite");
   if (!sidesValid(p.l, p.u)) {
     for (int j = 0; j < n_ineq_; ++j) {  // name the problem (cold path)
       if (std::isnan(p.l(j)) || std::isnan(p.u(j))) return fail("l or u is NaN");
@@ -164,20 +187,27 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
   return true;
 }
 
-void DenseQpSolver::computeEqualityNorms(const QpProblem& p) {
-  for (int i = 0; i < n_eq_; ++i) {
-    const double nrm = p.A.row(i).norm();
-    inv_norm_(i) = nrm > 0.0 ? 1.0 / nrm : 1.0;
+void DenseQpSolver::computeRowNorms() {
+  // From the squared norms validate() left in row_sq_: 1/‖row‖, 1 for a zero row.
+  auto invNorm = [](double sq) {
+    const double nrm = std::sqrt(sq);
+    return nrm > 0.0 ? 1.0 / nrm : 1.0;
+  };
+  for (int i = 0; i < n_eq_; ++i) inv_norm_(i) = invNorm(row_sq_(i));
+  if (bounds_first_) {
+    // With many more rows than variables most rows are never violated: theirs are computed when
+    // first needed (rowInvNorm), which saves a square root and a division per row.
+    inv_norm_.tail(n_ineq_).setConstant(-1.0);
+    return;
   }
-  // Rows of C get theirs when first needed (rowInvNorm): most rows are never violated, and with
-  // many more rows than variables computing all norms would cost as much as two scans.
-  inv_norm_.tail(n_ineq_).setConstant(-1.0);
+  // All of them, so that the row scan of selectViolated() has no branch but the comparison.
+  for (int j = n_eq_; j < n_eq_ + n_ineq_; ++j) inv_norm_(j) = invNorm(row_sq_(j));
 }
 
-double DenseQpSolver::rowInvNorm(const QpProblem& p, int id) {
+double DenseQpSolver::rowInvNorm(int id) {
   double& w = inv_norm_(id);
   if (w < 0.0) {
-    const double nrm = p.C.row(id - n_eq_).norm();
+    const double nrm = std::sqrt(row_sq_(id));
     w = nrm > 0.0 ? 1.0 / nrm : 1.0;
   }
   return w;
@@ -204,16 +234,37 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
   }
   if ((best < 0 || !bounds_first_) && n_ineq_ > 0) {
     cx_.noalias() = p.C * x_;
-    for (int j = 0; j < n_ineq_; ++j) {
-      const double below = p.l(j) - cx_(j), above = cx_(j) - p.u(j);
-      const double v = std::max(below, above);
-      if (!(v > 0.0) || active[n_eq_ + j] != 0) continue;  // the common case: satisfied
-      const double scaled = v * rowInvNorm(p, n_eq_ + j);
-      if (scaled > worst) {
-        worst = scaled;
-        best = n_eq_ + j;
-        best_side = below >= above ? 1 : -1;
+    const double* cx = cx_.data();
+    const double* lo = p.l.data();
+    const double* hi = p.u.data();
+    const std::int8_t* row_active = active + n_eq_;
+    int best_row = -1;
+    if (!bounds_first_) {
+      // Every row's 1/‖row‖ is known (computeRowNorms): scaled violations without branches; a
+      // satisfied row (v ≤ 0) or an active one never beats worst ≥ 0.
+      const double* w = inv_norm_.data() + n_eq_;
+      for (int j = 0; j < n_ineq_; ++j) {
+        const double v = std::max(lo[j] - cx[j], cx[j] - hi[j]) * w[j];
+        const double scaled = row_active[j] != 0 ? -kInf : v;
+        if (scaled > worst) {
+          worst = scaled;
+          best_row = j;
+        }
       }
+    } else {
+      for (int j = 0; j < n_ineq_; ++j) {
+        const double v = std::max(lo[j] - cx[j], cx[j] - hi[j]);
+        if (!(v > 0.0) || row_active[j] != 0) continue;  // the common case: satisfied
+        const double scaled = v * rowInvNorm(n_eq_ + j);
+        if (scaled > worst) {
+          worst = scaled;
+          best_row = j;
+        }
+      }
+    }
+    if (best_row >= 0) {
+      best = n_eq_ + best_row;
+      best_side = lo[best_row] - cx[best_row] >= cx[best_row] - hi[best_row] ? 1 : -1;
     }
   }
   if (best < 0) return -1;
@@ -466,7 +517,7 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
     report.message = "H is not positive semidefinite";
     return finish(SolveStatus::non_convex);
   }
-  computeEqualityNorms(p);
+  computeRowNorms();
   g_ = p.g;  // proximal mode starts centred at x_c = 0
   if (rho_ > 0.0) centre_.setZero();
 

@@ -90,8 +90,8 @@ class DenseQpSolver {
   void solveR(int q);  // r_ ← R⁻¹ d_[0:q)
   void closedFormPrimalDual(const QpProblem& p);
   int selectViolated(const QpProblem& p, int& side, double& slack);
-  void computeEqualityNorms(const QpProblem& p);  // and marks C's rows as not yet computed
-  double rowInvNorm(const QpProblem& p, int id);  // 1/‖C row‖ of constraint id, cached
+  void computeRowNorms();     // inv_norm_ from row_sq_ (C's rows: all, or lazily if bounds_first_)
+  double rowInvNorm(int id);  // 1/‖C row‖ of constraint id, cached
   // Equalities with full steps, then the `count` listed inequalities into the factorisation and
   // the closed-form point of that active set. False (certificate written) if the equalities
   // contradict each other.
@@ -111,7 +111,7 @@ class DenseQpSolver {
   void writeDuals();
   // Objective and KKT residuals; `checked`: reuse what a passed checkOptimality() measured.
   void fillQuality(const QpProblem& p, SolveReport& report, bool checked);
-  bool validate(const QpProblem& p, SolveReport& report) const;
+  bool validate(const QpProblem& p, SolveReport& report);  // also fills row_sq_
   // Factors H (definite: rho_ = 0) or, when H is numerically singular but semidefinite and
   // proximal_rho > 0, H + ρI (rho_ = ρ). False when H is not positive semidefinite.
   bool factorHessian(const QpProblem& p);
@@ -127,6 +127,7 @@ class DenseQpSolver {
   Eigen::VectorXd d_, z_, r_, u_, tmp_, x_;
   Eigen::VectorXd inv_diag_;       // 1/R(j,j): the triangular solves multiply instead of divide
   Eigen::VectorXd cx_, inv_norm_;  // C·x; 1/‖row‖ for equalities and rows
+  Eigen::VectorXd row_sq_;         // ‖row‖² for equalities and rows, from validate()
   Eigen::VectorXd y_eq_, y_in_, y_bd_, kkt_scratch_;
   Eigen::VectorXd g_;       // the linear term in use: g, or g − ρ·x_c in proximal mode
   Eigen::VectorXd centre_;  // x_c, the proximal centre
