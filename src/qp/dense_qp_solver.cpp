@@ -188,12 +188,13 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) {
 }
 
 void DenseQpSolver::computeRowNorms() {
-  // From the squared norms validate() left in row_sq_: 1/‖row‖, 1 for a zero row.
-  auto invNorm = [](double sq) {
-    const double nrm = std::sqrt(sq);
-    return nrm > 0.0 ? 1.0 / nrm : 1.0;
+  // From the squared norms validate() left in row_sq_: 1/‖row‖, 1 for a zero row (vectorised; the
+  // square root and the division are exact IEEE operations, as in the scalar rowInvNorm()).
+  auto invNorms = [&](int first, int count) {
+    const auto sq = row_sq_.segment(first, count).array();
+    inv_norm_.segment(first, count) = (sq > 0.0).select(sq.sqrt().inverse(), 1.0);
   };
-  for (int i = 0; i < n_eq_; ++i) inv_norm_(i) = invNorm(row_sq_(i));
+  invNorms(0, n_eq_);
   if (bounds_first_) {
     // With many more rows than variables most rows are never violated: theirs are computed when
     // first needed (rowInvNorm), which saves a square root and a division per row.
@@ -201,7 +202,7 @@ void DenseQpSolver::computeRowNorms() {
     return;
   }
   // All of them, so that the row scan of selectViolated() has no branch but the comparison.
-  for (int j = n_eq_; j < n_eq_ + n_ineq_; ++j) inv_norm_(j) = invNorm(row_sq_(j));
+  invNorms(n_eq_, n_ineq_);
 }
 
 double DenseQpSolver::rowInvNorm(int id) {
@@ -223,13 +224,23 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
   double worst = tol;
   int best = -1, best_side = 0;
   const std::int8_t* active = side_.data();
-  for (int k = 0; k < n_; ++k) {
-    const double below = p.lb(k) - x_(k), above = x_(k) - p.ub(k);
-    const double v = std::max(below, above);
-    if (v > worst && active[bound0 + k] == 0) {
-      worst = v;
-      best = bound0 + k;
-      best_side = below >= above ? 1 : -1;
+  {
+    const double* xv = x_.data();
+    const double* lo = p.lb.data();
+    const double* hi = p.ub.data();
+    const std::int8_t* bound_active = active + bound0;
+    int best_bound = -1;
+    for (int k = 0; k < n_; ++k) {  // no branch but the comparison (active bounds never win)
+      const double v = std::max(lo[k] - xv[k], xv[k] - hi[k]);
+      const double gated = bound_active[k] != 0 ? -kInf : v;
+      if (gated > worst) {
+        worst = gated;
+        best_bound = k;
+      }
+    }
+    if (best_bound >= 0) {
+      best = bound0 + best_bound;
+      best_side = lo[best_bound] - xv[best_bound] >= xv[best_bound] - hi[best_bound] ? 1 : -1;
     }
   }
   if ((best < 0 || !bounds_first_) && n_ineq_ > 0) {

@@ -17,8 +17,9 @@ constexpr double kDefinitePivotRel = 1e-12;
 constexpr double kSemidefiniteTolRel = 1e-9;
 
 // Left-looking column Cholesky of H + δI into the lower triangle of L (column-major, contiguous
-// axpys). False when a pivot is not above min_pivot (NaN included).
-bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, Eigen::MatrixXd& L) {
+// axpys), with inv_pivot[j] = 1/L(j, j). False when a pivot is not above min_pivot (NaN included).
+bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, Eigen::MatrixXd& L,
+              double* inv_pivot) {
   const auto n = static_cast<int>(h.rows());
   for (int j = 0; j < n; ++j) {
     double* lj = &L(0, j);
@@ -33,6 +34,7 @@ bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, Eigen::M
     const double piv = std::sqrt(lj[j]);
     lj[j] = piv;
     const double inv = 1.0 / piv;
+    inv_pivot[j] = inv;
     for (int i = j + 1; i < n; ++i) lj[i] *= inv;
   }
   return true;
@@ -69,11 +71,15 @@ bool semidefinite(const Eigen::MatrixXd& h, double tol, Eigen::MatrixXd& S) {
 }
 
 // J = L⁻ᵀ: column k of L⁻¹ by forward substitution in axpy form (contiguous columns of L, no
-// reductions, so it vectorises), stored as row k of J. J is upper triangular.
-void invertTransposed(const Eigen::MatrixXd& L, Eigen::MatrixXd& J, double* x, double* inv_diag) {
+// reductions, so it vectorises), stored as row k of J. J is upper triangular. inv_diag[j] =
+// 1/L(j, j), as cholesky() left it.
+void invertTransposed(const Eigen::MatrixXd& L, Eigen::MatrixXd& J, double* x,
+                      const double* inv_diag) {
   const auto n = static_cast<int>(L.rows());
-  J.setZero();
-  for (int j = 0; j < n; ++j) inv_diag[j] = 1.0 / L(j, j);
+  for (int i = 0; i < n; ++i) {  // the strict lower triangle, contiguous per column
+    double* ji = &J(0, i);
+    for (int r = i + 1; r < n; ++r) ji[r] = 0.0;
+  }
   for (int k = 0; k < n; ++k) {
     for (int i = k; i < n; ++i) x[i] = 0.0;
     x[k] = 1.0;
@@ -97,7 +103,7 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
   const double floor =
       std::max(kDefinitePivotRel, n * std::numeric_limits<double>::epsilon()) * max_diag_;
   // R_ is free until a constraint is added: it holds L.
-  if (max_diag_ > 0.0 && cholesky(p.H, 0.0, floor, R_)) {
+  if (max_diag_ > 0.0 && cholesky(p.H, 0.0, floor, R_, d_.data())) {
     invertTransposed(R_, J_, tmp_.data(), d_.data());  // d_ is free scratch before the first step
     return true;
   }
@@ -109,7 +115,7 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
 bool DenseQpSolver::factorShifted(const QpProblem& p, double rho) {
   rho_ = rho;
   // For H ⪰ 0 every pivot of H + ρI is ≥ ρ; ρ/2 leaves room for rounding.
-  if (!cholesky(p.H, rho, 0.5 * rho, R_)) return false;
+  if (!cholesky(p.H, rho, 0.5 * rho, R_, d_.data())) return false;
   invertTransposed(R_, J_, tmp_.data(), d_.data());
   return true;
 }

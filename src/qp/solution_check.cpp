@@ -75,11 +75,21 @@ DenseQpSolver::Check DenseQpSolver::checkOptimality(const QpProblem& p) {
   // lower triangle by columns (contiguous), which also gives the objective.
   lowerSymmetricTimes(p.H, x_, kkt_scratch_);
   checked_objective_ = 0.5 * x_.dot(kkt_scratch_) + p.g.dot(x_);
-  const double scale =
-      1.0 + std::max({kkt_scratch_.lpNorm<Eigen::Infinity>(), p.g.lpNorm<Eigen::Infinity>(),
-                      tmp_.lpNorm<Eigen::Infinity>()});
-  kkt_scratch_ += p.g + tmp_;
-  checked_stationarity_ = kkt_scratch_.lpNorm<Eigen::Infinity>();
+  // One pass for the scale max(‖Hx‖∞, ‖g‖∞, ‖Nᵀy‖∞) and the residual ‖Hx + (g + Nᵀy)‖∞; a NaN
+  // residual entry (overflow in Hx) makes the residual NaN, so the check fails.
+  double scale_max = 0.0, residual_max = 0.0;
+  bool residual_nan = false;
+  const double* hx = kkt_scratch_.data();
+  const double* gv = p.g.data();
+  const double* ny = tmp_.data();
+  for (int i = 0; i < n_; ++i) {
+    scale_max = std::max({scale_max, std::abs(hx[i]), std::abs(gv[i]), std::abs(ny[i])});
+    const double res = hx[i] + (gv[i] + ny[i]);
+    residual_nan |= std::isnan(res);
+    residual_max = std::max(residual_max, std::abs(res));
+  }
+  const double scale = 1.0 + scale_max;
+  checked_stationarity_ = residual_nan ? std::numeric_limits<double>::quiet_NaN() : residual_max;
   if (!(checked_stationarity_ <= tol * scale)) return Check::stationarity;
   return Check::passed;
 }
