@@ -4,6 +4,8 @@
 
 #include <fictel/qp/dense_qp_solver.h>
 
+#include "dense_kernels.h"
+
 namespace fictel::qp {
 namespace {
 
@@ -47,6 +49,25 @@ void DenseQpSolver::computeStepVectors(const QpProblem& p, int id, int side) {
       d_ = sgn * J_.row(id - n_eq_ - n_ineq_).transpose();  // Jᵀe_k is row k of J
       break;
   }
+  finishStepVectors();
+}
+
+void DenseQpSolver::refreshStepVectors(int id, int side, int first, int last) {
+  // Only columns [first, last) of J changed since d_ = Jᵀn was computed for this constraint (a
+  // drop rotates no other column), and entry i of the product depends on column i alone: the
+  // other entries are still exact. The recomputed ones add their terms in the order of Eigen's
+  // product in computeStepVectors() (detail::laneDot), so d_ is bit for bit the full product.
+  if (kindOf(id) == Kind::bound) {
+    const double sgn = side;
+    const int k = id - n_eq_ - n_ineq_;
+    for (int i = first; i < last; ++i) d_(i) = sgn * J_(k, i);
+  } else {  // tmp_ still holds side·row from computeStepVectors()
+    for (int i = first; i < last; ++i) d_(i) = detail::laneDot(&J_(0, i), tmp_.data(), n_);
+  }
+  finishStepVectors();
+}
+
+void DenseQpSolver::finishStepVectors() {
   const int q = q_;
   double head = 0.0, tail = 0.0;
   for (int i = 0; i < q; ++i) head += d_(i) * d_(i);

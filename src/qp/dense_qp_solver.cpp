@@ -169,7 +169,11 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) {
   if (!rowSquaredNormsFinite(p.A, row_sq_.data()) || !allFinite(p.b)) {
     return fail("A or b is not finite");
   }
-  if (!rowSquaredNormsFinite(p.C, row_sq_.data() + n_eq_)) return fail("C is not finite");
+  // With bounds-first selection most rows' norms are never needed and the column pass would cost
+  // more than the plain check (it stores a running sum per row): those stay lazy (rowInvNorm).
+  if (bounds_first_ ? !allFinite(p.C) : !rowSquaredNormsFinite(p.C, row_sq_.data() + n_eq_)) {
+    return fail("C is not finite");
+  }
   if (!sidesValid(p.l, p.u)) {
     for (int j = 0; j < n_ineq_; ++j) {  // name the problem (cold path)
       if (std::isnan(p.l(j)) || std::isnan(p.u(j))) return fail("l or u is NaN");
@@ -197,7 +201,7 @@ void DenseQpSolver::computeRowNorms() {
   invNorms(0, n_eq_);
   if (bounds_first_) {
     // With many more rows than variables most rows are never violated: theirs are computed when
-    // first needed (rowInvNorm), which saves a square root and a division per row.
+    // first needed (rowInvNorm), from the row itself (validate() did not sum them).
     inv_norm_.tail(n_ineq_).setConstant(-1.0);
     return;
   }
@@ -205,10 +209,10 @@ void DenseQpSolver::computeRowNorms() {
   invNorms(n_eq_, n_ineq_);
 }
 
-double DenseQpSolver::rowInvNorm(int id) {
+double DenseQpSolver::rowInvNorm(const QpProblem& p, int id) {
   double& w = inv_norm_(id);
   if (w < 0.0) {
-    const double nrm = std::sqrt(row_sq_(id));
+    const double nrm = p.C.row(id - n_eq_).norm();
     w = nrm > 0.0 ? 1.0 / nrm : 1.0;
   }
   return w;
@@ -266,7 +270,7 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
       for (int j = 0; j < n_ineq_; ++j) {
         const double v = std::max(lo[j] - cx[j], cx[j] - hi[j]);
         if (!(v > 0.0) || row_active[j] != 0) continue;  // the common case: satisfied
-        const double scaled = v * rowInvNorm(n_eq_ + j);
+        const double scaled = v * rowInvNorm(p, n_eq_ + j);
         if (scaled > worst) {
           worst = scaled;
           best_row = j;
@@ -433,13 +437,18 @@ DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveR
     const int p_id = selectViolated(p, side, slack);
     if (p_id < 0) return Inner::optimal;
     double u_plus = 0.0;  // multiplier of the entering constraint
+    int dropped = -1;     // after a drop: the position that left (J changed from there to q)
     for (;;) {
       if (report.iterations >= max_iter_) {
         writeDuals();
         return Inner::iteration_limit;
       }
       ++report.iterations;
-      computeStepVectors(p, p_id, side);
+      if (dropped < 0) {
+        computeStepVectors(p, p_id, side);
+      } else {
+        refreshStepVectors(p_id, side, dropped, q_ + 1);
+      }
       const int q = q_;
       const bool dependent = stepIsDependent();
       // Dual step length: the first active inequality whose multiplier reaches zero.
@@ -467,6 +476,7 @@ DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveR
         u_plus += t1;
         u_(block) = 0.0;
         dropFromFactor(block);
+        dropped = block;
         ++report.factor_updates;
         continue;
       }
@@ -484,6 +494,7 @@ DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveR
       }
       u_(block) = 0.0;
       dropFromFactor(block);
+      dropped = block;
     }
   }
 }

@@ -57,7 +57,7 @@ DenseQpSolver::Check DenseQpSolver::checkOptimality(const QpProblem& p) {
       case Kind::row:
         value = p.C.row(id - n_eq_).dot(x_);
         tmp_.noalias() += y * p.C.row(id - n_eq_).transpose();
-        inv_norm = rowInvNorm(id);  // a warm-started row may not have it yet
+        inv_norm = rowInvNorm(p, id);  // a warm-started row may not have it yet
         break;
       case Kind::bound: {
         const int b = id - n_eq_ - n_ineq_;

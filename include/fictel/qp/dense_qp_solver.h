@@ -79,6 +79,9 @@ class DenseQpSolver {
   }
   double sideBound(const QpProblem& p, int id, int side) const;  // β
   void computeStepVectors(const QpProblem& p, int id, int side);  // d = Jᵀn, r, ‖d₂‖², ‖d‖²
+  // The same after a drop changed J's columns [first, last) only (n and side unchanged).
+  void refreshStepVectors(int id, int side, int first, int last);
+  void finishStepVectors();  // r, ‖d₂‖², ‖d‖² from d_
   // The normal behind d_ lies in the span of the active normals: its part outside the span,
   // ‖d[q:n)‖, is at most dependency_tol·‖d‖ (H⁻¹ metric). NaN counts as dependent.
   bool stepIsDependent() const {
@@ -90,8 +93,8 @@ class DenseQpSolver {
   void solveR(int q);  // r_ ← R⁻¹ d_[0:q)
   void closedFormPrimalDual(const QpProblem& p);
   int selectViolated(const QpProblem& p, int& side, double& slack);
-  void computeRowNorms();     // inv_norm_ from row_sq_ (C's rows: all, or lazily if bounds_first_)
-  double rowInvNorm(int id);  // 1/‖C row‖ of constraint id, cached
+  void computeRowNorms();  // inv_norm_ from row_sq_ (C's rows: all, or lazily if bounds_first_)
+  double rowInvNorm(const QpProblem& p, int id);  // 1/‖C row‖ of constraint id, cached
   // Equalities with full steps, then the `count` listed inequalities into the factorisation and
   // the closed-form point of that active set. False (certificate written) if the equalities
   // contradict each other.
@@ -111,7 +114,8 @@ class DenseQpSolver {
   void writeDuals();
   // Objective and KKT residuals; `checked`: reuse what a passed checkOptimality() measured.
   void fillQuality(const QpProblem& p, SolveReport& report, bool checked);
-  bool validate(const QpProblem& p, SolveReport& report);  // also fills row_sq_
+  bool validate(const QpProblem& p,
+                SolveReport& report);  // also fills row_sq_ (A; C unless bounds_first_)
   // Factors H (definite: rho_ = 0) or, when H is numerically singular but semidefinite and
   // proximal_rho > 0, H + ρI (rho_ = ρ). False when H is not positive semidefinite.
   bool factorHessian(const QpProblem& p);
