@@ -27,6 +27,25 @@ bool allFinite(const Dense& m) {
   return m.size() == 0 || !std::isnan((m.array() * 0.0).sum());
 }
 
+// Squared norms of the rows of m (column-major: column by column, so the loop is contiguous; each
+// row's sum runs over the columns in order, as Eigen's row(i).squaredNorm() does, so the bits
+// match) and, in the same pass, whether every entry is finite: a NaN or ±∞ entry makes its row's
+// sum NaN or +∞. A finite row whose sum overflows is told apart by the exact check (cold path).
+bool rowSquaredNormsFinite(const Eigen::MatrixXd& m, double* sq) {
+  const auto rows = static_cast<int>(m.rows());
+  const auto cols = static_cast<int>(m.cols());
+  if (rows == 0) return true;
+  const double* c = m.data();
+  for (int i = 0; i < rows; ++i) sq[i] = c[i] * c[i];
+  for (int j = 1; j < cols; ++j) {
+    c += rows;
+    for (int i = 0; i < rows; ++i) sq[i] += c[i] * c[i];
+  }
+  double any = 0.0;
+  for (int i = 0; i < rows; ++i) any += sq[i] * 0.0;
+  return !std::isnan(any) || allFinite(m);
+}
+
 // True when lo ≤ hi, lo < +∞ and hi > −∞ everywhere (NaN fails the first test). Non-short-circuit
 // so that the loop has no branches.
 bool sidesValid(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
@@ -115,6 +134,7 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   restart_side_.assign(static_cast<std::size_t>(n_), 0);
   cx_.setZero(n_ineq_);
   inv_norm_.setOnes(n_eq_ + n_ineq_);
+  row_sq_.setZero(n_eq_ + n_ineq_);
   y_eq_.setZero(n_eq_);
   y_in_.setZero(n_ineq_);
   y_bd_.setZero(n_);
@@ -128,7 +148,7 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   configured_ = true;
 }
 
-bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
+bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) {
   auto fail = [&](const char* what) {
     report.message = what;
     return false;
@@ -145,8 +165,15 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
   if (p.lb.size() != n_ || p.ub.size() != n_) return fail("lb or ub has the wrong size");
   if (!allFinite(p.H)) return fail("H is not finite");
   if (!allFinite(p.g)) return fail("g is not finite");
-  if (!allFinite(p.A) || !allFinite(p.b)) return fail("A or b is not finite");
-  if (!allFinite(p.C)) return fail("C is not finite");
+  // The finiteness checks of A and C also give their squared row norms (computeRowNorms).
+  if (!rowSquaredNormsFinite(p.A, row_sq_.data()) || !allFinite(p.b)) {
+    return fail("A or b is not finite");
+  }
+  // With bounds-first selection most rows' norms are never needed and the column pass would cost
+  // more than the plain check (it stores a running sum per row): those stay lazy (rowInvNorm).
+  if (bounds_first_ ? !allFinite(p.C) : !rowSquaredNormsFinite(p.C, row_sq_.data() + n_eq_)) {
+    return fail("C is not finite");
+  }
   if (!sidesValid(p.l, p.u)) {
     for (int j = 0; j < n_ineq_; ++j) {  // name the problem (cold path)
       if (std::isnan(p.l(j)) || std::isnan(p.u(j))) return fail("l or u is NaN");
@@ -164,14 +191,22 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) const {
   return true;
 }
 
-void DenseQpSolver::computeEqualityNorms(const QpProblem& p) {
-  for (int i = 0; i < n_eq_; ++i) {
-    const double nrm = p.A.row(i).norm();
-    inv_norm_(i) = nrm > 0.0 ? 1.0 / nrm : 1.0;
+void DenseQpSolver::computeRowNorms() {
+  // From the squared norms validate() left in row_sq_: 1/‖row‖, 1 for a zero row (vectorised; the
+  // square root and the division are exact IEEE operations, as in the scalar rowInvNorm()).
+  auto invNorms = [&](int first, int count) {
+    const auto sq = row_sq_.segment(first, count).array();
+    inv_norm_.segment(first, count) = (sq > 0.0).select(sq.sqrt().inverse(), 1.0);
+  };
+  invNorms(0, n_eq_);
+  if (bounds_first_) {
+    // With many more rows than variables most rows are never violated: theirs are computed when
+    // first needed (rowInvNorm), from the row itself (validate() did not sum them).
+    inv_norm_.tail(n_ineq_).setConstant(-1.0);
+    return;
   }
-  // Rows of C get theirs when first needed (rowInvNorm): most rows are never violated, and with
-  // many more rows than variables computing all norms would cost as much as two scans.
-  inv_norm_.tail(n_ineq_).setConstant(-1.0);
+  // All of them, so that the row scan of selectViolated() has no branch but the comparison.
+  invNorms(n_eq_, n_ineq_);
 }
 
 double DenseQpSolver::rowInvNorm(const QpProblem& p, int id) {
@@ -193,27 +228,58 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
   double worst = tol;
   int best = -1, best_side = 0;
   const std::int8_t* active = side_.data();
-  for (int k = 0; k < n_; ++k) {
-    const double below = p.lb(k) - x_(k), above = x_(k) - p.ub(k);
-    const double v = std::max(below, above);
-    if (v > worst && active[bound0 + k] == 0) {
-      worst = v;
-      best = bound0 + k;
-      best_side = below >= above ? 1 : -1;
+  {
+    const double* xv = x_.data();
+    const double* lo = p.lb.data();
+    const double* hi = p.ub.data();
+    const std::int8_t* bound_active = active + bound0;
+    int best_bound = -1;
+    for (int k = 0; k < n_; ++k) {  // no branch but the comparison (active bounds never win)
+      const double v = std::max(lo[k] - xv[k], xv[k] - hi[k]);
+      const double gated = bound_active[k] != 0 ? -kInf : v;
+      if (gated > worst) {
+        worst = gated;
+        best_bound = k;
+      }
+    }
+    if (best_bound >= 0) {
+      best = bound0 + best_bound;
+      best_side = lo[best_bound] - xv[best_bound] >= xv[best_bound] - hi[best_bound] ? 1 : -1;
     }
   }
   if ((best < 0 || !bounds_first_) && n_ineq_ > 0) {
     cx_.noalias() = p.C * x_;
-    for (int j = 0; j < n_ineq_; ++j) {
-      const double below = p.l(j) - cx_(j), above = cx_(j) - p.u(j);
-      const double v = std::max(below, above);
-      if (!(v > 0.0) || active[n_eq_ + j] != 0) continue;  // the common case: satisfied
-      const double scaled = v * rowInvNorm(p, n_eq_ + j);
-      if (scaled > worst) {
-        worst = scaled;
-        best = n_eq_ + j;
-        best_side = below >= above ? 1 : -1;
+    const double* cx = cx_.data();
+    const double* lo = p.l.data();
+    const double* hi = p.u.data();
+    const std::int8_t* row_active = active + n_eq_;
+    int best_row = -1;
+    if (!bounds_first_) {
+      // Every row's 1/‖row‖ is known (computeRowNorms): scaled violations without branches; a
+      // satisfied row (v ≤ 0) or an active one never beats worst ≥ 0.
+      const double* w = inv_norm_.data() + n_eq_;
+      for (int j = 0; j < n_ineq_; ++j) {
+        const double v = std::max(lo[j] - cx[j], cx[j] - hi[j]) * w[j];
+        const double scaled = row_active[j] != 0 ? -kInf : v;
+        if (scaled > worst) {
+          worst = scaled;
+          best_row = j;
+        }
       }
+    } else {
+      for (int j = 0; j < n_ineq_; ++j) {
+        const double v = std::max(lo[j] - cx[j], cx[j] - hi[j]);
+        if (!(v > 0.0) || row_active[j] != 0) continue;  // the common case: satisfied
+        const double scaled = v * rowInvNorm(p, n_eq_ + j);
+        if (scaled > worst) {
+          worst = scaled;
+          best_row = j;
+        }
+      }
+    }
+    if (best_row >= 0) {
+      best = n_eq_ + best_row;
+      best_side = lo[best_row] - cx[best_row] >= cx[best_row] - hi[best_row] ? 1 : -1;
     }
   }
   if (best < 0) return -1;
@@ -371,13 +437,18 @@ DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveR
     const int p_id = selectViolated(p, side, slack);
     if (p_id < 0) return Inner::optimal;
     double u_plus = 0.0;  // multiplier of the entering constraint
+    int dropped = -1;     // after a drop: the position that left (J changed from there to q)
     for (;;) {
       if (report.iterations >= max_iter_) {
         writeDuals();
         return Inner::iteration_limit;
       }
       ++report.iterations;
-      computeStepVectors(p, p_id, side);
+      if (dropped < 0) {
+        computeStepVectors(p, p_id, side);
+      } else {
+        refreshStepVectors(p_id, side, dropped, q_ + 1);
+      }
       const int q = q_;
       const bool dependent = stepIsDependent();
       // Dual step length: the first active inequality whose multiplier reaches zero.
@@ -405,6 +476,7 @@ DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveR
         u_plus += t1;
         u_(block) = 0.0;
         dropFromFactor(block);
+        dropped = block;
         ++report.factor_updates;
         continue;
       }
@@ -422,6 +494,7 @@ DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveR
       }
       u_(block) = 0.0;
       dropFromFactor(block);
+      dropped = block;
     }
   }
 }
@@ -466,7 +539,7 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
     report.message = "H is not positive semidefinite";
     return finish(SolveStatus::non_convex);
   }
-  computeEqualityNorms(p);
+  computeRowNorms();
   g_ = p.g;  // proximal mode starts centred at x_c = 0
   if (rho_ > 0.0) centre_.setZero();
 
