@@ -9,13 +9,13 @@
 #include <CLI/CLI.hpp>
 
 #include <fictel/config/config.h>
-#include <fictel/config/data_dir.h>
 #include <fictel/config/declared_params.h>
 #include <fictel/robot/model_error.h>
 #include <fictel/scenarios/delay_sweep.h>
 #include <fictel/scenarios/feedback_peers.h>
 #include <fictel/scenarios/provenance.h>
 #include <fictel/scenarios/scenario.h>
+#include <fictel/scenarios/scenario_params.h>
 #include <fictel/scenarios/scenario_source.h>
 #include <fictel/sim/sim_error.h>
 
@@ -46,13 +46,14 @@ void installStopHandlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-// The gain set as its structs declare it: docs/parameters.md is this output.
-int paramsCommand(const std::vector<std::string>& overrides) {
-  fictel::config::Config gains = fictel::config::Config::loadFile(
-      (fictel::config::dataDir() / "configs" / "gains.yaml").string());
-  for (const std::string& o : overrides) gains.setAssignment(o);
-  std::printf("%s",
-              fictel::config::parametersMarkdown(fictel::config::gainParameters(gains)).c_str());
+// A scenario's parameters as their structs declare them: docs/parameters.md is this output.
+int paramsCommand(const std::string& scenario, const std::vector<std::string>& overrides,
+                  const std::vector<std::string>& config_files) {
+  const fictel::config::Config c =
+      fictel::scenarios::loadScenarioConfig(scenario, overrides, config_files);
+  const std::string table =
+      fictel::config::parametersMarkdown(fictel::scenarios::scenarioParameters(c));
+  std::printf("%s", table.c_str());
   return kExitOk;
 }
 
@@ -223,10 +224,14 @@ int main(int argc, char** argv) {
   auto* list = app.add_subcommand("list", "List the scenarios `fictel run` knows");
   auto* params = app.add_subcommand(
       "params",
-      "Print every gain as declared (key, unit, allowed values, value, meaning) as Markdown");
-  std::vector<std::string> params_overrides;
-  params->add_option("--set", params_overrides,
-                     "Show the gains with key=value applied (repeatable)");
+      "Print a scenario's declared parameters (key, unit, allowed values, value, meaning) as "
+      "Markdown: docs/parameters.md is `fictel params`");
+  std::string params_scenario = fictel::scenarios::kParametersDocScenario;
+  std::vector<std::string> params_overrides, params_files;
+  params->add_option("scenario", params_scenario, "Scenario (default contact-hold) or a YAML file");
+  params->add_option("--config", params_files, "A YAML file written over it (repeatable)")
+      ->check(CLI::ExistingFile);
+  params->add_option("--set", params_overrides, "Apply key=value first (repeatable)");
 
 #ifdef FICTEL_WITH_BENCH
   auto* bench = app.add_subcommand("bench", "Run the latency benchmarks and print a table");
@@ -255,7 +260,7 @@ int main(int argc, char** argv) {
   // any --set than without, whatever the run's length (docs/logs.md).
   mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   try {
-    if (*params) return paramsCommand(params_overrides);
+    if (*params) return paramsCommand(params_scenario, params_overrides, params_files);
     if (*list) {
       for (const auto& s : fictel::scenarios::registeredScenarios()) {
         std::printf("%-14s %s\n", s.name, s.description);

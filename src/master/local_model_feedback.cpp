@@ -7,18 +7,7 @@
 namespace fictel::master {
 
 std::string LocalModelParams::validate(std::string_view prefix) const {
-  if (auto e = params::checkFields(prefix, {{"stiffness", stiffness, true},
-                                            {"contact_onset_n", contact_onset_n, false},
-                                            {"contact_full_n", contact_full_n, true},
-                                            {"update_filter_s", update_filter_s, false},
-                                            {"forget_distance_m", forget_distance_m, true},
-                                            {"normal_filter_s", normal_filter_s, false},
-                                            {"model_radius_m", model_radius_m, true},
-                                            {"bound_margin_n", bound_margin_n, false},
-                                            {"friction_limit", friction_limit, false}});
-      !e.empty()) {
-    return e;
-  }
+  if (auto e = params::checkDeclared(*this, prefix); !e.empty()) return e;
   if (!(contact_full_n > contact_onset_n)) {
     return params::fieldMessage(prefix, "contact_full_n", contact_full_n,
                                 "must exceed contact_onset_n");

@@ -7,13 +7,7 @@
 namespace fictel::master {
 
 std::string PassivityLayerParams::validate(std::string_view prefix) const {
-  if (auto e = params::checkFields(prefix, {{"tank_initial_j", tank_initial_j, false},
-                                            {"tank_max_j", tank_max_j, true},
-                                            {"tank_floor_j", tank_floor_j, false},
-                                            {"max_damping", max_damping, true}});
-      !e.empty()) {
-    return e;
-  }
+  if (auto e = params::checkDeclared(*this, prefix); !e.empty()) return e;
   if (!(tank_max_j > tank_floor_j)) {
     return params::fieldMessage(prefix, "tank_max_j", tank_max_j, "must exceed tank_floor_j");
   }

@@ -27,24 +27,8 @@ std::string TeleopMappingParams::validate(std::string_view prefix) const {
   if (auto e = params::checkUnitQuaternion(prefix, "q_handle_ee", q_handle_ee); !e.empty()) {
     return e;
   }
-  const struct {
-    const char* name;
-    double value;
-    bool strictly_positive;
-  } fields[] = {{"translation_scale", translation_scale, true},
-                {"velocity_gain_linear", velocity_gain_linear, false},
-                {"velocity_gain_angular", velocity_gain_angular, false},
-                {"deadband_linear_m", deadband_linear_m, false},
-                {"deadband_angular_rad", deadband_angular_rad, false},
-                {"max_speed_linear", max_speed_linear, true},
-                {"max_speed_angular", max_speed_angular, true},
-                {"dt", dt, true}};
-  for (const auto& f : fields) {
-    if (auto e = params::checkNonNegative(prefix, f.name, f.value, f.strictly_positive);
-        !e.empty()) {
-      return e;
-    }
-  }
+  if (auto e = params::checkDeclared(*this, prefix); !e.empty()) return e;
+  if (auto e = params::checkNonNegative(prefix, "dt", dt, true); !e.empty()) return e;
   return {};
 }
 

@@ -41,26 +41,12 @@ Vec3 lagForce(const fic::FicProfile& profile, const Vec3& lag, double k, double 
   return -profile.force(e) * (lag / n);
 }
 
-constexpr struct {
-  const char* name;
-  FeedbackMethod method;
-} kFeedbackMethods[] = {{"direct", FeedbackMethod::kDirect},
-                        {"local-model", FeedbackMethod::kLocalModel},
-                        {"tdpa", FeedbackMethod::kTdpa},
-                        {"tank", FeedbackMethod::kTank},
-                        {"tdpa-2port", FeedbackMethod::kTdpaTwoPort},
-                        {"wave", FeedbackMethod::kWave}};
-constexpr struct {
-  const char* name;
-  FeedbackSource source;
-} kFeedbackSources[] = {{"sensor", FeedbackSource::kSensor},
-                        {"nlpd", FeedbackSource::kReplicaNlpd}};
 }  // namespace
 
 bool parseFeedbackSource(std::string_view name, FeedbackSource& out) {
-  for (const auto& s : kFeedbackSources) {
+  for (const auto& s : kFeedbackSourceNames) {
     if (name == s.name) {
-      out = s.source;
+      out = s.value;
       return true;
     }
   }
@@ -68,16 +54,16 @@ bool parseFeedbackSource(std::string_view name, FeedbackSource& out) {
 }
 
 const char* feedbackSourceName(FeedbackSource source) {
-  for (const auto& s : kFeedbackSources) {
-    if (s.source == source) return s.name;
+  for (const auto& s : kFeedbackSourceNames) {
+    if (s.value == source) return s.name;
   }
   return "?";
 }
 
 bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out) {
-  for (const auto& m : kFeedbackMethods) {
+  for (const auto& m : kFeedbackMethodNames) {
     if (name == m.name) {
-      out = m.method;
+      out = m.value;
       return true;
     }
   }
@@ -85,8 +71,8 @@ bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out) {
 }
 
 const char* feedbackMethodName(FeedbackMethod method) {
-  for (const auto& m : kFeedbackMethods) {
-    if (m.method == method) return m.name;
+  for (const auto& m : kFeedbackMethodNames) {
+    if (m.value == method) return m.name;
   }
   return "?";
 }

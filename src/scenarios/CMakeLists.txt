@@ -13,7 +13,7 @@ fictel_add_module(scenarios
                           teleop_log_row.cpp teleop_metrics.cpp teleop_script.cpp delay_sweep.cpp
                           hold_metrics.cpp feedback_peers.cpp provenance.cpp scenario_source.cpp
                           environment_config.cpp teleop_operator.cpp phase_metrics.cpp
-                          png_writer.cpp ultrasound_scenario.cpp snapshots.cpp
+                          png_writer.cpp ultrasound_scenario.cpp snapshots.cpp scenario_params.cpp
                           ${FICTEL_BUILD_INFO_CPP}
                   DEPS fictel_math fictel_config fictel_sim fictel_master fictel_link fictel_replica Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 add_dependencies(fictel_scenarios fictel_build_info)

@@ -43,57 +43,11 @@ link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std
 master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
                                   const math::Pose& start, const fic::FicProfile& replica_nlpd) {
   master::MasterParams p;
-  // Section `master`: the knobs worth exploring under delay; the rest are MasterParams' defaults.
-  // MasterController::configure names a bad value.
-  p.mapping.translation_scale = c.number("master.mapping.translation_scale");
-  p.feedback.damping_linear = c.number("master.feedback.damping_linear");
-  p.feedback.force_scale = c.number("master.feedback.force_scale");
-  if (c.has("master.feedback.k_h")) {
-    p.feedback.k_h.from_grasp = c.flag("master.feedback.k_h.from_grasp");
-    p.feedback.k_h.fixed = c.inRange("master.feedback.k_h.fixed", 0.0, 1.0);
-  }
-  if (c.has("master.feedback.method")) {
-    const std::string method = c.text("master.feedback.method");
-    if (!master::parseFeedbackMethod(method, p.feedback.method)) {
-      throw config::ConfigError(
-          "config field 'master.feedback.method' must be local-model, direct, tdpa, tank, "
-          "tdpa-2port or wave, got '" +
-          method + "'");
-    }
-  }
-  if (c.has("master.feedback.source")) {
-    const std::string source = c.text("master.feedback.source");
-    if (!master::parseFeedbackSource(source, p.feedback.source)) {
-      throw config::ConfigError(
-          "config field 'master.feedback.source' must be sensor or nlpd, got '" + source + "'");
-    }
-  }
-  if (c.has("master.feedback.wave_impedance")) {
-    p.feedback.wave_impedance = c.positive("master.feedback.wave_impedance");
-  }
+  // Section `master`: the knobs worth exploring under delay (its declarations); the rest are
+  // MasterParams' defaults. MasterController::configure checks the relations.
+  config::loadDeclared(c, "master", p);
   // The master mirrors the replica's spring (one gain set): source nlpd renders what it exerts.
   p.feedback.replica_nlpd = replica_nlpd;
-  if (c.has("master.feedback.passivity")) {
-    p.feedback.passivity.tank_initial_j = c.number("master.feedback.passivity.tank_initial_j");
-    p.feedback.passivity.tank_max_j = c.number("master.feedback.passivity.tank_max_j");
-    p.feedback.passivity.tank_floor_j = c.number("master.feedback.passivity.tank_floor_j");
-    p.feedback.passivity.max_damping = c.number("master.feedback.passivity.max_damping");
-  }
-  if (c.has("master.feedback.local_model")) {
-    p.feedback.local_model.stiffness = c.number("master.feedback.local_model.stiffness");
-    p.feedback.local_model.contact_onset_n =
-        c.number("master.feedback.local_model.contact_onset_n");
-    p.feedback.local_model.contact_full_n = c.number("master.feedback.local_model.contact_full_n");
-    p.feedback.local_model.update_filter_s =
-        c.number("master.feedback.local_model.update_filter_s");
-    p.feedback.local_model.forget_distance_m =
-        c.number("master.feedback.local_model.forget_distance_m");
-    p.feedback.local_model.normal_filter_s =
-        c.number("master.feedback.local_model.normal_filter_s");
-    p.feedback.local_model.model_radius_m = c.number("master.feedback.local_model.model_radius_m");
-    p.feedback.local_model.friction_limit = c.number("master.feedback.local_model.friction_limit");
-    p.feedback.local_model.bound_margin_n = c.number("master.feedback.local_model.bound_margin_n");
-  }
   // The operator's IC switches start as configured (gains.yaml `interaction.*.enabled`), so a
   // term switched off there stays off when the master takes over.
   for (link::InteractionTerms& terms : p.initial_switches.interaction) {
@@ -113,14 +67,7 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
 
 LinkConfig readLinkConfig(const config::Config& c) {
   LinkConfig l;
-  l.delay_s = c.nonNegative("link.delay_s");
-  l.jitter_s = c.nonNegative("link.jitter_s");
-  l.loss = c.inRange("link.loss", 0.0, 1.0);
-  l.feedback_hz = c.inRange("link.feedback_hz", 1e-3, kCommandRate_hz);
-  const int seed = c.integer("link.seed");
-  if (seed < 0) throw config::ConfigError("config field 'link.seed' must be >= 0");
-  l.seed = static_cast<std::uint64_t>(seed);
-  if (c.has("link.command_timeout_s")) l.command_timeout_s = c.positive("link.command_timeout_s");
+  config::loadDeclared(c, "link", l);
   if (!(l.command_timeout_s > 2.0 * l.jitter_s + 0.01)) {
     throw config::ConfigError(
         "config field 'link.command_timeout_s' must exceed twice link.jitter_s plus 10 ms, got " +

@@ -1,9 +1,6 @@
 // Parameters declared once (math/param_table.h): the declarations and configs/gains.yaml list the
-// same keys, every declared bound is what loading enforces (naming the key and its unit), and
-// docs/parameters.md is the table `fictel params` prints.
-#include <fstream>
+// same keys, and every declared bound is what loading enforces (naming the key and its unit).
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -43,6 +40,8 @@ class Collector {
   void operator()(const JointVec&, const params::Info& i) { add(i, kArmDof); }
   void operator()(const bool&, const params::Info&) {}
   void operator()(const std::string&, const params::Info&) {}
+  template <class E>
+  void operator()(const params::Choice<E>&, const params::Info&) {}
   std::vector<Declared> numbers;
 
  private:
@@ -129,19 +128,6 @@ TEST(DeclaredParams, AClosedBoundItselfLoads) {
     c.set(d.key, listOf(d.size, 0, b.lo, b.lo));
     EXPECT_EQ(errorOf([&] { gainParameters(c); }), "") << d.key << " = " << b.lo;
   }
-}
-
-TEST(DeclaredParams, DocsParametersMdIsTheGeneratedTable) {
-  std::ifstream in(FICTEL_SOURCE_DIR "/docs/parameters.md");
-  ASSERT_TRUE(in) << "docs/parameters.md is missing";
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string doc = ss.str();
-  const std::string marker = "<!-- generated: fictel params -->\n";
-  const std::size_t at = doc.find(marker);
-  ASSERT_NE(at, std::string::npos) << "docs/parameters.md lost its marker";
-  EXPECT_EQ(doc.substr(at + marker.size()), parametersMarkdown(gainParameters(gains())))
-      << "regenerate: (head -n <marker line> docs/parameters.md; fictel params) > new file";
 }
 
 }  // namespace

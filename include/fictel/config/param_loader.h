@@ -3,6 +3,7 @@
 // against its bounds, and an error names the key, the bound and the unit.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -22,8 +23,27 @@ class ParamLoader {
   void operator()(Vec3& v, const params::Info& info);
   void operator()(bool& v, const params::Info& info);
   void operator()(std::string& v, const params::Info& info);
+  void operator()(std::uint64_t& v, const params::Info& info);
+  template <class E>
+  void operator()(const params::Choice<E>& c, const params::Info& info) {
+    const std::string key = paths_.path(info.key);
+    if (skip(key, info)) return;
+    const std::string read = c_.text(key);
+    for (const auto& n : c.names) {
+      if (read == n.name) {
+        c.value = n.value;
+        return;
+      }
+    }
+    throw ConfigError("config field '" + key + "' must be " + c.alternatives() + ", got '" + read +
+                      "'");
+  }
 
  private:
+  /// An optional key the config leaves out keeps the struct's value.
+  bool skip(const std::string& key, const params::Info& info) const {
+    return info.optional && !c_.has(key);
+  }
   double checked(const std::string& key, double v, const params::Info& info) const;
   const Config& c_;
   params::PathStack paths_;

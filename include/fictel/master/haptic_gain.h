@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/math/param_table.h>
+
 namespace fictel::master {
 
 struct HapticGainParams {
@@ -24,6 +26,22 @@ struct HapticGainParams {
   /// Empty when valid, else a message naming "<prefix>.<field>".
   std::string validate(std::string_view prefix = "haptic_gain") const;
 };
+
+/// K_H's parameters (math/param_table.h); grasp_at_full > grasp_at_zero is validate()'s.
+template <class P, class V>
+requires params::Describes<P, HapticGainParams>
+void describeParams(P& p, V& v) {
+  using params::kOptional;
+  v(p.from_grasp, {"from_grasp", "", {}, "K_H from the grasp DoF (off: fixed)", kOptional});
+  v(p.fixed, {"fixed", "", params::kUnitInterval, "K_H when not from the grasp", kOptional});
+  v(p.grasp_at_zero,
+    {"grasp_at_zero", "", {0.0, 1.0, false, true}, "K_H = 0 at or below this grasp", kOptional});
+  v(p.grasp_at_full,
+    {"grasp_at_full", "", params::kFraction, "K_H = k_h_max at or above this grasp", kOptional});
+  v(p.exponent,
+    {"exponent", "", params::kPositive, "the curve: < 1 rises early, > 1 late", kOptional});
+  v(p.k_h_max, {"k_h_max", "", params::kFraction, "the largest K_H", kOptional});
+}
 
 /// K_H ∈ [0, k_h_max] (or `fixed`). A non-finite grasp gives 0.
 double hapticGain(const HapticGainParams& params, double grasp);

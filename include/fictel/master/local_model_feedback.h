@@ -38,6 +38,7 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/status.h>
 #include <fictel/math/types.h>
 
@@ -57,6 +58,32 @@ struct LocalModelParams {
   /// Empty when valid, else a message naming "<prefix>.<field>".
   std::string validate(std::string_view prefix = "local_model") const;
 };
+
+/// The local contact model's parameters (math/param_table.h); full > onset is validate()'s.
+template <class P, class V>
+requires params::Describes<P, LocalModelParams>
+void describeParams(P& p, V& v) {
+  using params::kNonNegative;
+  using params::kOptional;
+  using params::kPositive;
+  v(p.stiffness,
+    {"stiffness", "N/m", kPositive, "k̂: the replica's command stiffness bound", kOptional});
+  v(p.contact_onset_n,
+    {"contact_onset_n", "N", kNonNegative, "below this |h_e| no contact", kOptional});
+  v(p.contact_full_n,
+    {"contact_full_n", "N", kPositive, "a contact this firm creates the plane", kOptional});
+  v(p.update_filter_s,
+    {"update_filter_s", "s", kNonNegative, "low-pass of the model's updates", kOptional});
+  v(p.forget_distance_m, {"forget_distance_m", "m", kPositive,
+                          "the plane is dropped this far from its contact", kOptional});
+  v(p.normal_filter_s, {"normal_filter_s", "s", kNonNegative, "low-pass of the normal", kOptional});
+  v(p.model_radius_m, {"model_radius_m", "m", kPositive,
+                       "the plane is dropped once the command is this far across", kOptional});
+  v(p.friction_limit, {"friction_limit", "", kNonNegative,
+                       "tangential feedback ≤ this × normal feedback", kOptional});
+  v(p.bound_margin_n, {"bound_margin_n", "N", kNonNegative,
+                       "force beyond k̂·(x − x_0) taken as sensor bias", kOptional});
+}
 
 struct LocalModelState {
   Vec3 force_W = Vec3::Zero();  ///< rendered force, world frame, before K_H [N]

@@ -65,6 +65,19 @@ struct MasterParams {
   std::string validate(const HapticDeviceLimits& limits, std::string_view prefix = "master") const;
 };
 
+/// Section `master` (math/param_table.h): the mapping and C_M; the period, the history and
+/// the switches are the rig's.
+template <class P, class V>
+requires params::Describes<P, MasterParams>
+void describeParams(P& p, V& v) {
+  {
+    params::Section s(v, "mapping");
+    describeParams(p.mapping, v);
+  }
+  params::Section s(v, "feedback");
+  describeParams(p.feedback, v);
+}
+
 enum class MasterStatus : std::uint8_t {
   kOk,
   kDeviceFault,    ///< device read failed or non-finite: zero wrench, x_d held

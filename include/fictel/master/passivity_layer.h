@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 
+#include <fictel/math/param_table.h>
 #include <fictel/math/status.h>
 #include <fictel/math/types.h>
 
@@ -34,6 +35,19 @@ struct PassivityLayerParams {
 
   std::string validate(std::string_view prefix = "passivity") const;
 };
+
+/// The passivity layer's parameters (math/param_table.h); floor < initial ≤ max is validate()'s.
+template <class P, class V>
+requires params::Describes<P, PassivityLayerParams>
+void describeParams(P& p, V& v) {
+  using params::kNonNegative;
+  using params::kOptional;
+  v(p.tank_initial_j, {"tank_initial_j", "J", kNonNegative, "tank: energy at start", kOptional});
+  v(p.tank_max_j, {"tank_max_j", "J", params::kPositive, "tank: capacity", kOptional});
+  v(p.tank_floor_j, {"tank_floor_j", "J", kNonNegative, "tank: never drops below", kOptional});
+  v(p.max_damping,
+    {"max_damping", "Ns/m", params::kPositive, "the largest damper the layer adds", kOptional});
+}
 
 class PassivityLayer {
  public:

@@ -23,6 +23,7 @@
 #include <string_view>
 
 #include <fictel/link/messages.h>
+#include <fictel/math/param_table.h>
 #include <fictel/math/se3.h>
 #include <fictel/math/status.h>
 
@@ -46,6 +47,31 @@ struct TeleopMappingParams {
   /// Empty when valid, else a message naming "<prefix>.<field>".
   std::string validate(std::string_view prefix = "mapping") const;
 };
+
+/// The mapping's parameters (math/param_table.h); the frames are set by the rig, the period is
+/// the master's.
+template <class P, class V>
+requires params::Describes<P, TeleopMappingParams>
+void describeParams(P& p, V& v) {
+  using params::kNonNegative;
+  using params::kOptional;
+  using params::kPositive;
+  v(p.translation_scale,
+    {"translation_scale", "", kPositive, "s: handle displacement → replica displacement"});
+  v(p.rotation_enabled, {"rotation_enabled", "", {}, "off: x_d keeps its orientation", kOptional});
+  v(p.velocity_gain_linear, {"velocity_gain_linear", "1/s", kNonNegative,
+                             "velocity mode: replica speed per m beyond the deadband", kOptional});
+  v(p.velocity_gain_angular,
+    {"velocity_gain_angular", "1/s", kNonNegative, "the same for rotation", kOptional});
+  v(p.deadband_linear_m,
+    {"deadband_linear_m", "m", kNonNegative, "velocity mode's deadband", kOptional});
+  v(p.deadband_angular_rad,
+    {"deadband_angular_rad", "rad", kNonNegative, "its rotation deadband", kOptional});
+  v(p.max_speed_linear,
+    {"max_speed_linear", "m/s", kPositive, "cap of the velocity-mode rate", kOptional});
+  v(p.max_speed_angular,
+    {"max_speed_angular", "rad/s", kPositive, "cap of its rotation rate", kOptional});
+}
 
 /// The q_handle_ee under which a handle at q_D_handle is aligned with an end-effector at q_W_ee
 /// (R_WD·R_handle·R_handle_ee = R_W_ee): e.g. the replica's start orientation and the handle at

@@ -58,6 +58,7 @@
 #include <fictel/master/local_model_feedback.h>
 #include <fictel/master/passivity_layer.h>
 #include <fictel/master/two_port_tdpa.h>
+#include <fictel/math/param_table.h>
 #include <fictel/math/se3.h>
 #include <fictel/math/status.h>
 
@@ -90,6 +91,13 @@ enum class FeedbackMethod : std::uint8_t {
   /// h = √(2b)·v_m − b·ẋ_d from the returning wave v_m, and u_m = √(2b)·ẋ_d − v_m sent forward
   kWave,
 };
+inline constexpr params::Named<FeedbackMethod> kFeedbackMethodNames[] = {
+    {"direct", FeedbackMethod::kDirect},
+    {"local-model", FeedbackMethod::kLocalModel},
+    {"tdpa", FeedbackMethod::kTdpa},
+    {"tank", FeedbackMethod::kTank},
+    {"tdpa-2port", FeedbackMethod::kTdpaTwoPort},
+    {"wave", FeedbackMethod::kWave}};
 /// "direct" / "local-model" / "tdpa" / "tank" / "tdpa-2port" / "wave"; false for anything else.
 bool parseFeedbackMethod(std::string_view name, FeedbackMethod& out);
 const char* feedbackMethodName(FeedbackMethod m);
@@ -99,6 +107,8 @@ enum class FeedbackSource : std::uint8_t {
   kSensor,       ///< the wrench the replica measured (F/T sensor or estimate)
   kReplicaNlpd,  ///< the replica's NLPD on the master–replica error, mirrored on the master
 };
+inline constexpr params::Named<FeedbackSource> kFeedbackSourceNames[] = {
+    {"sensor", FeedbackSource::kSensor}, {"nlpd", FeedbackSource::kReplicaNlpd}};
 /// "sensor" / "nlpd"; false for anything else.
 bool parseFeedbackSource(std::string_view name, FeedbackSource& out);
 const char* feedbackSourceName(FeedbackSource s);
@@ -147,6 +157,31 @@ struct VirtualFeedbackParams {
   std::string validate(const HapticDeviceLimits& limits,
                        std::string_view prefix = "virtual_feedback") const;
 };
+
+/// The parameters of C_M a scenario sets (math/param_table.h); the rest (the centring and
+/// boundary springs, the fade) are the published defaults, the replica's NLPD is the replica's.
+template <class P, class V>
+requires params::Describes<P, VirtualFeedbackParams>
+void describeParams(P& p, V& v) {
+  using params::kOptional;
+  v(p.damping_linear,
+    {"damping_linear", "Ns/m", params::kNonNegative, "D_h: always-on handle damping"});
+  v(p.force_scale, {"force_scale", "", params::kUnitInterval, "S, force part, on K_H·h_e"});
+  v(p.torque_scale, {"torque_scale", "", params::kUnitInterval, "S, torque part", kOptional});
+  v(params::choice(p.method, kFeedbackMethodNames),
+    {"method", "", {}, "how h_e reaches the handle (docs/held_contact.md)", kOptional});
+  v(params::choice(p.source, kFeedbackSourceNames),
+    {"source", "", {}, "the measured wrench, or the replica's NLPD mirrored", kOptional});
+  v(p.wave_impedance,
+    {"wave_impedance", "Ns/m", params::kPositive, "b: method wave, both sides", kOptional});
+  const auto section = [&](const char* key, auto& part) {
+    params::Section s(v, key);
+    describeParams(part, v);
+  };
+  section("k_h", p.k_h);
+  section("passivity", p.passivity);
+  section("local_model", p.local_model);
+}
 
 struct VirtualFeedbackInput {
   math::Pose handle_D;          ///< handle pose (unit quaternion)

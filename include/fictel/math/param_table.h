@@ -17,6 +17,7 @@
 #include <concepts>
 #include <cstdio>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -72,7 +73,42 @@ struct Info {
   const char* unit;  ///< SI unit, e.g. "N/m"; "" when dimensionless
   Bounds bounds;     ///< for numbers (each entry of a vector); ignored for flags and names
   const char* doc;   ///< what it does, one line
+  /// A config may leave it out (the struct's default stays); else loading requires it.
+  bool optional = false;
 };
+inline constexpr bool kOptional = true;
+
+/// One name of an enumeration read and shown by name.
+template <class E>
+struct Named {
+  const char* name;
+  E value;
+};
+
+/// An enumeration field (E may be const) with its names: `v(choice(p.method, kNames), info)`.
+template <class E>
+struct Choice {
+  E& value;
+  std::span<const Named<std::remove_const_t<E>>> names;
+
+  /// The name of the current value, nullptr when it has none.
+  const char* name() const {
+    for (const auto& n : names) {
+      if (n.value == value) return n.name;
+    }
+    return nullptr;
+  }
+  /// "a | b | c".
+  std::string alternatives() const {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : " | ") + std::string(n.name);
+    return s;
+  }
+};
+template <class E, std::size_t N>
+Choice<E> choice(E& value, const Named<std::remove_const_t<E>> (&names)[N]) {
+  return {value, std::span<const Named<std::remove_const_t<E>>>(names, N)};
+}
 
 /// `P` is `Struct` or `const Struct`: one describeParams serves reading and writing.
 template <class P, class Struct>
@@ -129,6 +165,16 @@ class Checker {
   void operator()(const std::string& v, const Info& info) {
     if (error_.empty() && v.empty()) error_ = paths_.path(info.key) + " must not be empty";
   }
+  template <std::integral T>
+  requires(!std::same_as<T, bool>) void operator()(T v, const Info& info) {
+    check(paths_.path(info.key), static_cast<double>(v), info);
+  }
+  template <class E>
+  void operator()(const Choice<E>& c, const Info& info) {
+    if (error_.empty() && c.name() == nullptr) {
+      error_ = paths_.path(info.key) + " must be one of " + c.alternatives();
+    }
+  }
 
   bool ok() const { return error_.empty(); }
   /// "" when every field passed, else the first failure.
@@ -180,6 +226,14 @@ class TableWriter {
   void operator()(const Vec3& v, const Info& info) { add(info, eachBound(info), list(v)); }
   void operator()(bool v, const Info& info) { add(info, "true / false", v ? "true" : "false"); }
   void operator()(const std::string& v, const Info& info) { add(info, "a name", v); }
+  template <std::integral T>
+  requires(!std::same_as<T, bool>) void operator()(T v, const Info& info) {
+    add(info, "integer, " + info.bounds.describe(), std::to_string(v));
+  }
+  template <class E>
+  void operator()(const Choice<E>& c, const Info& info) {
+    add(info, c.alternatives(), c.name() ? c.name() : "?");
+  }
 
   const std::vector<TableRow>& rows() const { return rows_; }
 
@@ -197,6 +251,7 @@ class TableWriter {
   }
   static std::string eachBound(const Info& info) { return "each " + info.bounds.describe(); }
   void add(const Info& info, std::string bounds, std::string value) {
+    if (info.optional) bounds += " (optional)";
     rows_.push_back(
         {paths_.path(info.key), info.unit, std::move(bounds), std::move(value), info.doc});
   }

@@ -34,6 +34,20 @@ struct LinkConfig {
   double command_timeout_s = 0.1;  ///< replica watchdog silence timeout [s] > jitter
 };
 
+/// Section `link` (math/param_table.h).
+template <class P, class V>
+requires params::Describes<P, LinkConfig>
+void describeParams(P& p, V& v) {
+  using params::kNonNegative;
+  v(p.delay_s, {"delay_s", "s", kNonNegative, "one-way delay, each direction"});
+  v(p.jitter_s, {"jitter_s", "s", kNonNegative, "uniform jitter bound (capped at the delay)"});
+  v(p.loss, {"loss", "", params::kUnitInterval, "loss probability per datagram, each way"});
+  v(p.feedback_hz, {"feedback_hz", "Hz", {1e-3, 1000.0, false, false}, "replica → master rate"});
+  v(p.seed, {"seed", "", kNonNegative, "seeds both channels (feedback: seed + 1)"});
+  v(p.command_timeout_s, {"command_timeout_s", "s", params::kPositive,
+                          "the replica's watchdog: > 2·jitter + 10 ms", params::kOptional});
+}
+
 /// Reads and validates section `link`; throws config::ConfigError naming the bad field.
 LinkConfig readLinkConfig(const config::Config& c);
 
