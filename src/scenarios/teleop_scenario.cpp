@@ -148,6 +148,77 @@ void writeRigSummary(nlohmann::json& s, const TeleopRig& rig) {
   s["qp_failures"] = rig.replica().output().ma.failures;
 }
 
+// Everything a run's verdict and summary are made of, fed one cycle at a time: the metric
+// observers, each fixed in size up front (no allocation in the loop).
+class TeleopObservers {
+ public:
+  TeleopObservers(const config::Config& c, const ScenarioContext& ctx, const TeleopRig& rig,
+                  const TeleopRunSpec& spec, double dt)
+      : metrics_(rig.replica().plant().limits(), dt),
+        teleop_(spec),
+        phases_(readPhases(c), dt),
+        snapshots_(c, ctx.snapshots, ctx.out_dir) {}
+
+  void observe(const TeleopRig& rig, const TeleopLogRow& row, double t) {
+    const ReplicaRig& replica = rig.replica();
+    const double h_e_error = (replica.wrench().head<3>() - replica.plant().contactForce()).norm();
+    teleop_.add(row, h_e_error, replica.plant().faulted());
+    phases_.add(t, row.contact_force_n, row.h_e_norm);
+    snapshots_.update(replica.plant(), t);
+    metrics_.addCycle(rig.replicaStateBefore(), row.tau_cmd, row.err_norm, replica.lastCycleUs());
+  }
+  std::size_t cycles() const { return teleop_.cycles(); }
+
+  /// The verdict: the run's metrics, then a limit cycle within a phase or what the scenario's
+  /// own finish() refuses (its summary fields go to `own`).
+  TeleopMetrics::Verdict verdict(const TeleopMetrics::End& end, const TeleopExtras& extras,
+                                 nlohmann::json& own) const {
+    TeleopMetrics::Verdict v = teleop_.verdict(metrics_, end);
+    std::vector<std::string> reasons = phases_.reasons();
+    if (extras.finish) extras.finish(own, reasons);
+    if (!reasons.empty() && !end.interrupted) {
+      v.reasons.insert(v.reasons.end(), reasons.begin(), reasons.end());
+      if (v.verdict != "no teleoperation") v.verdict = "unstable";
+    }
+    return v;
+  }
+
+  void writeTo(nlohmann::json& s, const TeleopMetrics::End& end,
+               const TeleopMetrics::Verdict& v) const {
+    metrics_.writeTo(s);
+    teleop_.writeTo(s, metrics_, end);  // over metrics' tracking_rms_m: the delayed one
+    s["verdict"] = v.verdict;
+    s["stable"] = v.stable();
+    s["unstable_reasons"] = v.reasons;
+    if (!phases_.empty()) phases_.writeTo(s);
+  }
+  void writeSnapshotsTo(nlohmann::json& s) const { snapshots_.writeTo(s); }
+
+ private:
+  RunMetrics metrics_;
+  TeleopMetrics teleop_;
+  PhaseMetrics phases_;
+  Snapshots snapshots_;
+};
+
+// Applies the FC rows of teleop.force_control whose time has come.
+class ForceControlSchedule {
+ public:
+  explicit ForceControlSchedule(const config::Config& c) : events_(readForceControlEvents(c)) {}
+  void apply(TeleopRig& rig, double t) {
+    for (; next_ < events_.size() && events_[next_].time_s <= t; ++next_) {
+      if (!rig.setForceControl(events_[next_].command)) {
+        throw config::ConfigError("config field 'teleop.force_control[" + std::to_string(next_) +
+                                  "]' is not a valid FC command");
+      }
+    }
+  }
+
+ private:
+  std::vector<ForceControlEvent> events_;
+  std::size_t next_ = 0;
+};
+
 }  // namespace
 
 nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name,
@@ -156,10 +227,8 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const double dt = 1e-3;
   TeleopOperator op(c, dt);
   const TeleopRunSpec run_spec = runSpec(c, rig, op.script(), dt);
-  PhaseMetrics phases(readPhases(c), dt);
-  Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
-  const std::vector<ForceControlEvent> fc_events = readForceControlEvents(c);
-  std::size_t next_fc_event = 0;
+  TeleopObservers observers(c, ctx, rig, run_spec, dt);
+  ForceControlSchedule fc_schedule(c);
   const double duration = run_spec.duration_s;
   const auto cycles = static_cast<std::size_t>(std::ceil(duration / dt));
   // Sweeps may keep every n-th row only: the metrics see every cycle either way.
@@ -171,9 +240,6 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   const std::string plot_data = (dir / "plot_data.csv").string();  // a long run's figure
   sim::Recorder rec(TeleopLogRow::columns(), (dir / "log.csv").string(),
                     {.thin_every = plotThinning(log_rows), .thin_path = plot_data});
-  RunMetrics metrics(rig.replica().plant().limits(), dt);
-  // Everything the verdict needs is accumulated during the run, in memory fixed up front.
-  TeleopMetrics teleop(run_spec);
   bool ok = true;
 
   const Vec3 p0 = rig.replica().startPose().p;
@@ -182,24 +248,12 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   for (std::size_t k = 0; k < cycles; ++k) {
     if (stopRequested()) break;  // SIGINT / SIGTERM: stop here, report what ran
     const double t = rig.time();
-    for (; next_fc_event < fc_events.size() && fc_events[next_fc_event].time_s <= t;
-         ++next_fc_event) {
-      if (!rig.setForceControl(fc_events[next_fc_event].command)) {
-        throw config::ConfigError("config field 'teleop.force_control[" +
-                                  std::to_string(next_fc_event) + "]' is not a valid FC command");
-      }
-    }
+    fc_schedule.apply(rig, t);
     ok = rig.tick(op.intent(t, rig)) && ok;
     const TeleopLogRow row = logRow(rig, op, t, p0, p_prev, dt);
     p_prev = row.x;
-    const double h_e_error =
-        (rig.replica().wrench().head<3>() - rig.replica().plant().contactForce()).norm();
-    teleop.add(row, h_e_error, rig.replica().plant().faulted());
-    phases.add(t, row.contact_force_n, row.h_e_norm);
+    observers.observe(rig, row, t);
     if (extras.after_tick) extras.after_tick(rig, t);
-    snapshots.update(rig.replica().plant(), t);
-    metrics.addCycle(rig.replicaStateBefore(), row.tau_cmd, row.err_norm,
-                     rig.replica().lastCycleUs());
     if (k % log_every == 0) row.writeTo(rec);
     if (ctx.progress && k % 1000 == 0) {
       std::fprintf(stderr, "\r[%s] t = %5.1f / %.1f s  error %.1f mm  |F contact| %.1f N", name, t,
@@ -210,21 +264,14 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (ctx.progress) std::fprintf(stderr, "\n");
 
-  const bool interrupted = teleop.cycles() < cycles;
+  const bool interrupted = observers.cycles() < cycles;
   rec.close();  // every row is in log.csv (throws if the disk refused some)
   const bool fault = rig.replica().plant().faulted();
   const TeleopMetrics::End end{.faulted = fault,
                                .interrupted = interrupted,
                                .simulator_overflows = rig.replica().plant().simulatorOverflows()};
-  TeleopMetrics::Verdict verdict = teleop.verdict(metrics, end);
-  // A limit cycle within a phase is no stable run either, nor what the scenario refuses.
   nlohmann::json own = nlohmann::json::object();
-  std::vector<std::string> r = phases.reasons();
-  if (extras.finish) extras.finish(own, r);
-  if (!r.empty() && !end.interrupted) {
-    verdict.reasons.insert(verdict.reasons.end(), r.begin(), r.end());
-    if (verdict.verdict != "no teleoperation") verdict.verdict = "unstable";
-  }
+  const TeleopMetrics::Verdict verdict = observers.verdict(end, extras, own);
 
   const std::string png = std::string(name) + ".png";
   const std::string plot_error =
@@ -233,14 +280,9 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
                : std::string();
 
   nlohmann::json s;
-  metrics.writeTo(s);
-  teleop.writeTo(s, metrics, end);  // over metrics' tracking_rms_m: the delayed one
-  s["verdict"] = verdict.verdict;
-  s["stable"] = verdict.stable();
-  s["unstable_reasons"] = verdict.reasons;
-  if (!phases.empty()) phases.writeTo(s);
+  observers.writeTo(s, end, verdict);
   s.update(own);
-  snapshots.writeTo(s);
+  observers.writeSnapshotsTo(s);
   writeRigSummary(s, rig);
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
   s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";
@@ -249,7 +291,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s["log_rows"] = rec.rows();
   s["log_every_cycles"] = log_every;
   s["wall_seconds"] = wall;
-  s["realtime_factor"] = teleop.cycles() * dt / wall;
+  s["realtime_factor"] = observers.cycles() * dt / wall;
   s["plot"] = plot_error.empty() && ctx.plot ? png : "";
   if (!plot_error.empty()) s["plot_error"] = plot_error;
   return s;
