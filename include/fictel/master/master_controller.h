@@ -70,12 +70,8 @@ struct MasterParams {
 template <class P, class V>
 requires params::Describes<P, MasterParams>
 void describeParams(P& p, V& v) {
-  {
-    params::Section s(v, "mapping");
-    describeParams(p.mapping, v);
-  }
-  params::Section s(v, "feedback");
-  describeParams(p.feedback, v);
+  params::describeSection(v, "mapping", p.mapping);
+  params::describeSection(v, "feedback", p.feedback);
 }
 
 enum class MasterStatus : std::uint8_t {

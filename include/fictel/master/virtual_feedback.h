@@ -174,13 +174,9 @@ void describeParams(P& p, V& v) {
     {"source", "", {}, "the measured wrench, or the replica's NLPD mirrored", kOptional});
   v(p.wave_impedance,
     {"wave_impedance", "Ns/m", params::kPositive, "b: method wave, both sides", kOptional});
-  const auto section = [&](const char* key, auto& part) {
-    params::Section s(v, key);
-    describeParams(part, v);
-  };
-  section("k_h", p.k_h);
-  section("passivity", p.passivity);
-  section("local_model", p.local_model);
+  params::describeSection(v, "k_h", p.k_h);
+  params::describeSection(v, "passivity", p.passivity);
+  params::describeSection(v, "local_model", p.local_model);
 }
 
 struct VirtualFeedbackInput {

@@ -127,6 +127,13 @@ class Section {
   V& v_;
 };
 
+/// Describes `part` as the nested section `key`, through its own describeParams (found by ADL).
+template <class V, class Part>
+void describeSection(V& v, const char* key, Part& part) {
+  Section<V> s(v, key);
+  describeParams(part, v);
+}
+
 /// Dotted paths below a prefix, shared by the visitors.
 class PathStack {
  public:

@@ -35,10 +35,7 @@ struct ArmControllerParams {
 template <class P, class V>
 requires params::Describes<P, ArmControllerParams>
 void describeParams(P& p, V& v) {
-  {
-    params::Section s(v, "interaction");
-    describeParams(p.ic, v);
-  }
+  params::describeSection(v, "interaction", p.ic);
   params::Section s(v, "motion_adaptation");
   v(p.ma_enabled, {"enabled", "", {}, "the MA on (off: the IC tracks the target as sent)"});
   describeParams(p.ma, v);

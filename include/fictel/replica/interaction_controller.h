@@ -56,16 +56,12 @@ void describeParams(P& p, V& v) {
   v(p.flange_site, {"flange_site", "", {}, "the frame payloads are declared in"});
   v(p.switch_ramp_s,
     {"switch_ramp_s", "s", params::kNonNegative, "a term switched online ramps over this time"});
-  const auto section = [&](const char* key, auto& part) {
-    params::Section s(v, key);
-    describeParams(part, v);
-  };
-  section("nlpd", p.nlpd);
-  section("load_compensation", p.load);
-  section("postural", p.posture);
-  section("torque", p.shaper);
-  section("speed_guard", p.speed_guard);
-  section("limit_guard", p.limit_guard);
+  params::describeSection(v, "nlpd", p.nlpd);
+  params::describeSection(v, "load_compensation", p.load);
+  params::describeSection(v, "postural", p.posture);
+  params::describeSection(v, "torque", p.shaper);
+  params::describeSection(v, "speed_guard", p.speed_guard);
+  params::describeSection(v, "limit_guard", p.limit_guard);
 }
 
 /// The switches' state at start-up (each term's `enabled` in its section of `interaction`).
