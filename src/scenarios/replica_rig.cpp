@@ -16,30 +16,8 @@ sim::ArmPlantConfig readPlantConfig(const config::Config& c) {
   pc.gravity_compensation = c.flag("plant.gravity_compensation");
   pc.friction = c.flag("plant.friction");
   // Realistic sensing (optional sections: absent means ideal sensors, no reflex).
-  if (c.has("plant.sensors")) {
-    sim::SensorNoise& n = pc.sensor_noise;
-    n.qd_std = c.nonNegative("plant.sensors.qd_std");
-    n.tau_std = c.nonNegative("plant.sensors.tau_std");
-    n.ft_force_std = c.nonNegative("plant.sensors.ft_force_std");
-    n.ft_torque_std = c.nonNegative("plant.sensors.ft_torque_std");
-    n.ft_force_bias = c.vec3("plant.sensors.ft_force_bias");
-    n.ft_torque_bias = c.vec3("plant.sensors.ft_torque_bias");
-    // Added with the wrench observer: optional, so older files keep loading.
-    if (c.has("plant.sensors.tau_offset")) n.tau_offset = c.joints("plant.sensors.tau_offset");
-    if (c.has("plant.sensors.ft_force_drift")) {
-      n.ft_force_drift = c.vec3("plant.sensors.ft_force_drift");
-    }
-    if (c.has("plant.sensors.ft_torque_drift")) {
-      n.ft_torque_drift = c.vec3("plant.sensors.ft_torque_drift");
-    }
-    const int seed = c.integer("plant.sensors.seed");
-    if (seed < 0) throw config::ConfigError("config field 'plant.sensors.seed' must be >= 0");
-    n.seed = static_cast<std::uint64_t>(seed);
-  }
-  if (c.has("plant.collision")) {
-    pc.collision.force_limit_n = c.nonNegative("plant.collision.force_limit_n");
-    pc.collision.filter_s = c.nonNegative("plant.collision.filter_s");
-  }
+  if (c.has("plant.sensors")) config::loadDeclared(c, "plant.sensors", pc.sensor_noise);
+  if (c.has("plant.collision")) config::loadDeclared(c, "plant.collision", pc.collision);
   return pc;
 }
 
@@ -63,11 +41,7 @@ replica::ToolWrenchParams readWrenchObserver(const config::Config& c) {
 robot::InertiaMismatch readModelMismatch(const config::Config& c) {
   robot::InertiaMismatch m;
   if (!c.has("plant.model_mismatch")) return m;
-  m.mass = c.number("plant.model_mismatch.mass");
-  m.com = c.number("plant.model_mismatch.com");
-  const int seed = c.integer("plant.model_mismatch.seed");
-  if (seed < 0) throw config::ConfigError("config field 'plant.model_mismatch.seed' must be >= 0");
-  m.seed = static_cast<std::uint64_t>(seed);
+  config::loadDeclared(c, "plant.model_mismatch", m);
   if (const std::string e = m.validate("plant.model_mismatch"); !e.empty()) {
     throw config::ConfigError(e);
   }

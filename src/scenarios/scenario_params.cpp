@@ -2,8 +2,10 @@
 
 #include <fictel/config/declared_params.h>
 #include <fictel/config/param_loader.h>
+#include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/scenarios/scenario_params.h>
 #include <fictel/scenarios/teleop_rig.h>
+#include <fictel/sim/arm_plant.h>
 
 namespace fictel::scenarios {
 namespace {
@@ -25,6 +27,12 @@ std::vector<params::TableRow> scenarioParameters(const config::Config& c) {
   LinkConfig link;
   if (c.has("master")) listSection(c, "master", master, rows);
   if (c.has("link")) listSection(c, "link", link, rows);
+  sim::SensorNoise sensors;
+  sim::CollisionReflex collision;
+  robot::InertiaMismatch mismatch;
+  if (c.has("plant.model_mismatch")) listSection(c, "plant.model_mismatch", mismatch, rows);
+  if (c.has("plant.sensors")) listSection(c, "plant.sensors", sensors, rows);
+  if (c.has("plant.collision")) listSection(c, "plant.collision", collision, rows);
   return rows;
 }
 

@@ -8,6 +8,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <fictel/math/param_table.h>
+
 namespace fictel::robot {
 
 struct InertiaMismatch {
@@ -18,6 +20,16 @@ struct InertiaMismatch {
   /// Empty when valid (finite, in [0, 0.5]), else a message naming "<prefix>.<field>".
   std::string validate(const std::string& prefix = "model_mismatch") const;
 };
+
+/// Section `plant.model_mismatch` (math/param_table.h).
+template <class P, class V>
+requires params::Describes<P, InertiaMismatch>
+void describeParams(P& p, V& v) {
+  const params::Bounds half{0.0, 0.5, false, false};
+  v(p.mass, {"mass", "", half, "each body's mass and inertia × (1 + u), |u| ≤ this"});
+  v(p.com, {"com", "", half, "each CoM coordinate × (1 + u), |u| ≤ this"});
+  v(p.seed, {"seed", "", params::kNonNegative, "the same seed, the same wrong model"});
+}
 
 /// Scales mass, inertia and CoM of every body under `root_body` (the arm and what it carries) by
 /// independent uniform factors. Returns the largest relative mass change applied.

@@ -13,8 +13,9 @@ namespace fictel::scenarios {
 /// The scenario whose parameters docs/parameters.md lists (the README's headline run).
 inline constexpr const char* kParametersDocScenario = "contact-hold";
 
-/// config::gainParameters, then sections `master` and `link` when `c` has them, with the values
-/// in `c`. Throws config::ConfigError as loading does.
+/// config::gainParameters, then sections `master`, `link`, `plant.model_mismatch`,
+/// `plant.sensors` and `plant.collision` when `c` has them, with the values in `c`. Throws
+/// config::ConfigError as loading does.
 std::vector<params::TableRow> scenarioParameters(const config::Config& c);
 
 }  // namespace fictel::scenarios

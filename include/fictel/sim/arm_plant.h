@@ -52,6 +52,7 @@
 #include <string_view>
 #include <vector>
 
+#include <fictel/math/param_table.h>
 #include <fictel/robot/arm_state.h>
 #include <fictel/robot/mujoco_arm_joints.h>
 #include <fictel/robot/panda_limits.h>
@@ -94,6 +95,33 @@ struct CollisionReflex {
   double force_limit_n = 0.0;  ///< [N] ≥ 0, on the filtered contact force
   double filter_s = 0.005;     ///< [s] ≥ 0, first-order filter of the contact force (0 = none)
 };
+
+/// Sections `plant.sensors` and `plant.collision` (math/param_table.h).
+template <class P, class V>
+requires params::Describes<P, SensorNoise>
+void describeParams(P& p, V& v) {
+  using params::kAnyFinite;
+  using params::kNonNegative;
+  using params::kOptional;
+  v(p.qd_std, {"qd_std", "rad/s", kNonNegative, "joint velocity noise σ"});
+  v(p.tau_std, {"tau_std", "Nm", kNonNegative, "joint torque sensor noise σ"});
+  v(p.tau_offset, {"tau_offset", "Nm", kAnyFinite, "τ_J zero error per joint", kOptional});
+  v(p.ft_force_std, {"ft_force_std", "N", kNonNegative, "F/T force noise σ, per axis"});
+  v(p.ft_torque_std, {"ft_torque_std", "Nm", kNonNegative, "F/T moment noise σ"});
+  v(p.ft_force_bias, {"ft_force_bias", "N", kAnyFinite, "F/T force bias (world axes)"});
+  v(p.ft_torque_bias, {"ft_torque_bias", "Nm", kAnyFinite, "F/T moment bias"});
+  v(p.ft_force_drift,
+    {"ft_force_drift", "N/s", kAnyFinite, "F/T force bias drift (world axes)", kOptional});
+  v(p.ft_torque_drift, {"ft_torque_drift", "Nm/s", kAnyFinite, "F/T moment drift", kOptional});
+  v(p.seed, {"seed", "", kNonNegative, "the noise stream's seed"});
+}
+template <class P, class V>
+requires params::Describes<P, CollisionReflex>
+void describeParams(P& p, V& v) {
+  v(p.force_limit_n, {"force_limit_n", "N", params::kNonNegative,
+                      "the reflex stops the arm above this filtered contact force (0: off)"});
+  v(p.filter_s, {"filter_s", "s", params::kNonNegative, "its first-order filter (0: none)"});
+}
 
 struct ArmPlantConfig {
   std::string model_path = FICTEL_SOURCE_DIR "/models/panda.xml";
