@@ -39,11 +39,11 @@ void DenseQpSolver::computeStepVectors(const QpProblem& p, int id, int side) {
   switch (kindOf(id)) {
     case Kind::eq:
       tmp_ = sgn * p.A.row(id).transpose();
-      d_.noalias() = J_.transpose() * tmp_;
+      detail::transposedTimes(J_, tmp_, d_);
       break;
     case Kind::row:
       tmp_ = sgn * p.C.row(id - n_eq_).transpose();
-      d_.noalias() = J_.transpose() * tmp_;
+      detail::transposedTimes(J_, tmp_, d_);
       break;
     case Kind::bound:
       d_ = sgn * J_.row(id - n_eq_ - n_ineq_).transpose();  // Jᵀe_k is row k of J
@@ -173,9 +173,16 @@ void DenseQpSolver::closedFormPrimalDual(const QpProblem& p) {
     for (int m = 0; m < i; ++m) s -= ri[m] * z_(m);
     z_(i) = s * inv_diag_(i);
   }
-  tmp_.noalias() = J_.transpose() * g_;
-  x_.noalias() = J_.leftCols(q) * z_.head(q);
-  x_.noalias() -= J_.rightCols(n_ - q) * tmp_.tail(n_ - q);
+  detail::transposedTimes(J_, g_, tmp_);
+  if (n_ <= detail::kSmallProduct) {  // the same sums without gemv's set-up (dense_kernels.h)
+    for (int i = 0; i < n_; ++i) {
+      x_(i) = detail::colSum(J_.data(), n_, i, q, z_.data());
+      x_(i) -= detail::colSum(&J_(0, q), n_, i, n_ - q, tmp_.data() + q);
+    }
+  } else {
+    x_.noalias() = J_.leftCols(q) * z_.head(q);
+    x_.noalias() -= J_.rightCols(n_ - q) * tmp_.tail(n_ - q);
+  }
   for (int i = 0; i < q; ++i) d_(i) = z_(i) + tmp_(i);
   solveR(q);
   u_.head(q) = r_.head(q);

@@ -1,6 +1,8 @@
 // Dot products of the QP solver's inner loop as plain loops (internal header).
 #pragma once
 
+#include <Eigen/Core>
+
 namespace fictel::qp::detail {
 
 /// Σ a_j·b_j in the order of Eigen 3.4's row-major gemv kernel (the product Jᵀ·v of a column-major
@@ -19,6 +21,42 @@ inline double laneDot(const double* a, const double* b, int n) {
   double s = s0 + s1;
   if (j < n) s += a[j] * b[j];
   return s;
+}
+
+/// Up to this many variables the solver's matrix-vector products run as the plain loops below:
+/// Eigen's gemv costs more in per-call set-up than the product of a few entries (HS21, n = 2).
+inline constexpr int kSmallProduct = 8;
+
+/// Σ_j a[i + j·ld]·x[j], from 0 over the columns in order: entry i of Eigen 3.4's column-major gemv
+/// (fewer than 128 columns) before it is scaled and added to the destination, so `y = A·x` is
+/// colSum(A, i) and `y -= A·x` is y_i − colSum(A, i) bit for bit. The sum is never −0.
+inline double colSum(const double* a, int ld, int i, int cols, const double* x) {
+  double c = 0.0;
+  for (int j = 0; j < cols; ++j) c += a[i + j * ld] * x[j];
+  return c;
+}
+
+/// out = Jᵀv for the n×n matrix J: laneDot per column for small n, Eigen's gemv otherwise (for
+/// n = 1 Eigen takes a dot product instead).
+inline void transposedTimes(const Eigen::MatrixXd& J, const Eigen::VectorXd& v,
+                            Eigen::VectorXd& out) {
+  const auto n = static_cast<int>(J.rows());
+  if (n > kSmallProduct || n == 1) {
+    out.noalias() = J.transpose() * v;
+    return;
+  }
+  for (int i = 0; i < n; ++i) out(i) = laneDot(&J(0, i), v.data(), n);
+}
+
+/// out = J[:, q:n)·v[q:n), the primal step direction of the dual method.
+inline void trailingTimes(const Eigen::MatrixXd& J, int q, const Eigen::VectorXd& v,
+                          Eigen::VectorXd& out) {
+  const auto n = static_cast<int>(J.rows());
+  if (n > kSmallProduct) {
+    out.noalias() = J.rightCols(n - q) * v.tail(n - q);
+    return;
+  }
+  for (int i = 0; i < n; ++i) out(i) = colSum(&J(0, q), n, i, n - q, v.data() + q);
 }
 
 }  // namespace fictel::qp::detail

@@ -11,6 +11,8 @@
 
 #include <fictel/qp/dense_qp_solver.h>
 
+#include "dense_kernels.h"
+
 namespace fictel::qp {
 namespace {
 
@@ -248,7 +250,12 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
     }
   }
   if ((best < 0 || !bounds_first_) && n_ineq_ > 0) {
-    cx_.noalias() = p.C * x_;
+    if (n_ <= detail::kSmallProduct && n_ineq_ > 1) {  // one row: Eigen takes a dot product
+      for (int j = 0; j < n_ineq_; ++j)
+        cx_(j) = detail::colSum(p.C.data(), n_ineq_, j, n_, x_.data());
+    } else {
+      cx_.noalias() = p.C * x_;
+    }
     const double* cx = cx_.data();
     const double* lo = p.l.data();
     const double* hi = p.u.data();
@@ -344,8 +351,12 @@ void DenseQpSolver::writeCertificate(int violated_id, int violated_side) {
 bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report, const int* ids,
                                         const std::int8_t* sides, int count) {
   // Unconstrained minimum x = −JJᵀg.
-  tmp_.noalias() = J_.transpose() * g_;
-  x_.noalias() = -J_ * tmp_;
+  detail::transposedTimes(J_, g_, tmp_);
+  if (n_ <= detail::kSmallProduct) {  // −J·tmp as Eigen forms it: 0 + (−1)·sum
+    for (int i = 0; i < n_; ++i) x_(i) = 0.0 - detail::colSum(J_.data(), n_, i, n_, tmp_.data());
+  } else {
+    x_.noalias() = -J_ * tmp_;
+  }
 
   // Equalities first, each with the full step that puts x on it; a dependent one must already
   // hold, or the equalities contradict each other.
@@ -361,7 +372,7 @@ bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report,
       return false;
     }
     const int q = q_;
-    z_.noalias() = J_.rightCols(n_ - q) * d_.tail(n_ - q);
+    detail::trailingTimes(J_, q, d_, z_);
     const double t = -slack / d_tail_sq_;
     x_ += t * z_;
     u_.head(q) -= t * r_.head(q);
@@ -481,7 +492,7 @@ DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveR
         continue;
       }
       const double t = std::min(t1, t2);
-      z_.noalias() = J_.rightCols(n_ - q) * d_.tail(n_ - q);
+      detail::trailingTimes(J_, q, d_, z_);
       x_ += t * z_;
       u_.head(q) -= t * r_.head(q);
       u_plus += t;

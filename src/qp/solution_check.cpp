@@ -55,7 +55,10 @@ DenseQpSolver::Check DenseQpSolver::checkOptimality(const QpProblem& p) {
         inv_norm = inv_norm_(id);
         break;
       case Kind::row:
-        value = p.C.row(id - n_eq_).dot(x_);
+        // C·x from the final scan (x has not moved since): below 128 columns Eigen's gemv sums
+        // each row in order, as the row's dot product does, up to the sign of a zero, which
+        // |side·value − β| does not see.
+        value = n_ < 128 ? cx_(id - n_eq_) : p.C.row(id - n_eq_).dot(x_);
         tmp_.noalias() += y * p.C.row(id - n_eq_).transpose();
         inv_norm = rowInvNorm(p, id);  // a warm-started row may not have it yet
         break;
