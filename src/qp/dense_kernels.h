@@ -25,7 +25,7 @@ inline double laneDot(const double* a, const double* b, int n) {
 
 /// Up to this many variables the solver's matrix-vector products run as the plain loops below:
 /// Eigen's gemv costs more in per-call set-up than the product of a few entries (HS21, n = 2).
-inline constexpr int kSmallProduct = 8;
+inline constexpr int kSmallProduct = 6;
 
 /// Σ_j a[i + j·ld]·x[j], from 0 over the columns in order: entry i of Eigen 3.4's column-major gemv
 /// (fewer than 128 columns) before it is scaled and added to the destination, so `y = A·x` is

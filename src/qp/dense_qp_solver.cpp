@@ -5,6 +5,7 @@
 // the span of the active ones with no multiplier left to give way (a Farkas certificate).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -56,6 +57,17 @@ bool sidesValid(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
     ok &= (lo(i) <= hi(i)) & (lo(i) < kInf) & (hi(i) > -kInf);
   }
   return ok;
+}
+
+// Zeroes n entries: with loops left as loops in this module (CMakeLists.txt), long arrays still go
+// to memset, which is faster there.
+template <typename T>
+void zeroFill(T* a, int n) {
+  if (n * static_cast<int>(sizeof(T)) > 256) {
+    std::memset(a, 0, static_cast<std::size_t>(n) * sizeof(T));
+  } else {
+    for (int i = 0; i < n; ++i) a[i] = T{0};
+  }
 }
 
 // Multipliers r_j at or below this fraction of max|r| are taken as rounding noise, not as a
@@ -250,7 +262,9 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
     }
   }
   if ((best < 0 || !bounds_first_) && n_ineq_ > 0) {
-    if (n_ <= detail::kSmallProduct && n_ineq_ > 1) {  // one row: Eigen takes a dot product
+    // Few rows only (many are faster with Eigen's vectorised kernel); one row: Eigen takes a
+    // dot product.
+    if (n_ <= detail::kSmallProduct && n_ineq_ > 1 && n_ineq_ <= detail::kSmallProduct) {
       for (int j = 0; j < n_ineq_; ++j)
         cx_(j) = detail::colSum(p.C.data(), n_ineq_, j, n_, x_.data());
     } else {
@@ -298,9 +312,9 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
 void DenseQpSolver::writeDuals() {
   // Goldfarb–Idnani multipliers u ≥ 0 satisfy Hx + g = Σ u_j·side_j·row_j; our duals y enter as
   // Hx + g + Σ y_j·row_j = 0, hence y_j = −side_j·u_j.
-  y_eq_.setZero();
-  y_in_.setZero();
-  y_bd_.setZero();
+  zeroFill(y_eq_.data(), n_eq_);
+  zeroFill(y_in_.data(), n_ineq_);
+  zeroFill(y_bd_.data(), n_);
   for (int j = 0; j < q_; ++j) {
     const auto k = static_cast<std::size_t>(j);
     const int id = act_id_[k];
@@ -433,7 +447,7 @@ DenseQpSolver::Refactored DenseQpSolver::refactor(const QpProblem& p, SolveRepor
   }
   q_ = 0;
   q_eq_ = 0;
-  std::fill(side_.begin(), side_.end(), std::int8_t{0});
+  zeroFill(side_.data(), static_cast<int>(side_.size()));
   const bool factored = rho_ > 0.0 ? factorShifted(p, rho_) : factorHessian(p);
   if (!factored) return Refactored::factor_failed;
   return initialiseActiveSet(p, report, restart_id_.data(), restart_side_.data(), count)
@@ -544,7 +558,7 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
   }
   q_ = 0;
   q_eq_ = 0;
-  std::fill(side_.begin(), side_.end(), std::int8_t{0});
+  zeroFill(side_.data(), static_cast<int>(side_.size()));
   if (!factorHessian(p)) {
     x_.setZero();
     report.message = "H is not positive semidefinite";
