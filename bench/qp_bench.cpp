@@ -18,6 +18,8 @@
 #endif
 #ifdef __linux__
 #include <sys/resource.h>
+
+#include "must_succeed.h"
 #endif
 
 namespace fictel::bench {
@@ -132,7 +134,7 @@ void BM_QpOurs(benchmark::State& state) {
   const auto& set = problemSet();
   PerProblemBest per_problem(set.size());
   qp::DenseQpSolver solver;
-  solver.configure(kVars, kEq, kIneq);
+  mustSucceed(solver.configure(kVars, kEq, kIneq));
   qp::QpProblem tick(kVars, kEq, kIneq);
   Eigen::VectorXd x(kVars);
   qp::SolveReport rep;
@@ -175,7 +177,7 @@ void BM_QpOursWarm(benchmark::State& state) {
   qp::Settings settings;
   settings.warm_start = true;
   qp::DenseQpSolver solver;
-  solver.configure(kVars, kEq, kIneq, settings);
+  mustSucceed(solver.configure(kVars, kEq, kIneq, settings));
   qp::QpProblem tick(kVars, kEq, kIneq);
   Eigen::VectorXd x(kVars);
   qp::SolveReport rep;
@@ -257,7 +259,7 @@ void runAlglib(benchmark::State& state, bool ipm) {
   PerProblemBest per_problem(set.size());
   AlglibQp solver;
   qp::DenseQpSolver ours;  // only to check that both agree on the answer
-  ours.configure(kVars, kEq, kIneq);
+  mustSucceed(ours.configure(kVars, kEq, kIneq));
   qp::QpProblem tick(kVars, kEq, kIneq);
   Eigen::VectorXd x_ours(kVars), x_ref(kVars);
   qp::SolveReport rep;

@@ -99,28 +99,33 @@ const char* toString(SolveStatus status) {
   return "unknown";
 }
 
-void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& settings) {
-  if (n_vars < 1)
-    throw std::invalid_argument("qp: n_vars must be >= 1, got " + std::to_string(n_vars));
-  if (n_eq < 0) throw std::invalid_argument("qp: n_eq must be >= 0, got " + std::to_string(n_eq));
-  if (n_ineq < 0) {
-    throw std::invalid_argument("qp: n_ineq must be >= 0, got " + std::to_string(n_ineq));
-  }
-  if (settings.max_iterations < 0) throw std::invalid_argument("qp: Settings.max_iterations < 0");
-  if (!nonNegativeFinite(settings.primal_tol)) {
-    throw std::invalid_argument("qp: Settings.primal_tol must be finite and >= 0");
-  }
-  if (!nonNegativeFinite(settings.dependency_tol)) {
-    throw std::invalid_argument("qp: Settings.dependency_tol must be finite and >= 0");
-  }
-  if (!nonNegativeFinite(settings.optimality_tol)) {
-    throw std::invalid_argument("qp: Settings.optimality_tol must be finite and >= 0");
-  }
-  if (!nonNegativeFinite(settings.proximal_rho)) {
-    throw std::invalid_argument("qp: Settings.proximal_rho must be finite and >= 0");
+Status DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& settings) {
+  // Every check before anything is applied (docs/contract.md).
+  const auto count = [](const char* field, int v, int min) {
+    return Status::invalid(std::string("qp.") + field + " (" + std::to_string(v) +
+                           ") must be >= " + std::to_string(min));
+  };
+  if (n_vars < 1) return count("n_vars", n_vars, 1);
+  if (n_eq < 0) return count("n_eq", n_eq, 0);
+  if (n_ineq < 0) return count("n_ineq", n_ineq, 0);
+  if (settings.max_iterations < 0) {
+    return count("settings.max_iterations", settings.max_iterations, 0);
   }
   if (settings.max_proximal_iterations < 0) {
-    throw std::invalid_argument("qp: Settings.max_proximal_iterations < 0");
+    return count("settings.max_proximal_iterations", settings.max_proximal_iterations, 0);
+  }
+  const struct {
+    const char* name;
+    double value;
+  } tolerances[] = {{"primal_tol", settings.primal_tol},
+                    {"dependency_tol", settings.dependency_tol},
+                    {"optimality_tol", settings.optimality_tol},
+                    {"proximal_rho", settings.proximal_rho}};
+  for (const auto& t : tolerances) {
+    if (!nonNegativeFinite(t.value)) {
+      return Status::invalid(std::string("qp.settings.") + t.name + " (" + std::to_string(t.value) +
+                             ") must be finite and >= 0");
+    }
   }
   settings_ = settings;
   n_ = n_vars;
@@ -160,6 +165,7 @@ void DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings& 
   warm_count_ = 0;
   q_ = 0;
   configured_ = true;
+  return {};
 }
 
 bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) {

@@ -55,7 +55,7 @@ Status MotionAdaptation::configure(const MotionAdaptationParams& params,
   settings.warm_start = true;  // consecutive ticks differ little: start from the last active set
   settings.compute_kkt_residuals = false;
   const int rows = kArmDof + params.envelope.rows();
-  solver_.configure(kArmDof, 0, rows, settings);
+  if (Status s = solver_.configure(kArmDof, 0, rows, settings); !s.ok()) return s;
   problem_.resize(kArmDof, 0, rows);
   dq_ = Eigen::VectorXd::Zero(kArmDof);
   configured_ = true;

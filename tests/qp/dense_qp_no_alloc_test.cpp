@@ -62,7 +62,7 @@ TEST(DenseQpNoAlloc, SolveNeverAllocates) {
     s.warm_start = i % 2 == 0;
     if (i % 50 == 7) s.max_iterations = 2;
     DenseQpSolver solver;
-    solver.configure(p.numVars(), p.numEq(), p.numIneq(), s);
+    EXPECT_TRUE(solver.configure(p.numVars(), p.numEq(), p.numIneq(), s).ok());
     Eigen::VectorXd x(p.numVars());
     // Solve twice (second one warm when enabled) with a perturbed gradient in between.
     Counted c = countedSolve(solver, p, x);
@@ -84,7 +84,7 @@ TEST(DenseQpNoAlloc, SolveNeverAllocates) {
       Settings exact = s;
       exact.optimality_tol = 0.0;
       DenseQpSolver strict;
-      strict.configure(p.numVars(), p.numEq(), p.numIneq(), exact);
+      EXPECT_TRUE(strict.configure(p.numVars(), p.numEq(), p.numIneq(), exact).ok());
       c = countedSolve(strict, p, x);
       EXPECT_EQ(c.allocations, 0) << "problem " << i << " (strict) " << toString(c.status);
       ++seen[static_cast<int>(c.status)];

@@ -42,7 +42,7 @@ TEST(DenseQpRandom, KktAndAlglibOnTenThousandProblems) {
     const Family fam = familyOf(i);
     const GeneratedQp gq = randomQp(rng, fam);
     const QpProblem& p = gq.problem;
-    solver.configure(p.numVars(), p.numEq(), p.numIneq());
+    EXPECT_TRUE(solver.configure(p.numVars(), p.numEq(), p.numIneq()).ok());
     Eigen::VectorXd x(p.numVars());
     SolveReport rep;
     const SolveStatus status = solver.solve(p, x, rep);
@@ -124,8 +124,8 @@ TEST(DenseQpRandom, WarmStartAgreesWithColdOnRandomFamilies) {
     Settings ws;
     ws.warm_start = true;
     DenseQpSolver warm, cold;
-    warm.configure(p.numVars(), p.numEq(), p.numIneq(), ws);
-    cold.configure(p.numVars(), p.numEq(), p.numIneq());
+    EXPECT_TRUE(warm.configure(p.numVars(), p.numEq(), p.numIneq(), ws).ok());
+    EXPECT_TRUE(cold.configure(p.numVars(), p.numEq(), p.numIneq()).ok());
     Eigen::VectorXd xw(p.numVars()), xc(p.numVars());
     SolveReport rw, rc;
     warm.solve(p, xw, rw);

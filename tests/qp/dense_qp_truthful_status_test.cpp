@@ -51,7 +51,7 @@ TEST(DenseQpTruthfulStatus, SemidefiniteProblemsReachTheTrueMinimiser) {
     p.lb = p.lb.cwiseMin(x_f);
     p.ub = p.ub.cwiseMax(x_f);
     DenseQpSolver solver;
-    solver.configure(n, n_eq, n_in);
+    EXPECT_TRUE(solver.configure(n, n_eq, n_in).ok());
     Eigen::VectorXd x(n);
     SolveReport rep;
     const SolveStatus st = solver.solve(p, x, rep);
@@ -71,7 +71,7 @@ TEST(DenseQpTruthfulStatus, SemidefiniteAndUnboundedIsNotCalledOptimal) {
   p.H(0, 0) = 1.0;
   p.g << 0.0, -1.0;
   DenseQpSolver solver;
-  solver.configure(2, 0, 0);
+  EXPECT_TRUE(solver.configure(2, 0, 0).ok());
   Eigen::VectorXd x(2);
   SolveReport rep;
   const SolveStatus st = solver.solve(p, x, rep);
@@ -86,7 +86,7 @@ TEST(DenseQpTruthfulStatus, SemidefiniteAndUnboundedIsNotCalledOptimal) {
 
 TEST(DenseQpTruthfulStatus, IndefiniteHessiansAreRefused) {
   DenseQpSolver solver;
-  solver.configure(3, 0, 0);
+  EXPECT_TRUE(solver.configure(3, 0, 0).ok());
   Eigen::VectorXd x(3);
   SolveReport rep;
   QpProblem p(3, 0, 0);
@@ -116,7 +116,7 @@ TEST(DenseQpTruthfulStatus, UnmetOptimalityToleranceIsInaccurateWithResiduals) {
     Settings s;
     s.optimality_tol = 0.0;
     DenseQpSolver solver;
-    solver.configure(p.numVars(), p.numEq(), p.numIneq(), s);
+    EXPECT_TRUE(solver.configure(p.numVars(), p.numEq(), p.numIneq(), s).ok());
     Eigen::VectorXd x(p.numVars());
     SolveReport rep;
     const SolveStatus st = solver.solve(p, x, rep);
@@ -147,7 +147,7 @@ TEST(DenseQpTruthfulStatus, UnprovenInfeasibilityIsNotClaimed) {
     Settings s;
     s.dependency_tol = 0.999;
     DenseQpSolver solver;
-    solver.configure(p.numVars(), p.numEq(), p.numIneq(), s);
+    EXPECT_TRUE(solver.configure(p.numVars(), p.numEq(), p.numIneq(), s).ok());
     Eigen::VectorXd x(p.numVars());
     SolveReport rep;
     const SolveStatus st = solver.solve(p, x, rep);
@@ -168,7 +168,7 @@ TEST(DenseQpTruthfulStatus, InfeasibleProblemsStillComeWithACertificate) {
     GeneratedQp gq = randomQp(rng, Family::infeasible);
     const QpProblem& p = gq.problem;
     DenseQpSolver solver;
-    solver.configure(p.numVars(), p.numEq(), p.numIneq());
+    EXPECT_TRUE(solver.configure(p.numVars(), p.numEq(), p.numIneq()).ok());
     Eigen::VectorXd x(p.numVars());
     SolveReport rep;
     EXPECT_EQ(solver.solve(p, x, rep), SolveStatus::infeasible) << gq.what << " " << rep.message;

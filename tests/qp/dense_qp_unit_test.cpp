@@ -44,7 +44,7 @@ TEST(DenseQp, UnconstrainedSolutionIsMinusHInverseG) {
     p.H = randomSpd(rng, n);
     p.g = randomVec(rng, n, 3.0);
     DenseQpSolver solver;
-    solver.configure(n, 0, 0);
+    EXPECT_TRUE(solver.configure(n, 0, 0).ok());
     Eigen::VectorXd x(n);
     SolveReport rep;
     ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
@@ -76,7 +76,7 @@ TEST(DenseQp, EqualityOnlyMatchesKktSolve) {
     rhs << -p.g, p.b;
     const Eigen::VectorXd sol = kkt.fullPivLu().solve(rhs);
     DenseQpSolver solver;
-    solver.configure(n, me, 0);
+    EXPECT_TRUE(solver.configure(n, me, 0).ok());
     Eigen::VectorXd x(n);
     SolveReport rep;
     ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
@@ -101,7 +101,7 @@ TEST(DenseQp, DiagonalHessianWithBoundsIsTheClampedMinimum) {
       p.ub(i) = i % 4 == 0 ? kInf : 0.3;
     }
     DenseQpSolver solver;
-    solver.configure(n, 0, 0);
+    EXPECT_TRUE(solver.configure(n, 0, 0).ok());
     Eigen::VectorXd x(n);
     SolveReport rep;
     ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
@@ -125,7 +125,7 @@ TEST(DenseQp, TwoSidedRowSidesAndSigns) {
   p.l << 1.0;
   p.u << 2.0;
   DenseQpSolver solver;
-  solver.configure(2, 0, 1);
+  EXPECT_TRUE(solver.configure(2, 0, 1).ok());
   Eigen::VectorXd x(2);
   SolveReport rep;
   p.g << -3.0, -3.0;  // c = (3, 3): above, row at u
@@ -154,8 +154,8 @@ TEST(DenseQp, RowWithEqualSidesActsAsEquality) {
     as_eq.A = as_row.C = Eigen::MatrixXd::NullaryExpr(m, n, [&] { return randomVec(rng, 1)(0); });
     as_eq.b = as_row.l = as_row.u = randomVec(rng, m);
     DenseQpSolver s_eq, s_row;
-    s_eq.configure(n, m, 0);
-    s_row.configure(n, 0, m);
+    EXPECT_TRUE(s_eq.configure(n, m, 0).ok());
+    EXPECT_TRUE(s_row.configure(n, 0, m).ok());
     Eigen::VectorXd x_eq(n), x_row(n);
     SolveReport rep;
     ASSERT_EQ(s_eq.solve(as_eq, x_eq, rep), SolveStatus::optimal);
@@ -173,7 +173,7 @@ TEST(DenseQp, InfeasibleRowsGiveACertificate) {
   p.l << 1.0, -kInf;
   p.u << kInf, 1.0;
   DenseQpSolver solver;
-  solver.configure(2, 0, 2);
+  EXPECT_TRUE(solver.configure(2, 0, 2).ok());
   Eigen::VectorXd x(2);
   SolveReport rep;
   ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::infeasible);
@@ -191,7 +191,7 @@ TEST(DenseQp, ContradictoryEqualitiesAreInfeasible) {
   p.A << 1, 0, 0, 0, 1, 0, 1, 1, 0;
   p.b << 1, 1, 2.5;
   DenseQpSolver solver;
-  solver.configure(3, 3, 0);
+  EXPECT_TRUE(solver.configure(3, 3, 0).ok());
   Eigen::VectorXd x(3);
   SolveReport rep;
   EXPECT_EQ(solver.solve(p, x, rep), SolveStatus::infeasible);
@@ -223,7 +223,7 @@ TEST(DenseQp, BadInputIsRejectedNotCrashed) {
   Eigen::VectorXd x(3);
   SolveReport rep;
   EXPECT_EQ(solver.solve(smallValidProblem(), x, rep), SolveStatus::invalid_input);  // unconfigured
-  solver.configure(3, 1, 2);
+  EXPECT_TRUE(solver.configure(3, 1, 2).ok());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<std::pair<const char*, void (*)(QpProblem&)>> corruptions = {
       {"NaN in H", [](QpProblem& p) { p.H(1, 0) = std::numeric_limits<double>::quiet_NaN(); }},
@@ -268,25 +268,32 @@ TEST(DenseQp, BadInputIsRejectedNotCrashed) {
 
 TEST(DenseQp, ConfigureRejectsBadSettingsByName) {
   DenseQpSolver solver;
-  EXPECT_THROW(solver.configure(0, 0, 0), std::invalid_argument);
-  EXPECT_THROW(solver.configure(3, -1, 0), std::invalid_argument);
-  EXPECT_THROW(solver.configure(3, 0, -2), std::invalid_argument);
+  EXPECT_EQ(solver.configure(0, 0, 0).message(), "qp.n_vars (0) must be >= 1");
+  EXPECT_EQ(solver.configure(3, -1, 0).message(), "qp.n_eq (-1) must be >= 0");
+  EXPECT_EQ(solver.configure(3, 0, -2).message(), "qp.n_ineq (-2) must be >= 0");
   Settings s;
   s.primal_tol = -1.0;
-  try {
-    solver.configure(3, 0, 0, s);
-    FAIL() << "no throw";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("primal_tol"), std::string::npos);
-  }
+  EXPECT_NE(solver.configure(3, 0, 0, s).message().find("qp.settings.primal_tol"),
+            std::string::npos);
   s = Settings{};
   s.proximal_rho = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(solver.configure(3, 0, 0, s), std::invalid_argument);
+  EXPECT_NE(solver.configure(3, 0, 0, s).message().find("proximal_rho"), std::string::npos);
+  // A refused configure changes nothing: the solver still solves as first configured.
+  ASSERT_TRUE(solver.configure(2, 0, 0).ok());
+  EXPECT_FALSE(solver.configure(0, 0, 0).ok());
+  QpProblem p(2, 0, 0);
+  p.H = Eigen::Matrix2d::Identity();
+  p.g << 1.0, -2.0;
+  Eigen::VectorXd x(2);
+  SolveReport rep;
+  ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
+  EXPECT_NEAR(x[0], -1.0, 1e-15);
+  EXPECT_NEAR(x[1], 2.0, 1e-15);
 }
 
 TEST(DenseQp, NonConvexHessianIsReported) {
   DenseQpSolver solver;
-  solver.configure(3, 1, 2);
+  EXPECT_TRUE(solver.configure(3, 1, 2).ok());
   QpProblem p = smallValidProblem();
   Eigen::VectorXd x(3);
   SolveReport rep;
@@ -301,7 +308,7 @@ TEST(DenseQp, NonConvexHessianIsReported) {
   // With proximal iterations refused the same H is rejected.
   Settings s;
   s.proximal_rho = 0.0;
-  solver.configure(3, 1, 2, s);
+  EXPECT_TRUE(solver.configure(3, 1, 2, s).ok());
   EXPECT_EQ(solver.solve(p, x, rep), SolveStatus::non_convex);
 }
 
@@ -314,14 +321,14 @@ TEST(DenseQp, IterationLimitIsReported) {
   p.lb.setConstant(-0.1);
   p.ub.setConstant(0.1);
   DenseQpSolver solver;
-  solver.configure(n, 0, 0);
+  EXPECT_TRUE(solver.configure(n, 0, 0).ok());
   Eigen::VectorXd x(n);
   SolveReport rep;
   ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
   ASSERT_GT(rep.iterations, 2);
   Settings s;
   s.max_iterations = rep.iterations - 1;
-  solver.configure(n, 0, 0, s);
+  EXPECT_TRUE(solver.configure(n, 0, 0, s).ok());
   EXPECT_EQ(solver.solve(p, x, rep), SolveStatus::iteration_limit);
   EXPECT_EQ(rep.iterations, s.max_iterations);
 }
@@ -333,7 +340,7 @@ TEST(DenseQp, ReportResidualsMatchTheLibraryFunction) {
   // Default: the residuals the check before `optimal` measured, equal to a recomputation up to
   // the rounding of the different summation order.
   DenseQpSolver solver;
-  solver.configure(3, 1, 2);
+  EXPECT_TRUE(solver.configure(3, 1, 2).ok());
   ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
   KktResiduals res =
       computeKktResiduals(p, x, solver.dualEq(), solver.dualIneq(), solver.dualBounds(), scratch);
@@ -344,7 +351,7 @@ TEST(DenseQp, ReportResidualsMatchTheLibraryFunction) {
   // compute_kkt_residuals: the library function's numbers exactly.
   Settings s;
   s.compute_kkt_residuals = true;
-  solver.configure(3, 1, 2, s);
+  EXPECT_TRUE(solver.configure(3, 1, 2, s).ok());
   ASSERT_EQ(solver.solve(p, x, rep), SolveStatus::optimal);
   res = computeKktResiduals(p, x, solver.dualEq(), solver.dualIneq(), solver.dualBounds(), scratch);
   EXPECT_EQ(rep.stationarity, res.stationarity);
@@ -380,8 +387,8 @@ TEST(DenseQp, WarmStartReducesIterationsOnPerturbedSequence) {
   DenseQpSolver cold, warm;
   Settings ws;
   ws.warm_start = true;
-  cold.configure(n, me, mi);
-  warm.configure(n, me, mi, ws);
+  EXPECT_TRUE(cold.configure(n, me, mi).ok());
+  EXPECT_TRUE(warm.configure(n, me, mi, ws).ok());
   Eigen::VectorXd x_cold(n), x_warm(n);
   SolveReport rc, rw;
   long it_cold = 0, it_warm = 0;

@@ -27,7 +27,7 @@ Outcome solveProblem(const std::string& name, double reference) {
   const MarosProblem mp = loadMarosProblem(name, reference);
   const QpProblem& p = mp.qp;
   DenseQpSolver solver;
-  solver.configure(p.numVars(), p.numEq(), p.numIneq());
+  EXPECT_TRUE(solver.configure(p.numVars(), p.numEq(), p.numIneq()).ok());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(p.numVars());
   Outcome out;
   out.status = solver.solve(p, x, out.report);

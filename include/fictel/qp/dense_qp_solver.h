@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <fictel/math/status.h>
 #include <fictel/qp/qp_problem.h>
 #include <fictel/qp/qp_types.h>
 
@@ -36,9 +37,10 @@ namespace fictel::qp {
 
 class DenseQpSolver {
  public:
-  /// Sizes the workspace. Throws std::invalid_argument naming the bad field (n_vars ≥ 1,
-  /// n_eq ≥ 0, n_ineq ≥ 0, tolerances ≥ 0 and finite, iteration caps ≥ 0). Clears the warm start.
-  void configure(int n_vars, int n_eq, int n_ineq, const Settings& settings = {});
+  /// Sizes the workspace (allocates). Refuses, naming the field and changing nothing, sizes
+  /// outside n_vars ≥ 1, n_eq ≥ 0, n_ineq ≥ 0 and settings with a tolerance that is negative or
+  /// not finite or a negative iteration cap. Clears the warm start.
+  Status configure(int n_vars, int n_eq, int n_ineq, const Settings& settings = {});
 
   /// Solves `problem` (sizes as configured) into x (size n_vars). On optimal, x is the minimiser
   /// and dualEq()/dualIneq()/dualBounds() its multipliers. On infeasible, the duals hold a Farkas
