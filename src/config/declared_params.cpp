@@ -10,16 +10,6 @@
 namespace fictel::config {
 namespace {
 
-// Loads `p` from its section, then lists it: the values shown are the ones the loader reads.
-template <class Struct>
-void listSection(const Config& c, const char* prefix, Struct& p,
-                 std::vector<params::TableRow>& rows) {
-  loadDeclared(c, prefix, p);
-  params::TableWriter table(prefix);
-  describeParams(std::as_const(p), table);
-  rows.insert(rows.end(), table.rows().begin(), table.rows().end());
-}
-
 std::string cell(std::string s) {
   for (std::size_t at = 0; (at = s.find('|', at)) != std::string::npos; at += 2) s.insert(at, "\\");
   return s;
@@ -33,10 +23,10 @@ std::vector<params::TableRow> gainParameters(const Config& gains) {
   replica::InteractionSwitches switches;
   replica::ToolWrenchParams wrench;
   replica::ForceControlParams fc;
-  listSection(gains, "", arm, rows);
-  listSection(gains, "interaction", switches, rows);
-  listSection(gains, "wrench_observer", wrench, rows);
-  listSection(gains, "force_control", fc, rows);
+  listDeclared(gains, "", arm, rows);
+  listDeclared(gains, "interaction", switches, rows);
+  listDeclared(gains, "wrench_observer", wrench, rows);
+  listDeclared(gains, "force_control", fc, rows);
   return rows;
 }
 

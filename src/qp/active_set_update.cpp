@@ -175,9 +175,11 @@ void DenseQpSolver::closedFormPrimalDual(const QpProblem& p) {
   }
   detail::transposedTimes(J_, g_, tmp_);
   if (n_ <= detail::kSmallProduct) {  // the same sums without gemv's set-up (dense_kernels.h)
+    // Columns q.. of J: one past the last when every direction is active (q = n, none to add).
+    const double* j2 = J_.data() + static_cast<std::ptrdiff_t>(q) * n_;
     for (int i = 0; i < n_; ++i) {
       x_(i) = detail::colSum(J_.data(), n_, i, q, z_.data());
-      x_(i) -= detail::colSum(&J_(0, q), n_, i, n_ - q, tmp_.data() + q);
+      x_(i) -= detail::colSum(j2, n_, i, n_ - q, tmp_.data() + q);
     }
   } else {
     x_.noalias() = J_.leftCols(q) * z_.head(q);

@@ -1,6 +1,8 @@
 // Dot products of the QP solver's inner loop as plain loops (internal header).
 #pragma once
 
+#include <cstddef>
+
 #include <Eigen/Core>
 
 namespace fictel::qp::detail {
@@ -56,7 +58,10 @@ inline void trailingTimes(const Eigen::MatrixXd& J, int q, const Eigen::VectorXd
     out.noalias() = J.rightCols(n - q) * v.tail(n - q);
     return;
   }
-  for (int i = 0; i < n; ++i) out(i) = colSum(&J(0, q), n, i, n - q, v.data() + q);
+  // Columns q.. of J: one past the last when q = n (nothing to add; &J(0, n) would be out of
+  // range).
+  const double* j2 = J.data() + static_cast<std::ptrdiff_t>(q) * n;
+  for (int i = 0; i < n; ++i) out(i) = colSum(j2, n, i, n - q, v.data() + q);
 }
 
 }  // namespace fictel::qp::detail
