@@ -2,10 +2,9 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Cholesky>
-
 #include <fictel/math/tolerances.h>
 #include <fictel/replica/motion_adaptation.h>
+#include <fictel/replica/motion_adaptation_terms.h>
 
 namespace fictel::replica {
 namespace {
@@ -153,80 +152,29 @@ const MotionAdaptationOutput& MotionAdaptation::update(const robot::ArmModel& mo
 }
 
 void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& target) {
-  const MotionAdaptationParams& p = params_;
-  // Target error, then the reference re-projected into the sphere around x_a, then the clamp.
-  const Vec6 error = math::poseError(target, x_a);
-  const Vec3 dp = math::clampNorm(error.head<3>(), p.reference_radius_position);
-  const Vec3 dr = math::clampNorm(error.tail<3>(), p.reference_radius_rotation);
-  out_.target_error = error;
-  out_.x_reference.p = x_a.p + dp;
-  out_.x_reference.q = (math::quatExp(dr) * x_a.q).normalized();
-  Vec6 e;
-  e.head<3>() = math::clampNorm(dp, p.position_clamp);
-  e.tail<3>() = math::clampNorm(dr, p.rotation_clamp);
-
-  // Primary: the pose task, weighted, and the step regularisation.
-  Vec6 sqrt_w;
-  sqrt_w.head<3>().setConstant(std::sqrt(p.position_weight));
-  sqrt_w.tail<3>().setConstant(std::sqrt(p.rotation_weight));
-  const Jacobian jw = sqrt_w.asDiagonal() * jac_;
-  JointMat h = jw.transpose() * jw;
-  h.diagonal().array() += p.step_weight;
-  JointVec g = -(jw.transpose() * sqrt_w.asDiagonal() * e);
-
-  // Secondary: posture and static torque, seen through the projector N (identity, or the damped
-  // null space of the weighted task: N = I − J_wᵀ(J_w J_wᵀ + μI)⁻¹J_w, which passes the task's
-  // near-singular directions, σ_w² ≲ μ, so the posture still holds the arm away from them).
-  JointMat n = JointMat::Identity();
-  if (p.null_space_damping > 0.0) {
-    Mat6 a = jw * jw.transpose();
-    a.diagonal().array() += p.null_space_damping;
-    n -= jw.transpose() * Eigen::LLT<Mat6>(a).solve(jw);
-  }
-  JointVec e_posture;
-  for (int i = 0; i < kArmDof; ++i) {
-    e_posture[i] = std::clamp(q_posture_[i] - q_a_[i], -p.posture_clamp, p.posture_clamp);
-  }
-  const JointMat tn = static_.dtau * n;  // torque change through the secondary motions
-  h += p.posture_weight * (n.transpose() * n) + p.torque_weight * (tn.transpose() * tn);
-  g += -p.posture_weight * (n.transpose() * (n * e_posture)) +
-       p.torque_weight * (tn.transpose() * static_.tau);
+  const Vec6 e = clampedPoseError(params_, target, x_a, out_.x_reference, out_.target_error);
+  JointMat h;
+  JointVec g;
+  armCost(params_, jac_, e, q_a_, q_posture_, static_, h, g);
   problem_.H = h;
   problem_.g = g;
 
-  // Static torque rows |τ₀ + T·Δq| ≤ allowance. The allowance is τ_lim, or the static torque of
-  // an over-limit state the MA was handed (a reset or a payload declared at a heavy pose), and it
-  // only shrinks as the overload is worked off. Being stored rather than re-read from τ₀, it
-  // also pulls back the O(Δq²) linearisation excess of the last step instead of ratcheting up.
+  // Static torque rows |τ₀ + T·Δq| ≤ allowance (motion_adaptation_terms.h).
   problem_.C.topRows<kArmDof>() = static_.dtau;
+  updateTorqueAllowance(tau_limit_, static_.tau, allowance_set_, tau_allowance_);
   for (int i = 0; i < kArmDof; ++i) {
-    const double over = std::max(tau_limit_[i], std::abs(static_.tau[i]));
-    tau_allowance_[i] = allowance_set_ ? std::min(tau_allowance_[i], over) : over;
     problem_.l[i] = -tau_allowance_[i] - static_.tau[i];
     problem_.u[i] = tau_allowance_[i] - static_.tau[i];
   }
   allowance_set_ = true;
   buildEnvelopeRows(x_a.p);
 
-  // Joint bounds: speed, and a fraction of the distance to the limits moved in by the margin.
-  lower_from_limit_ = upper_from_limit_ = 0;
-  for (int i = 0; i < kArmDof; ++i) {
-    const double v = step_max_[i];
-    const double q = q_a_[i];
-    double lo = p.joint_limit_fraction * (limits_.q_min[i] + p.joint_limit_margin - q);
-    double hi = p.joint_limit_fraction * (limits_.q_max[i] - p.joint_limit_margin - q);
-    if (q >= limits_.q_min[i] && q <= limits_.q_max[i]) {
-      // Inside the margin band (e.g. reset there): never deeper, free to come back. Δq = 0 then
-      // always meets the bounds, and the relaxed torque rows, so the QP is feasible.
-      lo = std::min(lo, 0.0);
-      hi = std::max(hi, 0.0);
-    }
-    const auto bit = static_cast<std::uint8_t>(1u << i);
-    if (lo > -v) lower_from_limit_ |= bit;
-    if (hi < v) upper_from_limit_ |= bit;
-    problem_.lb[i] = std::max(-v, lo);
-    problem_.ub[i] = std::min(v, hi);
-  }
+  JointStepBounds bounds;
+  jointStepBounds(params_, limits_, step_max_, q_a_, bounds);
+  lower_from_limit_ = bounds.lower_from_limit;
+  upper_from_limit_ = bounds.upper_from_limit;
+  problem_.lb = bounds.lb;
+  problem_.ub = bounds.ub;
 }
 
 void MotionAdaptation::buildEnvelopeRows(const Vec3& p) {

@@ -44,6 +44,7 @@ MujocoArmModel::MujocoArmModel(const mjModel& model, std::string_view joint_pref
 
 MujocoArmModel::MujocoArmModel(MjModelPtr model, std::string_view joint_prefix)
     : model_(std::move(model)),
+      prefix_(joint_prefix),
       joints_(MujocoArmJoints::resolve(*model_, joint_prefix)),
       limits_(readJointLimits(*model_, joints_)),
       relation_(jointRelation(*model_, joints_)) {}
@@ -71,7 +72,13 @@ void MujocoArmModel::compute(const JointVec& q, const JointVec& qd, ArmData& dat
 
 int MujocoArmModel::siteId(std::string_view name) const {
   char buf[256];
-  if (name.size() >= sizeof(buf)) return -1;
+  if (prefix_.size() + name.size() >= sizeof(buf)) return -1;
+  if (!prefix_.empty()) {
+    std::memcpy(buf, prefix_.data(), prefix_.size());
+    std::memcpy(buf + prefix_.size(), name.data(), name.size());
+    buf[prefix_.size() + name.size()] = '\0';
+    if (const int id = mj_name2id(model_.get(), mjOBJ_SITE, buf); id >= 0) return id;
+  }
   std::memcpy(buf, name.data(), name.size());
   buf[name.size()] = '\0';
   return mj_name2id(model_.get(), mjOBJ_SITE, buf);

@@ -12,3 +12,7 @@ fictel_add_test(test_command_gate SOURCES command_gate_test.cpp command_gate_bad
 fictel_add_test(test_momentum_observer SOURCES momentum_observer_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit)
 fictel_add_test(test_force_control SOURCES force_control_test.cpp CORE LABELS unit property)
+fictel_add_test(test_bimanual_motion_adaptation SOURCES bimanual_motion_adaptation_test.cpp
+                LIBS mujoco::mujoco LABELS unit property)
+fictel_add_test(test_motion_adaptation_ik SOURCES motion_adaptation_ik_test.cpp
+                LIBS mujoco::mujoco LABELS unit)

@@ -325,7 +325,7 @@ TEST(ArmPlant, BadConfigurationThrowsNamingTheField) {
 
 TEST(ArmPlant, TwoArmsInOneWorldFaultIndependently) {
   ArmPlantConfig cfg = defaultConfig();
-  cfg.model_path = testing::writeBimanualScene();
+  cfg.model_path = testing::bimanualModelPath();
   cfg.arms = {ArmSetup{"left_", kHome, JointVec::Zero()},
               ArmSetup{"right_", kHome, JointVec::Zero()}};
   ArmPlant plant(cfg);

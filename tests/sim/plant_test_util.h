@@ -56,45 +56,10 @@ inline std::string readFile(const std::string& path) {
   return s.str();
 }
 
-inline void replaceAll(std::string& s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
-    s.replace(at, from.size(), to);
-  }
-}
-
-// Text between `open` (inclusive) and `close` (exclusive, searched from the end when `last`).
-inline std::string between(const std::string& s, const std::string& open, const std::string& close,
-                           bool last = false) {
-  const std::size_t a = s.find(open);
-  const std::size_t b = last ? s.rfind(close) : s.find(close, a);
-  return s.substr(a, b - a);
-}
-
-/// Two Pandas ("left_" at y = +0.4 m, "right_" at y = −0.4 m) in one world, built from panda.xml:
-/// the arm body, its motors and its sensors are copied with every name prefixed.
-inline std::string writeBimanualScene() {
-  const std::string xml = readFile(pandaModelPath());
-  const std::string arm = between(xml, "<body name=\"link0\"", "</worldbody>", true);
-  const std::string motors = between(xml, "<motor name=", "</actuator>");
-  const std::string sensors = between(xml, "<force name=", "</sensor>");
-  auto prefixed = [](std::string block, const std::string& p) {
-    replaceAll(block, "name=\"", "name=\"" + p);
-    replaceAll(block, "joint=\"", "joint=\"" + p);
-    replaceAll(block, "site=\"", "site=\"" + p);
-    return block;
-  };
-  std::string left = prefixed(arm, "left_"), right = prefixed(arm, "right_");
-  replaceAll(left, "<body name=\"left_link0\"", "<body name=\"left_link0\" pos=\"0 0.4 0\"");
-  replaceAll(right, "<body name=\"right_link0\"", "<body name=\"right_link0\" pos=\"0 -0.4 0\"");
-  std::string scene = xml;
-  scene.replace(scene.find(arm), arm.size(), left + "\n" + right);
-  scene.replace(scene.find(motors), motors.size(),
-                prefixed(motors, "left_") + prefixed(motors, "right_"));
-  scene.replace(scene.find(sensors), sensors.size(),
-                prefixed(sensors, "left_") + prefixed(sensors, "right_"));
-  const std::string path = ::testing::TempDir() + "/fictel_bimanual_scene.xml";
-  std::ofstream(path) << scene;
-  return path;
+/// Two Pandas ("left_" at y = +0.35 m, "right_" at y = −0.35 m) in one world: the committed
+/// models/two_pandas.xml, generated from panda.xml (cmake/TwoArmModel.cmake).
+inline std::string bimanualModelPath() {
+  return FICTEL_SOURCE_DIR "/models/two_pandas.xml";
 }
 
 /// ½ q̇ᵀ M(q) q̇ of one arm [J].

@@ -43,6 +43,8 @@ class MujocoArmModel final : public ArmModel {
   ArmData makeData() const override;
   void compute(const JointVec& q, const JointVec& qd, ArmData& data) const noexcept override;
 
+  /// The arm's own site first (`<prefix>name`, e.g. "left_ee" for "ee"), else a site of that
+  /// exact name: controllers name their frames as in the one-arm model, whichever arm they drive.
   int siteId(std::string_view name) const override;
   const JointLimits& limits() const override { return limits_; }
 
@@ -54,6 +56,7 @@ class MujocoArmModel final : public ArmModel {
   MujocoArmModel(MjModelPtr model, std::string_view joint_prefix);
 
   MjModelPtr model_;
+  std::string prefix_;
   MujocoArmJoints joints_;
   JointLimits limits_;
   JointRelation relation_{};

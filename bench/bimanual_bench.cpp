@@ -1,0 +1,129 @@
+// Two arms coordinated on one object (replica/bimanual_motion_adaptation.h): the QP alone on the
+// problems the MA really builds (26 variables, 12 equalities, 36 rows, 26 bounds), replayed in
+// order with the MA's warm start — goal median ≤ 25 µs — and the whole two-arm MA tick (both
+// models at q_a, both Jacobians, the QP, the update). The object (0.2 kg) is squeezed first, then
+// carried around a 4 cm circle turning ±0.3 rad, with 1 s out of every 4 s towards an unreachable
+// point so the speed and joint-limit bounds bind part of the time.
+#include <cmath>
+#include <vector>
+
+#include <fictel/replica/bimanual_motion_adaptation.h>
+#include <fictel/replica/motion_adaptation_ik.h>
+#include <fictel/robot/mujoco_arm_model.h>
+#include <fictel/robot/panda_limits.h>
+
+#include "latency_stats.h"
+#include "must_succeed.h"
+
+namespace fictel::bench {
+namespace {
+
+constexpr const char* kTwoPandas = FICTEL_SOURCE_DIR "/models/two_pandas.xml";
+constexpr int kRecordedTicks = 1000;
+
+math::Pose objectTarget(const math::Pose& start, double t) {
+  math::Pose x = start;
+  const double w = 2.0 * M_PI * 0.5;
+  x.p += 0.04 * Vec3(std::cos(w * t) - 1.0, std::sin(w * t), 0.0);
+  if (std::fmod(t, 4.0) > 3.0) x.p.z() += 0.5;
+  x.q = Quat(Eigen::AngleAxisd(0.3 * std::sin(0.5 * w * t), Vec3::UnitZ()));
+  return x;
+}
+
+// Two arms holding an object between hands that face each other across it at (0.5, 0, 0.4).
+struct TwoArms {
+  std::array<std::unique_ptr<robot::MujocoArmModel>, 2> model;
+  std::array<std::unique_ptr<robot::ArmData>, 2> data;
+  replica::ArmPair pair;
+  replica::BimanualMotionAdaptation ma;
+  math::Pose start;
+
+  TwoArms() {
+    const replica::BimanualParams params;
+    std::array<JointVec, 2> q;
+    for (int h = 0; h < 2; ++h) {
+      model[h] = std::make_unique<robot::MujocoArmModel>(kTwoPandas, h == 0 ? "left_" : "right_");
+      data[h] = std::make_unique<robot::ArmData>(model[h]->makeData());
+      pair.model[h] = model[h].get();
+      pair.data[h] = data[h].get();
+      model[h]->compute(robot::panda::kHome, JointVec::Zero(), *data[h]);
+      const math::Pose home = data[h]->sitePose(model[h]->siteId("ee"));
+      const double side = h == 0 ? 1.0 : -1.0;
+      const math::Pose grasp{
+          Vec3(0.5, side * 0.05, 0.4),
+          (Quat(Eigen::AngleAxisd(-side * M_PI / 2, Vec3::UnitX())) * home.q).normalized()};
+      mustSucceed(
+          replica::solvePoseByAdaptation(params.arm, *model[h], robot::panda::kHome, grasp, q[h]));
+    }
+    mustSucceed(ma.configure(params, pair));
+    mustSucceed(ma.engage(pair, q[0], q[1], {0.2, Vec3(0.5, 0.0, 0.4)}));
+    start = ma.output().object_pose;
+    for (int k = 0; k < 300; ++k) ma.update(pair, start);  // the squeeze builds up
+  }
+};
+
+const std::vector<qp::QpProblem>& recordedProblems() {
+  static const std::vector<qp::QpProblem> set = [] {
+    TwoArms arms;
+    std::vector<qp::QpProblem> s;
+    s.reserve(kRecordedTicks);
+    for (int k = 0; k < kRecordedTicks; ++k) {
+      arms.ma.update(arms.pair, objectTarget(arms.start, 1e-3 * 4 * k));
+      s.push_back(arms.ma.problem());
+    }
+    return s;
+  }();
+  return set;
+}
+
+void BM_QpBimanual(benchmark::State& state) {
+  const auto& set = recordedProblems();
+  qp::Settings settings;  // as the MA solves them
+  settings.warm_start = true;
+  settings.compute_kkt_residuals = false;
+  qp::DenseQpSolver solver;
+  using MA = replica::BimanualMotionAdaptation;
+  mustSucceed(solver.configure(MA::kVars, MA::kEq, MA::kRows, settings));
+  qp::QpProblem tick(MA::kVars, MA::kEq, MA::kRows);
+  Eigen::VectorXd x(MA::kVars);
+  qp::SolveReport rep;
+  LatencyStats stats;
+  std::size_t i = 0;
+  long solves = 0, failures = 0, iterations = 0, active = 0;
+  for (auto _ : state) {
+    if (i == 0) solver.resetWarmStart();  // the replay starts over: no stale active set
+    tick = set[i];                        // in cache, as right after the MA built it
+    stats.add(timeUs([&] { solver.solve(tick, x, rep); }));
+    benchmark::DoNotOptimize(x.data());
+    failures += rep.status != qp::SolveStatus::optimal;
+    iterations += rep.iterations;
+    active += rep.active_set_size - MA::kEq;
+    ++solves;
+    i = (i + 1) % set.size();
+  }
+  stats.report(state);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(solves);
+  state.counters["active_ineq"] = static_cast<double>(active) / static_cast<double>(solves);
+  state.counters["failures"] = static_cast<double>(failures);
+}
+BENCHMARK(BM_QpBimanual)->Name("qp_bimanual");
+
+void BM_BimanualMaUpdate(benchmark::State& state) {
+  TwoArms arms;
+  LatencyStats stats;
+  double t = 0.0;
+  long failures = 0;
+  for (auto _ : state) {
+    t += 1e-3;
+    const math::Pose target = objectTarget(arms.start, t);
+    stats.add(timeUs([&] { arms.ma.update(arms.pair, target); }));
+    benchmark::DoNotOptimize(arms.ma.output().arm[0].q_adapted);
+    failures += arms.ma.output().status != replica::MotionAdaptationStatus::ok;
+  }
+  stats.report(state);
+  state.counters["failures"] = static_cast<double>(failures);
+}
+BENCHMARK(BM_BimanualMaUpdate)->Name("ma_update_bimanual");
+
+}  // namespace
+}  // namespace fictel::bench

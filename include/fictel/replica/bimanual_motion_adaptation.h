@@ -1,0 +1,212 @@
+// Motion adaptation of two arms holding one object (coordinated mode): every tick one QP over both
+// arms' joint steps and both hands' wrench steps (REFERENCE.md §3, SEIKO's bimanual form; Rouxel
+// et al., TMECH 2022), then q_a ← q_a + Δq and w_a ← w_a + Δw for each hand h ∈ {L, R}.
+//
+//   x = [Δq_L (7); Δq_R (7); Δw_L (6); Δw_R (6)]      w_h: the wrench hand h applies to the
+//                                                       object, [f; m] world frame, at its TCP
+//   min  Σ_h cost_h(Δq_h)                              the one-arm MA's pose task towards
+//                                                       T_h* = T_obj* · T_obj,h, step, posture
+//                                                       and static torque (motion_adaptation.h)
+//        + Σ_h ½w_Δw‖Δw_h‖² + ½w_sq‖w_h + Δw_h − [f_sq·n_h; 0]‖²    wrench change, and the
+//                                                       squeeze f_sq along the approach axis n_h
+//   s.t. Σ_h G_h (w_h + Δw_h) = [−m·g⃗; 0]                object equilibrium about its CoM c,
+//                                                       G_h = [I 0; [p_h − c]× I]       (6 rows)
+//        J_R Δq_R − A·J_L Δq_L = clamp(T_R* ⊖ T_R)     closure: the right hand keeps its pose
+//                                                       in the left hand's frame, T_R* = T_L·T_LR,
+//                                                       A = [I −[p_R* − p_L]×; 0 I]     (6 rows)
+//        |τ_h| ≤ allowance,  τ_h = τ₀,h + T_h Δq_h + J_hᵀ Δw_h      static motor torque with
+//                                                       τ₀ = g + J_hᵀw_h, T = ∂τ₀/∂q   (14 rows)
+//        per hand, in its contact frame (z = the approach axis, into the object):
+//        f_min ≤ f_z ≤ f_max, |f_x|, |f_y| ≤ μ f_z, |m_x| ≤ cop_y f_z, |m_y| ≤ cop_x f_z,
+//        |m_z| ≤ μ_t f_z                                (11 rows each)
+//        the one-arm joint step bounds, |Δw| ≤ dt·ẇ_max            (26 bounds)
+//
+// 26 variables, 12 equalities, 36 rows and 26 two-sided bounds. The contact rows, like the torque
+// rows, are relaxed to "do not get worse" when the planned wrench already violates them (at the
+// grasp, before the squeeze has built up), so Δ = 0 meets every inequality and the squeeze term
+// pulls the wrenches into their cones. The object's frame: its CoM, world-aligned at engage(),
+// carried rigidly by the left hand after it (the grasp is assumed not to slip: the cones are what
+// keep it so). The ∂(J_hᵀ w_h)/∂q term of T_h is exact for the force (pointForceTorqueJacobian)
+// and the moment (momentTorqueJacobian). G and the closure rows are taken where the tick starts
+// (one SQP iteration per tick): after it, the moments are off by (the hands' motion relative to
+// the CoM in the tick) × force, which the next tick's equality removes; it never accumulates.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <fictel/math/param_table.h>
+#include <fictel/math/se3.h>
+#include <fictel/math/status.h>
+#include <fictel/qp/dense_qp_solver.h>
+#include <fictel/replica/motion_adaptation.h>
+#include <fictel/replica/motion_adaptation_terms.h>
+#include <fictel/robot/arm_model.h>
+
+namespace fictel::replica {
+
+/// A hand's plane contact with the object.
+struct GraspContactParams {
+  double friction = 0.4;           ///< μ: |f_x|, |f_y| ≤ μ f_z (friction pyramid)
+  double torsion_friction = 0.01;  ///< [m] |m_z| ≤ this · f_z
+  double cop_x = 0.05;             ///< [m] centre of pressure within ±cop_x along the contact x
+  double cop_y = 0.05;             ///< [m] and ±cop_y along y
+  double min_normal_force = 0.0;   ///< [N] f_z ≥ this (≥ 0: a hand only pushes)
+  double max_normal_force = 0.0;   ///< [N] f_z ≤ this (a fragile object's limit); 0: none
+};
+
+struct BimanualParams {
+  MotionAdaptationParams arm;  ///< each arm's weights, clamps, limits and sites (the one-arm MA's)
+  GraspContactParams contact;
+  double squeeze_force = 1.0;             ///< [N] the normal force each hand aims for
+  double squeeze_weight = 10.0;           ///< [1/N²] on ‖w_h − [f_sq·n_h; 0]‖²
+  double wrench_change_weight = 10.0;     ///< ‖Δw‖² [1/N², 1/(Nm)²]
+  double wrench_rate_force = 100.0;       ///< [N/s] |Δf| ≤ dt·this, per axis
+  double wrench_rate_moment = 10.0;       ///< [Nm/s] |Δm| ≤ dt·this, per axis
+  double closure_clamp_position = 0.002;  ///< [m] largest closure error one QP corrects
+  double closure_clamp_rotation = 0.01;   ///< [rad]
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);   ///< [m/s²] world
+
+  /// Empty when valid; otherwise a message naming the first bad field.
+  std::string validate(const std::string& prefix = "bimanual") const;
+};
+
+/// Section `bimanual.contact` and `bimanual` (math/param_table.h); the arms' part is the one-arm
+/// MA's section.
+template <class P, class V>
+requires params::Describes<P, GraspContactParams>
+void describeParams(P& p, V& v) {
+  using params::kNonNegative;
+  using params::kPositive;
+  v(p.friction, {"friction", "", kPositive, "μ of the friction pyramid"});
+  v(p.torsion_friction, {"torsion_friction", "m", kNonNegative, "|m_z| ≤ this · f_z"});
+  v(p.cop_x, {"cop_x", "m", kNonNegative, "the centre of pressure stays within ±cop_x"});
+  v(p.cop_y, {"cop_y", "m", kNonNegative, "and ±cop_y"});
+  v(p.min_normal_force, {"min_normal_force", "N", kNonNegative, "f_z ≥ this"});
+  v(p.max_normal_force,
+    {"max_normal_force", "N", kNonNegative, "f_z ≤ this (a fragile object); 0: none"});
+}
+template <class P, class V>
+requires params::Describes<P, BimanualParams>
+void describeParams(P& p, V& v) {
+  using params::kNonNegative;
+  using params::kPositive;
+  v(p.squeeze_force, {"squeeze_force", "N", kNonNegative, "the normal force each hand aims for"});
+  v(p.squeeze_weight, {"squeeze_weight", "1/N²", kNonNegative, "its weight"});
+  v(p.wrench_change_weight,
+    {"wrench_change_weight", "1/N²", kPositive, "‖Δw‖²: the planned wrenches change smoothly"});
+  v(p.wrench_rate_force, {"wrench_rate_force", "N/s", kPositive, "|Δf| ≤ dt·this, per axis"});
+  v(p.wrench_rate_moment, {"wrench_rate_moment", "Nm/s", kPositive, "|Δm| ≤ dt·this"});
+  v(p.closure_clamp_position,
+    {"closure_clamp_position", "m", kPositive, "the largest closure error one QP corrects"});
+  v(p.closure_clamp_rotation, {"closure_clamp_rotation", "rad", kPositive, "the same, rotation"});
+}
+
+/// The object held: its mass and where its CoM is when coordination starts.
+struct GraspedObject {
+  double mass = 0.0;        ///< [kg] ≥ 0
+  Vec3 com = Vec3::Zero();  ///< [m] world, at engage()
+};
+
+/// One arm's part of the output (the one-arm MA's fields, and its hand's planned wrench).
+struct BimanualArmOutput {
+  JointVec q_adapted = JointVec::Zero();   ///< [rad]
+  JointVec qd_adapted = JointVec::Zero();  ///< [rad/s]
+  math::Pose x_adapted;                    ///< control site, world
+  Vec6 twist_adapted = Vec6::Zero();       ///< [m/s, rad/s]
+  math::Pose x_target;                     ///< T_obj* · T_obj,h
+  Vec6 wrench = Vec6::Zero();              ///< w_h: [N, Nm] on the object, world, at the TCP
+  JointVec tau_static = JointVec::Zero();  ///< [Nm] g + J_hᵀ w_h, linearised at q_a
+  MotionAdaptationActiveSet active;        ///< joint limit, speed and torque bits
+  std::uint16_t contact_active = 0;        ///< bit r: the hand's contact row r on its bound
+};
+
+struct BimanualOutput {
+  std::array<BimanualArmOutput, 2> arm;  ///< [0] left, [1] right
+  math::Pose object_pose;                ///< T_L · T_L,obj after the tick
+  /// Closure error T_R* ⊖ T_R after the tick [m, rad]: how far the hands are from their grasp.
+  Vec6 closure_error = Vec6::Zero();
+  /// Σ G_h w_h − [−m·g⃗; 0] after the tick [N, Nm], with G at the new poses.
+  Vec6 equilibrium_residual = Vec6::Zero();
+  MotionAdaptationStatus status = MotionAdaptationStatus::not_reset;
+  qp::SolveStatus qp_status = qp::SolveStatus::invalid_input;
+  int qp_iterations = 0;
+  long failures = 0;
+  bool target_rejected = false;
+};
+
+/// The two arms' models and the MA's own evaluation points ([0] left, [1] right). Not owned.
+struct ArmPair {
+  std::array<const robot::ArmModel*, 2> model{};
+  std::array<robot::ArmData*, 2> data{};
+};
+
+class BimanualMotionAdaptation {
+ public:
+  static constexpr int kVars = 2 * kArmDof + 12;
+  static constexpr int kEq = 12;
+  static constexpr int kContactRows = 11;
+  static constexpr int kRows = 2 * kArmDof + 2 * kContactRows;
+
+  /// Validates, resolves both arms' sites, sizes the QP (docs/contract.md). Then needs engage().
+  Status configure(const BimanualParams& params, const ArmPair& arms);
+  /// Starts coordination at the measured joint states: the grasp is the hands' relative pose
+  /// now, the object frame its CoM, world-aligned. The initial wrenches are the least-norm pair
+  /// that holds the object in equilibrium. Refuses non-finite input, a negative mass, or a
+  /// missing configure (and then stays not engaged).
+  Status engage(const ArmPair& arms, const JointVec& q_left, const JointVec& q_right,
+                const GraspedObject& object);
+  /// One tick towards the object target (its CoM frame, world). No allocation, no throw.
+  const BimanualOutput& update(const ArmPair& arms, const math::Pose& object_target);
+
+  const BimanualOutput& output() const { return out_; }
+  const BimanualParams& params() const { return params_; }
+  bool engaged() const { return engaged_; }
+  /// The grasp: the right hand's pose in the left hand's frame.
+  const math::Pose& grasp() const { return grasp_lr_; }
+  const qp::QpProblem& problem() const { return problem_; }
+  const qp::DenseQpSolver& solver() const { return solver_; }
+
+ private:
+  struct Arm {
+    robot::JointLimits limits;
+    int control_site = -1, flange_site = -1;
+    JointVec q_a = JointVec::Zero(), q_posture = JointVec::Zero();
+    JointVec step_max = JointVec::Zero(), tau_limit = JointVec::Zero();
+    JointVec tau_allowance = JointVec::Zero();
+    math::Pose x_a, x_ref;
+    math::Pose object_in_hand;  // T_h⁻¹·T_obj at engage()
+    Vec6 w_a = Vec6::Zero();
+    Jacobian jac = Jacobian::Zero(), jac_flange = Jacobian::Zero();
+    StaticTorque st;  // τ₀ = g + J_hᵀ w_a and its derivative
+    JointStepBounds bounds;
+    Vec6 target_error = Vec6::Zero();
+  };
+
+  void evaluate(const ArmPair& arms, int h);
+  void buildProblem(const math::Pose& object_target);
+  void buildContactRows(int h, int row);
+  math::Pose objectPose() const;
+  Vec6 closureError() const;
+  Vec6 equilibriumResidual() const;
+  void failTick();
+
+  BimanualParams params_;
+  bool configured_ = false, engaged_ = false, allowance_set_ = false;
+  std::array<Arm, 2> arm_;
+  double mass_ = 0.0;
+  math::Pose grasp_lr_;  // T_L⁻¹·T_R at engage()
+  math::Pose last_target_;
+
+  qp::DenseQpSolver solver_;
+  qp::QpProblem problem_;
+  qp::SolveReport report_;
+  Eigen::VectorXd x_;
+  BimanualOutput out_;
+};
+
+/// ∂τ/∂q of τ = J_rᵀ·m for a constant moment m applied to the last link (J_r the angular rows
+/// of any of its sites' Jacobian): ∂τ_k/∂q_j = m·(z_j × z_k) for j < k, else 0.
+JointMat momentTorqueJacobian(const Jacobian& jac, const Vec3& moment);
+
+}  // namespace fictel::replica

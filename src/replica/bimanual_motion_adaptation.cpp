@@ -1,0 +1,390 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+
+#include <fictel/math/tolerances.h>
+#include <fictel/replica/bimanual_motion_adaptation.h>
+
+namespace fictel::replica {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kLeft = 0, kRight = 1;
+// [1/N²] the pull of a violated contact row back into its cone: 1e5 × the wrench terms'.
+constexpr double kConeRecoveryWeight = 1e6;
+constexpr double kConeRecoveryMargin = 1e-3;  // [N or Nm] how far inside it aims
+
+int dqIndex(int h) {
+  return kArmDof * h;
+}
+int wIndex(int h) {
+  return 2 * kArmDof + 6 * h;
+}
+
+Mat3 skew(const Vec3& v) {
+  Mat3 s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+// The grasp matrix of a hand at p for an object CoM at c: its wrench at p seen at c.
+Mat6 graspMatrix(const Vec3& p, const Vec3& c) {
+  Mat6 g = Mat6::Identity();
+  g.bottomLeftCorner<3, 3>() = skew(p - c);
+  return g;
+}
+
+}  // namespace
+
+JointMat momentTorqueJacobian(const Jacobian& jac, const Vec3& moment) {
+  // τ_k = z_k·m; turning an inboard joint j < k turns z_k by z_j × z_k.
+  JointMat d = JointMat::Zero();
+  for (int k = 1; k < kArmDof; ++k) {
+    const Vec3 z_k = jac.block<3, 1>(3, k);
+    for (int j = 0; j < k; ++j) d(k, j) = moment.dot(Vec3(jac.block<3, 1>(3, j)).cross(z_k));
+  }
+  return d;
+}
+
+std::string BimanualParams::validate(const std::string& prefix) const {
+  if (auto e = arm.validate(prefix + ".arm"); !e.empty()) return e;
+  if (auto e = params::checkDeclared(contact, prefix + ".contact"); !e.empty()) return e;
+  if (auto e = params::checkDeclared(*this, prefix); !e.empty()) return e;
+  if (contact.max_normal_force > 0.0 && contact.max_normal_force < contact.min_normal_force) {
+    return prefix + ".contact.max_normal_force must be 0 (none) or at least min_normal_force";
+  }
+  if (!gravity.allFinite()) return prefix + ".gravity must be finite";
+  return {};
+}
+
+Status BimanualMotionAdaptation::configure(const BimanualParams& params, const ArmPair& arms) {
+  if (auto e = params.validate(); !e.empty()) return Status::invalid(e);
+  static constexpr const char* kSide[2] = {"left", "right"};
+  std::array<Arm, 2> arm;
+  for (int h = 0; h < 2; ++h) {
+    const std::string who = std::string("bimanual.") + kSide[h];
+    if (arms.model[h] == nullptr) return Status::invalid(who + ": no arm model");
+    const robot::ArmModel& model = *arms.model[h];
+    arm[h].limits = model.limits();
+    if (auto e = validateMotionAdaptationLimits(arm[h].limits, params.arm.joint_limit_margin,
+                                                who + ".limits");
+        !e.empty()) {
+      return Status::invalid(e);
+    }
+    arm[h].control_site = model.siteId(params.arm.control_site);
+    arm[h].flange_site = model.siteId(params.arm.flange_site);
+    if (arm[h].control_site < 0 || arm[h].flange_site < 0) {
+      return Status::invalid(
+          who + ": the model has no site '" +
+          (arm[h].control_site < 0 ? params.arm.control_site : params.arm.flange_site) + "'");
+    }
+    arm[h].step_max = params.arm.dt * params.arm.velocity_factor * arm[h].limits.qd_max;
+    arm[h].tau_limit = params.arm.torque_factor * arm[h].limits.tau_max;
+  }
+  qp::Settings settings;
+  settings.warm_start = true;  // consecutive ticks differ little
+  settings.compute_kkt_residuals = false;
+  if (Status s = solver_.configure(kVars, kEq, kRows, settings); !s.ok()) return s;
+  problem_.resize(kVars, kEq, kRows);
+  x_ = Eigen::VectorXd::Zero(kVars);
+  params_ = params;
+  arm_ = arm;
+  configured_ = true;
+  engaged_ = false;
+  out_ = BimanualOutput{};
+  return {};
+}
+
+Status BimanualMotionAdaptation::engage(const ArmPair& arms, const JointVec& q_left,
+                                        const JointVec& q_right, const GraspedObject& object) {
+  engaged_ = false;
+  out_.status = MotionAdaptationStatus::not_reset;
+  if (!configured_) return Status::invalid("bimanual: engage() before a successful configure()");
+  if (!q_left.allFinite() || !q_right.allFinite()) {
+    return Status::invalid("bimanual: engage() with a non-finite measured q");
+  }
+  if (!(object.mass >= 0.0) || !std::isfinite(object.mass)) {
+    return Status::invalid("bimanual.object.mass must be finite and >= 0");
+  }
+  if (!object.com.allFinite()) return Status::invalid("bimanual.object.com must be finite");
+  const std::array<const JointVec*, 2> q{&q_left, &q_right};
+  const math::Pose object_pose{object.com, Quat::Identity()};
+  for (int h = 0; h < 2; ++h) {
+    Arm& a = arm_[h];
+    a.q_a = *q[h];
+    arms.model[h]->compute(a.q_a, JointVec::Zero(), *arms.data[h]);
+    a.x_a = a.x_ref = arms.data[h]->sitePose(a.control_site);
+    a.q_posture = params_.arm.posture_from_reset ? a.q_a : params_.arm.q_posture;
+    a.object_in_hand = a.x_a.inverse() * object_pose;
+    a.target_error.setZero();
+  }
+  grasp_lr_ = arm_[kLeft].x_a.inverse() * arm_[kRight].x_a;
+  mass_ = object.mass;
+  last_target_ = object_pose;
+
+  // The least-norm wrench pair that holds the object: w = Gᵀ(GGᵀ)⁻¹W (G = [G_L G_R] has full
+  // row rank, each G_h being invertible). The squeeze then builds up through the cost.
+  Eigen::Matrix<double, 6, 12> g;
+  for (int h = 0; h < 2; ++h) g.middleCols<6>(6 * h) = graspMatrix(arm_[h].x_a.p, object.com);
+  Vec6 weight;
+  weight << -mass_ * params_.gravity, Vec3::Zero();
+  const Eigen::Matrix<double, 12, 1> w = g.transpose() * (g * g.transpose()).llt().solve(weight);
+  for (int h = 0; h < 2; ++h) arm_[h].w_a = w.segment<6>(6 * h);
+
+  allowance_set_ = false;
+  solver_.resetWarmStart();
+  out_ = BimanualOutput{};
+  for (int h = 0; h < 2; ++h) {
+    BimanualArmOutput& o = out_.arm[h];
+    o.q_adapted = arm_[h].q_a;
+    o.x_adapted = o.x_target = arm_[h].x_a;
+    o.wrench = arm_[h].w_a;
+    evaluate(arms, h);
+    o.tau_static = arm_[h].st.tau;
+  }
+  out_.object_pose = objectPose();
+  out_.closure_error = closureError();
+  out_.equilibrium_residual = equilibriumResidual();
+  out_.status = MotionAdaptationStatus::ok;
+  engaged_ = true;
+  return {};
+}
+
+void BimanualMotionAdaptation::evaluate(const ArmPair& arms, int h) {
+  // The MA's data sits at q_a (left there by engage() or the previous update()) unless someone
+  // computed it elsewhere since.
+  Arm& a = arm_[h];
+  robot::ArmData& data = *arms.data[h];
+  if (data.q() != a.q_a) arms.model[h]->compute(a.q_a, JointVec::Zero(), data);
+  data.siteJacobian(a.control_site, a.jac);
+  computeStaticTorque(data, a.flange_site, nullptr, a.jac_flange, a.st);
+  const Vec3 f = a.w_a.head<3>(), m = a.w_a.tail<3>();
+  a.st.tau.noalias() += a.jac.transpose() * a.w_a;
+  a.st.dtau += pointForceTorqueJacobian(a.jac, f) + momentTorqueJacobian(a.jac, m);
+}
+
+math::Pose BimanualMotionAdaptation::objectPose() const {
+  return arm_[kLeft].x_a * arm_[kLeft].object_in_hand;
+}
+
+Vec6 BimanualMotionAdaptation::closureError() const {
+  return math::poseError(arm_[kLeft].x_a * grasp_lr_, arm_[kRight].x_a);
+}
+
+Vec6 BimanualMotionAdaptation::equilibriumResidual() const {
+  const Vec3 c = objectPose().p;
+  Vec6 r;
+  r << mass_ * params_.gravity, Vec3::Zero();
+  for (int h = 0; h < 2; ++h) r.noalias() += graspMatrix(arm_[h].x_a.p, c) * arm_[h].w_a;
+  return r;
+}
+
+const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
+                                                       const math::Pose& object_target) {
+  if (!engaged_) {
+    out_.status = MotionAdaptationStatus::not_reset;
+    return out_;
+  }
+  out_.target_rejected =
+      !math::isFinite(object_target) || object_target.q.norm() < math::kDegenerateQuaternionNorm;
+  if (!out_.target_rejected) last_target_ = {object_target.p, object_target.q.normalized()};
+  for (int h = 0; h < 2; ++h) evaluate(arms, h);
+  buildProblem(last_target_);
+
+  out_.qp_status = solver_.solve(problem_, x_, report_);
+  out_.qp_iterations = report_.iterations;
+  if (out_.qp_status != qp::SolveStatus::optimal || !x_.allFinite()) {
+    failTick();
+    return out_;
+  }
+  for (int h = 0; h < 2; ++h) {
+    Arm& a = arm_[h];
+    BimanualArmOutput& o = out_.arm[h];
+    JointVec dq;
+    o.active = {};
+    for (int i = 0; i < kArmDof; ++i) {
+      const int v = dqIndex(h) + i;
+      dq[i] = std::clamp(x_[v], problem_.lb[v], problem_.ub[v]);  // exact bounds
+      const auto bit = static_cast<std::uint8_t>(1u << i);
+      const int side = solver_.boundSide(v);
+      const bool from_limit = (side > 0 && (a.bounds.lower_from_limit & bit)) ||
+                              (side < 0 && (a.bounds.upper_from_limit & bit));
+      if (side != 0) (from_limit ? o.active.joint_limit : o.active.velocity) |= bit;
+      if (solver_.rowSide(dqIndex(h) + i) != 0) o.active.torque |= bit;
+    }
+    o.contact_active = 0;
+    for (int r = 0; r < kContactRows; ++r) {
+      if (solver_.rowSide(2 * kArmDof + kContactRows * h + r) != 0) {
+        o.contact_active |= static_cast<std::uint16_t>(1u << r);
+      }
+    }
+    Vec6 dw;
+    for (int i = 0; i < 6; ++i) {
+      const int v = wIndex(h) + i;
+      dw[i] = std::clamp(x_[v], problem_.lb[v], problem_.ub[v]);
+    }
+    o.tau_static = a.st.tau + a.st.dtau * dq + a.jac.transpose() * dw;
+    a.q_a += dq;
+    a.w_a += dw;
+    const JointVec qd = dq / params_.arm.dt;
+    arms.model[h]->compute(a.q_a, qd, *arms.data[h]);
+    a.x_a = arms.data[h]->sitePose(a.control_site);
+    o.q_adapted = a.q_a;
+    o.qd_adapted = qd;
+    o.x_adapted = a.x_a;
+    o.twist_adapted = a.jac * qd;
+    o.wrench = a.w_a;
+  }
+  out_.object_pose = objectPose();
+  out_.closure_error = closureError();
+  out_.equilibrium_residual = equilibriumResidual();
+  out_.status = MotionAdaptationStatus::ok;
+  return out_;
+}
+
+void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
+  const BimanualParams& p = params_;
+  problem_.H.setZero();
+  problem_.g.setZero();
+  problem_.A.setZero();
+  problem_.C.setZero();
+  const math::Pose object = objectPose();
+  const Vec3 c = object.p;
+
+  // Object equilibrium: Σ G_h Δw_h = W − Σ G_h w_h, with G where the tick starts. The moments'
+  // change as the hands move in the tick is left to the next tick: coupling Δq into these rows
+  // lets a rate-limited Δw be made up by turning the hands, which walks the object off its target.
+  const Arm& left = arm_[kLeft];
+  const Arm& right = arm_[kRight];
+  Vec6 eq_rhs;
+  eq_rhs << -mass_ * p.gravity, Vec3::Zero();
+  for (int h = 0; h < 2; ++h) {
+    const Mat6 g = graspMatrix(arm_[h].x_a.p, c);
+    problem_.A.block<6, 6>(0, wIndex(h)) = g;
+    eq_rhs.noalias() -= g * arm_[h].w_a;
+  }
+  problem_.b.head<6>() = eq_rhs;
+
+  // Closure: the right hand moves as a point rigidly attached to the left hand would.
+  const math::Pose right_goal = left.x_a * grasp_lr_;
+  const Vec6 e_rel = math::poseError(right_goal, right.x_a);
+  Jacobian carried = left.jac;
+  carried.topRows<3>().noalias() -= skew(right_goal.p - left.x_a.p) * left.jac.bottomRows<3>();
+  problem_.A.block<6, kArmDof>(6, dqIndex(kLeft)) = -carried;
+  problem_.A.block<6, kArmDof>(6, dqIndex(kRight)) = right.jac;
+  problem_.b.segment<3>(6) = math::clampNorm(Vec3(e_rel.head<3>()), p.closure_clamp_position);
+  problem_.b.segment<3>(9) = math::clampNorm(Vec3(e_rel.tail<3>()), p.closure_clamp_rotation);
+
+  for (int h = 0; h < 2; ++h) {
+    Arm& a = arm_[h];
+    const int q0 = dqIndex(h), w0 = wIndex(h);
+    // The arm's cost towards its hand's place on the object target.
+    const math::Pose hand_target = object_target * a.object_in_hand.inverse();
+    out_.arm[h].x_target = hand_target;
+    const Vec6 e = clampedPoseError(p.arm, hand_target, a.x_a, a.x_ref, a.target_error);
+    JointMat hq;
+    JointVec gq;
+    armCost(p.arm, a.jac, e, a.q_a, a.q_posture, a.st, hq, gq);
+    problem_.H.block<kArmDof, kArmDof>(q0, q0) = hq;
+    problem_.g.segment<kArmDof>(q0) = gq;
+
+    // Wrench change, and the wrench towards the squeeze alone (f_sq along the approach axis n,
+    // no tangential force, no moment): of the wrenches that hold the object, the least beyond
+    // the squeeze, so internal forces within the cones do not drift.
+    const Vec3 n = a.x_a.q * Vec3::UnitZ();
+    Vec6 w_goal;
+    w_goal << p.squeeze_force * n, Vec3::Zero();
+    problem_.H.block<6, 6>(w0, w0).diagonal().setConstant(p.wrench_change_weight +
+                                                          p.squeeze_weight);
+    problem_.g.segment<6>(w0) = p.squeeze_weight * (a.w_a - w_goal);
+
+    // Static motor torque rows over (Δq_h, Δw_h).
+    const int r0 = kArmDof * h;
+    problem_.C.block<kArmDof, kArmDof>(r0, q0) = a.st.dtau;
+    problem_.C.block<kArmDof, 6>(r0, w0) = a.jac.transpose();
+    updateTorqueAllowance(a.tau_limit, a.st.tau, allowance_set_, a.tau_allowance);
+    for (int i = 0; i < kArmDof; ++i) {
+      problem_.l[r0 + i] = -a.tau_allowance[i] - a.st.tau[i];
+      problem_.u[r0 + i] = a.tau_allowance[i] - a.st.tau[i];
+    }
+    buildContactRows(h, 2 * kArmDof + kContactRows * h);
+
+    jointStepBounds(p.arm, a.limits, a.step_max, a.q_a, a.bounds);
+    problem_.lb.segment<kArmDof>(q0) = a.bounds.lb;
+    problem_.ub.segment<kArmDof>(q0) = a.bounds.ub;
+    const double df = p.arm.dt * p.wrench_rate_force, dm = p.arm.dt * p.wrench_rate_moment;
+    problem_.lb.segment<3>(w0).setConstant(-df);
+    problem_.ub.segment<3>(w0).setConstant(df);
+    problem_.lb.segment<3>(w0 + 3).setConstant(-dm);
+    problem_.ub.segment<3>(w0 + 3).setConstant(dm);
+  }
+  allowance_set_ = true;
+}
+
+void BimanualMotionAdaptation::buildContactRows(int h, int row) {
+  // Each row is a·(local wrench) with the local wrench [Rᵀf; Rᵀm]: over the world wrench that is
+  // [R a_f; R a_m]. Rows of the form a·w ≤ 0 become a·Δw ≤ max(−a·w_a, 0): never worse.
+  const Arm& a = arm_[h];
+  const GraspContactParams& cp = params_.contact;
+  const Mat3 r = a.x_a.q.toRotationMatrix();
+  auto setRow = [&](int k, const Vec3& af, const Vec3& am) {
+    problem_.C.block<1, 3>(row + k, wIndex(h)) = (r * af).transpose();
+    problem_.C.block<1, 3>(row + k, wIndex(h) + 3) = (r * am).transpose();
+    return (r * af).dot(a.w_a.head<3>()) + (r * am).dot(a.w_a.tail<3>());
+  };
+  // A violated row (v > 0: the least-norm wrenches of engage(), before any squeeze) is also
+  // pulled back by a cost that outweighs every other wrench term, at the rate bounds' pace, to a
+  // point just inside, so that the hard row takes over once it is reached.
+  auto conicRow = [&](int k, const Vec3& af, const Vec3& am) {
+    const double v = setRow(k, af, am);
+    problem_.l[row + k] = -kInf;
+    problem_.u[row + k] = std::max(-v, 0.0);
+    if (v > 0.0) {
+      const auto c = problem_.C.block<1, 6>(row + k, wIndex(h));
+      problem_.H.block<6, 6>(wIndex(h), wIndex(h)).noalias() +=
+          kConeRecoveryWeight * (c.transpose() * c);
+      problem_.g.segment<6>(wIndex(h)).noalias() +=
+          kConeRecoveryWeight * (v + kConeRecoveryMargin) * c.transpose();
+    }
+  };
+  const Vec3 z = Vec3::Zero();
+  const double fz = setRow(0, Vec3::UnitZ(), z);
+  problem_.l[row] = std::min(cp.min_normal_force - fz, 0.0);
+  problem_.u[row] = cp.max_normal_force > 0.0 ? std::max(cp.max_normal_force - fz, 0.0) : kInf;
+  const double mu = cp.friction;
+  conicRow(1, Vec3(1.0, 0.0, -mu), z);
+  conicRow(2, Vec3(-1.0, 0.0, -mu), z);
+  conicRow(3, Vec3(0.0, 1.0, -mu), z);
+  conicRow(4, Vec3(0.0, -1.0, -mu), z);
+  conicRow(5, Vec3(0.0, 0.0, -cp.cop_y), Vec3(1.0, 0.0, 0.0));
+  conicRow(6, Vec3(0.0, 0.0, -cp.cop_y), Vec3(-1.0, 0.0, 0.0));
+  conicRow(7, Vec3(0.0, 0.0, -cp.cop_x), Vec3(0.0, 1.0, 0.0));
+  conicRow(8, Vec3(0.0, 0.0, -cp.cop_x), Vec3(0.0, -1.0, 0.0));
+  conicRow(9, Vec3(0.0, 0.0, -cp.torsion_friction), Vec3(0.0, 0.0, 1.0));
+  conicRow(10, Vec3(0.0, 0.0, -cp.torsion_friction), Vec3(0.0, 0.0, -1.0));
+}
+
+void BimanualMotionAdaptation::failTick() {
+  // Keep the last feasible state (the IC holds it); accept the present static torque as the
+  // allowance so that "do not get worse" is feasible next tick, as the one-arm MA does.
+  solver_.resetWarmStart();
+  ++out_.failures;
+  out_.status = MotionAdaptationStatus::qp_failed;
+  for (int h = 0; h < 2; ++h) {
+    Arm& a = arm_[h];
+    if (a.st.tau.allFinite()) a.tau_allowance = a.tau_allowance.cwiseMax(a.st.tau.cwiseAbs());
+    BimanualArmOutput& o = out_.arm[h];
+    o.active = {};
+    o.contact_active = 0;
+    o.q_adapted = a.q_a;
+    o.qd_adapted.setZero();
+    o.x_adapted = a.x_a;
+    o.twist_adapted.setZero();
+    o.wrench = a.w_a;
+    o.tau_static = a.st.tau;
+  }
+}
+
+}  // namespace fictel::replica
