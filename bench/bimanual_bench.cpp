@@ -3,10 +3,15 @@
 // order with the MA's warm start — goal median ≤ 25 µs — and the whole two-arm MA tick (both
 // models at q_a, both Jacobians, the QP, the update). The object (0.2 kg) is squeezed first, then
 // carried around a 4 cm circle turning ±0.3 rad, with 1 s out of every 4 s towards an unreachable
-// point so the speed and joint-limit bounds bind part of the time.
+// point so the speed and joint-limit bounds bind part of the time. And the two-arm replica cycle
+// (replica_cycle_2arm): both arms' models at the measured and the adapted states, the two-arm MA,
+// the relative Cartesian controller and both ICs — goal p99 ≤ 60 µs and ≤ 2.4 × the one-arm cycle
+// (replica_cycle_1arm, bench/replica_bench.cpp) of the same run.
 #include <cmath>
 #include <vector>
 
+#include <fictel/config/gains.h>
+#include <fictel/replica/bimanual_controller.h>
 #include <fictel/replica/bimanual_motion_adaptation.h>
 #include <fictel/replica/motion_adaptation_ik.h>
 #include <fictel/robot/mujoco_arm_model.h>
@@ -124,6 +129,44 @@ void BM_BimanualMaUpdate(benchmark::State& state) {
   state.counters["failures"] = static_cast<double>(failures);
 }
 BENCHMARK(BM_BimanualMaUpdate)->Name("ma_update_bimanual");
+
+void BM_ReplicaCycle2Arm(benchmark::State& state) {
+  TwoArms arms;  // for the grasp configuration of both arms
+  const auto cfg = config::readArmController(
+      config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
+  replica::BimanualControllerParams params;
+  params.arm = cfg.params;
+  params.arm.ic.load.payload_mass = 1.0;  // as the one-arm cycle: the payload terms evaluated
+  replica::BimanualController controller(*arms.model[0], *arms.model[1]);
+  mustSucceed(controller.configure(params));
+  std::array<robot::ArmState, 2> s;
+  for (int h = 0; h < 2; ++h) s[h].q = arms.ma.output().arm[h].q_adapted;
+  mustSucceed(controller.reset(s, cfg.initial_switches));
+  replica::BimanualCommand cmd;
+  for (auto& a : cmd.arm) a.switches = cfg.initial_switches;
+  cmd.object = {0.2, arms.start.p};
+  cmd.coordination = true;
+  cmd.relative_cartesian = true;
+  replica::BimanualControllerOutput out;
+  LatencyStats stats;
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    cmd.object_d = objectTarget(arms.start, t);
+    // The "measured" arms trail the adapted states, so every model sees a new q each tick.
+    for (int h = 0; h < 2; ++h) {
+      s[h].q = 0.9 * s[h].q + 0.1 * out.coordination.arm[h].q_adapted;
+      s[h].qd = out.coordination.arm[h].qd_adapted;
+    }
+    if (t < 2e-3) {
+      for (int h = 0; h < 2; ++h) s[h].q = arms.ma.output().arm[h].q_adapted;
+    }
+    stats.add(timeUs([&] { controller.update(s, cmd, out); }));
+    benchmark::DoNotOptimize(out.arm[1].tau);
+  }
+  stats.report(state);
+}
+BENCHMARK(BM_ReplicaCycle2Arm)->Name("replica_cycle_2arm");
 
 }  // namespace
 }  // namespace fictel::bench

@@ -68,8 +68,40 @@ const JointVec& ArmController::update(const robot::ArmState& state, const ArmCom
     in.twist_d = command.twist_d;
     in.q_ref = start_q_;
   }
+  return track(state, out);
+}
+
+const JointVec& ArmController::updateAdapted(const robot::ArmState& state, const Adapted& adapted,
+                                             const ArmCommand& command, ArmControllerOutput& out) {
+  if (!reset_) {
+    out.tau.setZero();
+    return out.tau;
+  }
+  InteractionInput& in = out.ic_input;
+  in.switches = command.switches;
+  in.wrench_extra = command.wrench_extra + adapted.wrench;
+  in.x_d = adapted.x;
+  in.twist_d = params_.feed_forward_twist ? adapted.twist : Vec6::Zero();
+  in.q_ref = adapted.q;
+  return track(state, out);
+}
+
+Status ArmController::resumeAdaptation(const JointVec& q_adapted) {
+  if (!reset_) return Status::invalid("arm_controller: resumeAdaptation() before a reset()");
+  if (!params_.ma_enabled) return {};
+  const JointVec posture = ma_.posture();
+  if (Status s = ma_.reset(model_, ma_data_, q_adapted); !s.ok()) return s;
+  ma_.setPosture(posture);
+  return {};
+}
+
+void ArmController::measure(const robot::ArmState& state) {
   model_.compute(state.q, state.qd, ic_data_);
-  ic_.update(state, ic_data_, in, out.ic);
+}
+
+const JointVec& ArmController::track(const robot::ArmState& state, ArmControllerOutput& out) {
+  if (ic_data_.q() != state.q || ic_data_.qd() != state.qd) measure(state);
+  ic_.update(state, ic_data_, out.ic_input, out.ic);
   out.tau = out.ic.tau;
   return out.tau;
 }

@@ -152,6 +152,10 @@ Status BimanualMotionAdaptation::engage(const ArmPair& arms, const JointVec& q_l
   return {};
 }
 
+void BimanualMotionAdaptation::setPosture(int h, const JointVec& q_posture) {
+  if ((h == kLeft || h == kRight) && q_posture.allFinite()) arm_[h].q_posture = q_posture;
+}
+
 void BimanualMotionAdaptation::evaluate(const ArmPair& arms, int h) {
   // The MA's data sits at q_a (left there by engage() or the previous update()) unless someone
   // computed it elsewhere since.

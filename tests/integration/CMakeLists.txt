@@ -14,3 +14,5 @@ fictel_add_test(test_safety_envelope_loop SOURCES safety_envelope_loop_test.cpp 
                 TIMEOUT 600)
 fictel_add_test(test_rehab SOURCES rehab_test.cpp LABELS integration TIMEOUT 600)
 fictel_add_test(test_ultrasound SOURCES ultrasound_test.cpp LABELS integration TIMEOUT 600)
+fictel_add_test(test_bimanual_loop SOURCES bimanual_loop_test.cpp
+                LIBS mujoco::mujoco fictel_test_alloc_counter LABELS integration TIMEOUT 600)

@@ -16,3 +16,4 @@ fictel_add_test(test_bimanual_motion_adaptation SOURCES bimanual_motion_adaptati
                 LIBS mujoco::mujoco LABELS unit property)
 fictel_add_test(test_motion_adaptation_ik SOURCES motion_adaptation_ik_test.cpp
                 LIBS mujoco::mujoco LABELS unit)
+fictel_add_test(test_relative_cartesian SOURCES relative_cartesian_test.cpp LABELS unit property)

@@ -72,6 +72,26 @@ class ArmController {
   const JointVec& update(const robot::ArmState& state, const ArmCommand& command,
                          ArmControllerOutput& out);
 
+  /// The state adapted elsewhere (the two-arm MA, replica/bimanual_motion_adaptation.h).
+  struct Adapted {
+    math::Pose x;                   ///< control site, world
+    Vec6 twist = Vec6::Zero();      ///< [m/s, rad/s] feed forward (if enabled)
+    JointVec q = JointVec::Zero();  ///< [rad] postural reference
+    Vec6 wrench = Vec6::Zero();     ///< [N, Nm] the task wrench the hand should apply
+  };
+  /// One cycle tracking `adapted` instead of this arm's own MA (which is not stepped: see
+  /// resumeAdaptation()). `command` gives the switches and any further task wrench. No
+  /// allocation, no throw.
+  const JointVec& updateAdapted(const robot::ArmState& state, const Adapted& adapted,
+                                const ArmCommand& command, ArmControllerOutput& out);
+  /// Restarts this arm's own MA at `q_adapted` (where the two-arm MA left it), keeping its
+  /// posture reference, so that the next update() continues from there without a jump.
+  Status resumeAdaptation(const JointVec& q_adapted);
+  /// Evaluates the model at the measured state (icData()); update() then reuses it when the
+  /// state is the same. For whoever needs the measured frames before the cycle (the relative
+  /// Cartesian controller).
+  void measure(const robot::ArmState& state);
+
   const ArmControllerParams& params() const { return params_; }
   const MotionAdaptation& ma() const { return ma_; }
   const InteractionController& ic() const { return ic_; }
@@ -89,6 +109,8 @@ class ArmController {
   ArmControllerParams params_;
   MotionAdaptation ma_;
   InteractionController ic_;
+  const JointVec& track(const robot::ArmState& state, ArmControllerOutput& out);
+
   bool configured_ = false, reset_ = false;
   JointVec start_q_ = JointVec::Zero();
   math::Pose start_pose_;

@@ -159,6 +159,9 @@ class BimanualMotionAdaptation {
   /// One tick towards the object target (its CoM frame, world). No allocation, no throw.
   const BimanualOutput& update(const ArmPair& arms, const math::Pose& object_target);
 
+  /// Changes arm h's posture reference (finite values only; others are ignored).
+  void setPosture(int h, const JointVec& q_posture);
+
   const BimanualOutput& output() const { return out_; }
   const BimanualParams& params() const { return params_; }
   bool engaged() const { return engaged_; }
