@@ -1,7 +1,8 @@
 // Two arms coordinated on one object (replica/bimanual_motion_adaptation.h): the QP alone on the
-// problems the MA really builds (26 variables, 12 equalities, 36 rows, 26 bounds), replayed in
-// order with the MA's warm start — goal median ≤ 25 µs — and the whole two-arm MA tick (both
-// models at q_a, both Jacobians, the QP, the update). The object (0.2 kg) is squeezed first, then
+// problems the MA really builds, replayed in order with the MA's warm start — the one it solves,
+// its equalities eliminated (qp_bimanual, goal median ≤ 25 µs), and the full 26-variable one
+// (qp_bimanual_full) — and the whole two-arm MA tick (both models at q_a, both Jacobians, the
+// elimination, the QP, the update). The object (0.2 kg) is squeezed first, then
 // carried around a 4 cm circle turning ±0.3 rad, with 1 s out of every 4 s towards an unreachable
 // point so the speed and joint-limit bounds bind part of the time. And the two-arm replica cycle
 // (replica_cycle_2arm): both arms' models at the measured and the adapted states, the two-arm MA,
@@ -15,6 +16,7 @@
 #include <fictel/replica/bimanual_motion_adaptation.h>
 #include <fictel/replica/motion_adaptation_ik.h>
 #include <fictel/robot/mujoco_arm_model.h>
+#include <fictel/robot/mujoco_arm_mount.h>
 #include <fictel/robot/panda_limits.h>
 
 #include "latency_stats.h"
@@ -24,6 +26,7 @@ namespace fictel::bench {
 namespace {
 
 constexpr const char* kTwoPandas = FICTEL_SOURCE_DIR "/models/two_pandas.xml";
+constexpr const char* kPanda = FICTEL_SOURCE_DIR "/models/panda.xml";
 constexpr int kRecordedTicks = 1000;
 
 math::Pose objectTarget(const math::Pose& start, double t) {
@@ -46,8 +49,11 @@ struct TwoArms {
   TwoArms() {
     const replica::BimanualParams params;
     std::array<JointVec, 2> q;
+    const robot::MjModelPtr scene = robot::loadMjModel(kTwoPandas);
     for (int h = 0; h < 2; ++h) {
-      model[h] = std::make_unique<robot::MujocoArmModel>(kTwoPandas, h == 0 ? "left_" : "right_");
+      // Each arm's own model, mounted as in the scene (robot/mujoco_arm_mount.h).
+      model[h] = std::make_unique<robot::MujocoArmModel>(
+          *robot::armModelAsMounted(kPanda, *scene, h == 0 ? "left_" : "right_"));
       data[h] = std::make_unique<robot::ArmData>(model[h]->makeData());
       pair.model[h] = model[h].get();
       pair.data[h] = data[h].get();
@@ -67,30 +73,36 @@ struct TwoArms {
   }
 };
 
-const std::vector<qp::QpProblem>& recordedProblems() {
-  static const std::vector<qp::QpProblem> set = [] {
+// The QPs of kRecordedTicks consecutive ticks: the one the MA solves (its equalities eliminated)
+// and the full one it was reduced from.
+struct Recorded {
+  std::vector<qp::QpProblem> reduced, full;
+};
+const Recorded& recordedProblems() {
+  static const Recorded set = [] {
     TwoArms arms;
-    std::vector<qp::QpProblem> s;
-    s.reserve(kRecordedTicks);
+    Recorded s;
+    s.reduced.reserve(kRecordedTicks);
+    s.full.reserve(kRecordedTicks);
     for (int k = 0; k < kRecordedTicks; ++k) {
       arms.ma.update(arms.pair, objectTarget(arms.start, 1e-3 * 4 * k));
-      s.push_back(arms.ma.problem());
+      s.reduced.push_back(arms.ma.reducedProblem());
+      s.full.push_back(arms.ma.problem());
     }
     return s;
   }();
   return set;
 }
 
-void BM_QpBimanual(benchmark::State& state) {
-  const auto& set = recordedProblems();
+void replay(benchmark::State& state, const std::vector<qp::QpProblem>& set) {
   qp::Settings settings;  // as the MA solves them
   settings.warm_start = true;
   settings.compute_kkt_residuals = false;
   qp::DenseQpSolver solver;
-  using MA = replica::BimanualMotionAdaptation;
-  mustSucceed(solver.configure(MA::kVars, MA::kEq, MA::kRows, settings));
-  qp::QpProblem tick(MA::kVars, MA::kEq, MA::kRows);
-  Eigen::VectorXd x(MA::kVars);
+  const int n = set[0].numVars(), n_eq = set[0].numEq(), n_in = set[0].numIneq();
+  mustSucceed(solver.configure(n, n_eq, n_in, settings));
+  qp::QpProblem tick(n, n_eq, n_in);
+  Eigen::VectorXd x(n);
   qp::SolveReport rep;
   LatencyStats stats;
   std::size_t i = 0;
@@ -102,7 +114,7 @@ void BM_QpBimanual(benchmark::State& state) {
     benchmark::DoNotOptimize(x.data());
     failures += rep.status != qp::SolveStatus::optimal;
     iterations += rep.iterations;
-    active += rep.active_set_size - MA::kEq;
+    active += rep.active_set_size - n_eq;
     ++solves;
     i = (i + 1) % set.size();
   }
@@ -111,7 +123,18 @@ void BM_QpBimanual(benchmark::State& state) {
   state.counters["active_ineq"] = static_cast<double>(active) / static_cast<double>(solves);
   state.counters["failures"] = static_cast<double>(failures);
 }
+
+// What the MA solves each tick: 14 variables, 62 rows (goal median ≤ 25 µs).
+void BM_QpBimanual(benchmark::State& state) {
+  replay(state, recordedProblems().reduced);
+}
 BENCHMARK(BM_QpBimanual)->Name("qp_bimanual");
+
+// The same ticks' QPs before the elimination: 26 variables, 12 equalities, 36 rows, 26 bounds.
+void BM_QpBimanualFull(benchmark::State& state) {
+  replay(state, recordedProblems().full);
+}
+BENCHMARK(BM_QpBimanualFull)->Name("qp_bimanual_full");
 
 void BM_BimanualMaUpdate(benchmark::State& state) {
   TwoArms arms;

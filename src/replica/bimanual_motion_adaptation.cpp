@@ -3,6 +3,7 @@
 #include <limits>
 
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 
 #include <fictel/math/tolerances.h>
 #include <fictel/replica/bimanual_motion_adaptation.h>
@@ -86,9 +87,11 @@ Status BimanualMotionAdaptation::configure(const BimanualParams& params, const A
   qp::Settings settings;
   settings.warm_start = true;  // consecutive ticks differ little
   settings.compute_kkt_residuals = false;
-  if (Status s = solver_.configure(kVars, kEq, kRows, settings); !s.ok()) return s;
+  if (Status s = solver_.configure(kReducedVars, 0, kReducedRows, settings); !s.ok()) return s;
   problem_.resize(kVars, kEq, kRows);
+  reduced_.resize(kReducedVars, 0, kReducedRows);
   x_ = Eigen::VectorXd::Zero(kVars);
+  y_ = Eigen::VectorXd::Zero(kReducedVars);
   params_ = params;
   arm_ = arm;
   configured_ = true;
@@ -197,8 +200,12 @@ const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
   for (int h = 0; h < 2; ++h) evaluate(arms, h);
   buildProblem(last_target_);
 
-  out_.qp_status = solver_.solve(problem_, x_, report_);
+  out_.qp_status = reduce() ? solver_.solve(reduced_, y_, report_) : qp::SolveStatus::invalid_input;
   out_.qp_iterations = report_.iterations;
+  if (out_.qp_status == qp::SolveStatus::optimal) {
+    x_.head<2 * kArmDof>() = xq0_ + zq_ * y_.head<kNullQ>();
+    x_.tail<12>() = w0_ + zw_ * y_.tail<6>();
+  }
   if (out_.qp_status != qp::SolveStatus::optimal || !x_.allFinite()) {
     failTick();
     return out_;
@@ -212,7 +219,7 @@ const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
       const int v = dqIndex(h) + i;
       dq[i] = std::clamp(x_[v], problem_.lb[v], problem_.ub[v]);  // exact bounds
       const auto bit = static_cast<std::uint8_t>(1u << i);
-      const int side = solver_.boundSide(v);
+      const int side = solver_.rowSide(kRows + v);  // the bound, a row of the reduced QP
       const bool from_limit = (side > 0 && (a.bounds.lower_from_limit & bit)) ||
                               (side < 0 && (a.bounds.upper_from_limit & bit));
       if (side != 0) (from_limit ? o.active.joint_limit : o.active.velocity) |= bit;
@@ -250,10 +257,8 @@ const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
 
 void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
   const BimanualParams& p = params_;
-  problem_.H.setZero();
-  problem_.g.setZero();
-  problem_.A.setZero();
-  problem_.C.setZero();
+  // The zero blocks of H, A and C never change (resize() zeroed them at configure); every other
+  // block is written below.
   const math::Pose object = objectPose();
   const Vec3 c = object.p;
 
@@ -300,8 +305,7 @@ void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
     const Vec3 n = a.x_a.q * Vec3::UnitZ();
     Vec6 w_goal;
     w_goal << p.squeeze_force * n, Vec3::Zero();
-    problem_.H.block<6, 6>(w0, w0).diagonal().setConstant(p.wrench_change_weight +
-                                                          p.squeeze_weight);
+    problem_.H.block<6, 6>(w0, w0) = (p.wrench_change_weight + p.squeeze_weight) * Mat6::Identity();
     problem_.g.segment<6>(w0) = p.squeeze_weight * (a.w_a - w_goal);
 
     // Static motor torque rows over (Δq_h, Δw_h).
@@ -325,6 +329,61 @@ void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
     problem_.ub.segment<3>(w0 + 3).setConstant(dm);
   }
   allowance_set_ = true;
+}
+
+bool BimanualMotionAdaptation::reduce() {
+  // x = x₀ + Z·y with A·x₀ = b and A·Z = 0, A block diagonal: the closure rows act on Δq only,
+  // the equilibrium rows on Δw only. Δq: Z_q the null space of the closure rows from a QR of
+  // their transpose, x_q0 their least-norm solution. Δw: with G_h = [I 0; S_h I] (S_h = [p_h −
+  // c]×), G_R⁻¹G_L = [I 0; S_L − S_R I], so Z_w = [I; −G_R⁻¹G_L] and w₀ = [0; G_R⁻¹ b_w].
+  const Eigen::Matrix<double, 2 * kArmDof, 6> act =
+      problem_.A.block<6, 2 * kArmDof>(6, 0).transpose();
+  qr_.compute(act);
+  const auto r = qr_.matrixQR().topLeftCorner<6, 6>();
+  const double r_max = r.diagonal().cwiseAbs().maxCoeff();
+  if (!(r.diagonal().cwiseAbs().minCoeff() > 1e-9 * r_max)) return false;  // singular closure
+  q_full_ = qr_.householderQ();
+  zq_ = q_full_.rightCols<kNullQ>();
+  const Vec6 z = r.transpose().triangularView<Eigen::Lower>().solve(Vec6(problem_.b.segment<6>(6)));
+  xq0_ = q_full_.leftCols<6>() * z;
+
+  const Mat3 s_l = problem_.A.block<3, 3>(3, wIndex(kLeft));
+  const Mat3 s_r = problem_.A.block<3, 3>(3, wIndex(kRight));
+  zw_.setZero();
+  zw_.topRows<6>().setIdentity();
+  zw_.bottomRows<6>().diagonal().setConstant(-1.0);
+  zw_.block<3, 3>(9, 0) = -(s_l - s_r);
+  const Vec6 bw = problem_.b.head<6>();
+  w0_.setZero();
+  w0_.segment<3>(6) = bw.head<3>();
+  w0_.segment<3>(9) = bw.tail<3>() - s_r * bw.head<3>();
+
+  // The reduced QP: H_r = ZᵀHZ (H is block diagonal between Δq and Δw), g_r = Zᵀ(g + Hx₀), the
+  // rows C·Z with their sides moved by C·x₀, and the bounds as rows Z·y ∈ [lb − x₀, ub − x₀].
+  constexpr int kQ = 2 * kArmDof;
+  const auto hq = problem_.H.block<kQ, kQ>(0, 0);
+  const auto hw = problem_.H.block<12, 12>(kQ, kQ);
+  const auto cq = problem_.C.block<kRows, kQ>(0, 0);
+  const auto cw = problem_.C.block<kRows, 12>(0, kQ);
+  // (The off-diagonal block of H_r and the zeros of the bound rows stay as resize() left them.)
+  reduced_.H.block<kNullQ, kNullQ>(0, 0) = zq_.transpose().lazyProduct(hq.lazyProduct(zq_));
+  reduced_.H.block<6, 6>(kNullQ, kNullQ) = zw_.transpose().lazyProduct(hw.lazyProduct(zw_));
+  reduced_.g.head<kNullQ>() =
+      zq_.transpose().lazyProduct(problem_.g.segment<kQ>(0) + hq.lazyProduct(xq0_));
+  reduced_.g.tail<6>() =
+      zw_.transpose().lazyProduct(problem_.g.segment<12>(kQ) + hw.lazyProduct(w0_));
+  reduced_.C.block<kRows, kNullQ>(0, 0) = cq.lazyProduct(zq_);
+  reduced_.C.block<kRows, 6>(0, kNullQ) = cw.lazyProduct(zw_);
+  cx0_ = cq.lazyProduct(xq0_) + cw.lazyProduct(w0_);
+  reduced_.l.head<kRows>() = problem_.l - cx0_;
+  reduced_.u.head<kRows>() = problem_.u - cx0_;
+  reduced_.C.block<2 * kArmDof, kNullQ>(kRows, 0) = zq_;
+  reduced_.C.block<12, 6>(kRows + 2 * kArmDof, kNullQ) = zw_;
+  reduced_.l.segment<2 * kArmDof>(kRows) = problem_.lb.head<2 * kArmDof>() - xq0_;
+  reduced_.u.segment<2 * kArmDof>(kRows) = problem_.ub.head<2 * kArmDof>() - xq0_;
+  reduced_.l.tail<12>() = problem_.lb.tail<12>() - w0_;
+  reduced_.u.tail<12>() = problem_.ub.tail<12>() - w0_;
+  return true;
 }
 
 void BimanualMotionAdaptation::buildContactRows(int h, int row) {

@@ -14,6 +14,7 @@
 #include <fictel/replica/bimanual_controller.h>
 #include <fictel/replica/motion_adaptation_ik.h>
 #include <fictel/robot/mujoco_arm_model.h>
+#include <fictel/robot/mujoco_arm_mount.h>
 #include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/robot/panda_limits.h>
 #include <fictel/sim/arm_plant.h>
@@ -58,11 +59,15 @@ class TwoArmLoop {
                sim::ArmSetup{"right_", q[1], JointVec::Zero()}};
     plant_ = std::make_unique<sim::ArmPlant>(pc);
     for (int h = 0; h < 2; ++h) {
-      robot::MjModelPtr identified = robot::copyMjModel(plant_->model());
-      const mjModel& m = plant_->model();
-      const int root = m.body_rootid[m.jnt_bodyid[plant_->joints(h).joint_id[0]]];
+      // Each arm's own model (robot/mujoco_arm_mount.h), 5 % off in masses and CoMs.
+      robot::MjModelPtr identified = robot::armModelAsMounted(FICTEL_SOURCE_DIR "/models/panda.xml",
+                                                              plant_->model(), kPrefix[h]);
+      const int root =
+          identified
+              ->body_rootid[identified->jnt_bodyid[robot::MujocoArmJoints::resolve(*identified, "")
+                                                       .joint_id[0]]];
       robot::perturbArmInertia(*identified, root, {0.05, 0.05, static_cast<std::uint64_t>(h + 1)});
-      model_[h] = std::make_unique<robot::MujocoArmModel>(*identified, kPrefix[h]);
+      model_[h] = std::make_unique<robot::MujocoArmModel>(*identified);
     }
     controller_ = std::make_unique<BimanualController>(*model_[0], *model_[1]);
     EXPECT_TRUE(controller_->configure(params_).ok());

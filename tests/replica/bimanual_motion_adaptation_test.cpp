@@ -220,6 +220,8 @@ TEST_F(BimanualTest, EachTicksStepIsTheQpsOptimum) {
     EXPECT_LT(r.primal_feasibility, 1e-9) << k;
     EXPECT_LT(r.dual_feasibility, 1e-9) << k;
     EXPECT_LT(r.complementarity, 1e-8) << k;
+    // The MA solves the QP with its equalities eliminated: the same minimiser.
+    EXPECT_LT((ma_.step() - x).cwiseAbs().maxCoeff(), 1e-9) << k;
   }
 }
 

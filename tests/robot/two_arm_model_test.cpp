@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fictel/robot/mujoco_arm_model.h>
+#include <fictel/robot/mujoco_arm_mount.h>
 #include <fictel/robot/panda_limits.h>
 
 namespace fictel::robot {
@@ -40,6 +41,42 @@ TEST(TwoArmModel, AWorldSiteIsFoundWithoutThePrefix) {
   EXPECT_EQ(one.siteId("no_such_site"), -1);
   MujocoArmModel left(kTwoPandas, "left_");
   EXPECT_EQ(left.siteId("right_ee"), mj_name2id(&left.model(), mjOBJ_SITE, "right_ee"));
+}
+
+TEST(ArmModelAsMounted, EvaluatesAsTheScenesArmDoes) {
+  const MjModelPtr scene = loadMjModel(kTwoPandas);
+  const JointVec q = panda::kHome + 0.3 * JointVec::Ones();
+  const JointVec qd = 0.2 * JointVec::Ones();
+  for (const char* prefix : {"left_", "right_"}) {
+    MujocoArmModel in_scene(*scene, prefix);
+    MujocoArmModel alone(*armModelAsMounted(kPanda, *scene, prefix));
+    ArmData a = in_scene.makeData(), b = alone.makeData();
+    in_scene.compute(q, qd, a);
+    alone.compute(q, qd, b);
+    const math::Pose xa = a.sitePose(in_scene.siteId("ee")), xb = b.sitePose(alone.siteId("ee"));
+    EXPECT_LT((xa.p - xb.p).norm(), 1e-12) << prefix;
+    EXPECT_LT(xa.q.angularDistance(xb.q), 1e-12) << prefix;
+    EXPECT_LT((a.massMatrix() - b.massMatrix()).norm(), 1e-10) << prefix;
+    EXPECT_LT((a.bias() - b.bias()).norm(), 1e-10) << prefix;
+    Jacobian ja, jb;
+    a.siteJacobian(in_scene.siteId("ee"), ja);
+    b.siteJacobian(alone.siteId("ee"), jb);
+    EXPECT_LT((ja - jb).norm(), 1e-12) << prefix;
+  }
+}
+
+TEST(ArmModelAsMounted, RefusesASceneWhoseArmIsAnother) {
+  MjModelPtr scene = loadMjModel(kTwoPandas);
+  const int tool = mj_name2id(scene.get(), mjOBJ_BODY, "right_tool");
+  ASSERT_GE(tool, 0);
+  scene->body_mass[tool] += 0.5;  // another tool on the right arm
+  EXPECT_NO_THROW(armModelAsMounted(kPanda, *scene, "left_"));
+  try {
+    armModelAsMounted(kPanda, *scene, "right_");
+    FAIL() << "accepted a different tool";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("body 'right_tool'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

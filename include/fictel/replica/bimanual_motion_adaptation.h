@@ -35,6 +35,8 @@
 #include <array>
 #include <string>
 
+#include <Eigen/QR>
+
 #include <fictel/math/param_table.h>
 #include <fictel/math/se3.h>
 #include <fictel/math/status.h>
@@ -147,6 +149,11 @@ class BimanualMotionAdaptation {
   static constexpr int kEq = 12;
   static constexpr int kContactRows = 11;
   static constexpr int kRows = 2 * kArmDof + 2 * kContactRows;
+  /// The QP solved: the equalities eliminated (reduce()), 8 + 6 free directions, the rows and
+  /// the bounds as rows.
+  static constexpr int kNullQ = 2 * kArmDof - 6;
+  static constexpr int kReducedVars = kNullQ + 6;
+  static constexpr int kReducedRows = kRows + kVars;
 
   /// Validates, resolves both arms' sites, sizes the QP (docs/contract.md). Then needs engage().
   Status configure(const BimanualParams& params, const ArmPair& arms);
@@ -167,7 +174,12 @@ class BimanualMotionAdaptation {
   bool engaged() const { return engaged_; }
   /// The grasp: the right hand's pose in the left hand's frame.
   const math::Pose& grasp() const { return grasp_lr_; }
+  /// The full QP of the last update() (26 variables; for tests and diagnostics).
   const qp::QpProblem& problem() const { return problem_; }
+  /// The QP actually solved: problem() with its equalities eliminated.
+  const qp::QpProblem& reducedProblem() const { return reduced_; }
+  /// The full step x of the last successful update() (before the exact clamp to the bounds).
+  const Eigen::VectorXd& step() const { return x_; }
   const qp::DenseQpSolver& solver() const { return solver_; }
 
  private:
@@ -189,6 +201,7 @@ class BimanualMotionAdaptation {
   void evaluate(const ArmPair& arms, int h);
   void buildProblem(const math::Pose& object_target);
   void buildContactRows(int h, int row);
+  bool reduce();  // false: the closure rows are rank deficient
   math::Pose objectPose() const;
   Vec6 closureError() const;
   Vec6 equilibriumResidual() const;
@@ -202,9 +215,16 @@ class BimanualMotionAdaptation {
   math::Pose last_target_;
 
   qp::DenseQpSolver solver_;
-  qp::QpProblem problem_;
+  qp::QpProblem problem_, reduced_;
   qp::SolveReport report_;
-  Eigen::VectorXd x_;
+  Eigen::VectorXd x_, y_;
+  Eigen::HouseholderQR<Eigen::Matrix<double, 2 * kArmDof, 6>> qr_;
+  Eigen::Matrix<double, 2 * kArmDof, 2 * kArmDof> q_full_;
+  Eigen::Matrix<double, 2 * kArmDof, kNullQ> zq_;
+  Eigen::Matrix<double, 12, 6> zw_;
+  Eigen::Matrix<double, 2 * kArmDof, 1> xq0_;
+  Eigen::Matrix<double, 12, 1> w0_;
+  Eigen::Matrix<double, kRows, 1> cx0_;
   BimanualOutput out_;
 };
 
