@@ -64,7 +64,8 @@ void BimanualController::startCoordination(const BimanualCommand& command,
   // From where the arms' own MAs are, so the IC targets do not move at the switch.
   const JointVec& q_left = arm_[0].ma().output().q_adapted;
   const JointVec& q_right = arm_[1].ma().output().q_adapted;
-  if (!ma_.engage(pair_, q_left, q_right, command.object).ok()) {
+  // The object's frame is where the operator's target is now: coordination starts in place.
+  if (!ma_.engage(pair_, q_left, q_right, command.object, command.object_d).ok()) {
     ++engage_failures_;
     return;
   }

@@ -101,7 +101,8 @@ Status BimanualMotionAdaptation::configure(const BimanualParams& params, const A
 }
 
 Status BimanualMotionAdaptation::engage(const ArmPair& arms, const JointVec& q_left,
-                                        const JointVec& q_right, const GraspedObject& object) {
+                                        const JointVec& q_right, const GraspedObject& object,
+                                        const math::Pose& frame) {
   engaged_ = false;
   out_.status = MotionAdaptationStatus::not_reset;
   if (!configured_) return Status::invalid("bimanual: engage() before a successful configure()");
@@ -112,8 +113,11 @@ Status BimanualMotionAdaptation::engage(const ArmPair& arms, const JointVec& q_l
     return Status::invalid("bimanual.object.mass must be finite and >= 0");
   }
   if (!object.com.allFinite()) return Status::invalid("bimanual.object.com must be finite");
+  if (!math::isFinite(frame) || frame.q.norm() < math::kDegenerateQuaternionNorm) {
+    return Status::invalid("bimanual: the object's frame must be a finite pose");
+  }
   const std::array<const JointVec*, 2> q{&q_left, &q_right};
-  const math::Pose object_pose{object.com, Quat::Identity()};
+  const math::Pose object_pose{frame.p, frame.q.normalized()};
   for (int h = 0; h < 2; ++h) {
     Arm& a = arm_[h];
     a.q_a = *q[h];
@@ -124,6 +128,7 @@ Status BimanualMotionAdaptation::engage(const ArmPair& arms, const JointVec& q_l
     a.target_error.setZero();
   }
   grasp_lr_ = arm_[kLeft].x_a.inverse() * arm_[kRight].x_a;
+  com_in_left_ = arm_[kLeft].x_a.inverse().q * (object.com - arm_[kLeft].x_a.p);
   mass_ = object.mass;
   last_target_ = object_pose;
 
@@ -148,6 +153,7 @@ Status BimanualMotionAdaptation::engage(const ArmPair& arms, const JointVec& q_l
     o.tau_static = arm_[h].st.tau;
   }
   out_.object_pose = objectPose();
+  out_.object_com = objectCom();
   out_.closure_error = closureError();
   out_.equilibrium_residual = equilibriumResidual();
   out_.status = MotionAdaptationStatus::ok;
@@ -176,12 +182,16 @@ math::Pose BimanualMotionAdaptation::objectPose() const {
   return arm_[kLeft].x_a * arm_[kLeft].object_in_hand;
 }
 
+Vec3 BimanualMotionAdaptation::objectCom() const {
+  return arm_[kLeft].x_a.p + arm_[kLeft].x_a.q * com_in_left_;
+}
+
 Vec6 BimanualMotionAdaptation::closureError() const {
   return math::poseError(arm_[kLeft].x_a * grasp_lr_, arm_[kRight].x_a);
 }
 
 Vec6 BimanualMotionAdaptation::equilibriumResidual() const {
-  const Vec3 c = objectPose().p;
+  const Vec3 c = objectCom();
   Vec6 r;
   r << mass_ * params_.gravity, Vec3::Zero();
   for (int h = 0; h < 2; ++h) r.noalias() += graspMatrix(arm_[h].x_a.p, c) * arm_[h].w_a;
@@ -249,6 +259,7 @@ const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
     o.wrench = a.w_a;
   }
   out_.object_pose = objectPose();
+  out_.object_com = objectCom();
   out_.closure_error = closureError();
   out_.equilibrium_residual = equilibriumResidual();
   out_.status = MotionAdaptationStatus::ok;
@@ -259,8 +270,7 @@ void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
   const BimanualParams& p = params_;
   // The zero blocks of H, A and C never change (resize() zeroed them at configure); every other
   // block is written below.
-  const math::Pose object = objectPose();
-  const Vec3 c = object.p;
+  const Vec3 c = objectCom();
 
   // Object equilibrium: Σ G_h Δw_h = W − Σ G_h w_h, with G where the tick starts. The moments'
   // change as the hands move in the tick is left to the next tick: coupling Δq into these rows

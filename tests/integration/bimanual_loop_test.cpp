@@ -149,51 +149,82 @@ TEST(BimanualLoop, CoordinatedCarryKeepsTheGraspAndEveryLimit) {
   EXPECT_LT(loop.out_.coordination.closure_error.head<3>().norm(), 1e-4);
 }
 
-TEST(BimanualLoop, SwitchingAtRandomInstantsKeepsLimitsGraspAndObject) {
+// The object's target moves on a 3 cm circle at 0.2 Hz turning ±0.2 rad; independent, each arm is
+// sent its hand's place on that same target, so a switch changes who adapts, not where to go.
+struct SwitchingRun {
+  double drift = 0.0, object_error = 0.0, max_torque_step = 0.0;
+  int switches = 0;
+  std::size_t allocations = 0;
+};
+
+enum class Coupling { kBoth, kNone, kSwitching };
+
+SwitchingRun runWithSwitches(Coupling coupling) {
+  const bool switching = coupling == Coupling::kSwitching;
   TwoArmLoop loop;
-  for (int k = 0; k < 300; ++k) ASSERT_TRUE(loop.step());
+  SwitchingRun run;
+  for (int k = 0; k < 300; ++k) EXPECT_TRUE(loop.step());
   loop.recordStartGrasp();
   const Vec3 c = loop.midpoint().p;
+  const math::Pose object0{c, Quat::Identity()};
+  std::array<math::Pose, 2> hand_in_object;
+  for (int h = 0; h < 2; ++h) hand_in_object[h] = object0.inverse() * loop.measuredTcp(h);
   loop.command_.object = {0.0, c};
-  loop.command_.object_d = {c, Quat::Identity()};
+  loop.command_.coordination = coupling == Coupling::kBoth;
+  loop.command_.relative_cartesian = coupling == Coupling::kBoth;
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> gap(50, 700);  // 50–700 ms between switches
   int next = gap(rng);
-  int switches = 0;
-  double drift = 0.0, object_error = 0.0;
-  std::size_t allocations = 0;
+  loop.max_torque_step = 0.0;
   for (int k = 0; k < 8000; ++k) {
-    if (--next == 0) {
+    const double t = 1e-3 * k, w = 2.0 * M_PI * 0.2;
+    const math::Pose target{c + 0.03 * Vec3(std::cos(w * t) - 1.0, std::sin(w * t), 0.0),
+                            Quat(Eigen::AngleAxisd(0.2 * std::sin(w * t), Vec3::UnitZ()))};
+    loop.command_.object_d = target;
+    for (int h = 0; h < 2; ++h) loop.command_.arm[h].x_d = target * hand_in_object[h];
+    if (switching && --next == 0) {
       next = gap(rng);
-      ++switches;
-      if (rng() % 2) {
-        loop.command_.coordination = !loop.command_.coordination;
-        if (!loop.command_.coordination) {
-          // Independent again: each arm holds where the two-arm MA left it.
-          for (int h = 0; h < 2; ++h) {
-            loop.command_.arm[h].x_d = loop.controller_->coordination().output().arm[h].x_adapted;
-          }
-        }
-      } else {
-        loop.command_.relative_cartesian = !loop.command_.relative_cartesian;
-      }
+      ++run.switches;
+      bool& which = rng() % 2 ? loop.command_.coordination : loop.command_.relative_cartesian;
+      which = !which;
     }
     {
       fictel::testing::AllocationGuard guard;
-      ASSERT_TRUE(loop.step()) << "plant fault at tick " << k;
-      allocations += guard.count();
+      EXPECT_TRUE(loop.step()) << "plant fault at tick " << k;
+      run.allocations += guard.count();
     }
     if (k % 50 == 0) {
-      drift = std::max(drift, loop.graspDrift());
-      object_error = std::max(object_error, (loop.midpoint().p - c).norm());
+      run.drift = std::max(run.drift, loop.graspDrift());
+      run.object_error = std::max(run.object_error, (loop.midpoint().p - target.p).norm());
     }
   }
-  EXPECT_EQ(allocations, 0u) << "the two-arm cycle allocated";
-  EXPECT_GE(switches, 15);
-  EXPECT_LT(drift, 2e-3);
-  EXPECT_LT(object_error, 3e-3);
-  // No jump: the largest torque change in one cycle stays far inside the plant's 1 Nm/ms.
-  EXPECT_LT(loop.max_torque_step, 0.5);
+  run.max_torque_step = loop.max_torque_step;
+  return run;
+}
+
+TEST(BimanualLoop, SwitchingAtRandomInstantsKeepsLimitsGraspAndObject) {
+  const SwitchingRun both = runWithSwitches(Coupling::kBoth);  // coordinated + relative throughout
+  const SwitchingRun none = runWithSwitches(Coupling::kNone);  // two independent arms throughout
+  const SwitchingRun run = runWithSwitches(Coupling::kSwitching);
+  ASSERT_FALSE(HasFailure());
+  std::printf(
+      "random switching while carrying: %d switches; grasp drift %.2f mm (coupled "
+      "throughout %.2f, uncoupled %.2f), object %.2f mm off (%.2f, %.2f), largest torque "
+      "step %.3f Nm (%.3f, %.3f)\n",
+      run.switches, 1e3 * run.drift, 1e3 * both.drift, 1e3 * none.drift, 1e3 * run.object_error,
+      1e3 * both.object_error, 1e3 * none.object_error, run.max_torque_step, both.max_torque_step,
+      none.max_torque_step);
+  EXPECT_EQ(run.allocations, 0u) << "the two-arm cycle allocated";
+  EXPECT_GE(run.switches, 15);
+  // Switching makes nothing worse than either mode held throughout: the object follows its
+  // target as well, the grasp drifts no more than with no coupling at all, and no cycle's torque
+  // changes more (no jump).
+  const double worst_object = std::max(both.object_error, none.object_error);
+  EXPECT_LT(run.object_error, worst_object + 1e-3);
+  EXPECT_LT(run.drift, std::max(both.drift, none.drift) + 1e-3);
+  EXPECT_LT(run.max_torque_step, std::max(both.max_torque_step, none.max_torque_step) + 0.05);
+  // And coupled, the hands hold the grasp far better than uncoupled.
+  EXPECT_LT(both.drift, 0.5 * none.drift);
 }
 
 TEST(BimanualLoop, TheRelativeControllerPullsTheHandsBackToTheirGrasp) {
@@ -216,6 +247,10 @@ TEST(BimanualLoop, TheRelativeControllerPullsTheHandsBackToTheirGrasp) {
   without.plant_->setExternalWrench(without.plant_->siteId("right_ee"),
                                     (Vec6() << 0.0, 10.0, 0.0, 0.0, 0.0, 0.0).finished());
   for (int k = 0; k < 1000; ++k) ASSERT_TRUE(without.step());
+  std::printf(
+      "10 N push apart: hands moved %.2f mm with the relative term, %.2f mm without; "
+      "%.3f mm after release\n",
+      1e3 * pushed_with, 1e3 * without.graspDrift(), 1e3 * loop.graspDrift());
   EXPECT_LT(pushed_with, 0.9 * without.graspDrift());
   EXPECT_LT(loop.graspDrift(), 1e-3);
 }

@@ -33,9 +33,11 @@ struct BimanualControllerParams {
 struct BimanualCommand {
   std::array<ArmCommand, 2> arm;  ///< [0] left, [1] right: each arm's target when independent,
                                   ///< and its switches and extra wrench always
-  math::Pose object_d;            ///< the object's target (CoM frame, world) when coordinated
-  GraspedObject object;           ///< what the hands hold, read when coordination starts
-  bool coordination = false;      ///< Command.multi_arm_coordination
+  /// The object's target (world) when coordinated. When coordination starts, the object's
+  /// frame is placed at it, so the operator's target then moves the object from where it is.
+  math::Pose object_d;
+  GraspedObject object;       ///< what the hands hold, read when coordination starts
+  bool coordination = false;  ///< Command.multi_arm_coordination
   bool relative_cartesian = false;
 };
 

@@ -24,12 +24,13 @@
 // 26 variables, 12 equalities, 36 rows and 26 two-sided bounds. The contact rows, like the torque
 // rows, are relaxed to "do not get worse" when the planned wrench already violates them (at the
 // grasp, before the squeeze has built up), so Δ = 0 meets every inequality and the squeeze term
-// pulls the wrenches into their cones. The object's frame: its CoM, world-aligned at engage(),
-// carried rigidly by the left hand after it (the grasp is assumed not to slip: the cones are what
-// keep it so). The ∂(J_hᵀ w_h)/∂q term of T_h is exact for the force (pointForceTorqueJacobian)
-// and the moment (momentTorqueJacobian). G and the closure rows are taken where the tick starts
-// (one SQP iteration per tick): after it, the moments are off by (the hands' motion relative to
-// the CoM in the tick) × force, which the next tick's equality removes; it never accumulates.
+// pulls the wrenches into their cones. The object's frame (the one its target names) and its CoM
+// (about which it is in equilibrium) are set at engage() and carried rigidly by the left hand (the
+// grasp is assumed not to slip: the cones are what keep it so). The ∂(J_hᵀ w_h)/∂q term of T_h is
+// exact for the force (pointForceTorqueJacobian) and the moment (momentTorqueJacobian). G and the
+// closure rows are taken where the tick starts (one SQP iteration per tick): after it, the moments
+// are off by (the hands' motion relative to the CoM in the tick) × force, which the next tick's
+// equality removes; it never accumulates.
 #pragma once
 
 #include <array>
@@ -125,7 +126,8 @@ struct BimanualArmOutput {
 
 struct BimanualOutput {
   std::array<BimanualArmOutput, 2> arm;  ///< [0] left, [1] right
-  math::Pose object_pose;                ///< T_L · T_L,obj after the tick
+  math::Pose object_pose;                ///< the object's frame, T_L · T_L,obj, after the tick
+  Vec3 object_com = Vec3::Zero();        ///< [m] its CoM (world), carried by the left hand
   /// Closure error T_R* ⊖ T_R after the tick [m, rad]: how far the hands are from their grasp.
   Vec6 closure_error = Vec6::Zero();
   /// Σ G_h w_h − [−m·g⃗; 0] after the tick [N, Nm], with G at the new poses.
@@ -157,12 +159,18 @@ class BimanualMotionAdaptation {
 
   /// Validates, resolves both arms' sites, sizes the QP (docs/contract.md). Then needs engage().
   Status configure(const BimanualParams& params, const ArmPair& arms);
-  /// Starts coordination at the measured joint states: the grasp is the hands' relative pose
-  /// now, the object frame its CoM, world-aligned. The initial wrenches are the least-norm pair
-  /// that holds the object in equilibrium. Refuses non-finite input, a negative mass, or a
-  /// missing configure (and then stays not engaged).
+  /// Starts coordination at the given joint states: the grasp is the hands' relative pose now;
+  /// the object's target is the pose of `frame`, carried rigidly by the hands from now on (pass
+  /// the operator's present target, and coordination starts without a jump). The initial
+  /// wrenches are the least-norm pair that holds the object in equilibrium. Refuses non-finite
+  /// input, a negative mass, or a missing configure (and then stays not engaged).
   Status engage(const ArmPair& arms, const JointVec& q_left, const JointVec& q_right,
-                const GraspedObject& object);
+                const GraspedObject& object, const math::Pose& frame);
+  /// The same with the object's frame at its CoM, world-aligned.
+  Status engage(const ArmPair& arms, const JointVec& q_left, const JointVec& q_right,
+                const GraspedObject& object) {
+    return engage(arms, q_left, q_right, object, {object.com, Quat::Identity()});
+  }
   /// One tick towards the object target (its CoM frame, world). No allocation, no throw.
   const BimanualOutput& update(const ArmPair& arms, const math::Pose& object_target);
 
@@ -190,7 +198,7 @@ class BimanualMotionAdaptation {
     JointVec step_max = JointVec::Zero(), tau_limit = JointVec::Zero();
     JointVec tau_allowance = JointVec::Zero();
     math::Pose x_a, x_ref;
-    math::Pose object_in_hand;  // T_h⁻¹·T_obj at engage()
+    math::Pose object_in_hand;  // T_h⁻¹·T_obj at engage() (the object's frame)
     Vec6 w_a = Vec6::Zero();
     Jacobian jac = Jacobian::Zero(), jac_flange = Jacobian::Zero();
     StaticTorque st;  // τ₀ = g + J_hᵀ w_a and its derivative
@@ -203,6 +211,7 @@ class BimanualMotionAdaptation {
   void buildContactRows(int h, int row);
   bool reduce();  // false: the closure rows are rank deficient
   math::Pose objectPose() const;
+  Vec3 objectCom() const;
   Vec6 closureError() const;
   Vec6 equilibriumResidual() const;
   void failTick();
@@ -211,7 +220,8 @@ class BimanualMotionAdaptation {
   bool configured_ = false, engaged_ = false, allowance_set_ = false;
   std::array<Arm, 2> arm_;
   double mass_ = 0.0;
-  math::Pose grasp_lr_;  // T_L⁻¹·T_R at engage()
+  Vec3 com_in_left_ = Vec3::Zero();  // the CoM in the left hand's frame
+  math::Pose grasp_lr_;              // T_L⁻¹·T_R at engage()
   math::Pose last_target_;
 
   qp::DenseQpSolver solver_;
