@@ -46,15 +46,17 @@ std::array<JointVec, 2> graspConfiguration(const MotionAdaptationParams& ma) {
 
 class TwoArmLoop {
  public:
-  TwoArmLoop() {
+  /// `scene`: the two-arm world (with or without an object); `squeeze` [N]: what each hand aims
+  /// to press an object with (0: nothing between the hands, no wrench to plan).
+  explicit TwoArmLoop(const char* scene = kTwoPandas, double squeeze = 0.0) {
     const config::ArmControllerConfig ac = config::readArmController(
         config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
     params_.arm = ac.params;
-    params_.coordination.squeeze_force = 0.0;  // nothing between the hands: no wrench to plan
+    params_.coordination.squeeze_force = squeeze;
     switches_ = ac.initial_switches;
     const std::array<JointVec, 2> q = graspConfiguration(params_.arm.ma);
     sim::ArmPlantConfig pc;
-    pc.model_path = kTwoPandas;
+    pc.model_path = scene;
     pc.arms = {sim::ArmSetup{"left_", q[0], JointVec::Zero()},
                sim::ArmSetup{"right_", q[1], JointVec::Zero()}};
     plant_ = std::make_unique<sim::ArmPlant>(pc);
@@ -253,6 +255,72 @@ TEST(BimanualLoop, TheRelativeControllerPullsTheHandsBackToTheirGrasp) {
       1e3 * pushed_with, 1e3 * without.graspDrift(), 1e3 * loop.graspDrift());
   EXPECT_LT(pushed_with, 0.9 * without.graspDrift());
   EXPECT_LT(loop.graspDrift(), 1e-3);
+}
+
+struct Lift {
+  double rise = 0.0, slip = 0.0, tilt = 0.0, squeeze = 0.0, up = 0.0;
+};
+
+// models/scenes/bimanual_box.xml: a 0.2 kg box, friction 1, between the hands (0.4 mm gaps) on a
+// pedestal. Coordinated with the relative term on, the hands squeeze it (`squeeze` N planned per
+// hand, for a declared mass of `mass` kg), lift the object's target 5 cm in 1 s and hold it 2 s.
+Lift liftBox(double squeeze, double mass) {
+  TwoArmLoop loop(FICTEL_SOURCE_DIR "/models/scenes/bimanual_box.xml", squeeze);
+  const mjModel& m = loop.plant_->model();
+  const int box = mj_name2id(&m, mjOBJ_BODY, "box");
+  EXPECT_GE(box, 0);
+  auto boxPose = [&] {
+    const mjData& d = loop.plant_->data();
+    return math::Pose{
+        Eigen::Map<const Vec3>(d.xpos + 3 * box),
+        Quat(d.xquat[4 * box], d.xquat[4 * box + 1], d.xquat[4 * box + 2], d.xquat[4 * box + 3])};
+  };
+  Lift lift;
+  for (int k = 0; k < 300; ++k) EXPECT_TRUE(loop.step());
+  const math::Pose box0 = boxPose();
+  loop.command_.object = {mass, box0.p};
+  loop.command_.object_d = {box0.p, Quat::Identity()};
+  loop.command_.coordination = true;
+  loop.command_.relative_cartesian = true;
+  for (int k = 0; k < 1000; ++k) EXPECT_TRUE(loop.step());  // the squeeze fades in over 0.5 s
+  const math::Pose in_hand0 = loop.measuredTcp(0).inverse() * boxPose();
+  for (int k = 0; k < 3000; ++k) {
+    loop.command_.object_d.p = box0.p + Vec3(0.0, 0.0, 0.05 * std::min(1.0, 1e-3 * k));
+    EXPECT_TRUE(loop.step()) << "fault at tick " << k << ": " << loop.plant_->fault(0).message()
+                             << loop.plant_->fault(1).message();
+    const math::Pose in_hand = loop.measuredTcp(0).inverse() * boxPose();
+    lift.slip = std::max(lift.slip, (in_hand.p - in_hand0.p).norm());
+  }
+  const math::Pose box1 = boxPose();
+  const BimanualArmOutput& left = loop.out_.coordination.arm[0];
+  lift.rise = box1.p.z() - box0.p.z();
+  lift.tilt = box1.q.angularDistance(box0.q);
+  lift.squeeze = (left.x_adapted.q * Vec3::UnitZ()).dot(left.wrench.head<3>());
+  lift.up = left.wrench[2];
+  return lift;
+}
+
+TEST(BimanualLoop, LiftsABoxOffItsPedestalWithoutLettingItSlip) {
+  const Lift lift = liftBox(3.0, 0.2);
+  const Lift cones = liftBox(0.0, 0.2);  // no squeeze asked: the friction cones set it
+  const Lift none = liftBox(0.0, 0.0);   // nothing declared: no wrench planned
+  ASSERT_FALSE(HasFailure());
+  std::printf(
+      "box lift: rose %.1f mm of 50, slipped %.2f mm in the hand, tilted %.3f rad, "
+      "planned squeeze %.2f N and %.2f N up per hand; with no squeeze asked %.2f N planned, "
+      "rose %.1f mm; with nothing declared rose %.1f mm\n",
+      1e3 * lift.rise, 1e3 * lift.slip, lift.tilt, lift.squeeze, lift.up, cones.squeeze,
+      1e3 * cones.rise, 1e3 * none.rise);
+  EXPECT_GT(lift.rise, 0.045);
+  EXPECT_LT(lift.slip, 3e-3);
+  EXPECT_LT(lift.tilt, 0.05);
+  EXPECT_NEAR(lift.squeeze, 3.0, 0.01);
+  EXPECT_NEAR(lift.up, 0.5 * 0.2 * 9.81, 0.05);  // each hand carries half the weight
+  // Asked for no squeeze, the MA plans what its friction model (μ = 0.4) needs, and that holds.
+  EXPECT_NEAR(cones.squeeze, 0.2 * 9.81 / (2 * 0.4), 0.05);
+  EXPECT_GT(cones.rise, 0.045);
+  // The planned wrenches are what holds it: with none the hands lift off without it.
+  EXPECT_LT(none.rise, 0.01);
 }
 
 }  // namespace
