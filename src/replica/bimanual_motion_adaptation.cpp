@@ -352,10 +352,14 @@ bool BimanualMotionAdaptation::reduce() {
   const auto r = qr_.matrixQR().topLeftCorner<6, 6>();
   const double r_max = r.diagonal().cwiseAbs().maxCoeff();
   if (!(r.diagonal().cwiseAbs().minCoeff() > 1e-9 * r_max)) return false;  // singular closure
-  q_full_ = qr_.householderQ();
-  zq_ = q_full_.rightCols<kNullQ>();
-  const Vec6 z = r.transpose().triangularView<Eigen::Lower>().solve(Vec6(problem_.b.segment<6>(6)));
-  xq0_ = q_full_.leftCols<6>() * z;
+  // Z_q = Q·[0; I] and x_q0 = Q·[R⁻ᵀb; 0]: the reflectors applied to what is needed, not Q formed.
+  zq_.setZero();
+  zq_.bottomRows<kNullQ>().setIdentity();
+  zq_.applyOnTheLeft(qr_.householderQ());
+  xq0_.setZero();
+  xq0_.head<6>() =
+      r.transpose().triangularView<Eigen::Lower>().solve(Vec6(problem_.b.segment<6>(6)));
+  xq0_.applyOnTheLeft(qr_.householderQ());
 
   const Mat3 s_l = problem_.A.block<3, 3>(3, wIndex(kLeft));
   const Mat3 s_r = problem_.A.block<3, 3>(3, wIndex(kRight));
@@ -370,21 +374,43 @@ bool BimanualMotionAdaptation::reduce() {
 
   // The reduced QP: H_r = ZᵀHZ (H is block diagonal between Δq and Δw), g_r = Zᵀ(g + Hx₀), the
   // rows C·Z with their sides moved by C·x₀, and the bounds as rows Z·y ∈ [lb − x₀, ub − x₀].
-  constexpr int kQ = 2 * kArmDof;
-  const auto hq = problem_.H.block<kQ, kQ>(0, 0);
+  // Blockwise: H is block diagonal (each arm's Δq, then Δw); arm h's torque rows touch only
+  // (Δq_h, Δw_h) and its contact rows only Δw_h; Z_w's top block is I. The zero blocks of H_r and
+  // of C·Z stay as resize() left them.
+  constexpr int kQ = 2 * kArmDof, kW = 6, kC = kContactRows;
+  const auto zl = zq_.topRows<kArmDof>();
+  const auto zr = zq_.bottomRows<kArmDof>();
+  const auto zw_r = zw_.bottomRows<kW>();
+  const auto h_l = problem_.H.block<kArmDof, kArmDof>(0, 0);
+  const auto h_r = problem_.H.block<kArmDof, kArmDof>(kArmDof, kArmDof);
   const auto hw = problem_.H.block<12, 12>(kQ, kQ);
-  const auto cq = problem_.C.block<kRows, kQ>(0, 0);
-  const auto cw = problem_.C.block<kRows, 12>(0, kQ);
-  // (The off-diagonal block of H_r and the zeros of the bound rows stay as resize() left them.)
-  reduced_.H.block<kNullQ, kNullQ>(0, 0) = zq_.transpose().lazyProduct(hq.lazyProduct(zq_));
-  reduced_.H.block<6, 6>(kNullQ, kNullQ) = zw_.transpose().lazyProduct(hw.lazyProduct(zw_));
-  reduced_.g.head<kNullQ>() =
-      zq_.transpose().lazyProduct(problem_.g.segment<kQ>(0) + hq.lazyProduct(xq0_));
-  reduced_.g.tail<6>() =
+  reduced_.H.block<kNullQ, kNullQ>(0, 0) = zl.transpose().lazyProduct(h_l.lazyProduct(zl)) +
+                                           zr.transpose().lazyProduct(h_r.lazyProduct(zr));
+  reduced_.H.block<kW, kW>(kNullQ, kNullQ) = zw_.transpose().lazyProduct(hw.lazyProduct(zw_));
+  reduced_.g.head<kNullQ>() = zq_.transpose().lazyProduct(problem_.g.segment<kQ>(0)) +
+                              zl.transpose().lazyProduct(h_l.lazyProduct(xq0_.head<kArmDof>())) +
+                              zr.transpose().lazyProduct(h_r.lazyProduct(xq0_.tail<kArmDof>()));
+  reduced_.g.tail<kW>() =
       zw_.transpose().lazyProduct(problem_.g.segment<12>(kQ) + hw.lazyProduct(w0_));
-  reduced_.C.block<kRows, kNullQ>(0, 0) = cq.lazyProduct(zq_);
-  reduced_.C.block<kRows, 6>(0, kNullQ) = cw.lazyProduct(zw_);
-  cx0_ = cq.lazyProduct(xq0_) + cw.lazyProduct(w0_);
+  // Torque rows: [T_h·Z_h | J_hᵀ·Z_w,h]; contact rows: [0 | c_h·Z_w,h].
+  const auto tl = problem_.C.block<kArmDof, kArmDof>(0, 0);
+  const auto tr = problem_.C.block<kArmDof, kArmDof>(kArmDof, kArmDof);
+  const auto jl = problem_.C.block<kArmDof, kW>(0, kQ);
+  const auto jr = problem_.C.block<kArmDof, kW>(kArmDof, kQ + kW);
+  const auto cl = problem_.C.block<kC, kW>(kQ, kQ);
+  const auto cr = problem_.C.block<kC, kW>(kQ + kC, kQ + kW);
+  reduced_.C.block<kArmDof, kNullQ>(0, 0) = tl.lazyProduct(zl);
+  reduced_.C.block<kArmDof, kNullQ>(kArmDof, 0) = tr.lazyProduct(zr);
+  reduced_.C.block<kArmDof, kW>(0, kNullQ) = jl;
+  reduced_.C.block<kArmDof, kW>(kArmDof, kNullQ) = jr.lazyProduct(zw_r);
+  reduced_.C.block<kC, kW>(kQ, kNullQ) = cl;
+  reduced_.C.block<kC, kW>(kQ + kC, kNullQ) = cr.lazyProduct(zw_r);
+  // C·x₀ the same way (w₀ has no left part).
+  const auto w0_r = w0_.tail<kW>();
+  cx0_.head<kArmDof>() = tl.lazyProduct(xq0_.head<kArmDof>());
+  cx0_.segment<kArmDof>(kArmDof) = tr.lazyProduct(xq0_.tail<kArmDof>()) + jr.lazyProduct(w0_r);
+  cx0_.segment<kC>(kQ).setZero();
+  cx0_.tail<kC>() = cr.lazyProduct(w0_r);
   reduced_.l.head<kRows>() = problem_.l - cx0_;
   reduced_.u.head<kRows>() = problem_.u - cx0_;
   reduced_.C.block<2 * kArmDof, kNullQ>(kRows, 0) = zq_;

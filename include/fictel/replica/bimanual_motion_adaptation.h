@@ -229,7 +229,6 @@ class BimanualMotionAdaptation {
   qp::SolveReport report_;
   Eigen::VectorXd x_, y_;
   Eigen::HouseholderQR<Eigen::Matrix<double, 2 * kArmDof, 6>> qr_;
-  Eigen::Matrix<double, 2 * kArmDof, 2 * kArmDof> q_full_;
   Eigen::Matrix<double, 2 * kArmDof, kNullQ> zq_;
   Eigen::Matrix<double, 12, 6> zw_;
   Eigen::Matrix<double, 2 * kArmDof, 1> xq0_;
