@@ -81,3 +81,29 @@ motion_adaptation:          # motion adaptation (MA): one SEIKO-style QP per 1 k
   joint_limit_margin: 0.05  # [rad] adapted joints stay this far inside the limits
   velocity_factor: 0.9      # |Δq| ≤ dt·q̇_max·factor
   torque_factor: 0.9        # |static torque| ≤ τ_max·factor
+
+bimanual:                   # two arms (docs/bimanual.md): the coordinated MA and the relative term
+  wrench_ramp_s: 0.5        # [s] the hands' planned wrenches fade in and out over this
+  coordination:             # one QP over both arms and both hands' wrenches (the weights, rates)
+    squeeze_weight: 10.0    # ‖w_h − [f_sq·n_h; 0]‖² [1/N²]: the least wrench beyond the squeeze
+    wrench_change_weight: 10.0  # ‖Δw‖²: the planned wrenches change smoothly
+    wrench_rate_force: 100.0    # [N/s] |Δf| ≤ dt·this, per axis
+    wrench_rate_moment: 10.0    # [Nm/s]
+    closure_clamp_position: 0.002  # [m] largest grasp-closure error one QP corrects
+    closure_clamp_rotation: 0.01   # [rad]
+  relative:                 # NLPD on the right hand's pose in the left's frame (squeezes, never
+    switch_ramp_s: 0.5      # carries); [s] its on/off ramp
+    linear:
+      stiffness: 1000.0     # K0 [N/m]: twice the arms' own
+      linear_limit: 0.01    # [m]
+      saturation: 0.03      # [m]
+      max_force: 20.0       # [N]: soft enough not to crush what the hands hold on its own
+    angular:
+      stiffness: 20.0       # [Nm/rad]
+      linear_limit: 0.05    # [rad]
+      saturation: 0.2       # [rad]
+      max_force: 2.0        # [Nm]
+    linear_damping: 10.0    # [Ns/m]
+    angular_damping: 0.5    # [Nms/rad]
+    rate_deadband_linear: 0.03    # [m/s] as the IC's
+    rate_deadband_angular: 0.05   # [rad/s]

@@ -4,6 +4,7 @@
 #include <fictel/config/declared_params.h>
 #include <fictel/config/param_loader.h>
 #include <fictel/replica/arm_controller.h>
+#include <fictel/replica/bimanual_controller.h>
 #include <fictel/replica/force_control.h>
 #include <fictel/replica/tool_wrench_estimator.h>
 
@@ -27,6 +28,10 @@ std::vector<params::TableRow> gainParameters(const Config& gains) {
   listDeclared(gains, "interaction", switches, rows);
   listDeclared(gains, "wrench_observer", wrench, rows);
   listDeclared(gains, "force_control", fc, rows);
+  if (gains.has("bimanual")) {
+    replica::BimanualControllerParams bimanual;
+    listDeclared(gains, "bimanual", bimanual, rows);
+  }
   return rows;
 }
 

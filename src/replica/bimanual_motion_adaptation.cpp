@@ -314,7 +314,7 @@ void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
     // the squeeze, so internal forces within the cones do not drift.
     const Vec3 n = a.x_a.q * Vec3::UnitZ();
     Vec6 w_goal;
-    w_goal << p.squeeze_force * n, Vec3::Zero();
+    w_goal << p.contact.squeeze_force * n, Vec3::Zero();
     problem_.H.block<6, 6>(w0, w0) = (p.wrench_change_weight + p.squeeze_weight) * Mat6::Identity();
     problem_.g.segment<6>(w0) = p.squeeze_weight * (a.w_a - w_goal);
 

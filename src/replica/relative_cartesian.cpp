@@ -24,6 +24,9 @@ fic::NlpdParams RelativeCartesianParams::defaultNlpd() {
   p.angular = {20.0, 0.05, 0.2, 2.0};
   p.damping_linear = 10.0;
   p.damping_angular = 0.5;
+  // The IC's deadbands (configs/gains.yaml): the FIC phase does not chatter on sensor-level motion.
+  p.deadband_linear = 0.03;
+  p.deadband_angular = 0.05;
   return p;
 }
 

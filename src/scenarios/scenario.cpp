@@ -34,13 +34,16 @@ constexpr std::array kScenarios{
         "ultrasound",
         "remote ultrasound: lean the probe onto a layered gel phantom, scan a line, B-mode",
         &runUltrasound},
+    ScenarioInfo{"bimanual-lift",
+                 "two arms squeeze a box, lift it, carry it round a circle, set it down",
+                 &runBimanualLift},
 };
 
 std::atomic<bool> g_stop{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the stop flag is set from a signal handler");
 
 // Config keys that name files: made absolute (relative to the file that set them) on loading.
-constexpr std::array kPathKeys{"plant.model"};
+constexpr std::array kPathKeys{"plant.model", "plant.arm_model"};
 
 // Files that mark a directory as fictel's: a run's or a sweep's.
 constexpr std::array kOutputMarkers{"config.yaml", "summary.json", "log.csv", "sweep.csv",

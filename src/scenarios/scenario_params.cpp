@@ -5,6 +5,7 @@
 #include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/scenarios/scenario_params.h>
 #include <fictel/scenarios/teleop_rig.h>
+#include <fictel/scenarios/two_arm_rig.h>
 #include <fictel/sim/arm_plant.h>
 
 namespace fictel::scenarios {
@@ -22,6 +23,10 @@ std::vector<params::TableRow> scenarioParameters(const config::Config& c) {
     config::listDeclared(c, "plant.model_mismatch", mismatch, rows);
   if (c.has("plant.sensors")) config::listDeclared(c, "plant.sensors", sensors, rows);
   if (c.has("plant.collision")) config::listDeclared(c, "plant.collision", collision, rows);
+  GraspStart grasp;
+  replica::GraspContactParams contact;
+  if (c.has("grasp.center")) config::listDeclared(c, "grasp", grasp, rows);
+  if (c.has("grasp.contact")) config::listDeclared(c, "grasp.contact", contact, rows);
   return rows;
 }
 

@@ -84,8 +84,8 @@ TEST(DeclaredParams, TheDeclarationsAndGainsYamlListTheSameKeys) {
   }
   std::set<std::string> in_file;
   for (const std::string& key : c.leafKeys()) {
-    for (const char* section :
-         {"interaction.", "motion_adaptation.", "wrench_observer.", "force_control."}) {
+    for (const char* section : {"interaction.", "motion_adaptation.", "wrench_observer.",
+                                "force_control.", "bimanual."}) {
       if (key.rfind(section, 0) == 0) in_file.insert(key);
     }
   }

@@ -52,7 +52,7 @@ class TwoArmLoop {
     const config::ArmControllerConfig ac = config::readArmController(
         config::Config::loadFile(FICTEL_SOURCE_DIR "/configs/gains.yaml"), 1e-3);
     params_.arm = ac.params;
-    params_.coordination.squeeze_force = squeeze;
+    params_.coordination.contact.squeeze_force = squeeze;
     switches_ = ac.initial_switches;
     const std::array<JointVec, 2> q = graspConfiguration(params_.arm.ma);
     sim::ArmPlantConfig pc;

@@ -143,7 +143,7 @@ TEST_F(BimanualTest, HoldingStillBuildsTheSqueezeIntoTheFrictionCones) {
   for (int h = 0; h < 2; ++h) {
     const BimanualArmOutput& a = ma_.output().arm[h];
     const Vec3 n = a.x_adapted.q * Vec3::UnitZ();
-    EXPECT_NEAR(n.dot(a.wrench.head<3>()), params_.squeeze_force, 0.05) << h;
+    EXPECT_NEAR(n.dot(a.wrench.head<3>()), params_.contact.squeeze_force, 0.05) << h;
   }
   squeezed_ = true;
   run(start, 200);
@@ -169,7 +169,7 @@ TEST_F(BimanualTest, CarriesTheObjectToItsTargetWithTheGraspClosed) {
 }
 
 TEST_F(BimanualTest, AFragileObjectIsNeverSqueezedPastItsLimit) {
-  params_.squeeze_force = 3.0;  // the operator asks for more than the object takes
+  params_.contact.squeeze_force = 3.0;  // the operator asks for more than the object takes
   params_.contact.max_normal_force = 2.0;
   ASSERT_TRUE(engage(0.002).ok());
   run(ma_.output().object_pose, 800);

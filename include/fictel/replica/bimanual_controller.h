@@ -30,6 +30,17 @@ struct BimanualControllerParams {
   std::string validate() const;
 };
 
+/// Section `bimanual` of the gains (math/param_table.h); the arms' pipeline is `interaction` and
+/// `motion_adaptation`, the grasp's contact a scenario's `grasp.contact`.
+template <class P, class V>
+requires params::Describes<P, BimanualControllerParams>
+void describeParams(P& p, V& v) {
+  v(p.wrench_ramp_s, {"wrench_ramp_s", "s", params::kNonNegative,
+                      "the hands' planned wrenches fade in and out over this"});
+  params::describeSection(v, "coordination", p.coordination);
+  params::describeSection(v, "relative", p.relative);
+}
+
 struct BimanualCommand {
   std::array<ArmCommand, 2> arm;  ///< [0] left, [1] right: each arm's target when independent,
                                   ///< and its switches and extra wrench always

@@ -48,8 +48,10 @@
 
 namespace fictel::replica {
 
-/// A hand's plane contact with the object.
+/// A hand's plane contact with the object, and the squeeze it aims for: properties of the object
+/// and the hands that hold it (a scenario's, not a gain).
 struct GraspContactParams {
+  double squeeze_force = 1.0;      ///< [N] the normal force each hand aims for
   double friction = 0.4;           ///< μ: |f_x|, |f_y| ≤ μ f_z (friction pyramid)
   double torsion_friction = 0.01;  ///< [m] |m_z| ≤ this · f_z
   double cop_x = 0.05;             ///< [m] centre of pressure within ±cop_x along the contact x
@@ -74,13 +76,14 @@ struct BimanualParams {
   std::string validate(const std::string& prefix = "bimanual") const;
 };
 
-/// Section `bimanual.contact` and `bimanual` (math/param_table.h); the arms' part is the one-arm
-/// MA's section.
+/// Sections `grasp.contact` (a scenario's) and `bimanual.coordination` (the gains) (math/
+/// param_table.h); the arms' part is the one-arm MA's section.
 template <class P, class V>
 requires params::Describes<P, GraspContactParams>
 void describeParams(P& p, V& v) {
   using params::kNonNegative;
   using params::kPositive;
+  v(p.squeeze_force, {"squeeze_force", "N", kNonNegative, "the normal force each hand aims for"});
   v(p.friction, {"friction", "", kPositive, "μ of the friction pyramid"});
   v(p.torsion_friction, {"torsion_friction", "m", kNonNegative, "|m_z| ≤ this · f_z"});
   v(p.cop_x, {"cop_x", "m", kNonNegative, "the centre of pressure stays within ±cop_x"});
@@ -94,8 +97,8 @@ requires params::Describes<P, BimanualParams>
 void describeParams(P& p, V& v) {
   using params::kNonNegative;
   using params::kPositive;
-  v(p.squeeze_force, {"squeeze_force", "N", kNonNegative, "the normal force each hand aims for"});
-  v(p.squeeze_weight, {"squeeze_weight", "1/N²", kNonNegative, "its weight"});
+  v(p.squeeze_weight,
+    {"squeeze_weight", "1/N²", kNonNegative, "the planned wrenches towards the squeeze alone"});
   v(p.wrench_change_weight,
     {"wrench_change_weight", "1/N²", kPositive, "‖Δw‖²: the planned wrenches change smoothly"});
   v(p.wrench_rate_force, {"wrench_rate_force", "N/s", kPositive, "|Δf| ≤ dt·this, per axis"});

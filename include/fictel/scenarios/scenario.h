@@ -120,5 +120,7 @@ nlohmann::json runRehab(const config::Config& config, const ScenarioContext& ctx
 /// Ultrasound: a probe on a layered gel phantom (configs/scenarios/ultrasound.yaml): contact
 /// fraction, force error and ceiling over the scan, B-mode images.
 nlohmann::json runUltrasound(const config::Config& config, const ScenarioContext& ctx);
+/// `bimanual-lift`: two arms squeeze a box, lift, carry and set it down (docs/bimanual.md).
+nlohmann::json runBimanualLift(const config::Config& config, const ScenarioContext& ctx);
 
 }  // namespace fictel::scenarios

@@ -1,0 +1,72 @@
+// The replica side of a two-arm scenario, in one process: the two-arm MuJoCo world (section
+// `plant`: the scene, `plant.arm_model` the one-arm model each controller uses, the sensing), each
+// arm's controller model mounted where its arm is (robot/mujoco_arm_mount.h) and off by
+// `plant.model_mismatch`, and the BimanualController (gains of `interaction` and
+// `motion_adaptation`, section `bimanual` for the coordination, contact and relative term).
+// The arms start with their hands facing each other across `bimanual.grasp` (found by the MA's own
+// inverse kinematics from the Panda's home pose).
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include <fictel/config/config.h>
+#include <fictel/replica/bimanual_controller.h>
+#include <fictel/robot/mujoco_arm_model.h>
+#include <fictel/sim/arm_plant.h>
+
+namespace fictel::scenarios {
+
+/// Section `bimanual.grasp`: where the hands start.
+struct GraspStart {
+  Vec3 center = Vec3(0.5, 0.0, 0.4);  ///< [m] world, midway between the tool centre points
+  double half_width = 0.05;           ///< [m] each TCP this far from it along y, facing it
+};
+
+template <class P, class V>
+requires params::Describes<P, GraspStart>
+void describeParams(P& p, V& v) {
+  v(p.center, {"center", "m", params::kAnyFinite, "midway between the hands at the start (world)"});
+  v(p.half_width, {"half_width", "m", params::kPositive, "each hand this far from it, facing it"});
+}
+
+/// Sections `bimanual.coordination`, `bimanual.contact`, `bimanual.relative` and
+/// `bimanual.wrench_ramp_s` over the defaults (each optional).
+replica::BimanualControllerParams readBimanualParams(const config::Config& c, double dt);
+
+class TwoArmRig {
+ public:
+  /// Throws config::ConfigError naming the bad field.
+  explicit TwoArmRig(const config::Config& c);
+  TwoArmRig(const TwoArmRig&) = delete;
+  TwoArmRig& operator=(const TwoArmRig&) = delete;
+
+  /// One 1 ms cycle of both arms; false once an arm is faulted. Times the controller.
+  bool step(const replica::BimanualCommand& command);
+  /// A command that holds both arms where they started, independent.
+  replica::BimanualCommand holdCommand() const;
+
+  sim::ArmPlant& plant() { return *plant_; }
+  const sim::ArmPlant& plant() const { return *plant_; }
+  const replica::BimanualController& controller() const { return *controller_; }
+  const replica::BimanualControllerOutput& output() const { return out_; }
+  const robot::MujocoArmModel& model(int h) const { return *model_[h]; }
+  std::array<robot::ArmState, 2> states() const { return {plant_->state(0), plant_->state(1)}; }
+  /// Measured pose of arm h's control site (from its controller model at the measured q).
+  math::Pose tcp(int h) const { return controller_->arm(h).icData().sitePose(site_[h]); }
+  double dt() const { return plant_->timestep(); }
+  double lastCycleUs() const { return last_cycle_us_; }
+  const GraspStart& graspStart() const { return grasp_; }
+
+ private:
+  GraspStart grasp_;
+  std::unique_ptr<sim::ArmPlant> plant_;
+  std::array<std::unique_ptr<robot::MujocoArmModel>, 2> model_;
+  std::unique_ptr<replica::BimanualController> controller_;
+  replica::InteractionSwitches switches_;
+  replica::BimanualControllerOutput out_;
+  std::array<int, 2> site_{-1, -1};
+  double last_cycle_us_ = 0.0;
+};
+
+}  // namespace fictel::scenarios

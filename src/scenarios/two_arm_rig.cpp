@@ -1,0 +1,120 @@
+#include <chrono>
+
+#include <fictel/config/gains.h>
+#include <fictel/config/param_loader.h>
+#include <fictel/replica/motion_adaptation_ik.h>
+#include <fictel/robot/model_error.h>
+#include <fictel/robot/mujoco_arm_mount.h>
+#include <fictel/robot/mujoco_model_mismatch.h>
+#include <fictel/robot/panda_limits.h>
+#include <fictel/scenarios/two_arm_rig.h>
+#include <fictel/sim/sim_error.h>
+
+namespace fictel::scenarios {
+namespace {
+
+constexpr const char* kPrefix[2] = {"left_", "right_"};
+
+// Both arms' start: their hands face each other across the grasp centre along y (the left hand,
+// at +y, approaching along −y), found by the MA from the Panda's home pose on the arm's own model.
+std::array<JointVec, 2> startConfiguration(const GraspStart& g,
+                                           const replica::MotionAdaptationParams& ma,
+                                           const std::array<const robot::MujocoArmModel*, 2>& m) {
+  std::array<JointVec, 2> q;
+  for (int h = 0; h < 2; ++h) {
+    robot::ArmData d = m[h]->makeData();
+    m[h]->compute(robot::panda::kHome, JointVec::Zero(), d);
+    const math::Pose home = d.sitePose(m[h]->siteId(ma.control_site));
+    const double side = h == 0 ? 1.0 : -1.0;
+    const math::Pose target{
+        g.center + Vec3(0.0, side * g.half_width, 0.0),
+        (Quat(Eigen::AngleAxisd(-side * M_PI / 2, Vec3::UnitX())) * home.q).normalized()};
+    if (Status s = replica::solvePoseByAdaptation(ma, *m[h], robot::panda::kHome, target, q[h]);
+        !s.ok()) {
+      throw config::ConfigError("config field 'grasp.center': the " +
+                                std::string(h == 0 ? "left" : "right") +
+                                " hand cannot start there (" + s.message() + ")");
+    }
+  }
+  return q;
+}
+
+}  // namespace
+
+replica::BimanualControllerParams readBimanualParams(const config::Config& c, double dt) {
+  replica::BimanualControllerParams p;
+  const config::ArmControllerConfig ac = config::readArmController(c, dt);
+  p.arm = ac.params;
+  if (c.has("bimanual")) config::loadDeclared(c, "bimanual", p);
+  if (c.has("grasp.contact")) config::loadDeclared(c, "grasp.contact", p.coordination.contact);
+  p.coordination.arm = p.arm.ma;
+  if (const std::string e = p.validate(); !e.empty()) throw config::ConfigError(e);
+  return p;
+}
+
+TwoArmRig::TwoArmRig(const config::Config& c) {
+  if (c.has("grasp")) {
+    config::ParamLoader loader(c, "grasp");
+    describeParams(grasp_, loader);
+  }
+  const replica::BimanualControllerParams params = readBimanualParams(c, 1e-3);
+  switches_ = config::readArmController(c, 1e-3).initial_switches;
+  robot::InertiaMismatch mismatch;
+  if (c.has("plant.model_mismatch")) config::loadDeclared(c, "plant.model_mismatch", mismatch);
+  try {
+    const std::string scene_path = c.path("plant.model");
+    const robot::MjModelPtr scene = robot::loadMjModel(scene_path);
+    // Each arm's controller model: the one-arm model on its base, then misidentified.
+    for (int h = 0; h < 2; ++h) {
+      robot::MjModelPtr m = robot::armModelAsMounted(c.path("plant.arm_model"), *scene, kPrefix[h]);
+      const int root =
+          m->body_rootid[m->jnt_bodyid[robot::MujocoArmJoints::resolve(*m, "").joint_id[0]]];
+      robot::InertiaMismatch arm_mismatch = mismatch;
+      arm_mismatch.seed = mismatch.seed + static_cast<std::uint64_t>(h);  // two arms, two errors
+      robot::perturbArmInertia(*m, root, arm_mismatch);
+      model_[h] = std::make_unique<robot::MujocoArmModel>(*m);
+    }
+    const std::array<JointVec, 2> q =
+        startConfiguration(grasp_, params.arm.ma, {model_[0].get(), model_[1].get()});
+    sim::ArmPlantConfig pc;
+    pc.model_path = scene_path;
+    pc.arms = {sim::ArmSetup{kPrefix[0], q[0], JointVec::Zero()},
+               sim::ArmSetup{kPrefix[1], q[1], JointVec::Zero()}};
+    pc.gravity_compensation = c.flag("plant.gravity_compensation");
+    pc.friction = c.flag("plant.friction");
+    if (c.has("plant.sensors")) config::loadDeclared(c, "plant.sensors", pc.sensor_noise);
+    if (c.has("plant.collision")) config::loadDeclared(c, "plant.collision", pc.collision);
+    plant_ = std::make_unique<sim::ArmPlant>(pc);
+  } catch (const sim::SimError& e) {
+    throw config::ConfigError(std::string("plant: ") + e.what());
+  } catch (const robot::ModelError& e) {
+    throw config::ConfigError(std::string("plant: ") + e.what());
+  }
+  controller_ = std::make_unique<replica::BimanualController>(*model_[0], *model_[1]);
+  if (Status s = controller_->configure(params); !s.ok()) throw config::ConfigError(s.message());
+  if (Status s = controller_->reset(states(), switches_); !s.ok()) {
+    throw config::ConfigError("grasp: the start state is not usable (" + s.message() + ")");
+  }
+  for (int h = 0; h < 2; ++h) site_[h] = model_[h]->siteId(params.arm.ic.control_site);
+}
+
+replica::BimanualCommand TwoArmRig::holdCommand() const {
+  replica::BimanualCommand cmd;
+  for (int h = 0; h < 2; ++h) {
+    cmd.arm[h].x_d = controller_->arm(h).startPose();
+    cmd.arm[h].switches = switches_;
+  }
+  cmd.object_d = {grasp_.center, Quat::Identity()};
+  return cmd;
+}
+
+bool TwoArmRig::step(const replica::BimanualCommand& command) {
+  const auto t0 = std::chrono::steady_clock::now();
+  controller_->update(states(), command, out_);
+  last_cycle_us_ =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  const std::array<JointVec, 2> tau{out_.arm[0].tau, out_.arm[1].tau};
+  return plant_->step(tau);
+}
+
+}  // namespace fictel::scenarios
