@@ -5,6 +5,7 @@
 // property users care about: coordination and the relative controller switched at random instants
 // keep the grasp and the object where it is asked to be, with no jump in the commands.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -255,6 +256,32 @@ TEST(BimanualLoop, TheRelativeControllerPullsTheHandsBackToTheirGrasp) {
       1e3 * pushed_with, 1e3 * without.graspDrift(), 1e3 * loop.graspDrift());
   EXPECT_LT(pushed_with, 0.9 * without.graspDrift());
   EXPECT_LT(loop.graspDrift(), 1e-3);
+}
+
+TEST(BimanualLoop, BadCommandsNeverMoveTheArmsUnsafely) {
+  TwoArmLoop loop;
+  for (int k = 0; k < 300; ++k) ASSERT_TRUE(loop.step());
+  const std::array<math::Pose, 2> start{loop.measuredTcp(0), loop.measuredTcp(1)};
+  // A coordination request with a non-finite object is refused: the arms stay independent.
+  loop.command_.object = {std::nan(""), loop.midpoint().p};
+  loop.command_.object_d = {loop.midpoint().p, Quat::Identity()};
+  loop.command_.coordination = true;
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(loop.step());
+  EXPECT_FALSE(loop.out_.coordinated);
+  EXPECT_GE(loop.out_.engage_failures, 1);
+  // Coordinated, a NaN object target is rejected and the last one kept; NaN arm targets and
+  // wrenches are rejected by each IC.
+  loop.command_.object = {0.0, loop.midpoint().p};
+  for (int k = 0; k < 300; ++k) ASSERT_TRUE(loop.step());
+  ASSERT_TRUE(loop.out_.coordinated);
+  loop.command_.object_d.p.x() = std::numeric_limits<double>::infinity();
+  loop.command_.arm[1].wrench_extra[2] = std::nan("");
+  for (int k = 0; k < 500; ++k) ASSERT_TRUE(loop.step()) << "fault at tick " << k;
+  EXPECT_TRUE(loop.out_.coordination.target_rejected);
+  for (int h = 0; h < 2; ++h) {
+    EXPECT_LT((loop.measuredTcp(h).p - start[h].p).norm(), 2e-3) << h;
+    EXPECT_TRUE(loop.out_.arm[h].tau.allFinite()) << h;
+  }
 }
 
 struct Lift {
