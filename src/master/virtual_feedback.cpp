@@ -3,22 +3,17 @@
 
 #include <fictel/master/virtual_feedback.h>
 #include <fictel/math/param_check.h>
+#include <fictel/math/se3.h>
 #include <fictel/math/tolerances.h>
 
 namespace fictel::master {
 namespace {
 
-Mat3 skew(const Vec3& v) {
-  Mat3 s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
 // φ̇ for R = exp(φ) turning at the spatial angular velocity ω: φ̇ = J_l⁻¹(φ)·ω with
 // J_l⁻¹ = I − ½[φ]× + (1/θ² − (1 + cos θ)/(2θ sin θ))·[φ]×².
 Vec3 rotationVectorRate(const Vec3& phi, const Vec3& omega) {
   const double theta = phi.norm();
-  const Mat3 S = skew(phi);
+  const Mat3 S = math::skew(phi);
   double c;
   if (theta < 1e-4) {
     c = 1.0 / 12.0 + theta * theta / 720.0;

@@ -24,16 +24,10 @@ int wIndex(int h) {
   return 2 * kArmDof + 6 * h;
 }
 
-Mat3 skew(const Vec3& v) {
-  Mat3 s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
 // The grasp matrix of a hand at p for an object CoM at c: its wrench at p seen at c.
 Mat6 graspMatrix(const Vec3& p, const Vec3& c) {
   Mat6 g = Mat6::Identity();
-  g.bottomLeftCorner<3, 3>() = skew(p - c);
+  g.bottomLeftCorner<3, 3>() = math::skew(p - c);
   return g;
 }
 
@@ -290,7 +284,8 @@ void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
   const math::Pose right_goal = left.x_a * grasp_lr_;
   const Vec6 e_rel = math::poseError(right_goal, right.x_a);
   Jacobian carried = left.jac;
-  carried.topRows<3>().noalias() -= skew(right_goal.p - left.x_a.p) * left.jac.bottomRows<3>();
+  carried.topRows<3>().noalias() -=
+      math::skew(right_goal.p - left.x_a.p) * left.jac.bottomRows<3>();
   problem_.A.block<6, kArmDof>(6, dqIndex(kLeft)) = -carried;
   problem_.A.block<6, kArmDof>(6, dqIndex(kRight)) = right.jac;
   problem_.b.segment<3>(6) = math::clampNorm(Vec3(e_rel.head<3>()), p.closure_clamp_position);

@@ -2,15 +2,6 @@
 #include <fictel/replica/relative_cartesian.h>
 
 namespace fictel::replica {
-namespace {
-
-Mat3 skew(const Vec3& v) {
-  Mat3 s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
-}  // namespace
 
 fic::NlpdParams RelativeCartesianParams::defaultNlpd() {
   // Twice the arms' own linear stiffness in its linear range (1000 N/m up to 1 cm, 20 N at most;
@@ -83,7 +74,7 @@ const RelativeCartesianOutput& RelativeCartesianController::update(const math::P
   out_.weight = ramp_.update();
   const math::Pose goal = x_left * grasp_lr_;
   Mat6 a = Mat6::Identity();
-  a.topRightCorner<3, 3>() = -skew(goal.p - x_left.p);
+  a.topRightCorner<3, 3>() = -math::skew(goal.p - x_left.p);
   const Vec6 rel_twist = twist_right - a * twist_left;
   out_.pose_error = math::poseError(goal, x_right);
   const Vec6 h =

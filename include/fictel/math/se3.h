@@ -30,6 +30,13 @@ Vec6 poseError(const Pose& desired, const Pose& current);
 /// Integrates a world-frame twist [v; ω] over dt: p += v·dt, R ← exp(ω·dt)·R.
 Pose integrateTwist(const Pose& pose, const Vec6& twist, double dt);
 
+/// The cross-product matrix: skew(a)·b = a × b.
+inline Mat3 skew(const Vec3& v) {
+  Mat3 s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
 /// Scales v down so that its norm does not exceed max_norm (max_norm ≥ 0).
 Vec3 clampNorm(const Vec3& v, double max_norm);
 
