@@ -10,7 +10,8 @@ std::string BimanualControllerParams::validate() const {
   }
   BimanualParams c = coordination;
   c.arm = arm.ma;
-  if (auto e = c.validate(); !e.empty()) return e;
+  // Named by their YAML keys: the gains' `bimanual.coordination`, the scenario's `grasp.contact`.
+  if (auto e = c.validate("bimanual.coordination", "grasp.contact"); !e.empty()) return e;
   if (auto e = relative.validate(); !e.empty()) return e;
   if (!(wrench_ramp_s >= 0.0) || !std::isfinite(wrench_ramp_s)) {
     return "bimanual.wrench_ramp_s must be finite and >= 0";

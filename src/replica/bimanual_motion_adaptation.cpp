@@ -43,12 +43,14 @@ JointMat momentTorqueJacobian(const Jacobian& jac, const Vec3& moment) {
   return d;
 }
 
-std::string BimanualParams::validate(const std::string& prefix) const {
+std::string BimanualParams::validate(const std::string& prefix,
+                                     const std::string& contact_prefix) const {
+  const std::string cp = contact_prefix.empty() ? prefix + ".contact" : contact_prefix;
   if (auto e = arm.validate(prefix + ".arm"); !e.empty()) return e;
-  if (auto e = params::checkDeclared(contact, prefix + ".contact"); !e.empty()) return e;
+  if (auto e = params::checkDeclared(contact, cp); !e.empty()) return e;
   if (auto e = params::checkDeclared(*this, prefix); !e.empty()) return e;
   if (contact.max_normal_force > 0.0 && contact.max_normal_force < contact.min_normal_force) {
-    return prefix + ".contact.max_normal_force must be 0 (none) or at least min_normal_force";
+    return cp + ".max_normal_force must be 0 (none) or at least min_normal_force";
   }
   if (!gravity.allFinite()) return prefix + ".gravity must be finite";
   return {};

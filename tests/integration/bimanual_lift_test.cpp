@@ -61,6 +61,13 @@ TEST(BimanualLift, ABadScriptOrWorldIsRefusedNamingTheKey) {
     EXPECT_NE(std::string(e.what()).find("grasp.contact.squeeze_force"), std::string::npos)
         << e.what();
   }
+  try {  // each bound alone passes; together they contradict: named by the scenario's key
+    lift("limits", {"grasp.contact.min_normal_force=5", "grasp.contact.max_normal_force=2"});
+    FAIL() << "accepted a maximum below the minimum";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("grasp.contact.max_normal_force"), std::string::npos)
+        << e.what();
+  }
   try {
     lift("far", {"grasp.center=[1.5, 0.0, 0.4]"});
     FAIL() << "accepted an unreachable grasp";

@@ -72,8 +72,10 @@ struct BimanualParams {
   double closure_clamp_rotation = 0.01;   ///< [rad]
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);   ///< [m/s²] world
 
-  /// Empty when valid; otherwise a message naming the first bad field.
-  std::string validate(const std::string& prefix = "bimanual") const;
+  /// Empty when valid; otherwise a message naming the first bad field: the weights under
+  /// `prefix`, the contact under `contact_prefix` (default `prefix`.contact).
+  std::string validate(const std::string& prefix = "bimanual",
+                       const std::string& contact_prefix = "") const;
 };
 
 /// Sections `grasp.contact` (a scenario's) and `bimanual.coordination` (the gains) (math/
