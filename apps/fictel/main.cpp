@@ -57,6 +57,25 @@ int paramsCommand(const std::string& scenario, const std::vector<std::string>& o
   return kExitOk;
 }
 
+// What a run wrote, as its summary lists it: the log, the summary, the config, the plot and its
+// script when drawn, the snapshots and B-mode images taken.
+std::string writtenFiles(const nlohmann::json& summary) {
+  std::string files = "log.csv,summary.json,config.yaml";
+  const std::string plot = summary.value("plot", std::string());
+  if (!plot.empty()) {  // the figure and the gnuplot script that drew it (to re-plot by hand)
+    files += "," + plot.substr(0, plot.size() - std::string(".png").size()) + ".gp," + plot;
+  }
+  for (const char* list : {"snapshots", "bmode_images"}) {
+    if (!summary.contains(list) || !summary[list].is_array()) continue;
+    for (const auto& item : summary[list]) {
+      if (item.is_object() && item.contains("file") && item["file"].is_string()) {
+        files += "," + item["file"].get<std::string>();
+      }
+    }
+  }
+  return files;
+}
+
 int runCommand(const std::string& name, const std::string& out_dir,
                const std::vector<std::string>& config_files,
                const std::vector<std::string>& overrides, bool quiet, bool force) {
@@ -69,8 +88,7 @@ int runCommand(const std::string& name, const std::string& out_dir,
       force ? fictel::scenarios::OutDirPolicy::kClear : fictel::scenarios::OutDirPolicy::kRefuse;
   const nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx, config_files);
   std::printf("%s\n", summary.dump(2).c_str());
-  std::fprintf(stderr, "wrote %s/{log.csv,summary.json,config.yaml,%s.png}\n", ctx.out_dir.c_str(),
-               source.base.c_str());
+  std::fprintf(stderr, "wrote %s/{%s}\n", ctx.out_dir.c_str(), writtenFiles(summary).c_str());
   if (summary.value("interrupted", false)) {
     std::fprintf(stderr, "interrupted at t = %g s: the outputs hold what ran\n",
                  summary.value("sim_seconds", 0.0));

@@ -206,6 +206,32 @@ TEST(RunOutputs, ACompletedRunSaysSoAndItsSummaryIsWrittenWhole) {
   EXPECT_FALSE(fs::exists(d / "summary.json.tmp"));
 }
 
+TEST(RunOutputs, TheWroteLineListsEveryFileTheRunWroteAndNoOther) {
+  const fs::path d = tempDir("wrote");
+  const std::string out = d.string() + ".out";
+  ASSERT_EQ(
+      exitCode({"run", "reach", "--quiet", "--out", d.string(), "--set", "reach.duration=3"}, out),
+      0);
+  const std::string text = slurp(out);
+  const std::string prefix = "wrote " + d.string() + "/{";
+  const std::size_t at = text.find(prefix);
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::size_t end = text.find('}', at);
+  ASSERT_NE(end, std::string::npos) << text;
+  std::stringstream list(text.substr(at + prefix.size(), end - at - prefix.size()));
+  std::vector<std::string> files;
+  for (std::string f; std::getline(list, f, ',');) files.push_back(f);
+  for (const std::string& f : files) EXPECT_TRUE(fs::exists(d / f)) << f << " listed, not there";
+  // The snapshot at 2 s was taken and is listed with the plot; nothing on disk goes unlisted.
+  EXPECT_NE(std::find(files.begin(), files.end(), "snapshot_002.00s.png"), files.end()) << text;
+  EXPECT_NE(std::find(files.begin(), files.end(), "reach.png"), files.end()) << text;
+  for (const auto& entry : fs::directory_iterator(d)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "plot_data.csv") continue;  // the plot's thinned input (long runs)
+    EXPECT_NE(std::find(files.begin(), files.end(), name), files.end()) << name << " unlisted";
+  }
+}
+
 TEST(RunOutputs, AnOutHoldingAnotherRunIsRefusedUnlessForceWhichClearsIt) {
   const fs::path d = tempDir("existing");
   const std::vector<std::string> run{"run",      "reach", "--quiet",         "--out",
