@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <fictel/replica/bimanual_controller.h>
 
 namespace fictel::replica {

@@ -3,7 +3,9 @@
 // and the relative Cartesian controller switched on and off online, on the simulation clock
 // (docs/bimanual.md). The box is a MuJoCo body held by friction alone: the planned wrenches are
 // what keep it in the hands.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 

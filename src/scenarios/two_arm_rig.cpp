@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 
 #include <fictel/config/gains.h>
 #include <fictel/config/param_loader.h>
