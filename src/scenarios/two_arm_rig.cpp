@@ -15,6 +15,7 @@ namespace fictel::scenarios {
 namespace {
 
 constexpr const char* kPrefix[2] = {"left_", "right_"};
+constexpr double kControlPeriod = 1e-3;  // [s] the Panda's 1 kHz
 
 // Both arms' start: their hands face each other across the grasp centre along y (the left hand,
 // at +y, approaching along −y), found by the MA from the Panda's home pose on the arm's own model.
@@ -58,8 +59,8 @@ TwoArmRig::TwoArmRig(const config::Config& c) {
     config::ParamLoader loader(c, "grasp");
     describeParams(grasp_, loader);
   }
-  const replica::BimanualControllerParams params = readBimanualParams(c, 1e-3);
-  switches_ = config::readArmController(c, 1e-3).initial_switches;
+  const replica::BimanualControllerParams params = readBimanualParams(c, kControlPeriod);
+  switches_ = config::readArmController(c, kControlPeriod).initial_switches;
   robot::InertiaMismatch mismatch;
   if (c.has("plant.model_mismatch")) config::loadDeclared(c, "plant.model_mismatch", mismatch);
   try {
@@ -86,6 +87,13 @@ TwoArmRig::TwoArmRig(const config::Config& c) {
     if (c.has("plant.sensors")) config::loadDeclared(c, "plant.sensors", pc.sensor_noise);
     if (c.has("plant.collision")) config::loadDeclared(c, "plant.collision", pc.collision);
     plant_ = std::make_unique<sim::ArmPlant>(pc);
+    // The controllers were configured for 1 ms before the plant existed (the start poses need
+    // them): a scene stepping at another rate would run them at the wrong period.
+    if (plant_->timestep() != kControlPeriod) {
+      throw config::ConfigError("config field 'plant.model': the scene steps at " +
+                                std::to_string(plant_->timestep()) +
+                                " s; the two-arm controllers run at 0.001 s");
+    }
   } catch (const sim::SimError& e) {
     throw config::ConfigError(std::string("plant: ") + e.what());
   } catch (const robot::ModelError& e) {

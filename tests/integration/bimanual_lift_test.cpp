@@ -2,6 +2,8 @@
 // circle turning it, set it down and let go; the box is held by friction alone. The verdict
 // `held` must be false when the box slips in the hands, as a user watching would say.
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,28 @@ TEST(BimanualLift, ABadScriptOrWorldIsRefusedNamingTheKey) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("grasp.contact.max_normal_force"), std::string::npos)
         << e.what();
+  }
+  {  // a scene stepping at 2 ms: the controllers run at 1 ms, so it is refused, not run
+    namespace fs = std::filesystem;
+    const fs::path d = fs::path(::testing::TempDir()) / "bimanual_lift_slow";
+    fs::create_directories(d / "scenes");
+    fs::copy_file(FICTEL_SOURCE_DIR "/models/two_pandas.xml", d / "two_pandas.xml",
+                  fs::copy_options::overwrite_existing);
+    std::ifstream in(FICTEL_SOURCE_DIR "/models/scenes/bimanual_box.xml");
+    std::stringstream scene;
+    scene << in.rdbuf();
+    std::string text = scene.str();
+    const std::string option = "<option cone=\"elliptic\" impratio=\"10\"/>";
+    ASSERT_NE(text.find(option), std::string::npos);
+    text.replace(text.find(option), option.size(),
+                 "<option cone=\"elliptic\" impratio=\"10\" timestep=\"0.002\"/>");
+    std::ofstream(d / "scenes" / "slow.xml") << text;
+    try {
+      lift("slow", {"plant.model=" + (d / "scenes" / "slow.xml").string()});
+      FAIL() << "ran a 2 ms scene with 1 ms controllers";
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("plant.model"), std::string::npos) << e.what();
+    }
   }
   try {
     lift("far", {"grasp.center=[1.5, 0.0, 0.4]"});
