@@ -57,15 +57,9 @@ struct TwoArms {
       data[h] = std::make_unique<robot::ArmData>(model[h]->makeData());
       pair.model[h] = model[h].get();
       pair.data[h] = data[h].get();
-      model[h]->compute(robot::panda::kHome, JointVec::Zero(), *data[h]);
-      const math::Pose home = data[h]->sitePose(model[h]->siteId("ee"));
-      const double side = h == 0 ? 1.0 : -1.0;
-      const math::Pose grasp{
-          Vec3(0.5, side * 0.05, 0.4),
-          (Quat(Eigen::AngleAxisd(-side * M_PI / 2, Vec3::UnitX())) * home.q).normalized()};
-      mustSucceed(
-          replica::solvePoseByAdaptation(params.arm, *model[h], robot::panda::kHome, grasp, q[h]));
     }
+    mustSucceed(replica::solveFacingHands(params.arm, {model[0].get(), model[1].get()},
+                                          robot::panda::kHome, Vec3(0.5, 0.0, 0.4), 0.05, q));
     mustSucceed(ma.configure(params, pair));
     mustSucceed(ma.engage(pair, q[0], q[1], {0.2, Vec3(0.5, 0.0, 0.4)}));
     start = ma.output().object_pose;

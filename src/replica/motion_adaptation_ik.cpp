@@ -1,4 +1,6 @@
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <fictel/replica/motion_adaptation.h>
 #include <fictel/replica/motion_adaptation_ik.h>
@@ -26,6 +28,34 @@ Status solvePoseByAdaptation(const MotionAdaptationParams& params, const robot::
                 "motion adaptation: the pose is not reached in %d ticks (%.4f m, %.4f rad left)",
                 tol.max_ticks, e.head<3>().norm(), e.tail<3>().norm());
   return Status::invalid(msg);
+}
+
+Status solveFacingHands(const MotionAdaptationParams& params,
+                        const std::array<const robot::ArmModel*, 2>& models,
+                        const JointVec& q_start, const Vec3& center, double half_width,
+                        std::array<JointVec, 2>& q, const PoseSolveTolerance& tol) {
+  std::array<JointVec, 2> found;
+  for (int h = 0; h < 2; ++h) {
+    const robot::ArmModel& model = *models[h];
+    const int site = model.siteId(params.control_site);
+    if (site < 0) {
+      return Status::invalid("motion_adaptation.control_site: the model has no site '" +
+                             params.control_site + "'");
+    }
+    robot::ArmData data = model.makeData();
+    model.compute(q_start, JointVec::Zero(), data);
+    const double side = h == 0 ? 1.0 : -1.0;
+    const math::Pose target{
+        center + Vec3(0.0, side * half_width, 0.0),
+        (Quat(Eigen::AngleAxisd(-side * M_PI / 2, Vec3::UnitX())) * data.sitePose(site).q)
+            .normalized()};
+    if (Status s = solvePoseByAdaptation(params, model, q_start, target, found[h], tol); !s.ok()) {
+      return Status::invalid(std::string(h == 0 ? "the left" : "the right") +
+                             " hand: " + s.message());
+    }
+  }
+  q = found;
+  return {};
 }
 
 }  // namespace fictel::replica

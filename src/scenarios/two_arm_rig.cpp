@@ -17,35 +17,11 @@ namespace {
 constexpr const char* kPrefix[2] = {"left_", "right_"};
 constexpr double kControlPeriod = 1e-3;  // [s] the Panda's 1 kHz
 
-// Both arms' start: their hands face each other across the grasp centre along y (the left hand,
-// at +y, approaching along −y), found by the MA from the Panda's home pose on the arm's own model.
-std::array<JointVec, 2> startConfiguration(const GraspStart& g,
-                                           const replica::MotionAdaptationParams& ma,
-                                           const std::array<const robot::MujocoArmModel*, 2>& m) {
-  std::array<JointVec, 2> q;
-  for (int h = 0; h < 2; ++h) {
-    robot::ArmData d = m[h]->makeData();
-    m[h]->compute(robot::panda::kHome, JointVec::Zero(), d);
-    const math::Pose home = d.sitePose(m[h]->siteId(ma.control_site));
-    const double side = h == 0 ? 1.0 : -1.0;
-    const math::Pose target{
-        g.center + Vec3(0.0, side * g.half_width, 0.0),
-        (Quat(Eigen::AngleAxisd(-side * M_PI / 2, Vec3::UnitX())) * home.q).normalized()};
-    if (Status s = replica::solvePoseByAdaptation(ma, *m[h], robot::panda::kHome, target, q[h]);
-        !s.ok()) {
-      throw config::ConfigError("config field 'grasp.center': the " +
-                                std::string(h == 0 ? "left" : "right") +
-                                " hand cannot start there (" + s.message() + ")");
-    }
-  }
-  return q;
-}
-
 }  // namespace
 
-replica::BimanualControllerParams readBimanualParams(const config::Config& c, double dt) {
+replica::BimanualControllerParams readBimanualParams(const config::Config& c,
+                                                     const config::ArmControllerConfig& ac) {
   replica::BimanualControllerParams p;
-  const config::ArmControllerConfig ac = config::readArmController(c, dt);
   p.arm = ac.params;
   if (c.has("bimanual")) config::loadDeclared(c, "bimanual", p);
   if (c.has("grasp.contact")) config::loadDeclared(c, "grasp.contact", p.coordination.contact);
@@ -59,8 +35,9 @@ TwoArmRig::TwoArmRig(const config::Config& c) {
     config::ParamLoader loader(c, "grasp");
     describeParams(grasp_, loader);
   }
-  const replica::BimanualControllerParams params = readBimanualParams(c, kControlPeriod);
-  switches_ = config::readArmController(c, kControlPeriod).initial_switches;
+  const config::ArmControllerConfig arm = config::readArmController(c, kControlPeriod);
+  const replica::BimanualControllerParams params = readBimanualParams(c, arm);
+  switches_ = arm.initial_switches;
   robot::InertiaMismatch mismatch;
   if (c.has("plant.model_mismatch")) config::loadDeclared(c, "plant.model_mismatch", mismatch);
   try {
@@ -76,8 +53,14 @@ TwoArmRig::TwoArmRig(const config::Config& c) {
       robot::perturbArmInertia(*m, root, arm_mismatch);
       model_[h] = std::make_unique<robot::MujocoArmModel>(*m);
     }
-    const std::array<JointVec, 2> q =
-        startConfiguration(grasp_, params.arm.ma, {model_[0].get(), model_[1].get()});
+    // The hands face each other across the grasp centre, found by the MA from the home pose.
+    std::array<JointVec, 2> q;
+    if (Status s =
+            replica::solveFacingHands(params.arm.ma, {model_[0].get(), model_[1].get()},
+                                      robot::panda::kHome, grasp_.center, grasp_.half_width, q);
+        !s.ok()) {
+      throw config::ConfigError("config field 'grasp.center': " + s.message());
+    }
     sim::ArmPlantConfig pc;
     pc.model_path = scene_path;
     pc.arms = {sim::ArmSetup{kPrefix[0], q[0], JointVec::Zero()},

@@ -30,18 +30,11 @@ constexpr const char* kPrefix[2] = {"left_", "right_"};
 
 // The grasp configuration of both arms: hands 10 cm apart facing each other along y.
 std::array<JointVec, 2> graspConfiguration(const MotionAdaptationParams& ma) {
+  const robot::MujocoArmModel left(kTwoPandas, kPrefix[0]), right(kTwoPandas, kPrefix[1]);
   std::array<JointVec, 2> q;
-  for (int h = 0; h < 2; ++h) {
-    const robot::MujocoArmModel model(kTwoPandas, kPrefix[h]);
-    robot::ArmData d = model.makeData();
-    model.compute(robot::panda::kHome, JointVec::Zero(), d);
-    const math::Pose home = d.sitePose(model.siteId("ee"));
-    const double side = h == 0 ? 1.0 : -1.0;
-    const math::Pose target{
-        Vec3(0.5, side * 0.05, 0.4),
-        (Quat(Eigen::AngleAxisd(-side * M_PI / 2, Vec3::UnitX())) * home.q).normalized()};
-    EXPECT_TRUE(solvePoseByAdaptation(ma, model, robot::panda::kHome, target, q[h]).ok());
-  }
+  const Status s =
+      solveFacingHands(ma, {&left, &right}, robot::panda::kHome, Vec3(0.5, 0.0, 0.4), 0.05, q);
+  EXPECT_TRUE(s.ok()) << s.message();
   return q;
 }
 

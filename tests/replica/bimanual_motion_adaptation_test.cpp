@@ -19,10 +19,6 @@ namespace {
 constexpr const char* kTwoPandas = FICTEL_SOURCE_DIR "/models/two_pandas.xml";
 constexpr double kHalfWidth = 0.05;  // [m] the object's half width between the hands
 
-math::Pose rotatedAboutX(const math::Pose& x, double angle, const Vec3& p) {
-  return {p, (Quat(Eigen::AngleAxisd(angle, Vec3::UnitX())) * x.q).normalized()};
-}
-
 // Two Pandas whose hands face each other across an object at (0.5, 0, 0.4): each arm is driven
 // there from home by its own one-arm MA, so the grasp configuration is one the MA can reach.
 class BimanualTest : public ::testing::Test {
@@ -34,18 +30,11 @@ class BimanualTest : public ::testing::Test {
       arms_.model[h] = model_[h].get();
       arms_.data[h] = data_[h].get();
     }
-    for (int h = 0; h < 2; ++h) {
-      robot::ArmData home_data = model_[h]->makeData();
-      model_[h]->compute(robot::panda::kHome, JointVec::Zero(), home_data);
-      const math::Pose home = home_data.sitePose(model_[h]->siteId("ee"));
-      // Left hand's approach axis along −y (towards the right hand), the right's along +y.
-      const double side = h == 0 ? 1.0 : -1.0;
-      const math::Pose target =
-          rotatedAboutX(home, -side * M_PI / 2, Vec3(0.5, side * kHalfWidth, 0.4));
-      const Status s =
-          solvePoseByAdaptation(params_.arm, *model_[h], robot::panda::kHome, target, q_grasp_[h]);
-      ASSERT_TRUE(s.ok()) << "arm " << h << ": " << s.message();
-    }
+    // Left hand's approach axis along −y (towards the right hand), the right's along +y.
+    const Status s =
+        solveFacingHands(params_.arm, {model_[0].get(), model_[1].get()}, robot::panda::kHome,
+                         Vec3(0.5, 0.0, 0.4), kHalfWidth, q_grasp_);
+    ASSERT_TRUE(s.ok()) << s.message();
   }
 
   Status engage(double mass = 0.01) {

@@ -1,5 +1,7 @@
 // solvePoseByAdaptation: a reachable pose is found within its tolerance and the limits; an
 // unreachable one is refused with the distance left.
+#include <array>
+
 #include <gtest/gtest.h>
 
 #include <fictel/replica/motion_adaptation_ik.h>
@@ -36,6 +38,31 @@ TEST(SolvePoseByAdaptation, RefusesAnUnreachablePoseSayingHowFar) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("not reached in 500 ticks"), std::string::npos) << s.message();
   EXPECT_EQ(q, JointVec::Constant(-7.0));  // untouched
+}
+
+TEST(SolveFacingHands, TwoHandsFaceEachOtherAcrossTheCentre) {
+  const char* scene = FICTEL_SOURCE_DIR "/models/two_pandas.xml";
+  const robot::MujocoArmModel left(scene, "left_"), right(scene, "right_");
+  std::array<JointVec, 2> q;
+  const Vec3 c(0.5, 0.0, 0.4);
+  const Status s = solveFacingHands({}, {&left, &right}, robot::panda::kHome, c, 0.05, q);
+  ASSERT_TRUE(s.ok()) << s.message();
+  std::array<math::Pose, 2> x;
+  for (int h = 0; h < 2; ++h) {
+    const robot::MujocoArmModel& m = h == 0 ? left : right;
+    robot::ArmData d = m.makeData();
+    m.compute(q[h], JointVec::Zero(), d);
+    x[h] = d.sitePose(m.siteId("ee"));
+  }
+  EXPECT_LT((x[0].p - (c + Vec3(0.0, 0.05, 0.0))).norm(), 1e-4);
+  EXPECT_LT((x[1].p - (c - Vec3(0.0, 0.05, 0.0))).norm(), 1e-4);
+  // Approach axes along −y (left) and +y (right): facing each other.
+  EXPECT_GT((x[0].q * Vec3::UnitZ()).dot(-Vec3::UnitY()), 0.999);
+  EXPECT_GT((x[1].q * Vec3::UnitZ()).dot(Vec3::UnitY()), 0.999);
+
+  const Status far = solveFacingHands({}, {&left, &right}, robot::panda::kHome, Vec3(1.5, 0.0, 0.4),
+                                      0.05, q, {1e-4, 1e-3, 500});
+  EXPECT_NE(far.message().find("the left hand"), std::string::npos) << far.message();
 }
 
 }  // namespace

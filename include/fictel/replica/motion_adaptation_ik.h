@@ -4,6 +4,8 @@
 // scenario or a test whose tool must be at a given pose (two hands facing across an object).
 #pragma once
 
+#include <array>
+
 #include <fictel/math/se3.h>
 #include <fictel/math/status.h>
 #include <fictel/replica/motion_adaptation_params.h>
@@ -23,5 +25,14 @@ struct PoseSolveTolerance {
 Status solvePoseByAdaptation(const MotionAdaptationParams& params, const robot::ArmModel& model,
                              const JointVec& q_start, const math::Pose& target, JointVec& q,
                              const PoseSolveTolerance& tol = {});
+
+/// Two arms whose control sites face each other across `center` (world) along y, `half_width`
+/// out on either side: arm 0 (left) at +y approaching along −y, arm 1 (right) at −y along +y,
+/// each site's orientation that of `q_start`'s turned a quarter turn about x. Solved for each arm
+/// from `q_start` by solvePoseByAdaptation; the message says which arm was not reached.
+Status solveFacingHands(const MotionAdaptationParams& params,
+                        const std::array<const robot::ArmModel*, 2>& models,
+                        const JointVec& q_start, const Vec3& center, double half_width,
+                        std::array<JointVec, 2>& q, const PoseSolveTolerance& tol = {});
 
 }  // namespace fictel::replica

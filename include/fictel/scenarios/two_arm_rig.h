@@ -11,6 +11,7 @@
 #include <memory>
 
 #include <fictel/config/config.h>
+#include <fictel/config/gains.h>
 #include <fictel/replica/bimanual_controller.h>
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/sim/arm_plant.h>
@@ -30,9 +31,10 @@ void describeParams(P& p, V& v) {
   v(p.half_width, {"half_width", "m", params::kPositive, "each hand this far from it, facing it"});
 }
 
-/// Sections `bimanual.coordination`, `bimanual.contact`, `bimanual.relative` and
-/// `bimanual.wrench_ramp_s` over the defaults (each optional).
-replica::BimanualControllerParams readBimanualParams(const config::Config& c, double dt);
+/// Sections `bimanual` (coordination weights, relative term, wrench ramp) and `grasp.contact`
+/// over the defaults (each optional), with the arms' pipeline `arm` (config::readArmController).
+replica::BimanualControllerParams readBimanualParams(const config::Config& c,
+                                                     const config::ArmControllerConfig& arm);
 
 class TwoArmRig {
  public:
