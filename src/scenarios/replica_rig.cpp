@@ -1,4 +1,5 @@
 #include <chrono>
+#include <limits>
 
 #include <fictel/config/param_loader.h>
 #include <fictel/robot/model_error.h>
@@ -28,6 +29,12 @@ WrenchSource readWrenchSource(const config::Config& c) {
   if (s == "ft") return WrenchSource::kFlangeFt;
   throw config::ConfigError(
       "config field 'plant.sensors.wrench_source' must be observer or ft, got '" + s + "'");
+}
+
+double forceControlCeiling(const config::Config& c) {
+  const double limit =
+      c.has("safety.max_contact_force_n") ? c.nonNegative("safety.max_contact_force_n") : 0.0;
+  return limit > 0.0 ? limit : std::numeric_limits<double>::infinity();
 }
 
 replica::ToolWrenchParams readWrenchObserver(const config::Config& c) {

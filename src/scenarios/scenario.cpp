@@ -37,6 +37,9 @@ constexpr std::array kScenarios{
     ScenarioInfo{"bimanual-lift",
                  "two arms squeeze a box, lift it, carry it round a circle, set it down",
                  &runBimanualLift},
+    ScenarioInfo{"chip",
+                 "two arms with tactile domes take a potato chip, yield to a push, carry it",
+                 &runChip},
 };
 
 std::atomic<bool> g_stop{false};

@@ -16,13 +16,6 @@ namespace {
 constexpr double kTick_s = 1e-3;
 constexpr double kCommandRate_hz = 1000.0;
 
-// The per-patient ceiling of configs/safety.yaml on what the FC may ask (0 or absent: none).
-double fcCeiling(const config::Config& c) {
-  const double limit =
-      c.has("safety.max_contact_force_n") ? c.nonNegative("safety.max_contact_force_n") : 0.0;
-  return limit > 0.0 ? limit : std::numeric_limits<double>::infinity();
-}
-
 link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std::uint64_t seed) {
   link::SimulatedChannelParams w;
   w.delay_s = l.delay_s;
@@ -118,7 +111,7 @@ TeleopRig::TeleopRig(const config::Config& c)
   replica::ForceControlParams fc;
   config::loadDeclared(c, "force_control", fc);
   // The per-patient ceiling (configs/safety.yaml) caps what the FC may ask.
-  fc.max_force_n = std::min(fc.max_force_n, fcCeiling(c));
+  fc.max_force_n = std::min(fc.max_force_n, forceControlCeiling(c));
   // A virtual fixture, not a gain: how far the patient or the surface may take the tool.
   fc.max_offset_m = c.positive("safety.force_control_reach_m");
   if (Status s = fc_.configure(fc, kTick_s, "force_control"); !s.ok()) {

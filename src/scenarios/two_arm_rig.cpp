@@ -8,6 +8,7 @@
 #include <fictel/robot/mujoco_arm_mount.h>
 #include <fictel/robot/mujoco_model_mismatch.h>
 #include <fictel/robot/panda_limits.h>
+#include <fictel/scenarios/replica_rig.h>
 #include <fictel/scenarios/two_arm_rig.h>
 #include <fictel/sim/sim_error.h>
 
@@ -88,6 +89,17 @@ TwoArmRig::TwoArmRig(const config::Config& c) {
     throw config::ConfigError("grasp: the start state is not usable (" + s.message() + ")");
   }
   for (int h = 0; h < 2; ++h) site_[h] = model_[h]->siteId(params.arm.ic.control_site);
+  // Each arm's observer on its controller's model, tared at rest before anything touches.
+  const replica::ToolWrenchParams observer = readWrenchObserver(c);
+  for (int h = 0; h < 2; ++h) {
+    if (Status s = estimator_[h].configure(observer, *model_[h], kControlPeriod); !s.ok()) {
+      throw config::ConfigError(s.message());
+    }
+    if (Status s = estimator_[h].reset(controller_->arm(h).icData(), plant_->state(h)); !s.ok()) {
+      throw config::ConfigError("grasp: " + s.message());
+    }
+    estimator_[h].startTare();
+  }
 }
 
 replica::BimanualCommand TwoArmRig::holdCommand() const {
@@ -105,6 +117,8 @@ bool TwoArmRig::step(const replica::BimanualCommand& command) {
   controller_->update(states(), command, out_);
   last_cycle_us_ =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  // h_e at the state the controllers just measured (their model is computed there).
+  for (int h = 0; h < 2; ++h) estimator_[h].update(controller_->arm(h).icData(), plant_->state(h));
   const std::array<JointVec, 2> tau{out_.arm[0].tau, out_.arm[1].tau};
   return plant_->step(tau);
 }

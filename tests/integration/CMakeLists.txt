@@ -17,3 +17,4 @@ fictel_add_test(test_ultrasound SOURCES ultrasound_test.cpp LABELS integration T
 fictel_add_test(test_bimanual_loop SOURCES bimanual_loop_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS integration TIMEOUT 600)
 fictel_add_test(test_bimanual_lift SOURCES bimanual_lift_test.cpp LABELS integration TIMEOUT 600)
+fictel_add_test(test_chip SOURCES chip_test.cpp LABELS integration TIMEOUT 600)

@@ -18,3 +18,6 @@ fictel_add_test(test_braced_forearm SOURCES braced_forearm_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit sim)
 fictel_add_test(test_gel_phantom SOURCES gel_phantom_test.cpp bmode_image_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit sim)
+# The fragile chip between two tactile domes (no MuJoCo), and the same chip in the two-arm plant.
+fictel_add_test(test_chip_between_domes SOURCES chip_between_domes_test.cpp held_chip_test.cpp
+                LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit sim)

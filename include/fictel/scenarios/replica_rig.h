@@ -34,6 +34,8 @@ WrenchSource readWrenchSource(const config::Config& c);
 /// The optional section `wrench_observer` (gain, filter_gain, tare_window_s, jacobian_damping;
 /// defaults when absent), at the IC's control site `interaction.control_site`.
 replica::ToolWrenchParams readWrenchObserver(const config::Config& c);
+/// The FC's force ceiling: `safety.max_contact_force_n` when set and > 0, else no ceiling (∞).
+double forceControlCeiling(const config::Config& c);
 /// Reads the optional `plant.model_mismatch` (mass, com, seed): how far the controller's model is
 /// from the plant's. Absent: an exact copy.
 robot::InertiaMismatch readModelMismatch(const config::Config& c);

@@ -122,5 +122,6 @@ nlohmann::json runRehab(const config::Config& config, const ScenarioContext& ctx
 nlohmann::json runUltrasound(const config::Config& config, const ScenarioContext& ctx);
 /// `bimanual-lift`: two arms squeeze a box, lift, carry and set it down (docs/bimanual.md).
 nlohmann::json runBimanualLift(const config::Config& config, const ScenarioContext& ctx);
+nlohmann::json runChip(const config::Config& config, const ScenarioContext& ctx);
 
 }  // namespace fictel::scenarios

@@ -4,7 +4,8 @@
 // `plant.model_mismatch`, and the BimanualController (gains of `interaction` and
 // `motion_adaptation`, section `bimanual` for the coordination, contact and relative term).
 // The arms start with their hands facing each other across `bimanual.grasp` (found by the MA's own
-// inverse kinematics from the Panda's home pose).
+// inverse kinematics from the Panda's home pose). Each arm's h_e is estimated from its joint
+// torques (replica/tool_wrench_estimator.h, section `wrench_observer`), tared at the start.
 #pragma once
 
 #include <array>
@@ -13,6 +14,7 @@
 #include <fictel/config/config.h>
 #include <fictel/config/gains.h>
 #include <fictel/replica/bimanual_controller.h>
+#include <fictel/replica/tool_wrench_estimator.h>
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/sim/arm_plant.h>
 
@@ -58,6 +60,9 @@ class TwoArmRig {
   math::Pose tcp(int h) const { return controller_->arm(h).icData().sitePose(site_[h]); }
   double dt() const { return plant_->timestep(); }
   double lastCycleUs() const { return last_cycle_us_; }
+  /// Arm h's h_e from its joint torques [N, Nm] (the environment on its tool, world), as of the
+  /// last step's measured state.
+  const Vec6& wrenchEstimate(int h) const { return estimator_[h].wrench(); }
   const GraspStart& graspStart() const { return grasp_; }
 
  private:
@@ -65,6 +70,7 @@ class TwoArmRig {
   std::unique_ptr<sim::ArmPlant> plant_;
   std::array<std::unique_ptr<robot::MujocoArmModel>, 2> model_;
   std::unique_ptr<replica::BimanualController> controller_;
+  std::array<replica::ToolWrenchEstimator, 2> estimator_;
   replica::InteractionSwitches switches_;
   replica::BimanualControllerOutput out_;
   std::array<int, 2> site_{-1, -1};

@@ -1,0 +1,397 @@
+// `fictel run chip`: the paper's bimanual experiment. Two Pandas with soft tactile domes
+// (sim/tactile_dome.h) take a potato chip from someone's fingers — the left dome touches it
+// first, then the right — hold it coordinated while the fingers let go, yield when the user
+// pushes it (an admittance on the object, the FC on the domes' readings) and carry it round a
+// loop (impedance), on the simulation clock (docs/bimanual.md). The chip (1.5 g) breaks above 2 N
+// of squeeze. The run compares the squeeze the domes report with what each arm's joint torques
+// say (the paper found the latter unreliable at these forces).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <fictel/config/param_loader.h>
+#include <fictel/replica/force_control.h>
+#include <fictel/scenarios/plot.h>
+#include <fictel/scenarios/replica_rig.h>
+#include <fictel/scenarios/run_metrics.h>
+#include <fictel/scenarios/scenario.h>
+#include <fictel/scenarios/snapshots.h>
+#include <fictel/scenarios/trajectory.h>
+#include <fictel/scenarios/two_arm_rig.h>
+#include <fictel/sim/held_chip.h>
+#include <fictel/sim/recorder.h>
+#include <fictel/sim/sim_error.h>
+
+namespace fictel::scenarios {
+namespace {
+
+// Section `task`: the script and the domes' calibration.
+struct ChipTask {
+  double left_scale_error = 0.04;
+  double right_scale_error = -0.03;
+  std::uint64_t tactile_seed = 21;
+  double left_approach_s = 0.5;
+  double right_approach_s = 2.0;
+  double approach_move_s = 1.0;
+  double press_m = 0.003;
+  double engage_s = 3.5;
+  double release_holder_s = 4.5;
+  double push_s = 5.5;
+  double push_duration_s = 4.0;
+  Vec3 push_force = Vec3(0.3, 0.0, 0.15);
+  bool admittance = true;
+  double admittance_settle_s = 1.0;
+  double carry_s = 11.5;
+  double carry_period_s = 4.0;
+  Vec3 carry_amplitude = Vec3(0.03, 0.0, 0.02);
+  std::uint64_t carry_loops = 2;
+  double duration = 21.0;
+};
+
+template <class P, class V>
+requires params::Describes<P, ChipTask>
+void describeParams(P& p, V& v) {
+  using params::kAnyFinite;
+  using params::kNonNegative;
+  using params::kPositive;
+  const params::Bounds calibration{-0.5, 0.5, false, false};
+  v(p.left_scale_error, {"left_scale_error", "", calibration, "the left dome's calibration error"});
+  v(p.right_scale_error, {"right_scale_error", "", calibration, "the right dome's"});
+  v(p.tactile_seed, {"tactile_seed", "", kNonNegative, "the domes' reading noise"});
+  v(p.left_approach_s, {"left_approach_s", "s", kNonNegative, "the left dome sets off"});
+  v(p.right_approach_s, {"right_approach_s", "s", kNonNegative, "the right dome sets off"});
+  v(p.approach_move_s, {"approach_move_s", "s", kPositive, "each approach takes this"});
+  v(p.press_m, {"press_m", "m", kNonNegative, "each target this far past the chip's face"});
+  v(p.engage_s, {"engage_s", "s", kNonNegative, "coordination and the relative term on"});
+  v(p.release_holder_s, {"release_holder_s", "s", kNonNegative, "the fingers let go"});
+  v(p.push_s, {"push_s", "s", kNonNegative, "the user pushes the chip"});
+  v(p.push_duration_s, {"push_duration_s", "s", kPositive, "for this long"});
+  v(p.push_force, {"push_force", "N", kAnyFinite, "the push at its peak"});
+  v(p.admittance, {"admittance", "", {}, "the pair yields to the push (off: impedance alone)"});
+  v(p.admittance_settle_s,
+    {"admittance_settle_s", "s", kNonNegative, "the admittance stays on after the push"});
+  v(p.carry_s, {"carry_s", "s", kNonNegative, "the pair carries the chip"});
+  v(p.carry_period_s, {"carry_period_s", "s", kPositive, "round a loop this long"});
+  v(p.carry_amplitude, {"carry_amplitude", "m", kAnyFinite, "of this size (x, y, z)"});
+  v(p.carry_loops, {"carry_loops", "", kNonNegative, "this many times"});
+  v(p.duration, {"duration", "s", kPositive, "simulated"});
+}
+
+double bump(double t, double start, double length) {
+  const double s = (t - start) / length;
+  return s <= 0.0 || s >= 1.0 ? 0.0 : std::pow(std::sin(M_PI * s), 2);
+}
+
+// The loop the pair carries the chip round, from where it is held (0 outside the carry), eased
+// on and off over a quarter loop so that the target's velocity never jumps.
+Vec3 carryOffset(const ChipTask& k, double t) {
+  const double tc = t - k.carry_s;
+  const double length = static_cast<double>(k.carry_loops) * k.carry_period_s;
+  if (tc <= 0.0 || tc >= length) return Vec3::Zero();
+  const double ease = 0.25 * k.carry_period_s;
+  const double fade =
+      minJerk(std::min(1.0, tc / ease)) * minJerk(std::min(1.0, (length - tc) / ease));
+  const double w = 2.0 * M_PI / k.carry_period_s;
+  const Vec3& a = k.carry_amplitude;
+  return fade * Vec3(a.x() * std::sin(w * tc), a.y() * std::sin(w * tc),
+                     a.z() * 0.5 * (1.0 - std::cos(w * tc)));
+}
+
+std::vector<std::string> logColumns() {
+  std::vector<std::string> cols{"time"};
+  for (const char* c :
+       {"chip_x",       "chip_y",          "chip_z",        "target_x",     "target_y",
+        "target_z",     "squeeze_left",    "squeeze_right", "tactile_left", "tactile_right",
+        "joint_left",   "joint_right",     "push_x",        "push_z",       "admittance_x",
+        "admittance_z", "relative_err_mm", "coordinated",   "chip_broken",  "break_force",
+        "cycle_us"}) {
+    cols.emplace_back(c);
+  }
+  return cols;
+}
+
+// Error statistics of one force estimate against the truth.
+struct EstimateError {
+  double sum = 0.0, sq = 0.0;
+  long n = 0;
+  void add(double estimate, double truth) {
+    sum += estimate - truth;
+    sq += (estimate - truth) * (estimate - truth);
+    ++n;
+  }
+  void writeTo(nlohmann::json& j) const {
+    j["bias_n"] = n > 0 ? sum / static_cast<double>(n) : 0.0;
+    j["rms_error_n"] = n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 0.0;
+  }
+};
+
+}  // namespace
+
+nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
+  TwoArmRig rig(c);
+  ChipTask task;
+  config::loadDeclared(c, "task", task);
+  sim::HeldChipSetup setup;
+  config::loadDeclared(c, "chip", setup.chip);
+  config::loadDeclared(c, "tactile", setup.dome);
+  setup.scale_error = {task.left_scale_error, task.right_scale_error};
+  setup.seed = task.tactile_seed;
+  const std::string site = c.text("interaction.control_site");
+  setup.tool_sites = {"left_" + site, "right_" + site};
+  std::unique_ptr<sim::HeldChip> chip;
+  try {
+    chip = std::make_unique<sim::HeldChip>(rig.plant(), setup, "chip");
+  } catch (const sim::SimError& e) {
+    throw config::ConfigError(e.what());
+  }
+  rig.plant().setEnvironment(chip.get());
+
+  // The object's admittance: the FC on the sum of the domes' readings (the user's push on the
+  // chip, once the squeeze cancels), x and z, asking for no force but the chip's weight.
+  replica::ForceControlParams fc_params;
+  config::loadDeclared(c, "force_control", fc_params);
+  fc_params.max_force_n = std::min(fc_params.max_force_n, forceControlCeiling(c));
+  fc_params.max_offset_m = c.positive("safety.force_control_reach_m");
+  replica::ForceControl admittance;
+  if (Status s = admittance.configure(fc_params, rig.dt(), "force_control"); !s.ok()) {
+    throw config::ConfigError(s.message());
+  }
+  if (Status s = admittance.reset(); !s.ok()) throw config::ConfigError(s.message());
+  const Vec3 gravity = Eigen::Map<const Vec3>(rig.plant().model().opt.gravity);
+
+  const double dt = rig.dt();
+  const auto cycles = static_cast<std::size_t>(std::ceil(task.duration / dt));
+  const std::filesystem::path dir(ctx.out_dir);
+  ctx.ready();
+  const std::string plot_data = (dir / "plot_data.csv").string();
+  sim::Recorder rec(logColumns(), (dir / "log.csv").string(),
+                    {.thin_every = plotThinning(cycles), .thin_path = plot_data});
+  std::array<RunMetrics, 2> metrics{RunMetrics(rig.plant().limits(), dt),
+                                    RunMetrics(rig.plant().limits(), dt)};
+  Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
+
+  // Each dome sets off from where it starts, along the line to the chip, to press_m past its face.
+  const Vec3 chip0 = chip->chip().position();
+  std::array<Vec3, 2> approach_dir, start_p;
+  std::array<double, 2> approach_len{0.0, 0.0};
+  const double face = setup.dome.radius_m + setup.chip.half_thickness_m;
+  for (int h = 0; h < 2; ++h) {
+    start_p[h] = chip->domeCenter(h);
+    approach_dir[h] = (chip0 - start_p[h]).normalized();
+    approach_len[h] = (chip0 - start_p[h]).norm() - face + task.press_m;
+  }
+  const std::array<double, 2> approach_s{task.left_approach_s, task.right_approach_s};
+
+  replica::BimanualCommand cmd = rig.holdCommand();
+  cmd.object = {setup.chip.mass_kg, chip0};
+  math::Pose rel0;
+  bool have_rel0 = false, ok = true;
+  double max_rel_err = 0.0, max_push_follow = 0.0, carry_sq = 0.0, max_planned = 0.0;
+  long carry_n = 0;
+  std::array<double, 2> peak_force{0.0, 0.0};
+  std::array<EstimateError, 2> tactile_err, joint_err;  // per arm
+  double quiet_sum = 0.0, quiet_sq = 0.0;
+  long quiet_n = 0;
+  std::size_t cycles_run = 0;
+  Vec3 object_prev = chip0;
+  double broken_at = -1.0;
+  const double push_end = task.push_s + task.push_duration_s;
+  const double carry_end =
+      task.carry_s + static_cast<double>(task.carry_loops) * task.carry_period_s;
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < cycles; ++k) {
+    if (stopRequested()) break;
+    const double t = rig.plant().time();
+    const bool coordinated = t >= task.engage_s;
+    cmd.coordination = coordinated;
+    cmd.relative_cartesian = coordinated;
+    for (int h = 0; h < 2; ++h) {
+      const double s = minJerk(std::clamp((t - approach_s[h]) / task.approach_move_s, 0.0, 1.0));
+      cmd.arm[h].x_d = rig.controller().arm(h).startPose();
+      cmd.arm[h].x_d.p += s * approach_len[h] * approach_dir[h];
+    }
+    if (t >= task.release_holder_s && chip->chip().held()) chip->releaseHolder();
+    const Vec3 push = bump(t, task.push_s, task.push_duration_s) * task.push_force;
+    chip->setPush(push);
+
+    // The object's target: where the chip was taken, moved by the admittance and the carry.
+    const Vec3 scripted = chip0 + carryOffset(task, t);
+    replica::ForceControlInput fin;
+    fin.enabled = task.admittance && coordinated && t >= task.push_s &&
+                  t < push_end + task.admittance_settle_s;
+    fin.axes = 0b101;  // x and z: the squeeze axis y is the domes' own
+    fin.h_d_W.head<3>() = -setup.chip.mass_kg * gravity;
+    fin.h_e_W.head<3>() = chip->reading(0) + chip->reading(1);
+    fin.p_d_W = scripted;
+    fin.v_d_W = (scripted - object_prev) / dt;
+    fin.tool_W = 0.5 * (rig.tcp(0).p + rig.tcp(1).p);
+    object_prev = scripted;
+    const replica::ForceControlOutput& fo = admittance.update(fin);
+    cmd.object_d = {scripted + fo.offset_W, Quat::Identity()};
+
+    const std::array<robot::ArmState, 2> before = rig.states();
+    ok = rig.step(cmd) && ok;
+    snapshots.update(rig.plant(), t);
+    const replica::BimanualControllerOutput& o = rig.output();
+
+    const sim::ChipBetweenDomes& ch = chip->chip();
+    if (ch.broken() && broken_at < 0.0) broken_at = t;
+    const math::Pose rel = rig.tcp(0).inverse() * rig.tcp(1);
+    if (o.coordinated && !have_rel0) {
+      rel0 = rel;
+      have_rel0 = true;
+    }
+    if (o.coordinated) {
+      for (int h = 0; h < 2; ++h) {
+        const replica::BimanualArmOutput& a = o.coordination.arm[h];
+        max_planned =
+            std::max(max_planned, (a.x_adapted.q * Vec3::UnitZ()).dot(a.wrench.head<3>()));
+      }
+    }
+    const double rel_err = have_rel0 && o.coordinated ? (rel.p - rel0.p).norm() : 0.0;
+    max_rel_err = std::max(max_rel_err, rel_err);
+    std::array<double, 2> truth{}, tactile{}, joint{};
+    for (int h = 0; h < 2; ++h) {
+      const Vec3& n = ch.contact(h).normal;  // along which the chip pushes dome h
+      truth[h] = ch.contact(h).force_on_dome.dot(n);
+      tactile[h] = chip->reading(h).dot(n);
+      joint[h] = rig.wrenchEstimate(h).head<3>().dot(n);
+      peak_force[h] = std::max(peak_force[h], rig.plant().contactForce(h).norm());
+      metrics[h].addCycle(before[h], o.arm[h].tau, (ch.position() - cmd.object_d.p).norm(),
+                          rig.lastCycleUs());
+    }
+    // Held by the domes alone, settled: where the estimates are compared and the squeeze's
+    // steadiness is judged.
+    const bool held_alone = !ch.broken() && t >= task.release_holder_s + 0.5;
+    if (held_alone) {
+      for (int h = 0; h < 2; ++h) {
+        tactile_err[h].add(tactile[h], truth[h]);
+        joint_err[h].add(joint[h], truth[h]);
+      }
+    }
+    if (held_alone && t < task.push_s) {
+      quiet_sum += ch.squeeze();
+      quiet_sq += ch.squeeze() * ch.squeeze();
+      ++quiet_n;
+    }
+    if (t >= task.push_s && t < push_end + task.admittance_settle_s &&
+        task.push_force.norm() > 0.0) {
+      max_push_follow =
+          std::max(max_push_follow, (ch.position() - chip0).dot(task.push_force.normalized()));
+    }
+    if (t >= task.carry_s && t < carry_end) {
+      carry_sq += (ch.position() - cmd.object_d.p).squaredNorm();
+      ++carry_n;
+    }
+
+    rec.beginRow();
+    rec.push(t);
+    rec.pushAll(ch.position());
+    rec.pushAll(cmd.object_d.p);
+    rec.push(truth[0]);
+    rec.push(truth[1]);
+    rec.push(tactile[0]);
+    rec.push(tactile[1]);
+    rec.push(joint[0]);
+    rec.push(joint[1]);
+    rec.push(push.x());
+    rec.push(push.z());
+    rec.push(fo.offset_W.x());
+    rec.push(fo.offset_W.z());
+    rec.push(1e3 * rel_err);
+    rec.push(o.coordinated ? 1.0 : 0.0);
+    rec.push(ch.broken() ? 1.0 : 0.0);
+    rec.push(setup.chip.break_force_n);
+    rec.push(rig.lastCycleUs());
+    rec.endRow();
+    cycles_run = k + 1;
+    if (ctx.progress && k % 1000 == 0) {
+      std::fprintf(stderr, "\r[chip] t = %5.1f / %.1f s  squeeze %.2f N%s", t, task.duration,
+                   ch.squeeze(), ch.broken() ? "  BROKEN" : "");
+    }
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (ctx.progress) std::fprintf(stderr, "\n");
+  const bool interrupted = cycles_run < cycles;
+  rec.close();
+
+  PlotSpec spec;
+  spec.title = "fictel chip: two arms with tactile domes hold, yield with and carry a potato chip";
+  spec.panels = {
+      {"squeeze [N]",
+       {{"joint_left", "from joint torques L"},
+        {"joint_right", "from joint torques R"},
+        {"tactile_left", "dome L"},
+        {"tactile_right", "dome R"},
+        {"squeeze_left", "true L"},
+        {"squeeze_right", "true R"},
+        {"break_force", "the chip breaks"}}},
+      {"chip [m]",
+       {{"chip_x", "x"}, {"target_x", "target x"}, {"chip_z", "z"}, {"target_z", "target z"}}},
+      {"push [N], admittance [m]",
+       {{"push_x", "push x"},
+        {"push_z", "push z"},
+        {"admittance_x", "offset x"},
+        {"admittance_z", "offset z"}}},
+      {"hands apart [mm]", {{"relative_err_mm", "relative pose error"}}},
+  };
+  const std::string plot_error = ctx.plot
+                                     ? plotCsv(rec.thinned() ? plot_data : rec.path(),
+                                               rec.columns(), (dir / "chip.png").string(), spec)
+                                     : std::string();
+
+  const sim::ChipBetweenDomes& ch = chip->chip();
+  const bool faulted = rig.plant().faulted(0) || rig.plant().faulted(1);
+  const double midpoint_gap =
+      (ch.position() - 0.5 * (chip->domeCenter(0) + chip->domeCenter(1))).norm();
+  const double quiet_mean = quiet_n > 0 ? quiet_sum / static_cast<double>(quiet_n) : 0.0;
+  const double quiet_std = quiet_n > 0
+                               ? std::sqrt(std::max(0.0, quiet_sq / static_cast<double>(quiet_n) -
+                                                             quiet_mean * quiet_mean))
+                               : 0.0;
+  nlohmann::json s;
+  metrics[0].writeTo(s["left"]);
+  metrics[1].writeTo(s["right"]);
+  s["left"]["peak_force_n"] = peak_force[0];
+  s["right"]["peak_force_n"] = peak_force[1];
+  s["sim_seconds"] = static_cast<double>(cycles_run) * dt;
+  s["wall_seconds"] = wall;
+  s["realtime_factor"] = static_cast<double>(cycles_run) * dt / wall;
+  s["chip_intact"] = !ch.broken();
+  s["chip_broken_at_s"] = broken_at;
+  s["max_squeeze_force_n"] = ch.maxSqueeze();
+  s["max_planned_squeeze_n"] = max_planned;
+  s["hold_squeeze_n"] = quiet_mean;
+  s["hold_squeeze_std_n"] = quiet_std;
+  s["relative_pose_error_mm"] = 1e3 * max_rel_err;
+  s["push_followed_mm"] = 1e3 * max_push_follow;
+  s["carry_tracking_rms_mm"] =
+      carry_n > 0 ? 1e3 * std::sqrt(carry_sq / static_cast<double>(carry_n)) : 0.0;
+  s["chip_off_grasp_mm"] = 1e3 * midpoint_gap;
+  for (int h = 0; h < 2; ++h) {
+    const char* arm = h == 0 ? "left" : "right";
+    tactile_err[h].writeTo(s["squeeze_estimate"]["tactile"][arm]);
+    joint_err[h].writeTo(s["squeeze_estimate"]["joint_torque"][arm]);
+  }
+  s["coordination_qp_failures"] = rig.controller().coordination().output().failures;
+  s["engage_failures"] = rig.output().engage_failures;
+  s["plant_fault"] =
+      faulted ? std::string(rig.plant().fault(rig.plant().faulted(0) ? 0 : 1).message()) : "";
+  // Stable: nothing faulted, the chip is whole and still between the domes at the end (within
+  // 5 mm of their midpoint), and the hold was steady (squeeze σ under 10 % of its strength).
+  s["stable"] = !faulted && !ch.broken() && midpoint_gap < 0.005 &&
+                quiet_std < 0.1 * setup.chip.break_force_n;
+  s["completed"] = ok && !interrupted;
+  s["interrupted"] = interrupted;
+  s["log_rows"] = rec.rows();
+  s["plot"] = plot_error.empty() && ctx.plot ? "chip.png" : "";
+  if (!plot_error.empty()) s["plot_error"] = plot_error;
+  snapshots.writeTo(s);
+  return s;
+}
+
+}  // namespace fictel::scenarios

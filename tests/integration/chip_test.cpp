@@ -1,0 +1,87 @@
+// `fictel run chip`: two arms with tactile domes take a 1.5 g potato chip that breaks above 2 N,
+// hold it, yield to the user's push and carry it. The verdicts must be false when the chip
+// breaks, and the admittance must be what makes the pair yield.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <fictel/scenarios/scenario.h>
+
+namespace fictel::scenarios {
+namespace {
+
+nlohmann::json chip(const std::string& tag, const std::vector<std::string>& overrides = {}) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("chip_" + tag);
+  return runScenario("chip", overrides,
+                     {.out_dir = dir.string(), .progress = false, .plot = false});
+}
+
+TEST(Chip, TheChipIsTakenHeldPushedAndCarriedWhole) {
+  const nlohmann::json s = chip("default");
+  SCOPED_TRACE(s.dump());
+  EXPECT_TRUE(s["completed"].get<bool>());
+  EXPECT_TRUE(s["stable"].get<bool>());
+  EXPECT_TRUE(s["chip_intact"].get<bool>());
+  EXPECT_EQ(s["plant_fault"], "");
+  EXPECT_EQ(s["coordination_qp_failures"], 0);
+  EXPECT_EQ(s["engage_failures"], 0);
+  // Held firmly, well under its strength, and steadily.
+  EXPECT_GT(s["hold_squeeze_n"].get<double>(), 0.3);
+  EXPECT_LT(s["max_squeeze_force_n"].get<double>(), 1.5);
+  EXPECT_LT(s["hold_squeeze_std_n"].get<double>(), 0.05);
+  // The pair follows the push and the carry, and keeps its grip's shape.
+  EXPECT_GT(s["push_followed_mm"].get<double>(), 4.0);
+  EXPECT_LT(s["carry_tracking_rms_mm"].get<double>(), 10.0);
+  EXPECT_LT(s["relative_pose_error_mm"].get<double>(), 2.0);
+  EXPECT_LT(s["chip_off_grasp_mm"].get<double>(), 2.0);
+  for (const char* arm : {"left", "right"}) {
+    EXPECT_EQ(s[arm]["limit_violations"], 0) << arm;
+    EXPECT_LE(s[arm]["max_torque_rate_nm_s"].get<double>(), 1000.0) << arm;
+    // The domes read the squeeze closer than the joint torques do (their calibration error
+    // aside: a few per cent of 0.7 N).
+    const double tactile = s["squeeze_estimate"]["tactile"][arm]["rms_error_n"].get<double>();
+    const double joint = s["squeeze_estimate"]["joint_torque"][arm]["rms_error_n"].get<double>();
+    EXPECT_LT(tactile, 0.05) << arm;
+    EXPECT_LT(tactile, joint) << arm;
+  }
+}
+
+TEST(Chip, WithoutTheAdmittanceThePairStandsAgainstThePush) {
+  const nlohmann::json on = chip("admittance_on");
+  const nlohmann::json off = chip("admittance_off", {"task.admittance=false"});
+  SCOPED_TRACE(off.dump());
+  EXPECT_TRUE(off["chip_intact"].get<bool>());
+  // The impedance alone gives way by the push over the hands' stiffness: a millimetre or so.
+  EXPECT_LT(off["push_followed_mm"].get<double>(), 0.3 * on["push_followed_mm"].get<double>());
+}
+
+TEST(Chip, PressingTooHardBreaksTheChipAndTheRunIsNotStable) {
+  // Each target 12 mm past the chip's face: the second dome's arrival crushes it.
+  const nlohmann::json s = chip("crush", {"task.press_m=0.012"});
+  SCOPED_TRACE(s.dump());
+  EXPECT_FALSE(s["chip_intact"].get<bool>());
+  EXPECT_FALSE(s["stable"].get<bool>());
+  EXPECT_GT(s["max_squeeze_force_n"].get<double>(), 2.0);
+  EXPECT_GT(s["chip_broken_at_s"].get<double>(), 2.0);  // the right dome sets off at 2 s
+  EXPECT_LT(s["chip_broken_at_s"].get<double>(), 3.5);
+}
+
+TEST(Chip, ABadChipOrDomeIsRefusedNamingTheKey) {
+  for (const auto& [override_, key] : std::vector<std::pair<std::string, std::string>>{
+           {"chip.break_force_n=-1", "chip.break_force_n"},
+           {"tactile.modulus_pa=0", "tactile.modulus_pa"},
+           {"task.left_scale_error=0.9", "task.left_scale_error"},
+           {"chip.normal=[0, 0, 0]", "chip.normal"}}) {
+    try {
+      chip("bad", {override_});
+      ADD_FAILURE() << "accepted " << override_;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fictel::scenarios
