@@ -107,3 +107,9 @@ bimanual:                   # two arms (docs/bimanual.md): the coordinated MA an
     angular_damping: 0.5    # [Nms/rad]
     rate_deadband_linear: 0.03    # [m/s] as the IC's
     rate_deadband_angular: 0.05   # [rad/s]
+squeeze_control:            # the grasp's squeeze closed on the hands' force sensors (replica/squeeze_control.h)
+  damping_ns_m: 100.0       # D [N·s/m]: D·ḋ = f_d − f̂; on soft domes (≈ 300 N/m) a 3 rad/s loop
+  max_force_n: 10.0         # [N] the desired squeeze is clipped to this
+  max_rate_m_s: 0.005       # [m/s] the hands close at most this fast
+  max_closing_m: 0.01       # [m] and at most this far from where the grasp was taken
+  release_time_s: 0.5       # [s] off: back to the grasp as taken

@@ -26,13 +26,13 @@ grasp:                      # where the hands start: facing each other across th
   center: [0.5, 0.0, 0.4]   # [m] the chip's centre (models/scenes/bimanual_chip.xml)
   half_width: 0.035         # [m] each dome's centre this far from it: 14 mm clear of the chip
   contact:                  # the domes on the chip: what the coordinated MA assumes
-    squeeze_force: 0.5      # [N] each dome aims for (the chip breaks at 2)
+    squeeze_force: 1.0      # [N] each dome aims for (the chip breaks at 2)
     friction: 0.5           # μ the MA plans with (the skin's is 1)
     torsion_friction: 0.002 # [m]
     cop_x: 0.003            # [m] a dome's contact patch
     cop_y: 0.003
     min_normal_force: 0.0
-    max_normal_force: 1.0   # [N] never plan a harder squeeze
+    max_normal_force: 1.5   # [N] never plan a harder squeeze
 chip:                       # sim/chip_between_domes.h
   mass_kg: 0.0015           # REFERENCE §6: 1–2 g
   half_thickness_m: 0.001
@@ -55,10 +55,10 @@ tactile:                    # both domes (sim/tactile_dome.h): a TacTip-like sen
   depth_noise_m: 2.0e-5     # [m] pin tracking
   shear_noise_m: 2.0e-5
   scale_error: 0.0          # replaced per dome by task.left_scale_error, right_scale_error
+  seed: 21                  # the readings' noise (the right dome draws from seed + 1)
 task:
   left_scale_error: 0.04    # each dome's calibration error: the left reads 4 % high,
   right_scale_error: -0.03  # the right 3 % low
-  tactile_seed: 21          # the readings' noise
   left_approach_s: 0.5      # [s] the left dome sets off first,
   right_approach_s: 2.0     # [s] then the right
   approach_move_s: 1.0      # [s] each approach takes this
@@ -68,6 +68,8 @@ task:
   push_s: 5.5               # [s] the user pushes the chip ...
   push_duration_s: 4.0      # [s] ... this long (a smooth bump)
   push_force: [0.3, 0.0, 0.15]  # [N] at its peak
+  squeeze_control: true     # the squeeze closed on the domes' readings (off: planned wrench alone)
+  squeeze_n: 1.0            # [N] the squeeze it holds (half the chip's strength)
   admittance: true          # the pair yields to the push (off: the impedance alone resists it)
   admittance_settle_s: 1.0  # [s] the admittance stays on this long after the push
   carry_s: 11.5             # [s] the pair carries the chip ...

@@ -6,6 +6,7 @@
 #include <fictel/replica/arm_controller.h>
 #include <fictel/replica/bimanual_controller.h>
 #include <fictel/replica/force_control.h>
+#include <fictel/replica/squeeze_control.h>
 #include <fictel/replica/tool_wrench_estimator.h>
 
 namespace fictel::config {
@@ -31,6 +32,10 @@ std::vector<params::TableRow> gainParameters(const Config& gains) {
   if (gains.has("bimanual")) {
     replica::BimanualControllerParams bimanual;
     listDeclared(gains, "bimanual", bimanual, rows);
+  }
+  if (gains.has("squeeze_control")) {
+    replica::SqueezeControlParams squeeze;
+    listDeclared(gains, "squeeze_control", squeeze, rows);
   }
   return rows;
 }

@@ -109,6 +109,7 @@ void BimanualController::update(const std::array<robot::ArmState, 2>& states,
 
   // The relative term only costs a model evaluation while it is on or fading.
   const bool relative_active = command.relative_cartesian || relative_.output().weight > 0.0;
+  relative_.setClosing(command.grasp_closing);
   if (relative_active) {
     relativeWrenches(states, command.relative_cartesian, out);
   } else {
@@ -118,7 +119,7 @@ void BimanualController::update(const std::array<robot::ArmState, 2>& states,
   wrench_fade_.request(coordinated_);
   out.wrench_weight = wrench_fade_.update();
   if (coordinated_) {
-    out.coordination = ma_.update(pair_, command.object_d);
+    out.coordination = ma_.update(pair_, command.object_d, command.grasp_closing);
     for (int h = 0; h < 2; ++h) last_wrench_[h] = out.coordination.arm[h].wrench;
   }
   for (int h = 0; h < 2; ++h) {

@@ -7,6 +7,7 @@
 
 #include <fictel/math/tolerances.h>
 #include <fictel/replica/bimanual_motion_adaptation.h>
+#include <fictel/replica/grasp_closing.h>
 
 namespace fictel::replica {
 namespace {
@@ -123,8 +124,10 @@ Status BimanualMotionAdaptation::engage(const ArmPair& arms, const JointVec& q_l
     a.object_in_hand = a.x_a.inverse() * object_pose;
     a.target_error.setZero();
   }
-  grasp_lr_ = arm_[kLeft].x_a.inverse() * arm_[kRight].x_a;
-  com_in_left_ = arm_[kLeft].x_a.inverse().q * (object.com - arm_[kLeft].x_a.p);
+  grasp_lr_ = grasp_lr0_ = arm_[kLeft].x_a.inverse() * arm_[kRight].x_a;
+  com_in_left_ = com_in_left0_ = arm_[kLeft].x_a.inverse().q * (object.com - arm_[kLeft].x_a.p);
+  for (int h = 0; h < 2; ++h) object_in_hand0_[h] = arm_[h].object_in_hand;
+  closing_ = 0.0;
   mass_ = object.mass;
   last_target_ = object_pose;
 
@@ -194,12 +197,31 @@ Vec6 BimanualMotionAdaptation::equilibriumResidual() const {
   return r;
 }
 
+void BimanualMotionAdaptation::close(double closing) {
+  if (!std::isfinite(closing) || closing == closing_) return;
+  closing_ = closing;
+  if (closing == 0.0) {  // open again: exactly the grasp taken
+    grasp_lr_ = grasp_lr0_;
+    for (int h = 0; h < 2; ++h) arm_[h].object_in_hand = object_in_hand0_[h];
+    com_in_left_ = com_in_left0_;
+    return;
+  }
+  grasp_lr_ = closedGrasp(grasp_lr0_, closing);
+  math::Pose in_left = object_in_hand0_[kLeft];
+  in_left.p = closedInLeft(in_left.p, grasp_lr0_, closing);
+  arm_[kLeft].object_in_hand = in_left;
+  arm_[kRight].object_in_hand = grasp_lr_.inverse() * in_left;
+  com_in_left_ = closedInLeft(com_in_left0_, grasp_lr0_, closing);
+}
+
 const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
-                                                       const math::Pose& object_target) {
+                                                       const math::Pose& object_target,
+                                                       double closing) {
   if (!engaged_) {
     out_.status = MotionAdaptationStatus::not_reset;
     return out_;
   }
+  close(closing);
   out_.target_rejected =
       !math::isFinite(object_target) || object_target.q.norm() < math::kDegenerateQuaternionNorm;
   if (!out_.target_rejected) last_target_ = {object_target.p, object_target.q.normalized()};

@@ -1,4 +1,5 @@
 #include <fictel/math/tolerances.h>
+#include <fictel/replica/grasp_closing.h>
 #include <fictel/replica/relative_cartesian.h>
 
 namespace fictel::replica {
@@ -41,6 +42,10 @@ Status RelativeCartesianController::configure(const RelativeCartesianParams& par
   return {};
 }
 
+math::Pose RelativeCartesianController::grasp() const {
+  return closedGrasp(grasp_lr_, closing_ - closing_at_reference_);
+}
+
 Status RelativeCartesianController::reset(const math::Pose& grasp_lr, bool on) {
   if (!configured_) return Status::invalid("bimanual.relative: reset() before configure()");
   if (!math::isFinite(grasp_lr) || grasp_lr.q.norm() < math::kDegenerateQuaternionNorm) {
@@ -68,11 +73,12 @@ const RelativeCartesianOutput& RelativeCartesianController::update(const math::P
   }
   if (on && ramp_.weight() == 0.0 && !ramp_.requested()) {
     grasp_lr_ = x_left.inverse() * x_right;  // switched on from off: start relaxed
+    closing_at_reference_ = closing_;
     nlpd_.reset();
   }
   ramp_.request(on);
   out_.weight = ramp_.update();
-  const math::Pose goal = x_left * grasp_lr_;
+  const math::Pose goal = x_left * grasp();
   Mat6 a = Mat6::Identity();
   a.topRightCorner<3, 3>() = -math::skew(goal.p - x_left.p);
   const Vec6 rel_twist = twist_right - a * twist_left;

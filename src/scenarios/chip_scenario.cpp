@@ -13,6 +13,8 @@
 
 #include <fictel/config/param_loader.h>
 #include <fictel/replica/force_control.h>
+#include <fictel/replica/grasp_closing.h>
+#include <fictel/replica/squeeze_control.h>
 #include <fictel/scenarios/plot.h>
 #include <fictel/scenarios/replica_rig.h>
 #include <fictel/scenarios/run_metrics.h>
@@ -31,7 +33,6 @@ namespace {
 struct ChipTask {
   double left_scale_error = 0.04;
   double right_scale_error = -0.03;
-  std::uint64_t tactile_seed = 21;
   double left_approach_s = 0.5;
   double right_approach_s = 2.0;
   double approach_move_s = 1.0;
@@ -41,6 +42,8 @@ struct ChipTask {
   double push_s = 5.5;
   double push_duration_s = 4.0;
   Vec3 push_force = Vec3(0.3, 0.0, 0.15);
+  bool squeeze_control = true;
+  double squeeze_n = 1.0;
   bool admittance = true;
   double admittance_settle_s = 1.0;
   double carry_s = 11.5;
@@ -59,7 +62,6 @@ void describeParams(P& p, V& v) {
   const params::Bounds calibration{-0.5, 0.5, false, false};
   v(p.left_scale_error, {"left_scale_error", "", calibration, "the left dome's calibration error"});
   v(p.right_scale_error, {"right_scale_error", "", calibration, "the right dome's"});
-  v(p.tactile_seed, {"tactile_seed", "", kNonNegative, "the domes' reading noise"});
   v(p.left_approach_s, {"left_approach_s", "s", kNonNegative, "the left dome sets off"});
   v(p.right_approach_s, {"right_approach_s", "s", kNonNegative, "the right dome sets off"});
   v(p.approach_move_s, {"approach_move_s", "s", kPositive, "each approach takes this"});
@@ -69,6 +71,12 @@ void describeParams(P& p, V& v) {
   v(p.push_s, {"push_s", "s", kNonNegative, "the user pushes the chip"});
   v(p.push_duration_s, {"push_duration_s", "s", kPositive, "for this long"});
   v(p.push_force, {"push_force", "N", kAnyFinite, "the push at its peak"});
+  v(p.squeeze_control,
+    {"squeeze_control",
+     "",
+     {},
+     "the squeeze closed on the domes' readings (off: the planned wrench alone)"});
+  v(p.squeeze_n, {"squeeze_n", "N", kNonNegative, "the squeeze the loop holds"});
   v(p.admittance, {"admittance", "", {}, "the pair yields to the push (off: impedance alone)"});
   v(p.admittance_settle_s,
     {"admittance_settle_s", "s", kNonNegative, "the admittance stays on after the push"});
@@ -106,7 +114,7 @@ std::vector<std::string> logColumns() {
         "target_z",     "squeeze_left",    "squeeze_right", "tactile_left", "tactile_right",
         "joint_left",   "joint_right",     "push_x",        "push_z",       "admittance_x",
         "admittance_z", "relative_err_mm", "coordinated",   "chip_broken",  "break_force",
-        "cycle_us"}) {
+        "closing_mm",   "squeeze_target",  "cycle_us"}) {
     cols.emplace_back(c);
   }
   return cols;
@@ -137,7 +145,6 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
   config::loadDeclared(c, "chip", setup.chip);
   config::loadDeclared(c, "tactile", setup.dome);
   setup.scale_error = {task.left_scale_error, task.right_scale_error};
-  setup.seed = task.tactile_seed;
   const std::string site = c.text("interaction.control_site");
   setup.tool_sites = {"left_" + site, "right_" + site};
   std::unique_ptr<sim::HeldChip> chip;
@@ -160,6 +167,16 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
   }
   if (Status s = admittance.reset(); !s.ok()) throw config::ConfigError(s.message());
   const Vec3 gravity = Eigen::Map<const Vec3>(rig.plant().model().opt.gravity);
+  // The squeeze: closed on the mean of the two domes' readings, by closing the grasp.
+  replica::SqueezeControlParams sq_params;
+  config::loadDeclared(c, "squeeze_control", sq_params);
+  // The object's own limit caps what the loop may ask, as the planned wrenches are capped.
+  sq_params.max_force_n = std::min(sq_params.max_force_n,
+                                   rig.controller().params().coordination.contact.max_normal_force);
+  replica::SqueezeControl squeeze;
+  if (Status s = squeeze.configure(sq_params, rig.dt()); !s.ok()) {
+    throw config::ConfigError(s.message());
+  }
 
   const double dt = rig.dt();
   const auto cycles = static_cast<std::size_t>(std::ceil(task.duration / dt));
@@ -231,6 +248,11 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
     object_prev = scripted;
     const replica::ForceControlOutput& fo = admittance.update(fin);
     cmd.object_d = {scripted + fo.offset_W, Quat::Identity()};
+    const double seen = 0.5 * (chip->reading(0).dot(chip->chip().contact(0).normal) +
+                               chip->reading(1).dot(chip->chip().contact(1).normal));
+    cmd.grasp_closing =
+        squeeze.update(task.squeeze_control && rig.output().coordinated, task.squeeze_n, seen)
+            .closing;
 
     const std::array<robot::ArmState, 2> before = rig.states();
     ok = rig.step(cmd) && ok;
@@ -251,7 +273,10 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
             std::max(max_planned, (a.x_adapted.q * Vec3::UnitZ()).dot(a.wrench.head<3>()));
       }
     }
-    const double rel_err = have_rel0 && o.coordinated ? (rel.p - rel0.p).norm() : 0.0;
+    // Against the grasp as asked: taken at the switch, closed by the squeeze loop.
+    const double rel_err = have_rel0 && o.coordinated
+                               ? (rel.p - replica::closedGrasp(rel0, cmd.grasp_closing).p).norm()
+                               : 0.0;
     max_rel_err = std::max(max_rel_err, rel_err);
     std::array<double, 2> truth{}, tactile{}, joint{};
     for (int h = 0; h < 2; ++h) {
@@ -305,6 +330,8 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
     rec.push(o.coordinated ? 1.0 : 0.0);
     rec.push(ch.broken() ? 1.0 : 0.0);
     rec.push(setup.chip.break_force_n);
+    rec.push(1e3 * cmd.grasp_closing);
+    rec.push(task.squeeze_control && o.coordinated ? task.squeeze_n : 0.0);
     rec.push(rig.lastCycleUs());
     rec.endRow();
     cycles_run = k + 1;
@@ -329,6 +356,7 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
         {"tactile_right", "dome R"},
         {"squeeze_left", "true L"},
         {"squeeze_right", "true R"},
+        {"squeeze_target", "asked"},
         {"break_force", "the chip breaks"}}},
       {"chip [m]",
        {{"chip_x", "x"}, {"target_x", "target x"}, {"chip_z", "z"}, {"target_z", "target z"}}},
@@ -337,7 +365,9 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
         {"push_z", "push z"},
         {"admittance_x", "offset x"},
         {"admittance_z", "offset z"}}},
-      {"hands apart [mm]", {{"relative_err_mm", "relative pose error"}}},
+      {"grasp [mm]",
+       {{"relative_err_mm", "hands' relative position from the grasp asked"},
+        {"closing_mm", "closing asked by the squeeze loop"}}},
   };
   const std::string plot_error = ctx.plot
                                      ? plotCsv(rec.thinned() ? plot_data : rec.path(),

@@ -11,6 +11,7 @@
 #include <fictel/config/param_loader.h>
 #include <fictel/replica/arm_controller.h>
 #include <fictel/replica/force_control.h>
+#include <fictel/replica/squeeze_control.h>
 #include <fictel/replica/tool_wrench_estimator.h>
 
 #include "config_error_of.h"
@@ -53,13 +54,16 @@ std::vector<Declared> declaredNumbers() {
   const replica::ArmControllerParams arm;
   const replica::ToolWrenchParams wrench;
   const replica::ForceControlParams fc;
-  Collector c(""), w("wrench_observer"), f("force_control");
+  const replica::SqueezeControlParams squeeze;
+  Collector c(""), w("wrench_observer"), f("force_control"), q("squeeze_control");
   describeParams(arm, c);
   describeParams(wrench, w);
   describeParams(fc, f);
+  describeParams(squeeze, q);
   std::vector<Declared> all = c.numbers;
   all.insert(all.end(), w.numbers.begin(), w.numbers.end());
   all.insert(all.end(), f.numbers.begin(), f.numbers.end());
+  all.insert(all.end(), q.numbers.begin(), q.numbers.end());
   return all;
 }
 
@@ -85,7 +89,7 @@ TEST(DeclaredParams, TheDeclarationsAndGainsYamlListTheSameKeys) {
   std::set<std::string> in_file;
   for (const std::string& key : c.leafKeys()) {
     for (const char* section : {"interaction.", "motion_adaptation.", "wrench_observer.",
-                                "force_control.", "bimanual."}) {
+                                "force_control.", "bimanual.", "squeeze_control."}) {
       if (key.rfind(section, 0) == 0) in_file.insert(key);
     }
   }

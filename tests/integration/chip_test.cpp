@@ -27,8 +27,9 @@ TEST(Chip, TheChipIsTakenHeldPushedAndCarriedWhole) {
   EXPECT_EQ(s["plant_fault"], "");
   EXPECT_EQ(s["coordination_qp_failures"], 0);
   EXPECT_EQ(s["engage_failures"], 0);
-  // Held firmly, well under its strength, and steadily.
-  EXPECT_GT(s["hold_squeeze_n"].get<double>(), 0.3);
+  EXPECT_EQ(s["log_rows"], 21000);  // every cycle logged
+  // Held at the squeeze asked (1 N, closed on the domes' readings), under its strength, steadily.
+  EXPECT_NEAR(s["hold_squeeze_n"].get<double>(), 1.0, 0.05);
   EXPECT_LT(s["max_squeeze_force_n"].get<double>(), 1.5);
   EXPECT_LT(s["hold_squeeze_std_n"].get<double>(), 0.05);
   // The pair follows the push and the carry, and keeps its grip's shape.
@@ -55,6 +56,23 @@ TEST(Chip, WithoutTheAdmittanceThePairStandsAgainstThePush) {
   EXPECT_TRUE(off["chip_intact"].get<bool>());
   // The impedance alone gives way by the push over the hands' stiffness: a millimetre or so.
   EXPECT_LT(off["push_followed_mm"].get<double>(), 0.3 * on["push_followed_mm"].get<double>());
+}
+
+TEST(Chip, WithoutTheSqueezeLoopTheHandsPositionControlHoldsTheSqueezeBelowThePlan) {
+  const nlohmann::json s = chip("no_squeeze_loop", {"task.squeeze_control=false"});
+  SCOPED_TRACE(s.dump());
+  EXPECT_TRUE(s["chip_intact"].get<bool>());
+  EXPECT_NEAR(s["max_planned_squeeze_n"].get<double>(), 1.0, 0.01);
+  EXPECT_LT(s["hold_squeeze_n"].get<double>(), 0.85);  // 0.76 measured
+}
+
+TEST(Chip, ASqueezeAskedBeyondWhatTheChipMayTakeIsCappedByItsLimit) {
+  // grasp.contact.max_normal_force (1.5 N) caps the loop as it caps the planned wrenches.
+  const nlohmann::json s = chip("too_hard", {"task.squeeze_n=2.5"});
+  SCOPED_TRACE(s.dump());
+  EXPECT_TRUE(s["chip_intact"].get<bool>());
+  EXPECT_NEAR(s["hold_squeeze_n"].get<double>(), 1.5, 0.08);
+  EXPECT_LT(s["max_squeeze_force_n"].get<double>(), 2.0);
 }
 
 TEST(Chip, PressingTooHardBreaksTheChipAndTheRunIsNotStable) {

@@ -86,13 +86,13 @@ class BimanualTest : public ::testing::Test {
   }
 
   // Runs `ticks` ticks towards `target`, checking the invariants after each.
-  void run(const math::Pose& target, int ticks) {
+  void run(const math::Pose& target, int ticks, double closing = 0.0) {
     for (int k = 0; k < ticks; ++k) {
       const BimanualOutput& before = ma_.output();
       const std::array<JointVec, 2> q{before.arm[0].q_adapted, before.arm[1].q_adapted};
       const std::array<Vec3, 2> p{before.arm[0].x_adapted.p, before.arm[1].x_adapted.p};
       const Vec3 c = before.object_pose.p;
-      const BimanualOutput& out = ma_.update(arms_, target);
+      const BimanualOutput& out = ma_.update(arms_, target, closing);
       ASSERT_EQ(out.status, MotionAdaptationStatus::ok) << "tick " << k;
       ASSERT_EQ(out.qp_status, qp::SolveStatus::optimal);
       expectInvariants(out, q, p, c);
@@ -155,6 +155,26 @@ TEST_F(BimanualTest, CarriesTheObjectToItsTargetWithTheGraspClosed) {
   EXPECT_LT(e.tail<3>().norm(), 1e-2);
   // The hands kept their grasp while the object moved 7 cm and turned 14°.
   EXPECT_LT(max_closure_, 5e-4);
+}
+
+TEST_F(BimanualTest, ClosingTheGraspBringsTheHandsCloserAndKeepsTheObjectWhereItIs) {
+  ASSERT_TRUE(engage(0.01).ok());
+  const math::Pose start = ma_.output().object_pose;
+  const double apart = ma_.grasp().p.norm();
+  run(start, 300);
+  squeezed_ = true;
+  // Ramped in as the squeeze loop would (5 mm/s), then held.
+  for (int k = 1; k <= 800 && !HasFailure(); ++k) run(start, 1, 0.004 * std::min(1.0, k / 800.0));
+  run(start, 1500, 0.004);
+  ASSERT_FALSE(HasFailure());
+  const BimanualOutput& o = ma_.output();
+  EXPECT_NEAR(ma_.closing(), 0.004, 1e-15);
+  EXPECT_NEAR((o.arm[1].x_adapted.p - o.arm[0].x_adapted.p).norm(), apart - 0.004, 1e-4);
+  EXPECT_LT((o.object_pose.p - start.p).norm(), 1e-4);  // the object stayed between them
+  EXPECT_LT(o.closure_error.head<3>().norm(), 1e-4);    // against the closed grasp
+  // Opened again: exactly the grasp taken.
+  run(start, 1, 0.0);
+  EXPECT_NEAR(ma_.grasp().p.norm(), apart, 1e-15);
 }
 
 TEST_F(BimanualTest, AFragileObjectIsNeverSqueezedPastItsLimit) {

@@ -60,6 +60,24 @@ TEST_F(RelativeCartesianTest, PullsTheRightHandBackToItsGrasp) {
   EXPECT_NEAR(o.wrench_left[1], -o.wrench_right[1], 1e-12);
 }
 
+TEST_F(RelativeCartesianTest, AClosedGraspIsHeldWhereTheSqueezeLoopAsksAndCountsFromItsReference) {
+  // The hands 10 cm apart along y; closing the grasp 2 mm moves the goal 2 mm nearer.
+  rc_.setClosing(0.002);
+  EXPECT_NEAR(rc_.grasp().p.norm(), (left_.inverse() * right_).p.norm() - 0.002, 1e-12);
+  math::Pose r = right_;
+  r.p.y() += 0.002;  // the right hand where the closed grasp puts it: no force
+  EXPECT_LT(rc_.update(left_, Vec6::Zero(), r, Vec6::Zero(), true).wrench_right.norm(), 1e-9);
+  // Switched off and on again, it takes the hands' pose as they are, whatever the closing then.
+  for (int k = 0; k < 1000; ++k) rc_.update(left_, Vec6::Zero(), r, Vec6::Zero(), false);
+  ASSERT_EQ(rc_.output().weight, 0.0);
+  rc_.update(left_, Vec6::Zero(), right_, Vec6::Zero(), true);
+  EXPECT_NEAR((rc_.grasp().p - (left_.inverse() * right_).p).norm(), 0.0, 1e-12);
+  rc_.setClosing(0.003);  // 1 mm more than at the reference
+  EXPECT_NEAR(rc_.grasp().p.norm(), (left_.inverse() * right_).p.norm() - 0.001, 1e-12);
+  rc_.setClosing(std::nan(""));  // ignored
+  EXPECT_NEAR(rc_.grasp().p.norm(), (left_.inverse() * right_).p.norm() - 0.001, 1e-12);
+}
+
 TEST_F(RelativeCartesianTest, SwitchedOnFromOffItStartsRelaxedAndRamps) {
   ASSERT_TRUE(rc_.reset(left_.inverse() * right_, false).ok());
   math::Pose r = right_;

@@ -50,6 +50,9 @@ struct BimanualCommand {
   GraspedObject object;       ///< what the hands hold, read when coordination starts
   bool coordination = false;  ///< Command.multi_arm_coordination
   bool relative_cartesian = false;
+  /// [m] the hands this much closer than when coordination started (replica/grasp_closing.h,
+  /// replica/squeeze_control.h): the two-arm MA and the relative term follow it alike.
+  double grasp_closing = 0.0;
 };
 
 struct BimanualControllerOutput {

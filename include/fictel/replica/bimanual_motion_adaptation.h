@@ -176,8 +176,10 @@ class BimanualMotionAdaptation {
                 const GraspedObject& object) {
     return engage(arms, q_left, q_right, object, {object.com, Quat::Identity()});
   }
-  /// One tick towards the object target (its CoM frame, world). No allocation, no throw.
-  const BimanualOutput& update(const ArmPair& arms, const math::Pose& object_target);
+  /// One tick towards the object target (its CoM frame, world), the grasp closed by `closing`
+  /// [m] (replica/grasp_closing.h; non-finite: the last one kept). No allocation, no throw.
+  const BimanualOutput& update(const ArmPair& arms, const math::Pose& object_target,
+                               double closing = 0.0);
 
   /// Changes arm h's posture reference (finite values only; others are ignored).
   void setPosture(int h, const JointVec& q_posture);
@@ -185,8 +187,10 @@ class BimanualMotionAdaptation {
   const BimanualOutput& output() const { return out_; }
   const BimanualParams& params() const { return params_; }
   bool engaged() const { return engaged_; }
-  /// The grasp: the right hand's pose in the left hand's frame.
+  /// The grasp: the right hand's pose in the left hand's frame, as closed now.
   const math::Pose& grasp() const { return grasp_lr_; }
+  /// How far the grasp is closed [m] (replica/grasp_closing.h).
+  double closing() const { return closing_; }
   /// The full QP of the last update() (26 variables; for tests and diagnostics).
   const qp::QpProblem& problem() const { return problem_; }
   /// The QP actually solved: problem() with its equalities eliminated.
@@ -220,13 +224,19 @@ class BimanualMotionAdaptation {
   Vec6 closureError() const;
   Vec6 equilibriumResidual() const;
   void failTick();
+  void close(double closing);
 
   BimanualParams params_;
   bool configured_ = false, engaged_ = false, allowance_set_ = false;
   std::array<Arm, 2> arm_;
   double mass_ = 0.0;
   Vec3 com_in_left_ = Vec3::Zero();  // the CoM in the left hand's frame
-  math::Pose grasp_lr_;              // T_L⁻¹·T_R at engage()
+  math::Pose grasp_lr_;              // T_L⁻¹·T_R at engage(), closed by closing_
+  // At engage(): the grasp, the object's frame in each hand and the CoM in the left, unclosed.
+  math::Pose grasp_lr0_;
+  std::array<math::Pose, 2> object_in_hand0_;
+  Vec3 com_in_left0_ = Vec3::Zero();
+  double closing_ = 0.0;
   math::Pose last_target_;
 
   qp::DenseQpSolver solver_;

@@ -14,6 +14,7 @@
 // that starts relaxed (a ramp over a stretched spring would inject up to its energy).
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include <fictel/fic/nlpd.h>
@@ -58,7 +59,13 @@ class RelativeCartesianController {
                                         const math::Pose& x_right, const Vec6& twist_right,
                                         bool on);
 
-  const math::Pose& grasp() const { return grasp_lr_; }
+  /// Closes the grasp it holds by `closing` [m] (replica/grasp_closing.h), counted from the
+  /// closing at its last reference (a switch-on re-references it relaxed). Non-finite: ignored.
+  void setClosing(double closing) {
+    if (std::isfinite(closing)) closing_ = closing;
+  }
+  /// The grasp it holds now: its reference closed by the closing since.
+  math::Pose grasp() const;
   /// Energy held by the NLPD's springs [J].
   double storedEnergy() const { return nlpd_.storedEnergy(); }
   const RelativeCartesianOutput& output() const { return out_; }
@@ -68,6 +75,7 @@ class RelativeCartesianController {
   fic::Nlpd nlpd_;
   fic::TermSwitch ramp_;
   math::Pose grasp_lr_;
+  double closing_ = 0.0, closing_at_reference_ = 0.0;
   bool configured_ = false;
   RelativeCartesianOutput out_;
 };

@@ -25,7 +25,6 @@ struct HeldChipSetup {
   std::array<std::string, 2> tool_sites{"left_ee", "right_ee"};  ///< where the domes sit
   std::string chip_body = "chip";  ///< a mocap body: the chip starts where it is
   std::array<std::string, 2> dome_bodies{"left_dome", "right_dome"};  ///< mocap; "" = not drawn
-  std::uint64_t seed = 1;  ///< the readings' noise (dome h: seed + h)
 };
 
 class HeldChip final : public Environment {

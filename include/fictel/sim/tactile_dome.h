@@ -15,6 +15,7 @@
 // TacTip's does.
 #pragma once
 
+#include <cstdint>
 #include <random>
 #include <string>
 
@@ -36,6 +37,7 @@ struct TactileDomeParams {
   double depth_noise_m = 2.0e-5;  ///< σ of the seen deformation δ̂ [m] (pin tracking)
   double shear_noise_m = 2.0e-5;  ///< σ of the seen shear û [m], per axis
   double scale_error = 0.0;       ///< calibration error of this dome (0.05: reads 5 % high)
+  std::uint64_t seed = 1;         ///< its noise stream (HeldChip: dome h draws from seed + h)
 
   double stiffness() const;  ///< k = (4/3)·E*·√R [N/m^{3/2}]
   std::string validate(const std::string& prefix) const;
@@ -59,6 +61,7 @@ void describeParams(P& p, V& v) {
   v(p.shear_noise_m, {"shear_noise_m", "m", kNonNegative, "σ of the shear it sees, per axis"});
   v(p.scale_error, {"scale_error", "", params::Bounds{-0.5, 0.5, false, false},
                     "its calibration error (0.05 reads 5 % high)"});
+  v(p.seed, {"seed", "", kNonNegative, "the readings' noise stream"});
 }
 
 /// The normal force [N] of a dome pressed `depth` [m] at `rate` [m/s] (both > 0 pressing in).
