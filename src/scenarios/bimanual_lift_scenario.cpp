@@ -14,6 +14,7 @@
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/snapshots.h>
+#include <fictel/scenarios/two_arm_log.h>
 #include <fictel/scenarios/two_arm_rig.h>
 #include <fictel/sim/recorder.h>
 
@@ -75,13 +76,12 @@ math::Pose objectTarget(const LiftScript& s, const Vec3& c0, double t) {
 std::vector<std::string> logColumns() {
   std::vector<std::string> cols{"time"};
   for (const char* c :
-       {"box_x",        "box_y",         "box_z",       "target_x",   "target_y",
-        "target_z",     "box_turn",      "target_turn", "slip_mm",    "grasp_drift_mm",
-        "squeeze_left", "squeeze_right", "up_left",     "up_right",   "relative_weight",
-        "coordinated",  "tau1_left",     "tau2_left",   "tau1_right", "tau2_right",
-        "cycle_us"}) {
+       {"box_x", "box_y", "box_z", "target_x", "target_y", "target_z", "box_turn", "target_turn",
+        "slip_mm", "grasp_drift_mm", "squeeze_left", "squeeze_right", "up_left", "up_right",
+        "relative_weight", "coordinated", "cycle_us"}) {
     cols.emplace_back(c);
   }
+  appendTwoArmColumns(cols);
   return cols;
 }
 
@@ -190,11 +190,8 @@ nlohmann::json runBimanualLift(const config::Config& c, const ScenarioContext& c
     rec.push(up[1]);
     rec.push(o.relative.weight);
     rec.push(o.coordinated ? 1.0 : 0.0);
-    rec.push(o.arm[0].tau[0]);
-    rec.push(o.arm[0].tau[1]);
-    rec.push(o.arm[1].tau[0]);
-    rec.push(o.arm[1].tau[1]);
     rec.push(rig.lastCycleUs());
+    for (int h = 0; h < 2; ++h) pushArm(rec, before[h], o.arm[h].tau, rig.wrenchEstimate(h));
     rec.endRow();
     cycles_run = k + 1;
     if (ctx.progress && k % 1000 == 0) {

@@ -20,6 +20,7 @@
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/snapshots.h>
+#include <fictel/scenarios/two_arm_log.h>
 #include <fictel/scenarios/trajectory.h>
 #include <fictel/scenarios/two_arm_rig.h>
 #include <fictel/sim/held_chip.h>
@@ -110,13 +111,13 @@ Vec3 carryOffset(const ChipTask& k, double t) {
 std::vector<std::string> logColumns() {
   std::vector<std::string> cols{"time"};
   for (const char* c :
-       {"chip_x",       "chip_y",          "chip_z",        "target_x",     "target_y",
-        "target_z",     "squeeze_left",    "squeeze_right", "tactile_left", "tactile_right",
-        "joint_left",   "joint_right",     "push_x",        "push_z",       "admittance_x",
-        "admittance_z", "relative_err_mm", "coordinated",   "chip_broken",  "break_force",
-        "closing_mm",   "squeeze_target",  "cycle_us"}) {
+       {"chip_x", "chip_y", "chip_z", "target_x", "target_y", "target_z", "squeeze_left",
+        "squeeze_right", "tactile_left", "tactile_right", "joint_left", "joint_right", "push_x",
+        "push_z", "admittance_x", "admittance_z", "relative_err_mm", "coordinated", "chip_broken",
+        "break_force", "closing_mm", "squeeze_target", "cycle_us"}) {
     cols.emplace_back(c);
   }
+  appendTwoArmColumns(cols);
   return cols;
 }
 
@@ -333,6 +334,7 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
     rec.push(1e3 * cmd.grasp_closing);
     rec.push(task.squeeze_control && o.coordinated ? task.squeeze_n : 0.0);
     rec.push(rig.lastCycleUs());
+    for (int h = 0; h < 2; ++h) pushArm(rec, before[h], o.arm[h].tau, rig.wrenchEstimate(h));
     rec.endRow();
     cycles_run = k + 1;
     if (ctx.progress && k % 1000 == 0) {

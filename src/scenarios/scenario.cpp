@@ -118,7 +118,7 @@ void checkResourceLimits(const config::Config& c) {
     throw config::ConfigError("config field '" + key + "' (" + numberText(v) + ") " + limit +
                               " (resource limits: docs/logs.md)");
   };
-  for (const char* key : {"teleop.duration", "reach.duration"}) {
+  for (const char* key : {"teleop.duration", "reach.duration", "lift.duration", "task.duration"}) {
     if (!c.has(key)) continue;
     const double v = c.positive(key);
     if (v > kMaxDuration_s) {

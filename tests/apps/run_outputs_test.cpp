@@ -281,6 +281,8 @@ TEST(RunOutputs, SizesBeyondTheLimitsAreRefusedUpFrontNamingTheKeySet) {
        "link.jitter_s"},
       {{"run", "free-space", "--set", "link.feedback_hz=0.001"}, "link.feedback_hz"},
       {{"run", "reach", "--set", "reach.duration=1e6"}, "reach.duration"},
+      {{"run", "bimanual-lift", "--set", "lift.duration=1e6"}, "lift.duration"},
+      {{"run", "chip", "--set", "task.duration=1e6"}, "task.duration"},
       {{"sweep", "delay", "--delays", "0", "--feedback", "10", "--loss", "0", "--set",
         "teleop.duration=1e9"},
        "teleop.duration"},

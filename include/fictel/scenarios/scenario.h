@@ -65,7 +65,7 @@ void clearStopRequest() noexcept;  ///< for tests
 
 // Resource limits, checked before anything is allocated or written (docs/logs.md): every message
 // names the key the user set.
-inline constexpr double kMaxDuration_s = 3600.0;    ///< teleop.duration, reach.duration
+inline constexpr double kMaxDuration_s = 3600.0;    ///< teleop, reach, lift, task .duration
 inline constexpr double kMaxLinkDelay_s = 30.0;     ///< link.delay_s + link.jitter_s, one way
 inline constexpr double kMinFeedbackRate_hz = 0.1;  ///< link.feedback_hz
 /// Throws config::ConfigError naming the offending key.
