@@ -75,10 +75,9 @@ math::Pose objectTarget(const LiftScript& s, const Vec3& c0, double t) {
 
 std::vector<std::string> logColumns() {
   std::vector<std::string> cols{"time"};
-  for (const char* c :
-       {"box_x", "box_y", "box_z", "target_x", "target_y", "target_z", "box_turn", "target_turn",
-        "slip_mm", "grasp_drift_mm", "squeeze_left", "squeeze_right", "up_left", "up_right",
-        "relative_weight", "coordinated", "cycle_us"}) {
+  for (const char* c : {"box_x", "box_y", "box_z", "target_x", "target_y", "target_z", "box_turn",
+                        "target_turn", "slip_mm", "grasp_drift_mm", "squeeze_left", "squeeze_right",
+                        "up_left", "up_right", "relative_weight", "coordinated", "cycle_us"}) {
     cols.emplace_back(c);
   }
   appendTwoArmColumns(cols);

@@ -20,8 +20,8 @@
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/snapshots.h>
-#include <fictel/scenarios/two_arm_log.h>
 #include <fictel/scenarios/trajectory.h>
+#include <fictel/scenarios/two_arm_log.h>
 #include <fictel/scenarios/two_arm_rig.h>
 #include <fictel/sim/held_chip.h>
 #include <fictel/sim/recorder.h>
@@ -111,10 +111,11 @@ Vec3 carryOffset(const ChipTask& k, double t) {
 std::vector<std::string> logColumns() {
   std::vector<std::string> cols{"time"};
   for (const char* c :
-       {"chip_x", "chip_y", "chip_z", "target_x", "target_y", "target_z", "squeeze_left",
-        "squeeze_right", "tactile_left", "tactile_right", "joint_left", "joint_right", "push_x",
-        "push_z", "admittance_x", "admittance_z", "relative_err_mm", "coordinated", "chip_broken",
-        "break_force", "closing_mm", "squeeze_target", "cycle_us"}) {
+       {"chip_x",       "chip_y",          "chip_z",        "target_x",     "target_y",
+        "target_z",     "squeeze_left",    "squeeze_right", "tactile_left", "tactile_right",
+        "joint_left",   "joint_right",     "push_x",        "push_z",       "admittance_x",
+        "admittance_z", "relative_err_mm", "coordinated",   "chip_broken",  "break_force",
+        "closing_mm",   "squeeze_target",  "cycle_us"}) {
     cols.emplace_back(c);
   }
   appendTwoArmColumns(cols);

@@ -40,6 +40,9 @@ constexpr std::array kScenarios{
     ScenarioInfo{"chip",
                  "two arms with tactile domes take a potato chip, yield to a push, carry it",
                  &runChip},
+    ScenarioInfo{"bimanual-teleop",
+                 "one haptic device carries a box with two arms through a delayed link",
+                 &runBimanualTeleop},
 };
 
 std::atomic<bool> g_stop{false};

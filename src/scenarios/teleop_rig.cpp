@@ -16,6 +16,8 @@ namespace {
 constexpr double kTick_s = 1e-3;
 constexpr double kCommandRate_hz = 1000.0;
 
+}  // namespace
+
 link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std::uint64_t seed) {
   link::SimulatedChannelParams w;
   w.delay_s = l.delay_s;
@@ -55,8 +57,6 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
   p.history_s = 2.0 * (l.delay_s + l.jitter_s) + 4.0 / l.feedback_hz + 1.0;
   return p;
 }
-
-}  // namespace
 
 LinkConfig readLinkConfig(const config::Config& c) {
   LinkConfig l;

@@ -18,3 +18,4 @@ fictel_add_test(test_bimanual_loop SOURCES bimanual_loop_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS integration TIMEOUT 600)
 fictel_add_test(test_bimanual_lift SOURCES bimanual_lift_test.cpp LABELS integration TIMEOUT 600)
 fictel_add_test(test_chip SOURCES chip_test.cpp LABELS integration TIMEOUT 600)
+fictel_add_test(test_bimanual_teleop SOURCES bimanual_teleop_test.cpp LABELS integration TIMEOUT 600)

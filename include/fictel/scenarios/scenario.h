@@ -122,6 +122,9 @@ nlohmann::json runRehab(const config::Config& config, const ScenarioContext& ctx
 nlohmann::json runUltrasound(const config::Config& config, const ScenarioContext& ctx);
 /// `bimanual-lift`: two arms squeeze a box, lift, carry and set it down (docs/bimanual.md).
 nlohmann::json runBimanualLift(const config::Config& config, const ScenarioContext& ctx);
+/// `chip`: two tactile domes take, hold, yield with and carry a potato chip (docs/bimanual.md).
 nlohmann::json runChip(const config::Config& config, const ScenarioContext& ctx);
+/// `bimanual-teleop`: one device carries a box with two arms through the link (docs/bimanual.md).
+nlohmann::json runBimanualTeleop(const config::Config& config, const ScenarioContext& ctx);
 
 }  // namespace fictel::scenarios

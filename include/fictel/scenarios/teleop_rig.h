@@ -51,6 +51,16 @@ void describeParams(P& p, V& v) {
 /// Reads and validates section `link`; throws config::ConfigError naming the bad field.
 LinkConfig readLinkConfig(const config::Config& c);
 
+/// One direction of the simulated link: the section's delay, jitter (capped at the delay) and
+/// loss, at `rate_hz` (≥ 1 kHz: unlimited), polled every 1 ms.
+link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std::uint64_t seed);
+
+/// The master's parameters (section `master`, the IC switches of the gains, a history long
+/// enough for the link's round trip), its handle aligned with `start`'s orientation and its
+/// C_M mirroring the replica's spring `replica_nlpd`.
+master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
+                                  const math::Pose& start, const fic::FicProfile& replica_nlpd);
+
 class TeleopRig {
  public:
   /// Builds both sides from the scenario config (plant, interaction, motion_adaptation, link).

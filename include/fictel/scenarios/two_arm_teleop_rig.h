@@ -1,0 +1,95 @@
+// Bilateral teleoperation of two arms from one haptic device, in one process, on the simulation
+// clock:
+//
+//   operator hand → device → MasterController (drives both arms) ──Command (1 kHz)──▶
+//   LatestReceiver → a CommandGate per arm → BimanualController (TwoArmRig: MA → IC → plant)
+//   ──Feedback (link.feedback_hz)──▶ master
+//
+// Independent, each arm follows its own commanded pose (the device moves both alike). While the
+// command asks for multi-arm coordination and both gates follow, the device moves the object:
+// its target is the hands' midpoint when coordination started, moved by the left arm's commanded
+// motion since then (translated, and turned about the object's frame). A gate that holds (stale
+// link, operator disengaged) freezes the object's target: the hands keep the object where it is,
+// they never let go on their own. The feedback carries each arm's measured pose and its h_e from
+// the joint torques; the master renders their sum, in which the squeeze cancels: the operator
+// feels what the object meets (its weight, a push). One tick() is one 1 ms cycle of both sides.
+#pragma once
+
+#include <array>
+
+#include <fictel/config/config.h>
+#include <fictel/link/channel.h>
+#include <fictel/link/latest_receiver.h>
+#include <fictel/link/simulated_channel.h>
+#include <fictel/master/master_controller.h>
+#include <fictel/replica/command_gate.h>
+#include <fictel/scenarios/teleop_rig.h>
+#include <fictel/scenarios/two_arm_rig.h>
+#include <fictel/sim/haptic_device_sim.h>
+#include <fictel/sim/operator_hand.h>
+
+namespace fictel::scenarios {
+
+/// What the replica side adds to the operator's command each tick (its own loops, the task).
+struct TwoArmReplicaInputs {
+  replica::GraspedObject object;      ///< what the hands hold (read when coordination starts)
+  double grasp_closing = 0.0;         ///< [m] replica/squeeze_control.h
+  Vec3 object_offset = Vec3::Zero();  ///< [m] added to the object's target (an admittance)
+};
+
+class TwoArmTeleopRig {
+ public:
+  /// Both sides from the scenario config (TwoArmRig's sections, `link`, `master`). Throws
+  /// config::ConfigError naming the bad field.
+  explicit TwoArmTeleopRig(const config::Config& c);
+  TwoArmTeleopRig(const TwoArmTeleopRig&) = delete;
+  TwoArmTeleopRig& operator=(const TwoArmTeleopRig&) = delete;
+
+  /// One 1 ms cycle of both sides; false once an arm has faulted.
+  bool tick(const sim::OperatorIntent& intent, const TwoArmReplicaInputs& in);
+  /// The operator's console: the master's switches (coordination, relative term, …), sent with
+  /// the next command.
+  bool setSwitches(const master::MasterSwitches& s) { return master_.setSwitches(s); }
+
+  double time() const { return device_.time(); }
+  TwoArmRig& replica() { return replica_; }
+  const TwoArmRig& replica() const { return replica_; }
+  const master::MasterController& master() const { return master_; }
+  const sim::HapticDeviceSim& device() const { return device_; }
+  const sim::OperatorHand& hand() const { return hand_; }
+  const replica::GateOutput& gate(int h) const { return gate_out_[h]; }
+  const link::SimulatedChannel& commandWire() const { return command_wire_; }
+  const link::SimulatedChannel& feedbackWire() const { return feedback_wire_; }
+  const LinkConfig& linkConfig() const { return link_; }
+  /// The command the replica's controller was given this tick.
+  const replica::BimanualCommand& replicaCommand() const { return cmd_; }
+  /// The arms' states the controller saw this tick (before the plant step).
+  const std::array<robot::ArmState, 2>& statesBefore() const { return before_; }
+  const link::Feedback& lastFeedback() const { return feedback_; }
+
+ private:
+  void objectTarget(const TwoArmReplicaInputs& in);
+  void buildFeedback(const link::Command* cmd);
+
+  LinkConfig link_;
+  TwoArmRig replica_;
+  sim::HapticDeviceSim device_;
+  sim::OperatorHand hand_;
+  master::MasterController master_{device_};
+  link::SimulatedChannel command_wire_, feedback_wire_;
+  link::Channel<link::Command> command_tx_{command_wire_}, command_rx_{command_wire_};
+  link::Channel<link::Feedback> feedback_tx_{feedback_wire_}, feedback_rx_{feedback_wire_};
+  link::LatestReceiver<link::Command> replica_in_;
+  link::LatestReceiver<link::Feedback> master_in_;
+  std::array<replica::CommandGate, 2> gate_;
+  std::array<replica::GateOutput, 2> gate_out_;
+  replica::BimanualCommand cmd_;
+  bool coordinate_ = false, relative_ = false;  // as the last fresh command asked
+  math::Pose object_start_, left_start_;        // at coordination's start
+  math::Pose object_target_;                    // the device's part of the object's target
+  std::array<robot::ArmState, 2> before_;
+  link::Feedback feedback_{};
+  bool ok_ = true;
+};
+
+}  // namespace fictel::scenarios

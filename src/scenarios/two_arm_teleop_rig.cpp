@@ -1,0 +1,136 @@
+#include <algorithm>
+#include <cmath>
+
+#include <fictel/link/message_conversions.h>
+#include <fictel/scenarios/two_arm_teleop_rig.h>
+
+namespace fictel::scenarios {
+namespace {
+
+constexpr double kTick_s = 1e-3;
+constexpr double kCommandRate_hz = 1000.0;
+
+}  // namespace
+
+TwoArmTeleopRig::TwoArmTeleopRig(const config::Config& c)
+    : link_(readLinkConfig(c)), replica_(c), replica_in_(command_rx_), master_in_(feedback_rx_) {
+  for (auto [wire, rate, seed] : {std::tuple{&command_wire_, kCommandRate_hz, link_.seed},
+                                  std::tuple{&feedback_wire_, link_.feedback_hz, link_.seed + 1}}) {
+    if (Status s = wire->configure(wireParams(link_, rate, seed)); !s.ok()) {
+      throw config::ConfigError("link: " + s.message());
+    }
+  }
+  if (Status s = replica_in_.configure({.silence_timeout_s = link_.command_timeout_s}); !s.ok()) {
+    throw config::ConfigError("link.command_timeout_s: " + s.message());
+  }
+  const double feedback_silence_s = std::max(0.3, 3.0 / link_.feedback_hz);
+  if (Status s = master_in_.configure({.silence_timeout_s = feedback_silence_s}); !s.ok()) {
+    throw config::ConfigError("link.feedback_hz: " + s.message());
+  }
+  const replica::BimanualController& ctl = replica_.controller();
+  const std::array<math::Pose, 2> start{ctl.arm(0).startPose(), ctl.arm(1).startPose()};
+  master::MasterParams mp =
+      masterParams(c, link_, start[0], ctl.arm(0).ic().nlpd().params().linear);
+  mp.driven_arms = link::kAllArms;  // one device, both arms
+  if (Status s = master_.configure(mp); !s.ok()) throw config::ConfigError(s.message());
+  if (Status s = master_.reset(start); !s.ok()) throw config::ConfigError("grasp: " + s.message());
+  cmd_ = replica_.holdCommand();
+  for (int h = 0; h < 2; ++h) {
+    if (Status s = gate_[h].configure({}, h, kTick_s); !s.ok()) {
+      throw config::ConfigError(s.message());
+    }
+    if (Status s = gate_[h].reset(start[h], cmd_.arm[h].switches); !s.ok()) {
+      throw config::ConfigError("grasp: " + s.message());
+    }
+  }
+  object_start_ = object_target_ = {0.5 * (start[0].p + start[1].p), Quat::Identity()};
+  left_start_ = start[0];
+  before_ = replica_.states();
+}
+
+void TwoArmTeleopRig::objectTarget(const TwoArmReplicaInputs& in) {
+  const bool following = gate_out_[0].state == replica::GateState::kFollowing &&
+                         gate_out_[1].state == replica::GateState::kFollowing;
+  const bool was = replica_.output().coordinated;
+  // Coordination starts only while both arms follow the operator; once on it stays on while the
+  // link is silent (the hands keep the object), until a command switches it off.
+  cmd_.coordination = coordinate_ && (was || following);
+  if (cmd_.coordination && !was) {
+    object_start_ = {0.5 * (replica_.tcp(0).p + replica_.tcp(1).p), Quat::Identity()};
+    left_start_ = gate_out_[0].x_d;
+    object_target_ = object_start_;
+  } else if (cmd_.coordination && following) {
+    const math::Pose& x = gate_out_[0].x_d;
+    object_target_.p = object_start_.p + (x.p - left_start_.p);
+    object_target_.q = (x.q * left_start_.q.conjugate() * object_start_.q).normalized();
+  }  // else: a gate holds: the object's target stays where it was
+  cmd_.object_d = {object_target_.p + in.object_offset, object_target_.q};
+  cmd_.object = in.object;
+  cmd_.grasp_closing = in.grasp_closing;
+}
+
+bool TwoArmTeleopRig::tick(const sim::OperatorIntent& intent, const TwoArmReplicaInputs& in) {
+  const double t = device_.time();
+
+  // Master: the latest feedback and its age on the master clock, one tick, publish.
+  master_in_.update(t);
+  const link::Feedback* fb = master_in_.hasMessage() ? &master_in_.latest() : nullptr;
+  const double age = fb != nullptr ? t - master_in_.monitor().lastArrivalTime() : 0.0;
+  master_.update(fb, age);
+  command_tx_.publish(master_.command(), master_.diagnostics().device.time_s);
+
+  // The operator's hand acts on the device.
+  master::HapticDeviceState s;
+  device_.read(s);
+  device_.step(hand_.update(intent, s));
+
+  // Replica: latest command → a watchdog gate per arm → the two-arm controller → plant.
+  replica_in_.update(t);
+  const link::Command* cmd = replica_in_.hasMessage() ? &replica_in_.latest() : nullptr;
+  const bool fresh = !replica_in_.stale(t);
+  for (int h = 0; h < 2; ++h) {
+    gate_[h].update(cmd, fresh, replica_.tcp(h), gate_out_[h]);
+    cmd_.arm[h].x_d = gate_out_[h].x_d;
+    cmd_.arm[h].twist_d = gate_out_[h].twist_d;
+    cmd_.arm[h].switches = gate_out_[h].switches;
+  }
+  if (cmd != nullptr && fresh) {
+    coordinate_ = cmd->multi_arm_coordination;
+    relative_ = cmd->relative_cartesian;
+  }
+  cmd_.relative_cartesian = relative_;
+  objectTarget(in);
+  before_ = replica_.states();
+  ok_ = replica_.step(cmd_) && ok_;
+  buildFeedback(cmd);
+  feedback_tx_.publish(feedback_, t);
+  return ok_;
+}
+
+void TwoArmTeleopRig::buildFeedback(const link::Command* cmd) {
+  feedback_ = link::Feedback{};
+  feedback_.active_arms = link::kAllArms;
+  if (cmd != nullptr) {
+    feedback_.status = link::kReplicaCommandReceived;
+    feedback_.last_command_sequence = cmd->header.sequence;
+    feedback_.last_command_send_time_s = cmd->header.send_time_s;
+  }
+  if (gate_out_[0].reason == replica::HoldReason::kStale) {
+    feedback_.status |= link::kReplicaWatchdogHolding;
+  }
+  if (replica_.output().coordinated) feedback_.status |= link::kReplicaCoordinationActive;
+  for (int h = 0; h < 2; ++h) {
+    link::ArmFeedback& arm = feedback_.arms[static_cast<std::size_t>(h)];
+    arm.h_e_W = link::toArray(replica_.wrenchEstimate(h));
+    link::setMeasuredPose(arm, replica_.tcp(h));
+    const replica::ArmControllerOutput& o = replica_.output().arm[h];
+    const bool ma_short =
+        replica_.output().coordinated
+            ? replica_.output().coordination.status != replica::MotionAdaptationStatus::ok
+            : o.ma.active.any() || o.ma.status != replica::MotionAdaptationStatus::ok;
+    if (ma_short) arm.status |= link::kArmMaInfeasible;
+    if (replica_.plant().faulted(h)) arm.status |= link::kArmPlantFault;
+  }
+}
+
+}  // namespace fictel::scenarios
