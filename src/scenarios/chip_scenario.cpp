@@ -1,10 +1,14 @@
-// `fictel run chip`: the paper's bimanual experiment. Two Pandas with soft tactile domes
-// (sim/tactile_dome.h) take a potato chip from someone's fingers — the left dome touches it
-// first, then the right — hold it coordinated while the fingers let go, yield when the user
-// pushes it (an admittance on the object, the FC on the domes' readings) and carry it round a
-// loop (impedance), on the simulation clock (docs/bimanual.md). The chip (1.5 g) breaks above 2 N
-// of squeeze. The run compares the squeeze the domes report with what each arm's joint torques
-// say (the paper found the latter unreliable at these forces).
+// `fictel run chip`: the paper's bimanual experiment, teleoperated (scenarios/two_arm_teleop_rig.h:
+// one device, both arms, through the link). Two Pandas with soft tactile domes
+// (sim/tactile_dome.h) take a potato chip from someone's fingers — the console switches the left
+// arm's FC on first (its dome closes onto the chip until it presses contact_force_n), then the
+// right's — hold it coordinated with the squeeze closed on the domes' readings while the fingers
+// let go, yield when the user pushes it (an admittance on the object, the FC on the domes'
+// readings) and carry it where the operator moves the handle (impedance), on the simulation clock
+// (docs/bimanual.md). The domes are the arms' h_e (the instrumented end-effector): the FCs track
+// them and the operator feels them. The chip (1.5 g) breaks above 2 N of squeeze. The run
+// compares the squeeze the domes report with what each arm's joint torques say (the paper found
+// the latter unreliable at these forces).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,9 +24,10 @@
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/snapshots.h>
+#include <fictel/scenarios/teleop_script.h>
 #include <fictel/scenarios/trajectory.h>
 #include <fictel/scenarios/two_arm_log.h>
-#include <fictel/scenarios/two_arm_rig.h>
+#include <fictel/scenarios/two_arm_teleop_rig.h>
 #include <fictel/sim/held_chip.h>
 #include <fictel/sim/recorder.h>
 #include <fictel/sim/sim_error.h>
@@ -34,13 +39,12 @@ namespace {
 struct ChipTask {
   double left_scale_error = 0.04;
   double right_scale_error = -0.03;
-  double left_approach_s = 0.5;
-  double right_approach_s = 2.0;
-  double approach_move_s = 1.0;
-  double press_m = 0.003;
-  double engage_s = 3.5;
-  double release_holder_s = 4.5;
-  double push_s = 5.5;
+  double left_contact_s = 0.5;
+  double right_contact_s = 2.0;
+  double contact_force_n = 0.3;
+  double engage_s = 4.0;
+  double release_holder_s = 5.0;
+  double push_s = 6.0;
   double push_duration_s = 4.0;
   Vec3 push_force = Vec3(0.3, 0.0, 0.15);
   bool squeeze_control = true;
@@ -48,9 +52,7 @@ struct ChipTask {
   bool admittance = true;
   double admittance_settle_s = 1.0;
   double carry_s = 11.5;
-  double carry_period_s = 4.0;
-  Vec3 carry_amplitude = Vec3(0.03, 0.0, 0.02);
-  std::uint64_t carry_loops = 2;
+  double carry_end_s = 19.5;
   double duration = 21.0;
 };
 
@@ -63,10 +65,10 @@ void describeParams(P& p, V& v) {
   const params::Bounds calibration{-0.5, 0.5, false, false};
   v(p.left_scale_error, {"left_scale_error", "", calibration, "the left dome's calibration error"});
   v(p.right_scale_error, {"right_scale_error", "", calibration, "the right dome's"});
-  v(p.left_approach_s, {"left_approach_s", "s", kNonNegative, "the left dome sets off"});
-  v(p.right_approach_s, {"right_approach_s", "s", kNonNegative, "the right dome sets off"});
-  v(p.approach_move_s, {"approach_move_s", "s", kPositive, "each approach takes this"});
-  v(p.press_m, {"press_m", "m", kNonNegative, "each target this far past the chip's face"});
+  v(p.left_contact_s, {"left_contact_s", "s", kNonNegative, "the left arm's FC switched on"});
+  v(p.right_contact_s, {"right_contact_s", "s", kNonNegative, "the right arm's FC switched on"});
+  v(p.contact_force_n,
+    {"contact_force_n", "N", kNonNegative, "each FC closes its dome onto the chip to this"});
   v(p.engage_s, {"engage_s", "s", kNonNegative, "coordination and the relative term on"});
   v(p.release_holder_s, {"release_holder_s", "s", kNonNegative, "the fingers let go"});
   v(p.push_s, {"push_s", "s", kNonNegative, "the user pushes the chip"});
@@ -81,31 +83,14 @@ void describeParams(P& p, V& v) {
   v(p.admittance, {"admittance", "", {}, "the pair yields to the push (off: impedance alone)"});
   v(p.admittance_settle_s,
     {"admittance_settle_s", "s", kNonNegative, "the admittance stays on after the push"});
-  v(p.carry_s, {"carry_s", "s", kNonNegative, "the pair carries the chip"});
-  v(p.carry_period_s, {"carry_period_s", "s", kPositive, "round a loop this long"});
-  v(p.carry_amplitude, {"carry_amplitude", "m", kAnyFinite, "of this size (x, y, z)"});
-  v(p.carry_loops, {"carry_loops", "", kNonNegative, "this many times"});
+  v(p.carry_s, {"carry_s", "s", kNonNegative, "the operator's carry starts (for the metric)"});
+  v(p.carry_end_s, {"carry_end_s", "s", kNonNegative, "and ends"});
   v(p.duration, {"duration", "s", kPositive, "simulated"});
 }
 
 double bump(double t, double start, double length) {
   const double s = (t - start) / length;
   return s <= 0.0 || s >= 1.0 ? 0.0 : std::pow(std::sin(M_PI * s), 2);
-}
-
-// The loop the pair carries the chip round, from where it is held (0 outside the carry), eased
-// on and off over a quarter loop so that the target's velocity never jumps.
-Vec3 carryOffset(const ChipTask& k, double t) {
-  const double tc = t - k.carry_s;
-  const double length = static_cast<double>(k.carry_loops) * k.carry_period_s;
-  if (tc <= 0.0 || tc >= length) return Vec3::Zero();
-  const double ease = 0.25 * k.carry_period_s;
-  const double fade =
-      minJerk(std::min(1.0, tc / ease)) * minJerk(std::min(1.0, (length - tc) / ease));
-  const double w = 2.0 * M_PI / k.carry_period_s;
-  const Vec3& a = k.carry_amplitude;
-  return fade * Vec3(a.x() * std::sin(w * tc), a.y() * std::sin(w * tc),
-                     a.z() * 0.5 * (1.0 - std::cos(w * tc)));
 }
 
 std::vector<std::string> logColumns() {
@@ -140,7 +125,9 @@ struct EstimateError {
 }  // namespace
 
 nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
-  TwoArmRig rig(c);
+  TwoArmTeleopRig teleop(c);
+  TwoArmRig& rig = teleop.replica();
+  const sim::KeyframeScript script = readKeyframeScript(c);
   ChipTask task;
   config::loadDeclared(c, "task", task);
   sim::HeldChipSetup setup;
@@ -191,22 +178,21 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
                                     RunMetrics(rig.plant().limits(), dt)};
   Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
 
-  // Each dome sets off from where it starts, along the line to the chip, to press_m past its face.
+  // Each arm's FC closes its dome onto the chip along the line from where it starts.
   const Vec3 chip0 = chip->chip().position();
-  std::array<Vec3, 2> approach_dir, start_p;
-  std::array<double, 2> approach_len{0.0, 0.0};
-  const double face = setup.dome.radius_m + setup.chip.half_thickness_m;
-  for (int h = 0; h < 2; ++h) {
-    start_p[h] = chip->domeCenter(h);
-    approach_dir[h] = (chip0 - start_p[h]).normalized();
-    approach_len[h] = (chip0 - start_p[h]).norm() - face + task.press_m;
-  }
-  const std::array<double, 2> approach_s{task.left_approach_s, task.right_approach_s};
+  std::array<Vec3, 2> approach_dir;
+  for (int h = 0; h < 2; ++h) approach_dir[h] = (chip0 - chip->domeCenter(h)).normalized();
+  const std::array<double, 2> contact_s{task.left_contact_s, task.right_contact_s};
+  std::array<bool, 2> fc_on{false, false};
+  bool engaged = false;
 
-  replica::BimanualCommand cmd = rig.holdCommand();
-  cmd.object = {setup.chip.mass_kg, chip0};
+  TwoArmReplicaInputs in;
+  in.object = {setup.chip.mass_kg, chip0};
+  std::array<Vec6, 2> sensed{Vec6::Zero(), Vec6::Zero()};  // the domes: the arms' h_e
+  in.sensed_wrench = &sensed;
   math::Pose rel0;
   bool have_rel0 = false, ok = true;
+  double max_felt_push = 0.0;  // along the push, on the operator's handle
   double max_rel_err = 0.0, max_push_follow = 0.0, carry_sq = 0.0, max_planned = 0.0;
   long carry_n = 0;
   std::array<double, 2> peak_force{0.0, 0.0};
@@ -214,50 +200,62 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
   double quiet_sum = 0.0, quiet_sq = 0.0;
   long quiet_n = 0;
   std::size_t cycles_run = 0;
-  Vec3 object_prev = chip0;
+  Vec3 object_prev = teleop.deviceObjectTarget().p;
   double broken_at = -1.0;
   const double push_end = task.push_s + task.push_duration_s;
-  const double carry_end =
-      task.carry_s + static_cast<double>(task.carry_loops) * task.carry_period_s;
+  const double carry_end = task.carry_end_s;
 
   const auto wall0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < cycles; ++k) {
     if (stopRequested()) break;
     const double t = rig.plant().time();
-    const bool coordinated = t >= task.engage_s;
-    cmd.coordination = coordinated;
-    cmd.relative_cartesian = coordinated;
+    // The console: each arm's FC on in turn (the asymmetric first contact), then coordination
+    // and the relative term (the FCs give way to the two-arm MA).
+    master::MasterSwitches sw = teleop.master().switches();
+    bool changed = false;
     for (int h = 0; h < 2; ++h) {
-      const double s = minJerk(std::clamp((t - approach_s[h]) / task.approach_move_s, 0.0, 1.0));
-      cmd.arm[h].x_d = rig.controller().arm(h).startPose();
-      cmd.arm[h].x_d.p += s * approach_len[h] * approach_dir[h];
+      if (!fc_on[h] && !engaged && t >= contact_s[h]) {
+        link::ForceControlCommand& f = sw.force[static_cast<std::size_t>(h)];
+        f.enabled = true;
+        f.axes = 0b111;  // all three: it closes along its approach line, holds still across it
+        for (int i = 0; i < 3; ++i) f.h_d_W[i] = task.contact_force_n * approach_dir[h][i];
+        fc_on[h] = changed = true;
+      }
     }
+    if (!engaged && t >= task.engage_s) {
+      for (auto& f : sw.force) f.enabled = false;
+      sw.multi_arm_coordination = sw.relative_cartesian = true;
+      engaged = changed = true;
+    }
+    if (changed) teleop.setSwitches(sw);
     if (t >= task.release_holder_s && chip->chip().held()) chip->releaseHolder();
     const Vec3 push = bump(t, task.push_s, task.push_duration_s) * task.push_force;
     chip->setPush(push);
+    for (int h = 0; h < 2; ++h) sensed[h].head<3>() = chip->reading(h);
 
-    // The object's target: where the chip was taken, moved by the admittance and the carry.
-    const Vec3 scripted = chip0 + carryOffset(task, t);
+    // The object's admittance on the device's target: the user's push moves it.
+    const bool coordinated = rig.output().coordinated;
+    const Vec3 device_target = teleop.deviceObjectTarget().p;
     replica::ForceControlInput fin;
     fin.enabled = task.admittance && coordinated && t >= task.push_s &&
                   t < push_end + task.admittance_settle_s;
     fin.axes = 0b101;  // x and z: the squeeze axis y is the domes' own
     fin.h_d_W.head<3>() = -setup.chip.mass_kg * gravity;
     fin.h_e_W.head<3>() = chip->reading(0) + chip->reading(1);
-    fin.p_d_W = scripted;
-    fin.v_d_W = (scripted - object_prev) / dt;
+    fin.p_d_W = device_target;
+    fin.v_d_W = (device_target - object_prev) / dt;
     fin.tool_W = 0.5 * (rig.tcp(0).p + rig.tcp(1).p);
-    object_prev = scripted;
-    const replica::ForceControlOutput& fo = admittance.update(fin);
-    cmd.object_d = {scripted + fo.offset_W, Quat::Identity()};
+    object_prev = device_target;
+    in.object_offset = admittance.update(fin).offset_W;
+    const replica::ForceControlOutput& fo = admittance.output();
     const double seen = 0.5 * (chip->reading(0).dot(chip->chip().contact(0).normal) +
                                chip->reading(1).dot(chip->chip().contact(1).normal));
-    cmd.grasp_closing =
-        squeeze.update(task.squeeze_control && rig.output().coordinated, task.squeeze_n, seen)
-            .closing;
+    in.grasp_closing =
+        squeeze.update(task.squeeze_control && coordinated, task.squeeze_n, seen).closing;
 
-    const std::array<robot::ArmState, 2> before = rig.states();
-    ok = rig.step(cmd) && ok;
+    ok = teleop.tick(script.at(t), in) && ok;
+    const std::array<robot::ArmState, 2>& before = teleop.statesBefore();
+    const replica::BimanualCommand& cmd = teleop.replicaCommand();
     snapshots.update(rig.plant(), t);
     const replica::BimanualControllerOutput& o = rig.output();
 
@@ -308,6 +306,8 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
         task.push_force.norm() > 0.0) {
       max_push_follow =
           std::max(max_push_follow, (ch.position() - chip0).dot(task.push_force.normalized()));
+      max_felt_push = std::max(
+          max_felt_push, teleop.master().wrench().head<3>().dot(task.push_force.normalized()));
     }
     if (t >= task.carry_s && t < carry_end) {
       carry_sq += (ch.position() - cmd.object_d.p).squaredNorm();
@@ -402,6 +402,7 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
   s["hold_squeeze_std_n"] = quiet_std;
   s["relative_pose_error_mm"] = 1e3 * max_rel_err;
   s["push_followed_mm"] = 1e3 * max_push_follow;
+  s["felt_push_n"] = max_felt_push;
   s["carry_tracking_rms_mm"] =
       carry_n > 0 ? 1e3 * std::sqrt(carry_sq / static_cast<double>(carry_n)) : 0.0;
   s["chip_off_grasp_mm"] = 1e3 * midpoint_gap;

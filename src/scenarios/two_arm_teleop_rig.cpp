@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fictel/config/param_loader.h>
 #include <fictel/link/message_conversions.h>
 #include <fictel/scenarios/two_arm_teleop_rig.h>
 
@@ -41,6 +42,15 @@ TwoArmTeleopRig::TwoArmTeleopRig(const config::Config& c)
     }
     if (Status s = gate_[h].reset(start[h], cmd_.arm[h].switches); !s.ok()) {
       throw config::ConfigError("grasp: " + s.message());
+    }
+  }
+  replica::ForceControlParams fc;
+  config::loadDeclared(c, "force_control", fc);
+  fc.max_force_n = std::min(fc.max_force_n, forceControlCeiling(c));
+  fc.max_offset_m = c.positive("safety.force_control_reach_m");
+  for (int h = 0; h < 2; ++h) {
+    if (Status s = fc_[h].configure(fc, kTick_s, "force_control"); !s.ok()) {
+      throw config::ConfigError(s.message());
     }
   }
   object_start_ = object_target_ = {0.5 * (start[0].p + start[1].p), Quat::Identity()};
@@ -100,14 +110,39 @@ bool TwoArmTeleopRig::tick(const sim::OperatorIntent& intent, const TwoArmReplic
   }
   cmd_.relative_cartesian = relative_;
   objectTarget(in);
+  forceControl(cmd, in);
   before_ = replica_.states();
   ok_ = replica_.step(cmd_) && ok_;
-  buildFeedback(cmd);
+  buildFeedback(cmd, in);
   feedback_tx_.publish(feedback_, t);
   return ok_;
 }
 
-void TwoArmTeleopRig::buildFeedback(const link::Command* cmd) {
+void TwoArmTeleopRig::forceControl(const link::Command* cmd, const TwoArmReplicaInputs& in) {
+  // Each arm's FC, as in the one-arm rig: on the axes its command switches to force, the target
+  // yields until the tool presses with h_d. Coordinated, the object's target rules (the FC's
+  // offsets return to zero, unused); a holding gate switches it off.
+  for (int h = 0; h < 2; ++h) {
+    replica::ForceControlInput f;
+    if (cmd != nullptr && gate_out_[h].state == replica::GateState::kFollowing &&
+        !cmd_.coordination) {
+      const link::ForceControlCommand& fc = cmd->arms[static_cast<std::size_t>(h)].force;
+      f.enabled = fc.enabled;
+      f.axes = fc.axes;
+      f.h_d_W = Eigen::Map<const Vec6>(fc.h_d_W.data());
+    }
+    f.h_e_W = wrench(h, in);
+    f.p_d_W = cmd_.arm[h].x_d.p;
+    f.v_d_W = cmd_.arm[h].twist_d.head<3>();
+    f.tool_W = replica_.tcp(h).p;
+    f.stiffness_W.setConstant(replica_.controller().arm(h).ic().nlpd().linear().stiffnessBound());
+    const replica::ForceControlOutput& o = fc_[h].update(f);
+    cmd_.arm[h].x_d.p += o.offset_W;
+    cmd_.arm[h].twist_d.head<3>() += o.velocity_W;
+  }
+}
+
+void TwoArmTeleopRig::buildFeedback(const link::Command* cmd, const TwoArmReplicaInputs& in) {
   feedback_ = link::Feedback{};
   feedback_.active_arms = link::kAllArms;
   if (cmd != nullptr) {
@@ -121,7 +156,7 @@ void TwoArmTeleopRig::buildFeedback(const link::Command* cmd) {
   if (replica_.output().coordinated) feedback_.status |= link::kReplicaCoordinationActive;
   for (int h = 0; h < 2; ++h) {
     link::ArmFeedback& arm = feedback_.arms[static_cast<std::size_t>(h)];
-    arm.h_e_W = link::toArray(replica_.wrenchEstimate(h));
+    arm.h_e_W = link::toArray(wrench(h, in));
     link::setMeasuredPose(arm, replica_.tcp(h));
     const replica::ArmControllerOutput& o = replica_.output().arm[h];
     const bool ma_short =
@@ -130,6 +165,7 @@ void TwoArmTeleopRig::buildFeedback(const link::Command* cmd) {
             : o.ma.active.any() || o.ma.status != replica::MotionAdaptationStatus::ok;
     if (ma_short) arm.status |= link::kArmMaInfeasible;
     if (replica_.plant().faulted(h)) arm.status |= link::kArmPlantFault;
+    if (fc_[h].output().active()) arm.status |= link::kArmForceControlActive;
   }
 }
 

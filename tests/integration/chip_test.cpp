@@ -1,6 +1,7 @@
-// `fictel run chip`: two arms with tactile domes take a 1.5 g potato chip that breaks above 2 N,
-// hold it, yield to the user's push and carry it. The verdicts must be false when the chip
-// breaks, and the admittance must be what makes the pair yield.
+// `fictel run chip`: one device drives two arms with tactile domes through the link; their FCs
+// take a 1.5 g potato chip that breaks above 2 N, the pair holds it, yields to the user's push and
+// carries it where the operator moves. The verdicts must be false when the chip breaks, and the
+// admittance must be what makes the pair yield.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ TEST(Chip, TheChipIsTakenHeldPushedAndCarriedWhole) {
   EXPECT_LT(s["hold_squeeze_std_n"].get<double>(), 0.05);
   // The pair follows the push and the carry, and keeps its grip's shape.
   EXPECT_GT(s["push_followed_mm"].get<double>(), 4.0);
+  // The operator feels the push through the domes: K_H 0.5 of its 0.34 N peak, less the lag.
+  EXPECT_GT(s["felt_push_n"].get<double>(), 0.08);
+  EXPECT_LT(s["felt_push_n"].get<double>(), 0.25);
   EXPECT_LT(s["carry_tracking_rms_mm"].get<double>(), 10.0);
   EXPECT_LT(s["relative_pose_error_mm"].get<double>(), 2.0);
   EXPECT_LT(s["chip_off_grasp_mm"].get<double>(), 2.0);
@@ -58,12 +62,20 @@ TEST(Chip, WithoutTheAdmittanceThePairStandsAgainstThePush) {
   EXPECT_LT(off["push_followed_mm"].get<double>(), 0.3 * on["push_followed_mm"].get<double>());
 }
 
+TEST(Chip, ALongerLossierLinkStillCarriesItWhole) {
+  const nlohmann::json s = chip("slow_link", {"link.delay_s=0.2", "link.loss=0.1"});
+  SCOPED_TRACE(s.dump());
+  EXPECT_TRUE(s["chip_intact"].get<bool>());
+  EXPECT_TRUE(s["stable"].get<bool>());
+  EXPECT_NEAR(s["hold_squeeze_n"].get<double>(), 1.0, 0.05);
+}
+
 TEST(Chip, WithoutTheSqueezeLoopTheHandsPositionControlHoldsTheSqueezeBelowThePlan) {
   const nlohmann::json s = chip("no_squeeze_loop", {"task.squeeze_control=false"});
   SCOPED_TRACE(s.dump());
   EXPECT_TRUE(s["chip_intact"].get<bool>());
   EXPECT_NEAR(s["max_planned_squeeze_n"].get<double>(), 1.0, 0.01);
-  EXPECT_LT(s["hold_squeeze_n"].get<double>(), 0.85);  // 0.76 measured
+  EXPECT_LT(s["hold_squeeze_n"].get<double>(), 0.85);  // 0.40 measured
 }
 
 TEST(Chip, ASqueezeAskedBeyondWhatTheChipMayTakeIsCappedByItsLimit) {
@@ -76,14 +88,15 @@ TEST(Chip, ASqueezeAskedBeyondWhatTheChipMayTakeIsCappedByItsLimit) {
 }
 
 TEST(Chip, PressingTooHardBreaksTheChipAndTheRunIsNotStable) {
-  // Each target 12 mm past the chip's face: the second dome's arrival crushes it.
-  const nlohmann::json s = chip("crush", {"task.press_m=0.012"});
+  // Each FC asked for 3 N: the left dome pushes the chip out of the fingers onto the right one,
+  // and the squeeze passes 2 N.
+  const nlohmann::json s = chip("crush", {"task.contact_force_n=3"});
   SCOPED_TRACE(s.dump());
   EXPECT_FALSE(s["chip_intact"].get<bool>());
   EXPECT_FALSE(s["stable"].get<bool>());
   EXPECT_GT(s["max_squeeze_force_n"].get<double>(), 2.0);
-  EXPECT_GT(s["chip_broken_at_s"].get<double>(), 2.0);  // the right dome sets off at 2 s
-  EXPECT_LT(s["chip_broken_at_s"].get<double>(), 3.5);
+  EXPECT_GT(s["chip_broken_at_s"].get<double>(), 0.5);  // the left FC is switched on at 0.5 s
+  EXPECT_LT(s["chip_broken_at_s"].get<double>(), 4.0);  // before coordination
 }
 
 TEST(Chip, ABadChipOrDomeIsRefusedNamingTheKey) {

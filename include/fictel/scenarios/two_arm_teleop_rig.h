@@ -10,9 +10,12 @@
 // its target is the hands' midpoint when coordination started, moved by the left arm's commanded
 // motion since then (translated, and turned about the object's frame). A gate that holds (stale
 // link, operator disengaged) freezes the object's target: the hands keep the object where it is,
-// they never let go on their own. The feedback carries each arm's measured pose and its h_e from
-// the joint torques; the master renders their sum, in which the squeeze cancels: the operator
-// feels what the object meets (its weight, a push). One tick() is one 1 ms cycle of both sides.
+// they never let go on their own. Independent, each arm has its FC (replica/force_control.h,
+// switched per arm by the command: the operator's pedal or console) before its MA, as in the
+// one-arm rig. h_e is each arm's joint-torque estimate, or what an instrumented end-effector
+// measures (TwoArmReplicaInputs::sensed_wrench): the FC tracks it and the feedback carries it with
+// each arm's measured pose; the master renders the driven arms' sum, in which the squeeze cancels:
+// the operator feels what the object meets (its weight, a push). One tick() is one 1 ms cycle.
 #pragma once
 
 #include <array>
@@ -23,6 +26,7 @@
 #include <fictel/link/simulated_channel.h>
 #include <fictel/master/master_controller.h>
 #include <fictel/replica/command_gate.h>
+#include <fictel/replica/force_control.h>
 #include <fictel/scenarios/teleop_rig.h>
 #include <fictel/scenarios/two_arm_rig.h>
 #include <fictel/sim/haptic_device_sim.h>
@@ -35,6 +39,9 @@ struct TwoArmReplicaInputs {
   replica::GraspedObject object;      ///< what the hands hold (read when coordination starts)
   double grasp_closing = 0.0;         ///< [m] replica/squeeze_control.h
   Vec3 object_offset = Vec3::Zero();  ///< [m] added to the object's target (an admittance)
+  /// Each arm's h_e from a sensor on its end-effector [N, Nm, world, at the control site]; null:
+  /// the joint-torque estimate.
+  const std::array<Vec6, 2>* sensed_wrench = nullptr;
 };
 
 class TwoArmTeleopRig {
@@ -61,15 +68,24 @@ class TwoArmTeleopRig {
   const link::SimulatedChannel& commandWire() const { return command_wire_; }
   const link::SimulatedChannel& feedbackWire() const { return feedback_wire_; }
   const LinkConfig& linkConfig() const { return link_; }
+  /// The object's target as the device sets it (before TwoArmReplicaInputs::object_offset).
+  const math::Pose& deviceObjectTarget() const { return object_target_; }
   /// The command the replica's controller was given this tick.
   const replica::BimanualCommand& replicaCommand() const { return cmd_; }
   /// The arms' states the controller saw this tick (before the plant step).
   const std::array<robot::ArmState, 2>& statesBefore() const { return before_; }
   const link::Feedback& lastFeedback() const { return feedback_; }
+  /// Arm h's FC (configs/gains.yaml `force_control`): acts while commands switch it on and the
+  /// arms are independent.
+  const replica::ForceControl& forceControl(int h) const { return fc_[h]; }
 
  private:
   void objectTarget(const TwoArmReplicaInputs& in);
-  void buildFeedback(const link::Command* cmd);
+  void forceControl(const link::Command* cmd, const TwoArmReplicaInputs& in);
+  void buildFeedback(const link::Command* cmd, const TwoArmReplicaInputs& in);
+  const Vec6& wrench(int h, const TwoArmReplicaInputs& in) const {
+    return in.sensed_wrench != nullptr ? (*in.sensed_wrench)[h] : replica_.wrenchEstimate(h);
+  }
 
   LinkConfig link_;
   TwoArmRig replica_;
@@ -83,6 +99,7 @@ class TwoArmTeleopRig {
   link::LatestReceiver<link::Feedback> master_in_;
   std::array<replica::CommandGate, 2> gate_;
   std::array<replica::GateOutput, 2> gate_out_;
+  std::array<replica::ForceControl, 2> fc_;
   replica::BimanualCommand cmd_;
   bool coordinate_ = false, relative_ = false;  // as the last fresh command asked
   math::Pose object_start_, left_start_;        // at coordination's start
