@@ -61,8 +61,10 @@ master:                # the master side (other fields: MasterParams defaults)
       max_damping: 30.0      # [N·s/m] largest damper the layer adds (Sigma.7: 30)
     local_model:             # contact model anchored at the command the replica followed
       stiffness: 500.0       # k̂ [N/m]: the replica's command stiffness bound (its FIC K0)
-      contact_onset_n: 1.5   # [N] below this |h_e| the replica is not in contact
-      contact_full_n: 3.0    # [N] a contact this firm creates the surface plane
+      contact_onset_n: 0.5   # [N] below this |h_e| the replica is not in contact: the box's forces
+      contact_full_n: 1.0    # [N] are 2–3 N, so the plane must form at 1 N (with the one-arm 1.5
+                             # and 3 N it never forms, the feedback is direct and the set-down
+                             # rings: 8.6 mm, 5 N at 1.6 Hz; docs/bimanual.md). Σh_e's noise: 0.1 N
       update_filter_s: 0.05  # [s] low-pass of the model's updates
       forget_distance_m: 0.02  # [m] the plane is dropped this far from its last contact
       normal_filter_s: 0.5   # [s] low-pass of the normal (friction tilts the force)
@@ -70,7 +72,7 @@ master:                # the master side (other fields: MasterParams defaults)
       friction_limit: 1.0    # tangential feedback ≤ this × normal feedback
       bound_margin_n: 3.0    # [N] force beyond the replica's linear spring taken as sensor bias
 teleop:
-  duration: 12.0            # [s] simulated
+  duration: 16.0            # [s] simulated: ≥ the last keyframe + a round trip + 1 s + settle_s
   coordinate_s: 1.0         # [s] the console switches coordination and the relative term on
   object_mass: 0.2          # [kg] declared to the two-arm MA (the box's)
   object_body: box          # the scene's body that is carried (for the log and the verdict)
@@ -79,7 +81,8 @@ teleop:
   settle_s: 2.0             # [s] the operator is still over the run's last 2 s ...
   ripple_limit_m: 0.002     # [m] ... and so must the object's target be: `stable` is false beyond
   # [time s, x, y, z (intended handle position, device frame, m), grasp 0..1, buttons]
-  # buttons: 2 = engage. Up 5 cm, round in x–y, down, held.
+  # buttons: 2 = engage. Up 5 cm, held still 3 s (what is felt is measured there), round in x–y,
+  # down, held.
   keyframes:
     - [0.0,  0.0,   0.0,   0.0,   1.0, 0]
     - [0.3,  0.0,   0.0,   0.0,   1.0, 2]
@@ -87,13 +90,14 @@ teleop:
     - [0.8,  0.0,   0.0,   0.0,   0.5, 0]
     - [2.5,  0.0,   0.0,   0.0,   0.5, 0]
     - [4.0,  0.0,   0.0,   0.05,  0.5, 0]
-    - [5.0,  0.02,  0.0,   0.05,  0.5, 0]
-    - [6.0,  0.02,  0.02,  0.05,  0.5, 0]
-    - [7.0,  0.0,   0.02,  0.05,  0.5, 0]
-    - [8.0,  0.0,   0.0,   0.05,  0.5, 0]
-    - [9.5,  0.0,   0.0,   0.0,   0.5, 0]
+    - [7.0,  0.0,   0.0,   0.05,  0.5, 0]
+    - [8.0,  0.02,  0.0,   0.05,  0.5, 0]
+    - [9.0,  0.02,  0.02,  0.05,  0.5, 0]
+    - [10.0, 0.0,   0.02,  0.05,  0.5, 0]
+    - [11.0, 0.0,   0.0,   0.05,  0.5, 0]
+    - [12.5, 0.0,   0.0,   0.0,   0.5, 0]
 snapshots:
-  times_s: [0.5, 5.0, 8.0]
+  times_s: [0.5, 6.0, 9.5]
   width_px: 640
   height_px: 480
   camera:

@@ -45,6 +45,19 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   // feel be. A ring there (the bilateral loop through the set-down box) is not stable.
   const double settle_s = c.positive("teleop.settle_s");
   const double ripple_limit_m = c.positive("teleop.ripple_limit_m");
+  // The settle window must see the replica after the operator's last move has crossed the link
+  // and back: else a delayed set-down would be judged as a ring.
+  {
+    const double last_move = script.keyframes().back().time_s;
+    const LinkConfig l = readLinkConfig(c);
+    const double need = last_move + 2.0 * (l.delay_s + l.jitter_s) + 1.0 + settle_s;
+    if (duration < need) {
+      throw config::ConfigError("config field 'teleop.duration' (" + std::to_string(duration) +
+                                " s) must cover the last keyframe, a round trip, 1 s and "
+                                "teleop.settle_s: at least " +
+                                std::to_string(need) + " s");
+    }
+  }
   TwoArmReplicaInputs in;
   in.object.mass = c.nonNegative("teleop.object_mass");
   const std::string box_name = c.text("teleop.object_body");
@@ -75,6 +88,9 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
 
   bool switched = false, ok = true, have_in_hand = false;
+  double still_since = 0.0;  // the operator's intent has not moved since
+  double max_felt = 0.0;
+  const LinkConfig& link = rig.linkConfig();
   math::Pose in_hand0;
   double max_slip = 0.0, max_rise = 0.0, sq_sum = 0.0, felt_sum = 0.0, he_sum = 0.0;
   long tracked = 0, felt_n = 0;
@@ -92,7 +108,8 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
       rig.setSwitches(s);
       switched = true;
     }
-    ok = rig.tick(script.at(t), in) && ok;
+    const sim::OperatorIntent intent = script.at(t);
+    ok = rig.tick(intent, in) && ok;
     snapshots.update(plant, t);
     const replica::BimanualControllerOutput& o = rig.replica().output();
     const replica::BimanualCommand& cmd = rig.replicaCommand();
@@ -114,10 +131,13 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
       ++tracked;
     }
     const Vec3 felt = rig.master().wrench().head<3>();
+    max_felt = std::max(max_felt, felt.norm());
     const double he_z = rig.replica().wrenchEstimate(0)[2] + rig.replica().wrenchEstimate(1)[2];
-    // What the operator feels while the box is held up, still (the keyframes hold 7–8 s: the
-    // last second of the carry's still part).
-    if (rise > 0.8 * lift && t > 7.2 && t < 8.0) {
+    // What the operator feels while the box is held up and the handle is still (whatever the
+    // delay: the replica's motion comes a link later).
+    if (intent.twist_D.head<3>().norm() > 1e-9) still_since = t;
+    const bool settled = t - still_since > 2.0 * (link.delay_s + link.jitter_s) + 0.5;
+    if (rise > 0.8 * lift && settled && rig.replica().output().coordinated) {
       felt_sum += felt.z();
       he_sum += he_z;
       ++felt_n;
@@ -189,6 +209,7 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   s["max_slip_m"] = max_slip;
   s["box_final_offset_m"] = (boxPose().p - box0.p).norm();
   s["felt_force_z_n"] = felt_n > 0 ? felt_sum / static_cast<double>(felt_n) : 0.0;
+  s["max_felt_force_n"] = max_felt;
   s["replica_he_sum_z_n"] = felt_n > 0 ? he_sum / static_cast<double>(felt_n) : 0.0;
   s["coordinated_at_end"] = rig.replica().output().coordinated;
   s["coordination_qp_failures"] = rig.replica().controller().coordination().output().failures;

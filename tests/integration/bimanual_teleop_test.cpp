@@ -1,6 +1,7 @@
 // `fictel run bimanual-teleop`: one haptic device drives two Pandas through a delayed link; the
-// operator lifts a box the hands squeeze, carries it and sets it down, feeling its weight. The
-// verdict `stable` must be false when the set-down rings, as a user watching the plot would say.
+// operator lifts a box the hands squeeze, carries it and sets it down, feeling its weight, and the
+// set-down is still. The verdict `stable` must be false when the set-down rings, as a user
+// watching the plot would say.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,11 +24,13 @@ TEST(BimanualTeleop, TheOperatorCarriesTheBoxThroughTheLinkAndFeelsItsWeight) {
   SCOPED_TRACE(s.dump());
   EXPECT_TRUE(s["completed"].get<bool>());
   EXPECT_TRUE(s["held"].get<bool>());
+  EXPECT_TRUE(s["stable"].get<bool>());
+  EXPECT_LT(s["settle_target_ripple_m"].get<double>(), 0.001);  // set down, still
   EXPECT_TRUE(s["coordinated_at_end"].get<bool>());
   EXPECT_EQ(s["plant_fault"], "");
   EXPECT_EQ(s["coordination_qp_failures"], 0);
   EXPECT_EQ(s["engage_failures"], 0);
-  EXPECT_EQ(s["log_rows"], 12000);
+  EXPECT_EQ(s["log_rows"], 16000);
   EXPECT_GE(s["box_max_rise_m"].get<double>(), 0.045);  // the handle went up 5 cm
   EXPECT_LE(s["max_slip_m"].get<double>(), 0.003);
   EXPECT_LE(s["box_tracking_rms_m"].get<double>(), 0.01);
@@ -35,6 +38,7 @@ TEST(BimanualTeleop, TheOperatorCarriesTheBoxThroughTheLinkAndFeelsItsWeight) {
   // and the operator feels K_H (0.5, from the half-open grasp) of it.
   EXPECT_NEAR(s["replica_he_sum_z_n"].get<double>(), -1.96, 0.3);
   EXPECT_NEAR(s["felt_force_z_n"].get<double>(), 0.5 * s["replica_he_sum_z_n"].get<double>(), 0.1);
+  EXPECT_LT(s["max_felt_force_n"].get<double>(), 3.5);  // 2.7 measured: the weight and the lift
   for (const char* arm : {"left", "right"}) {
     EXPECT_EQ(s[arm]["limit_violations"], 0) << arm;
     EXPECT_LE(s[arm]["max_torque_rate_nm_s"].get<double>(), 1000.0) << arm;
@@ -42,17 +46,23 @@ TEST(BimanualTeleop, TheOperatorCarriesTheBoxThroughTheLinkAndFeelsItsWeight) {
 }
 
 TEST(BimanualTeleop, ASetDownThatRingsUnderDelayIsCalledNotStable) {
-  // Known limit (docs/bimanual.md): set down on its pedestal under 50 ms and 10 Hz feedback,
-  // with K_H 0.5 the operator's hand, the link and the two arms ring (≈ 8 mm, 5 N at 1.6 Hz).
-  const nlohmann::json ringing = teleop("ringing");
+  // With the one-arm scenarios' contact thresholds (1.5 and 3 N) the master's local model never
+  // forms its plane on the box's 2–3 N: the feedback is direct, and the operator's hand, the link
+  // and the two arms ring once the box is down (≈ 8 mm, 5 N at 1.6 Hz).
+  const nlohmann::json ringing =
+      teleop("ringing", {"master.feedback.local_model.contact_onset_n=1.5",
+                         "master.feedback.local_model.contact_full_n=3"});
   SCOPED_TRACE(ringing.dump());
   EXPECT_TRUE(ringing["held"].get<bool>());
   EXPECT_GT(ringing["settle_target_ripple_m"].get<double>(), 0.004);
   EXPECT_FALSE(ringing["stable"].get<bool>());
   // Without force feedback, or without delay, the same set-down is still.
   for (const auto& o : std::vector<std::vector<std::string>>{
-           {"master.feedback.k_h.from_grasp=false", "master.feedback.k_h.fixed=0"},
-           {"link.delay_s=0", "link.jitter_s=0"}}) {
+           {"master.feedback.local_model.contact_onset_n=1.5",
+            "master.feedback.local_model.contact_full_n=3", "master.feedback.k_h.from_grasp=false",
+            "master.feedback.k_h.fixed=0"},
+           {"master.feedback.local_model.contact_onset_n=1.5",
+            "master.feedback.local_model.contact_full_n=3", "link.delay_s=0", "link.jitter_s=0"}}) {
     const nlohmann::json s = teleop("still", o);
     SCOPED_TRACE(s.dump());
     EXPECT_LT(s["settle_target_ripple_m"].get<double>(), 0.001);
@@ -60,12 +70,26 @@ TEST(BimanualTeleop, ASetDownThatRingsUnderDelayIsCalledNotStable) {
   }
 }
 
-TEST(BimanualTeleop, ALossyLinkStillCarriesTheBox) {
-  const nlohmann::json s = teleop("lossy", {"link.loss=0.2", "link.delay_s=0.2"});
+TEST(BimanualTeleop, ASecondOfDelayAndLossStillCarriesTheBoxAndSetsItDownStill) {
+  // Known limit (docs/bimanual.md): the master's local model renders the box's weight as a
+  // contact anchored a second back, so the lift feels like a spring (≈ 7 N) and falls short.
+  const nlohmann::json s =
+      teleop("lossy", {"link.loss=0.2", "link.delay_s=1", "teleop.duration=18"});
   SCOPED_TRACE(s.dump());
   EXPECT_TRUE(s["completed"].get<bool>());
   EXPECT_TRUE(s["held"].get<bool>());
+  EXPECT_TRUE(s["stable"].get<bool>());
   EXPECT_EQ(s["plant_fault"], "");
+  EXPECT_GT(s["max_felt_force_n"].get<double>(), 4.0);
+}
+
+TEST(BimanualTeleop, ARunTooShortToSeeTheSetDownSettleIsRefusedNamingTheKey) {
+  try {
+    teleop("short", {"link.delay_s=1"});
+    FAIL() << "accepted a run that ends before the delayed set-down";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("teleop.duration"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
