@@ -16,6 +16,7 @@
 #include <fictel/scenarios/snapshots.h>
 #include <fictel/scenarios/two_arm_log.h>
 #include <fictel/scenarios/two_arm_rig.h>
+#include <fictel/scenarios/two_arm_run.h>
 #include <fictel/sim/recorder.h>
 
 namespace fictel::scenarios {
@@ -108,16 +109,8 @@ nlohmann::json runBimanualLift(const config::Config& c, const ScenarioContext& c
   const double release_s =
       script.lift_s + 2.0 * script.move_s + script.carry_s + script.release_hold_s;
 
-  const double dt = rig.dt();
-  const auto cycles = static_cast<std::size_t>(std::ceil(script.duration / dt));
-  const std::filesystem::path dir(ctx.out_dir);
-  ctx.ready();
-  const std::string plot_data = (dir / "plot_data.csv").string();
-  sim::Recorder rec(logColumns(), (dir / "log.csv").string(),
-                    {.thin_every = plotThinning(cycles), .thin_path = plot_data});
-  std::array<RunMetrics, 2> metrics{RunMetrics(rig.plant().limits(), dt),
-                                    RunMetrics(rig.plant().limits(), dt)};
-  Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
+  TwoArmRun run(c, ctx, rig, logColumns(), script.duration);
+  sim::Recorder& rec = run.log();
 
   replica::BimanualCommand cmd = rig.holdCommand();
   const math::Pose box0 = boxPose();
@@ -126,11 +119,9 @@ nlohmann::json runBimanualLift(const config::Config& c, const ScenarioContext& c
   bool have_in_hand = false, ok = true;
   double max_slip = 0.0, max_drift = 0.0, max_rise = 0.0, sq_sum = 0.0, max_squeeze = 0.0;
   long tracked = 0;
-  std::size_t cycles_run = 0;
   const math::Pose grasp0 = rig.tcp(0).inverse() * rig.tcp(1);
 
-  const auto wall0 = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < cycles; ++k) {
+  for (std::size_t k = 0; k < run.cycles(); ++k) {
     if (stopRequested()) break;
     const double t = rig.plant().time();
     const bool held_phase = t >= script.engage_s && t < release_s;
@@ -145,7 +136,6 @@ nlohmann::json runBimanualLift(const config::Config& c, const ScenarioContext& c
     }
     const std::array<robot::ArmState, 2> before = rig.states();
     ok = rig.step(cmd) && ok;
-    snapshots.update(rig.plant(), t);
     const replica::BimanualControllerOutput& o = rig.output();
 
     const math::Pose b = boxPose();
@@ -172,7 +162,7 @@ nlohmann::json runBimanualLift(const config::Config& c, const ScenarioContext& c
         up[h] = a.wrench[2];
       }
       max_squeeze = std::max(max_squeeze, squeeze[h]);
-      metrics[h].addCycle(before[h], o.arm[h].tau, err.norm(), rig.lastCycleUs());
+      run.metrics(h).addCycle(before[h], o.arm[h].tau, err.norm(), rig.lastCycleUs());
     }
 
     rec.beginRow();
@@ -192,17 +182,13 @@ nlohmann::json runBimanualLift(const config::Config& c, const ScenarioContext& c
     rec.push(rig.lastCycleUs());
     for (int h = 0; h < 2; ++h) pushArm(rec, before[h], o.arm[h].tau, rig.wrenchEstimate(h));
     rec.endRow();
-    cycles_run = k + 1;
+    run.afterCycle(k, t);
     if (ctx.progress && k % 1000 == 0) {
       std::fprintf(stderr, "\r[bimanual-lift] t = %5.1f / %.1f s  box z %+.1f mm", t,
                    script.duration, 1e3 * (b.p.z() - box0.p.z()));
     }
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (ctx.progress) std::fprintf(stderr, "\n");
-  const bool interrupted = cycles_run < cycles;
-  rec.close();
 
   PlotSpec spec;
   spec.title = "fictel bimanual-lift: two arms squeeze, lift, carry and set down a box";
@@ -217,38 +203,20 @@ nlohmann::json runBimanualLift(const config::Config& c, const ScenarioContext& c
         {"up_left", "up L"},
         {"up_right", "up R"}}},
   };
-  const std::string plot_error =
-      ctx.plot ? plotCsv(rec.thinned() ? plot_data : rec.path(), rec.columns(),
-                         (dir / "bimanual-lift.png").string(), spec)
-               : std::string();
 
   const math::Pose box_end = boxPose();
   const bool faulted = rig.plant().faulted(0) || rig.plant().faulted(1);
   nlohmann::json s;
-  metrics[0].writeTo(s["left"]);
-  metrics[1].writeTo(s["right"]);
-  s["sim_seconds"] = static_cast<double>(cycles_run) * dt;
-  s["wall_seconds"] = wall;
-  s["realtime_factor"] = static_cast<double>(cycles_run) * dt / wall;
+  run.finish(spec, "bimanual-lift.png", ok, s);
   s["box_max_rise_m"] = max_rise;
   s["box_tracking_rms_m"] = tracked > 0 ? std::sqrt(sq_sum / static_cast<double>(tracked)) : 0.0;
   s["max_slip_m"] = max_slip;
   s["max_grasp_drift_m"] = max_drift;
   s["max_planned_squeeze_n"] = max_squeeze;
   s["box_final_offset_m"] = (box_end.p - box0.p).norm();
-  s["coordination_qp_failures"] = rig.controller().coordination().output().failures;
-  s["engage_failures"] = rig.output().engage_failures;
-  s["plant_fault"] =
-      faulted ? std::string(rig.plant().fault(rig.plant().faulted(0) ? 0 : 1).message()) : "";
   // Held: the box rose with the hands (within 20 % of the lift) and never slipped beyond the
   // limit in them, and nothing faulted.
   s["held"] = !faulted && max_rise >= 0.8 * script.height && max_slip <= script.slip_limit;
-  s["completed"] = ok && !interrupted;
-  s["interrupted"] = interrupted;
-  s["log_rows"] = rec.rows();
-  s["plot"] = plot_error.empty() && ctx.plot ? "bimanual-lift.png" : "";
-  if (!plot_error.empty()) s["plot_error"] = plot_error;
-  snapshots.writeTo(s);
   return s;
 }
 

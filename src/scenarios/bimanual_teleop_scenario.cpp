@@ -15,6 +15,7 @@
 #include <fictel/scenarios/snapshots.h>
 #include <fictel/scenarios/teleop_script.h>
 #include <fictel/scenarios/two_arm_log.h>
+#include <fictel/scenarios/two_arm_run.h>
 #include <fictel/scenarios/two_arm_teleop_rig.h>
 #include <fictel/sim/recorder.h>
 
@@ -76,16 +77,9 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   const math::Pose box0 = boxPose();
   in.object.com = box0.p;
 
-  const double dt = 1e-3;
-  const auto cycles = static_cast<std::size_t>(std::ceil(duration / dt));
-  const std::filesystem::path dir(ctx.out_dir);
-  ctx.ready();
-  const std::string plot_data = (dir / "plot_data.csv").string();
-  sim::Recorder rec(logColumns(), (dir / "log.csv").string(),
-                    {.thin_every = plotThinning(cycles), .thin_path = plot_data});
   const sim::ArmPlant& plant = rig.replica().plant();
-  std::array<RunMetrics, 2> metrics{RunMetrics(plant.limits(), dt), RunMetrics(plant.limits(), dt)};
-  Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
+  TwoArmRun run(c, ctx, rig.replica(), logColumns(), duration);
+  sim::Recorder& rec = run.log();
 
   bool switched = false, ok = true, have_in_hand = false;
   double still_since = 0.0;  // the operator's intent has not moved since
@@ -96,9 +90,7 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   long tracked = 0, felt_n = 0;
   Vec3 settle_lo = Vec3::Constant(1e9), settle_hi = Vec3::Constant(-1e9);
   double he_lo = 1e9, he_hi = -1e9;
-  std::size_t cycles_run = 0;
-  const auto wall0 = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < cycles; ++k) {
+  for (std::size_t k = 0; k < run.cycles(); ++k) {
     if (stopRequested()) break;
     const double t = rig.time();
     if (!switched && t >= coordinate_s) {  // the console
@@ -110,7 +102,6 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
     }
     const sim::OperatorIntent intent = script.at(t);
     ok = rig.tick(intent, in) && ok;
-    snapshots.update(plant, t);
     const replica::BimanualControllerOutput& o = rig.replica().output();
     const replica::BimanualCommand& cmd = rig.replicaCommand();
 
@@ -149,8 +140,8 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
       he_hi = std::max(he_hi, he_z);
     }
     for (int h = 0; h < 2; ++h) {
-      metrics[h].addCycle(rig.statesBefore()[h], o.arm[h].tau, err.norm(),
-                          rig.replica().lastCycleUs());
+      run.metrics(h).addCycle(rig.statesBefore()[h], o.arm[h].tau, err.norm(),
+                              rig.replica().lastCycleUs());
     }
     rec.beginRow();
     rec.push(t);
@@ -167,17 +158,13 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
       pushArm(rec, rig.statesBefore()[h], o.arm[h].tau, rig.replica().wrenchEstimate(h));
     }
     rec.endRow();
-    cycles_run = k + 1;
+    run.afterCycle(k, t);
     if (ctx.progress && k % 1000 == 0) {
       std::fprintf(stderr, "\r[bimanual-teleop] t = %5.1f / %.1f s  box z %+.1f mm", t, duration,
                    1e3 * rise);
     }
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (ctx.progress) std::fprintf(stderr, "\n");
-  const bool interrupted = cycles_run < cycles;
-  rec.close();
 
   PlotSpec spec;
   spec.title = "fictel bimanual-teleop: one device carries a box with two arms through the link";
@@ -189,18 +176,10 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
        {{"felt_z", "handle force z"}, {"he_sum_z", "Σ h_e z (replica)"}, {"k_h", "K_H"}}},
       {"in the hands [mm]", {{"slip_mm", "slip"}}},
   };
-  const std::string plot_error =
-      ctx.plot ? plotCsv(rec.thinned() ? plot_data : rec.path(), rec.columns(),
-                         (dir / "bimanual-teleop.png").string(), spec)
-               : std::string();
 
   const bool faulted = plant.faulted(0) || plant.faulted(1);
   nlohmann::json s;
-  metrics[0].writeTo(s["left"]);
-  metrics[1].writeTo(s["right"]);
-  s["sim_seconds"] = static_cast<double>(cycles_run) * dt;
-  s["wall_seconds"] = wall;
-  s["realtime_factor"] = static_cast<double>(cycles_run) * dt / wall;
+  run.finish(spec, "bimanual-teleop.png", ok, s);
   s["link"] = {{"delay_s", rig.linkConfig().delay_s},
                {"loss", rig.linkConfig().loss},
                {"feedback_hz", rig.linkConfig().feedback_hz}};
@@ -212,20 +191,11 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   s["max_felt_force_n"] = max_felt;
   s["replica_he_sum_z_n"] = felt_n > 0 ? he_sum / static_cast<double>(felt_n) : 0.0;
   s["coordinated_at_end"] = rig.replica().output().coordinated;
-  s["coordination_qp_failures"] = rig.replica().controller().coordination().output().failures;
-  s["engage_failures"] = rig.replica().output().engage_failures;
-  s["plant_fault"] = faulted ? std::string(plant.fault(plant.faulted(0) ? 0 : 1).message()) : "";
   const double ripple = settle_hi.x() >= settle_lo.x() ? (settle_hi - settle_lo).norm() : 0.0;
   s["settle_target_ripple_m"] = ripple;
   s["settle_he_ripple_n"] = he_hi >= he_lo ? he_hi - he_lo : 0.0;
   s["held"] = !faulted && max_rise >= 0.8 * lift && max_slip <= slip_limit;
-  s["stable"] = s["held"].get<bool>() && !interrupted && ripple <= ripple_limit_m;
-  s["completed"] = ok && !interrupted;
-  s["interrupted"] = interrupted;
-  s["log_rows"] = rec.rows();
-  s["plot"] = plot_error.empty() && ctx.plot ? "bimanual-teleop.png" : "";
-  if (!plot_error.empty()) s["plot_error"] = plot_error;
-  snapshots.writeTo(s);
+  s["stable"] = s["held"].get<bool>() && !run.interrupted() && ripple <= ripple_limit_m;
   return s;
 }
 

@@ -27,6 +27,7 @@
 #include <fictel/scenarios/teleop_script.h>
 #include <fictel/scenarios/trajectory.h>
 #include <fictel/scenarios/two_arm_log.h>
+#include <fictel/scenarios/two_arm_run.h>
 #include <fictel/scenarios/two_arm_teleop_rig.h>
 #include <fictel/sim/held_chip.h>
 #include <fictel/sim/recorder.h>
@@ -168,15 +169,8 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
   }
 
   const double dt = rig.dt();
-  const auto cycles = static_cast<std::size_t>(std::ceil(task.duration / dt));
-  const std::filesystem::path dir(ctx.out_dir);
-  ctx.ready();
-  const std::string plot_data = (dir / "plot_data.csv").string();
-  sim::Recorder rec(logColumns(), (dir / "log.csv").string(),
-                    {.thin_every = plotThinning(cycles), .thin_path = plot_data});
-  std::array<RunMetrics, 2> metrics{RunMetrics(rig.plant().limits(), dt),
-                                    RunMetrics(rig.plant().limits(), dt)};
-  Snapshots snapshots(c, ctx.snapshots, ctx.out_dir);
+  TwoArmRun run(c, ctx, rig, logColumns(), task.duration);
+  sim::Recorder& rec = run.log();
 
   // Each arm's FC closes its dome onto the chip along the line from where it starts.
   const Vec3 chip0 = chip->chip().position();
@@ -199,14 +193,12 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
   std::array<EstimateError, 2> tactile_err, joint_err;  // per arm
   double quiet_sum = 0.0, quiet_sq = 0.0;
   long quiet_n = 0;
-  std::size_t cycles_run = 0;
   Vec3 object_prev = teleop.deviceObjectTarget().p;
   double broken_at = -1.0;
   const double push_end = task.push_s + task.push_duration_s;
   const double carry_end = task.carry_end_s;
 
-  const auto wall0 = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < cycles; ++k) {
+  for (std::size_t k = 0; k < run.cycles(); ++k) {
     if (stopRequested()) break;
     const double t = rig.plant().time();
     // The console: each arm's FC on in turn (the asymmetric first contact), then coordination
@@ -256,7 +248,6 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
     ok = teleop.tick(script.at(t), in) && ok;
     const std::array<robot::ArmState, 2>& before = teleop.statesBefore();
     const replica::BimanualCommand& cmd = teleop.replicaCommand();
-    snapshots.update(rig.plant(), t);
     const replica::BimanualControllerOutput& o = rig.output();
 
     const sim::ChipBetweenDomes& ch = chip->chip();
@@ -285,8 +276,8 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
       tactile[h] = chip->reading(h).dot(n);
       joint[h] = rig.wrenchEstimate(h).head<3>().dot(n);
       peak_force[h] = std::max(peak_force[h], rig.plant().contactForce(h).norm());
-      metrics[h].addCycle(before[h], o.arm[h].tau, (ch.position() - cmd.object_d.p).norm(),
-                          rig.lastCycleUs());
+      run.metrics(h).addCycle(before[h], o.arm[h].tau, (ch.position() - cmd.object_d.p).norm(),
+                              rig.lastCycleUs());
     }
     // Held by the domes alone, settled: where the estimates are compared and the squeeze's
     // steadiness is judged.
@@ -337,17 +328,13 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
     rec.push(rig.lastCycleUs());
     for (int h = 0; h < 2; ++h) pushArm(rec, before[h], o.arm[h].tau, rig.wrenchEstimate(h));
     rec.endRow();
-    cycles_run = k + 1;
+    run.afterCycle(k, t);
     if (ctx.progress && k % 1000 == 0) {
       std::fprintf(stderr, "\r[chip] t = %5.1f / %.1f s  squeeze %.2f N%s", t, task.duration,
                    ch.squeeze(), ch.broken() ? "  BROKEN" : "");
     }
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (ctx.progress) std::fprintf(stderr, "\n");
-  const bool interrupted = cycles_run < cycles;
-  rec.close();
 
   PlotSpec spec;
   spec.title = "fictel chip: two arms with tactile domes hold, yield with and carry a potato chip";
@@ -372,10 +359,6 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
        {{"relative_err_mm", "hands' relative position from the grasp asked"},
         {"closing_mm", "closing asked by the squeeze loop"}}},
   };
-  const std::string plot_error = ctx.plot
-                                     ? plotCsv(rec.thinned() ? plot_data : rec.path(),
-                                               rec.columns(), (dir / "chip.png").string(), spec)
-                                     : std::string();
 
   const sim::ChipBetweenDomes& ch = chip->chip();
   const bool faulted = rig.plant().faulted(0) || rig.plant().faulted(1);
@@ -387,13 +370,9 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
                                                              quiet_mean * quiet_mean))
                                : 0.0;
   nlohmann::json s;
-  metrics[0].writeTo(s["left"]);
-  metrics[1].writeTo(s["right"]);
+  run.finish(spec, "chip.png", ok, s);
   s["left"]["peak_force_n"] = peak_force[0];
   s["right"]["peak_force_n"] = peak_force[1];
-  s["sim_seconds"] = static_cast<double>(cycles_run) * dt;
-  s["wall_seconds"] = wall;
-  s["realtime_factor"] = static_cast<double>(cycles_run) * dt / wall;
   s["chip_intact"] = !ch.broken();
   s["chip_broken_at_s"] = broken_at;
   s["max_squeeze_force_n"] = ch.maxSqueeze();
@@ -411,20 +390,10 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
     tactile_err[h].writeTo(s["squeeze_estimate"]["tactile"][arm]);
     joint_err[h].writeTo(s["squeeze_estimate"]["joint_torque"][arm]);
   }
-  s["coordination_qp_failures"] = rig.controller().coordination().output().failures;
-  s["engage_failures"] = rig.output().engage_failures;
-  s["plant_fault"] =
-      faulted ? std::string(rig.plant().fault(rig.plant().faulted(0) ? 0 : 1).message()) : "";
   // Stable: nothing faulted, the chip is whole and still between the domes at the end (within
   // 5 mm of their midpoint), and the hold was steady (squeeze σ under 10 % of its strength).
   s["stable"] = !faulted && !ch.broken() && midpoint_gap < 0.005 &&
                 quiet_std < 0.1 * setup.chip.break_force_n;
-  s["completed"] = ok && !interrupted;
-  s["interrupted"] = interrupted;
-  s["log_rows"] = rec.rows();
-  s["plot"] = plot_error.empty() && ctx.plot ? "chip.png" : "";
-  if (!plot_error.empty()) s["plot_error"] = plot_error;
-  snapshots.writeTo(s);
   return s;
 }
 

@@ -14,26 +14,8 @@ namespace fictel::scenarios {
 namespace {
 
 constexpr double kTick_s = 1e-3;
-constexpr double kCommandRate_hz = 1000.0;
 
 }  // namespace
-
-link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std::uint64_t seed) {
-  link::SimulatedChannelParams w;
-  w.delay_s = l.delay_s;
-  // Nothing may arrive before it was sent: the jitter bound cannot exceed the delay.
-  const double jitter = std::min(l.jitter_s, l.delay_s);
-  if (jitter > 0.0) {
-    w.jitter = link::JitterModel::kUniform;
-    w.jitter_bound_s = jitter;
-  }
-  w.loss_probability = l.loss;
-  w.max_rate_hz = rate_hz >= kCommandRate_hz ? 0.0 : rate_hz;
-  w.sender_rate_hz = kCommandRate_hz;
-  w.receiver_poll_period_s = kTick_s;
-  w.seed = seed;
-  return w;
-}
 
 master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
                                   const math::Pose& start, const fic::FicProfile& replica_nlpd) {
@@ -58,34 +40,10 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
   return p;
 }
 
-LinkConfig readLinkConfig(const config::Config& c) {
-  LinkConfig l;
-  config::loadDeclared(c, "link", l);
-  if (!(l.command_timeout_s > 2.0 * l.jitter_s + 0.01)) {
-    throw config::ConfigError(
-        "config field 'link.command_timeout_s' must exceed twice link.jitter_s plus 10 ms, got " +
-        std::to_string(l.command_timeout_s));
-  }
-  return l;
-}
-
 TeleopRig::TeleopRig(const config::Config& c)
-    : link_(readLinkConfig(c)), replica_(c), replica_in_(command_rx_), master_in_(feedback_rx_) {
+    : link_(readLinkConfig(c)), replica_(c), wire_(link_) {
   if (std::abs(replica_.dt() - kTick_s) > 1e-12) {
     throw config::ConfigError("plant.model: the teleoperation rig needs a 1 ms timestep");
-  }
-  for (auto [wire, rate, seed] : {std::tuple{&command_wire_, kCommandRate_hz, link_.seed},
-                                  std::tuple{&feedback_wire_, link_.feedback_hz, link_.seed + 1}}) {
-    if (Status s = wire->configure(wireParams(link_, rate, seed)); !s.ok()) {
-      throw config::ConfigError("link: " + s.message());
-    }
-  }
-  if (Status s = replica_in_.configure({.silence_timeout_s = link_.command_timeout_s}); !s.ok()) {
-    throw config::ConfigError("link.command_timeout_s: " + s.message());
-  }
-  const double feedback_silence_s = std::max(0.3, 3.0 / link_.feedback_hz);
-  if (Status s = master_in_.configure({.silence_timeout_s = feedback_silence_s}); !s.ok()) {
-    throw config::ConfigError("link.feedback_hz: " + s.message());
   }
   if (Status s = master_.configure(masterParams(c, link_, replica_.startPose(),
                                                 replica_.controller().ic().nlpd().params().linear));
@@ -131,11 +89,10 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   const double t = device_.time();
 
   // Master: the latest feedback and its age on the master clock, one tick, publish.
-  master_in_.update(t);
-  const link::Feedback* fb = master_in_.hasMessage() ? &master_in_.latest() : nullptr;
-  const double age = fb != nullptr ? t - master_in_.monitor().lastArrivalTime() : 0.0;
+  double age = 0.0;
+  const link::Feedback* fb = wire_.masterReceive(t, age);
   master_.update(fb, age);
-  command_tx_.publish(master_.command(), master_.diagnostics().device.time_s);
+  wire_.sendCommand(master_.command(), master_.diagnostics().device.time_s);
 
   // The operator's hand acts on the device.
   master::HapticDeviceState s;
@@ -143,9 +100,9 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   device_.step(hand_.update(intent, s));
 
   // Replica: latest command → watchdog gate → MA/IC → plant.
-  replica_in_.update(t);
-  const link::Command* cmd = replica_in_.hasMessage() ? &replica_in_.latest() : nullptr;
-  gate_.update(cmd, !replica_in_.stale(t), x_measured_, gate_out_);
+  bool in_time = false;  // the watchdog: not stale
+  const link::Command* cmd = wire_.replicaReceive(t, in_time);
+  gate_.update(cmd, in_time, x_measured_, gate_out_);
   replica::ArmCommand ac;
   ac.x_d = gate_out_.x_d;
   ac.twist_d = gate_out_.twist_d;
@@ -220,7 +177,7 @@ bool TeleopRig::tick(const sim::OperatorIntent& intent) {
   }
   if (replica_.plant().faulted()) arm.status |= link::kArmPlantFault;
   if (fc_.output().active()) arm.status |= link::kArmForceControlActive;
-  feedback_tx_.publish(feedback_, t);
+  wire_.sendFeedback(feedback_, t);
   return ok_;
 }
 

@@ -9,25 +9,11 @@ namespace fictel::scenarios {
 namespace {
 
 constexpr double kTick_s = 1e-3;
-constexpr double kCommandRate_hz = 1000.0;
 
 }  // namespace
 
 TwoArmTeleopRig::TwoArmTeleopRig(const config::Config& c)
-    : link_(readLinkConfig(c)), replica_(c), replica_in_(command_rx_), master_in_(feedback_rx_) {
-  for (auto [wire, rate, seed] : {std::tuple{&command_wire_, kCommandRate_hz, link_.seed},
-                                  std::tuple{&feedback_wire_, link_.feedback_hz, link_.seed + 1}}) {
-    if (Status s = wire->configure(wireParams(link_, rate, seed)); !s.ok()) {
-      throw config::ConfigError("link: " + s.message());
-    }
-  }
-  if (Status s = replica_in_.configure({.silence_timeout_s = link_.command_timeout_s}); !s.ok()) {
-    throw config::ConfigError("link.command_timeout_s: " + s.message());
-  }
-  const double feedback_silence_s = std::max(0.3, 3.0 / link_.feedback_hz);
-  if (Status s = master_in_.configure({.silence_timeout_s = feedback_silence_s}); !s.ok()) {
-    throw config::ConfigError("link.feedback_hz: " + s.message());
-  }
+    : link_(readLinkConfig(c)), replica_(c), wire_(link_) {
   const replica::BimanualController& ctl = replica_.controller();
   const std::array<math::Pose, 2> start{ctl.arm(0).startPose(), ctl.arm(1).startPose()};
   master::MasterParams mp =
@@ -83,11 +69,10 @@ bool TwoArmTeleopRig::tick(const sim::OperatorIntent& intent, const TwoArmReplic
   const double t = device_.time();
 
   // Master: the latest feedback and its age on the master clock, one tick, publish.
-  master_in_.update(t);
-  const link::Feedback* fb = master_in_.hasMessage() ? &master_in_.latest() : nullptr;
-  const double age = fb != nullptr ? t - master_in_.monitor().lastArrivalTime() : 0.0;
+  double age = 0.0;
+  const link::Feedback* fb = wire_.masterReceive(t, age);
   master_.update(fb, age);
-  command_tx_.publish(master_.command(), master_.diagnostics().device.time_s);
+  wire_.sendCommand(master_.command(), master_.diagnostics().device.time_s);
 
   // The operator's hand acts on the device.
   master::HapticDeviceState s;
@@ -95,9 +80,8 @@ bool TwoArmTeleopRig::tick(const sim::OperatorIntent& intent, const TwoArmReplic
   device_.step(hand_.update(intent, s));
 
   // Replica: latest command → a watchdog gate per arm → the two-arm controller → plant.
-  replica_in_.update(t);
-  const link::Command* cmd = replica_in_.hasMessage() ? &replica_in_.latest() : nullptr;
-  const bool fresh = !replica_in_.stale(t);
+  bool fresh = false;
+  const link::Command* cmd = wire_.replicaReceive(t, fresh);
   for (int h = 0; h < 2; ++h) {
     gate_[h].update(cmd, fresh, replica_.tcp(h), gate_out_[h]);
     cmd_.arm[h].x_d = gate_out_[h].x_d;
@@ -114,7 +98,7 @@ bool TwoArmTeleopRig::tick(const sim::OperatorIntent& intent, const TwoArmReplic
   before_ = replica_.states();
   ok_ = replica_.step(cmd_) && ok_;
   buildFeedback(cmd, in);
-  feedback_tx_.publish(feedback_, t);
+  wire_.sendFeedback(feedback_, t);
   return ok_;
 }
 

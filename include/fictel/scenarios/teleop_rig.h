@@ -10,50 +10,17 @@
 #include <cstdint>
 
 #include <fictel/config/config.h>
-#include <fictel/link/channel.h>
-#include <fictel/link/latest_receiver.h>
-#include <fictel/link/simulated_channel.h>
 #include <fictel/master/master_controller.h>
 #include <fictel/replica/command_gate.h>
 #include <fictel/replica/force_control.h>
 #include <fictel/replica/two_port_tdpa.h>
 #include <fictel/replica/wave_command.h>
 #include <fictel/scenarios/replica_rig.h>
+#include <fictel/scenarios/simulated_link.h>
 #include <fictel/sim/haptic_device_sim.h>
 #include <fictel/sim/operator_hand.h>
 
 namespace fictel::scenarios {
-
-/// Section `link:` of a teleoperation scenario.
-struct LinkConfig {
-  double delay_s = 0.0;       ///< one-way delay, each direction [s] ≥ 0
-  double jitter_s = 0.0;      ///< uniform jitter bound [s] ≥ 0 (capped at delay_s: causality)
-  double loss = 0.0;          ///< loss probability per datagram, each direction, [0, 1]
-  double feedback_hz = 10.0;  ///< replica → master rate [Hz], (0, 1000]
-  std::uint64_t seed = 1;     ///< seeds both channels (feedback gets seed + 1)
-  double command_timeout_s = 0.1;  ///< replica watchdog silence timeout [s] > jitter
-};
-
-/// Section `link` (math/param_table.h).
-template <class P, class V>
-requires params::Describes<P, LinkConfig>
-void describeParams(P& p, V& v) {
-  using params::kNonNegative;
-  v(p.delay_s, {"delay_s", "s", kNonNegative, "one-way delay, each direction"});
-  v(p.jitter_s, {"jitter_s", "s", kNonNegative, "uniform jitter bound (capped at the delay)"});
-  v(p.loss, {"loss", "", params::kUnitInterval, "loss probability per datagram, each way"});
-  v(p.feedback_hz, {"feedback_hz", "Hz", {1e-3, 1000.0, false, false}, "replica → master rate"});
-  v(p.seed, {"seed", "", kNonNegative, "seeds both channels (feedback: seed + 1)"});
-  v(p.command_timeout_s, {"command_timeout_s", "s", params::kPositive,
-                          "the replica's watchdog: > 2·jitter + 10 ms", params::kOptional});
-}
-
-/// Reads and validates section `link`; throws config::ConfigError naming the bad field.
-LinkConfig readLinkConfig(const config::Config& c);
-
-/// One direction of the simulated link: the section's delay, jitter (capped at the delay) and
-/// loss, at `rate_hz` (≥ 1 kHz: unlimited), polled every 1 ms.
-link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std::uint64_t seed);
 
 /// The master's parameters (section `master`, the IC switches of the gains, a history long
 /// enough for the link's round trip), its handle aligned with `start`'s orientation and its
@@ -81,8 +48,8 @@ class TeleopRig {
   const ReplicaRig& replica() const { return replica_; }
   const replica::GateOutput& gate() const { return gate_out_; }
   std::uint64_t gateHolds() const { return gate_.holdCount(); }  ///< following → holding
-  const link::SimulatedChannel& commandWire() const { return command_wire_; }
-  const link::SimulatedChannel& feedbackWire() const { return feedback_wire_; }
+  const link::SimulatedChannel& commandWire() const { return wire_.commandWire(); }
+  const link::SimulatedChannel& feedbackWire() const { return wire_.feedbackWire(); }
   const LinkConfig& linkConfig() const { return link_; }
   /// The state the replica's controller saw this tick (before the plant step).
   const robot::ArmState& replicaStateBefore() const { return before_; }
@@ -111,11 +78,7 @@ class TeleopRig {
   sim::HapticDeviceSim device_;
   sim::OperatorHand hand_;
   master::MasterController master_{device_};
-  link::SimulatedChannel command_wire_, feedback_wire_;
-  link::Channel<link::Command> command_tx_{command_wire_}, command_rx_{command_wire_};
-  link::Channel<link::Feedback> feedback_tx_{feedback_wire_}, feedback_rx_{feedback_wire_};
-  link::LatestReceiver<link::Command> replica_in_;
-  link::LatestReceiver<link::Feedback> master_in_;
+  SimulatedLink wire_;
   replica::CommandGate gate_;
   replica::GateOutput gate_out_;
   replica::TwoPortTdpaReplica tdpa_;

@@ -21,12 +21,10 @@
 #include <array>
 
 #include <fictel/config/config.h>
-#include <fictel/link/channel.h>
-#include <fictel/link/latest_receiver.h>
-#include <fictel/link/simulated_channel.h>
 #include <fictel/master/master_controller.h>
 #include <fictel/replica/command_gate.h>
 #include <fictel/replica/force_control.h>
+#include <fictel/scenarios/simulated_link.h>
 #include <fictel/scenarios/teleop_rig.h>
 #include <fictel/scenarios/two_arm_rig.h>
 #include <fictel/sim/haptic_device_sim.h>
@@ -65,8 +63,8 @@ class TwoArmTeleopRig {
   const sim::HapticDeviceSim& device() const { return device_; }
   const sim::OperatorHand& hand() const { return hand_; }
   const replica::GateOutput& gate(int h) const { return gate_out_[h]; }
-  const link::SimulatedChannel& commandWire() const { return command_wire_; }
-  const link::SimulatedChannel& feedbackWire() const { return feedback_wire_; }
+  const link::SimulatedChannel& commandWire() const { return wire_.commandWire(); }
+  const link::SimulatedChannel& feedbackWire() const { return wire_.feedbackWire(); }
   const LinkConfig& linkConfig() const { return link_; }
   /// The object's target as the device sets it (before TwoArmReplicaInputs::object_offset).
   const math::Pose& deviceObjectTarget() const { return object_target_; }
@@ -92,11 +90,7 @@ class TwoArmTeleopRig {
   sim::HapticDeviceSim device_;
   sim::OperatorHand hand_;
   master::MasterController master_{device_};
-  link::SimulatedChannel command_wire_, feedback_wire_;
-  link::Channel<link::Command> command_tx_{command_wire_}, command_rx_{command_wire_};
-  link::Channel<link::Feedback> feedback_tx_{feedback_wire_}, feedback_rx_{feedback_wire_};
-  link::LatestReceiver<link::Command> replica_in_;
-  link::LatestReceiver<link::Feedback> master_in_;
+  SimulatedLink wire_;
   std::array<replica::CommandGate, 2> gate_;
   std::array<replica::GateOutput, 2> gate_out_;
   std::array<replica::ForceControl, 2> fc_;
