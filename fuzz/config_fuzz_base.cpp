@@ -8,6 +8,7 @@
 
 #include <fictel/config/data_dir.h>
 #include <fictel/config/gains.h>
+#include <fictel/config/scenario_layers.h>
 
 namespace fictel::fuzz {
 namespace {
@@ -32,8 +33,7 @@ const std::vector<Base>& bases() {
     std::vector<Base> out;
     for (const auto& f : files) {
       Base b;
-      b.config = config::Config::loadFile((root / "configs" / "gains.yaml").string());
-      b.config.merge(config::Config::loadFile(f.string()));
+      b.config = config::layeredScenarioConfig(root, f);  // as a run layers it
       b.leaves = b.config.leafKeys();
       for (const std::string& key : b.leaves) {
         try {

@@ -2,7 +2,7 @@
 # A second build with assertions on (no NDEBUG: Eigen checks every index, size and aliasing it can),
 # with DEBUG_SANITIZE=1 also AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the
 # test), running the fast labelled subset: unit, property, maros and layers tests. CI runs it
-# without the sanitizers until their build and run fit its time budget (docs/fuzzing.md). The closed-loop simulation tests run in
+# without the sanitizers: their build takes longer than its budget allows (docs/fuzzing.md). The closed-loop simulation tests run in
 # the Release build only (under the sanitizers they would take far longer than CI allows).
 #   scripts/debug_check.sh                 build into ./build-debug and run the subset
 #   DEBUG_LABELS='.*' scripts/debug_check.sh   every label

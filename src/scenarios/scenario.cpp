@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include <fictel/config/data_dir.h>
+#include <fictel/config/scenario_layers.h>
 #include <fictel/scenarios/provenance.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/scenario_source.h>
@@ -170,16 +171,8 @@ config::Config loadScenarioConfig(const std::string& name,
                                   const std::vector<std::string>& config_files) {
   const ScenarioSource source = resolveScenarioSource(name);
   const std::filesystem::path root = config::dataDir();
-  config::Config c = config::Config::loadFile((root / "configs" / "gains.yaml").string());
-  // The safety envelope's defaults (none in force), then the scenario, whose own `safety`
-  // section, if it has one, is written over them.
-  c.merge(config::Config::loadFile((root / "configs" / "safety.yaml").string()));
-  config::Config scenario =
-      config::Config::loadFile((root / "configs" / "scenarios" / (source.base + ".yaml")).string());
-  const config::Config scenario_safety = scenario.section("safety");
-  scenario.erase("safety");
-  c.merge(scenario);
-  c.overlay(scenario_safety);
+  config::Config c = config::layeredScenarioConfig(
+      root, root / "configs" / "scenarios" / (source.base + ".yaml"));
   if (!source.file.empty()) {
     config::Config user = config::Config::loadFile(source.file);
     user.erase("scenario");  // named the base; not a key of the config
