@@ -52,6 +52,7 @@ Status RelativeCartesianController::reset(const math::Pose& grasp_lr, bool on) {
     return Status::invalid("bimanual.relative: the grasp pose must be finite");
   }
   grasp_lr_ = {grasp_lr.p, grasp_lr.q.normalized()};
+  closing_at_reference_ = closing_;  // the grasp given is the one held now, as closed now
   nlpd_.reset();
   ramp_.reset(on);
   out_ = RelativeCartesianOutput{};

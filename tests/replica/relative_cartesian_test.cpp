@@ -76,6 +76,9 @@ TEST_F(RelativeCartesianTest, AClosedGraspIsHeldWhereTheSqueezeLoopAsksAndCounts
   EXPECT_NEAR(rc_.grasp().p.norm(), (left_.inverse() * right_).p.norm() - 0.001, 1e-12);
   rc_.setClosing(std::nan(""));  // ignored
   EXPECT_NEAR(rc_.grasp().p.norm(), (left_.inverse() * right_).p.norm() - 0.001, 1e-12);
+  // A reset gives the grasp as it is now, whatever the closing was.
+  ASSERT_TRUE(rc_.reset(left_.inverse() * right_, true).ok());
+  EXPECT_NEAR((rc_.grasp().p - (left_.inverse() * right_).p).norm(), 0.0, 1e-12);
 }
 
 TEST_F(RelativeCartesianTest, SwitchedOnFromOffItStartsRelaxedAndRamps) {
