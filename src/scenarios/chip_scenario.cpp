@@ -390,10 +390,11 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
     tactile_err[h].writeTo(s["squeeze_estimate"]["tactile"][arm]);
     joint_err[h].writeTo(s["squeeze_estimate"]["joint_torque"][arm]);
   }
-  // Stable: nothing faulted, the chip is whole and still between the domes at the end (within
-  // 5 mm of their midpoint), and the hold was steady (squeeze σ under 10 % of its strength).
-  s["stable"] = !faulted && !ch.broken() && midpoint_gap < 0.005 &&
-                quiet_std < 0.1 * setup.chip.break_force_n;
+  // Stable: the whole script ran (a run stopped early has shown nothing of the hold), nothing
+  // faulted, the chip is whole and still between the domes at the end (within 5 mm of their
+  // midpoint), and the hold was steady (squeeze σ under 10 % of its strength).
+  s["stable"] = !run.interrupted() && quiet_n > 0 && !faulted && !ch.broken() &&
+                midpoint_gap < 0.005 && quiet_std < 0.1 * setup.chip.break_force_n;
   return s;
 }
 

@@ -99,6 +99,16 @@ TEST(Chip, PressingTooHardBreaksTheChipAndTheRunIsNotStable) {
   EXPECT_LT(s["chip_broken_at_s"].get<double>(), 4.0);  // before coordination
 }
 
+TEST(Chip, ARunStoppedBeforeTheHoldIsNotCalledStable) {
+  requestStop();  // as Ctrl-C does: the run stops at its first cycle
+  const nlohmann::json s = chip("stopped");
+  clearStopRequest();
+  SCOPED_TRACE(s.dump());
+  EXPECT_TRUE(s["interrupted"].get<bool>());
+  EXPECT_FALSE(s["completed"].get<bool>());
+  EXPECT_FALSE(s["stable"].get<bool>());
+}
+
 TEST(Chip, ABadChipOrDomeIsRefusedNamingTheKey) {
   for (const auto& [override_, key] : std::vector<std::pair<std::string, std::string>>{
            {"chip.break_force_n=-1", "chip.break_force_n"},
