@@ -224,18 +224,24 @@ std::vector<std::string> Config::texts(const std::string& key) const {
   return out;
 }
 
-std::vector<std::vector<double>> Config::rows(const std::string& key, std::size_t columns) const {
+std::vector<std::vector<double>> Config::rows(const std::string& key, std::size_t min_columns,
+                                              std::size_t max_columns) const {
   const YAML::Node n = lookup(key);
   if (!n.IsSequence()) throw ConfigError("config field '" + key + "' must be a list of rows");
   std::vector<std::vector<double>> out;
   for (std::size_t r = 0; r < n.size(); ++r) {
     const std::string row_key = key + "[" + std::to_string(r) + "]";
-    if (!n[r].IsSequence() || n[r].size() != columns) {
-      throw ConfigError("config field '" + row_key + "' must have " + std::to_string(columns) +
-                        " numbers");
+    if (!n[r].IsSequence() || n[r].size() < min_columns || n[r].size() > max_columns) {
+      const std::string count =
+          min_columns == max_columns
+              ? std::to_string(min_columns)
+              : std::to_string(min_columns) + " or " +
+                    (max_columns == min_columns + 1 ? std::to_string(max_columns)
+                                                    : "up to " + std::to_string(max_columns));
+      throw ConfigError("config field '" + row_key + "' must have " + count + " numbers");
     }
     std::vector<double> row;
-    for (std::size_t i = 0; i < columns; ++i) {
+    for (std::size_t i = 0; i < n[r].size(); ++i) {
       double v = 0.0;
       if (!parsesAsNumber(n[r][i], v) || !std::isfinite(v)) {
         throw ConfigError("config field '" + row_key + "[" + std::to_string(i) +

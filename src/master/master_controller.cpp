@@ -103,6 +103,8 @@ Status MasterController::configure(const MasterParams& params_in) {
   cm_ = cm;
   states_ = states;
   primary_arm_ = lowestArm(p.driven_arms);
+  selected_ = p.driven_arms;
+  pending_select_ = 0;
   history_.configure(static_cast<std::size_t>(std::ceil(p.history_s / p.dt)) + 1);
   configured_ = true;
   return reset(math::Pose{});  // the identity pose: cannot be refused
@@ -110,6 +112,9 @@ Status MasterController::configure(const MasterParams& params_in) {
 
 Status MasterController::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W) {
   if (Status s = mapping_.reset(x_d_W, params_.driven_arms); !s.ok()) return s;
+  selected_ = params_.driven_arms;
+  primary_arm_ = lowestArm(selected_);
+  pending_select_ = 0;
   switches_ = params_.initial_switches;
   mapping_.setMode(switches_.mode, math::Pose{});
   states_.reset();
@@ -138,6 +143,7 @@ Status MasterController::reseed(const std::array<math::Pose, link::kMaxArms>& x_
   const link::TeleopMode mode = mapping_.mode();
   // The mapping refuses a bad pose without changing anything.
   if (Status s = mapping_.reset(x_d_W, params_.driven_arms); !s.ok()) return s;
+  mapping_.setMovingArms(selected_, math::Pose{});
   mapping_.setMode(mode, math::Pose{});
   fillCommand();
   return {};
@@ -146,6 +152,12 @@ Status MasterController::reseed(const std::array<math::Pose, link::kMaxArms>& x_
 bool MasterController::setSwitches(const MasterSwitches& switches) {
   if (!switches.validate().empty()) return false;
   switches_ = switches;
+  return true;
+}
+
+bool MasterController::selectArms(link::ArmMask arms) {
+  if (!configured_ || arms == 0 || (arms & ~params_.driven_arms) != 0) return false;
+  pending_select_ = arms;
   return true;
 }
 
@@ -213,9 +225,7 @@ void MasterController::computeLag() {
   diag_.anchor_valid = true;
   diag_.anchor_p_W = sent[static_cast<std::size_t>(primary_arm_)].p;
   for (int i = 0; i < link::kMaxArms; ++i) {
-    if (!link::armSelected(params_.driven_arms, i) || !link::armSelected(fb.active_arms, i)) {
-      continue;
-    }
+    if (!link::armSelected(selected_, i) || !link::armSelected(fb.active_arms, i)) continue;
     const auto k = static_cast<std::size_t>(i);
     const link::ArmFeedback& arm = fb.arms[k];
     if (params_.limit_status_mask != 0 && (arm.status & params_.limit_status_mask) == 0) continue;
@@ -256,6 +266,15 @@ MasterStatus MasterController::update(const link::Feedback* feedback, double fee
 
   // Mode first: whether alignment is needed depends on it.
   if (switches_.mode != mapping_.mode()) mapping_.setMode(switches_.mode, handle);
+  if (pending_select_ != 0 && pending_select_ != selected_) {
+    // Re-indexed where the handle is: no target jumps. C_M's springs and contact model were
+    // anchored at the other arm's command and contact: they start again from rest.
+    mapping_.setMovingArms(pending_select_, handle);
+    selected_ = pending_select_;
+    primary_arm_ = lowestArm(selected_);
+    cm_.reset(mapping_.mode());
+  }
+  pending_select_ = 0;
   diag_.alignment_error_rad = mapping_.alignmentError(handle, primary_arm_);
   OperatorInputs in;
   in.time_s = s.time_s;
@@ -294,8 +313,7 @@ MasterStatus MasterController::update(const link::Feedback* feedback, double fee
   if (has_feedback_) {
     Vec6 h_e = Vec6::Zero();
     for (int i = 0; i < link::kMaxArms; ++i) {
-      if (link::armSelected(params_.driven_arms, i) &&
-          link::armSelected(held_feedback_.active_arms, i)) {
+      if (link::armSelected(selected_, i) && link::armSelected(held_feedback_.active_arms, i)) {
         h_e += link::toVec6(held_feedback_.arms[static_cast<std::size_t>(i)].h_e_W);
       }
     }
@@ -342,7 +360,7 @@ void MasterController::fillCommand() {
     const auto k = static_cast<std::size_t>(i);
     link::ArmCommand& arm = c.arms[k];
     link::setDesiredPose(arm, mapping_.desired(i));
-    arm.v_W_ee_d = link::toArray(link::armSelected(params_.driven_arms, i) ? twist : Vec6::Zero());
+    arm.v_W_ee_d = link::toArray(link::armSelected(selected_, i) ? twist : Vec6::Zero());
     arm.force = switches_.force[k];
     arm.interaction = switches_.interaction[k];
     arm.channel_energy_j = two_port && i == primary_arm_ ? cm_.twoPortTdpa().energyIn() : 0.0;

@@ -57,6 +57,7 @@ Status TeleopMapping::reset(const std::array<math::Pose, link::kMaxArms>& x_d_W,
   }
   x_d_anchor_ = x_d_;
   driven_ = driven_arms & link::kAllArms;
+  moving_ = driven_;
   following_ = false;
   twist_d_.setZero();
   return {};
@@ -77,6 +78,14 @@ void TeleopMapping::setMode(link::TeleopMode mode, const math::Pose& handle_D) {
   if (mode == mode_) return;
   mode_ = mode;
   reindex(handle_D);
+}
+
+bool TeleopMapping::setMovingArms(link::ArmMask arms, const math::Pose& handle_D) {
+  if (arms == 0 || (arms & ~driven_) != 0) return false;
+  if (arms == moving_) return true;
+  moving_ = arms;
+  reindex(handle_D);
+  return true;
 }
 
 Vec6 TeleopMapping::velocityRate(const math::Pose& handle_D) const {
@@ -110,7 +119,7 @@ bool TeleopMapping::update(const math::Pose& handle_D, const Vec6& twist_D) {
                   R_WD_.transpose());
     }
     for (int i = 0; i < link::kMaxArms; ++i) {
-      if (!link::armSelected(driven_, i)) continue;
+      if (!link::armSelected(moving_, i)) continue;
       const auto k = static_cast<std::size_t>(i);
       x_d_[k].p = x_d_anchor_[k].p + dp_W;
       x_d_[k].q = (dq_W * x_d_anchor_[k].q).normalized();
@@ -123,7 +132,7 @@ bool TeleopMapping::update(const math::Pose& handle_D, const Vec6& twist_D) {
   twist_d_ = velocityRate(handle_D);
   const Quat step = math::quatExp(params_.dt * twist_d_.tail<3>());
   for (int i = 0; i < link::kMaxArms; ++i) {
-    if (!link::armSelected(driven_, i)) continue;
+    if (!link::armSelected(moving_, i)) continue;
     const auto k = static_cast<std::size_t>(i);
     x_d_[k].p += params_.dt * twist_d_.head<3>();
     x_d_[k].q = (step * x_d_[k].q).normalized();

@@ -58,4 +58,29 @@ Status solveFacingHands(const MotionAdaptationParams& params,
   return {};
 }
 
+Status solveArmPoses(const MotionAdaptationParams& params,
+                     const std::array<const robot::ArmModel*, 2>& models, const JointVec& q_start,
+                     const std::array<math::Pose, 2>& targets, std::array<JointVec, 2>& q,
+                     const PoseSolveTolerance& tol) {
+  std::array<JointVec, 2> found;
+  for (int h = 0; h < 2; ++h) {
+    if (Status s = solvePoseByAdaptation(params, *models[h], q_start, targets[h], found[h], tol);
+        !s.ok()) {
+      return Status::invalid(std::string(h == 0 ? "the left" : "the right") +
+                             " arm: " + s.message());
+    }
+  }
+  q = found;
+  return {};
+}
+
+Quat siteOrientationTurned(const MotionAdaptationParams& params, const robot::ArmModel& model,
+                           const JointVec& q_start, double yaw) {
+  const int site = model.siteId(params.control_site);
+  if (site < 0) return Quat::Identity();
+  robot::ArmData data = model.makeData();
+  model.compute(q_start, JointVec::Zero(), data);
+  return (Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) * data.sitePose(site).q).normalized();
+}
+
 }  // namespace fictel::replica

@@ -27,6 +27,8 @@ std::vector<params::TableRow> scenarioParameters(const config::Config& c) {
   replica::GraspContactParams contact;
   if (c.has("grasp.center")) config::listDeclared(c, "grasp", grasp, rows);
   if (c.has("grasp.contact")) config::listDeclared(c, "grasp.contact", contact, rows);
+  ToolsDownStart start;
+  if (c.has("start")) config::listDeclared(c, "start", start, rows);
   return rows;
 }
 

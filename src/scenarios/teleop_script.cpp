@@ -7,13 +7,15 @@
 namespace fictel::scenarios {
 
 sim::KeyframeScript readKeyframeScript(const config::Config& c) {
-  const auto rows = c.rows("teleop.keyframes", 6);
+  const auto rows = c.rows("teleop.keyframes", 6, 7);
   std::vector<sim::IntentKeyframe> frames;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
     sim::IntentKeyframe k;
     k.time_s = r[0];
     k.pose_D.p = Vec3(r[1], r[2], r[3]);
+    // The optional 7th column turns the handle about the device's z axis (a scalpel's heading).
+    if (r.size() > 6) k.pose_D.q = Quat(Eigen::AngleAxisd(r[6], Vec3::UnitZ()));
     k.grasp = r[4];
     if (!(r[5] >= 0.0) || r[5] != std::floor(r[5])) {
       throw config::ConfigError("config field 'teleop.keyframes[" + std::to_string(i) +

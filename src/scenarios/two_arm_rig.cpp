@@ -54,12 +54,28 @@ TwoArmRig::TwoArmRig(const config::Config& c) {
       robot::perturbArmInertia(*m, root, arm_mismatch);
       model_[h] = std::make_unique<robot::MujocoArmModel>(*m);
     }
-    // The hands face each other across the grasp centre, found by the MA from the home pose.
+    // The hands face each other across the grasp centre, or the tools point down where `start`
+    // puts them: found by the MA from the home pose.
     std::array<JointVec, 2> q;
-    if (Status s =
-            replica::solveFacingHands(params.arm.ma, {model_[0].get(), model_[1].get()},
-                                      robot::panda::kHome, grasp_.center, grasp_.half_width, q);
-        !s.ok()) {
+    const std::array<const robot::ArmModel*, 2> models{model_[0].get(), model_[1].get()};
+    if (c.has("start")) {
+      ToolsDownStart start;
+      config::loadDeclared(c, "start", start);
+      const std::array<math::Pose, 2> targets{
+          math::Pose{start.left,
+                     replica::siteOrientationTurned(params.arm.ma, *model_[0], robot::panda::kHome,
+                                                    start.left_yaw)},
+          math::Pose{start.right,
+                     replica::siteOrientationTurned(params.arm.ma, *model_[1], robot::panda::kHome,
+                                                    start.right_yaw)}};
+      if (Status s = replica::solveArmPoses(params.arm.ma, models, robot::panda::kHome, targets, q);
+          !s.ok()) {
+        throw config::ConfigError("config field 'start': " + s.message());
+      }
+      grasp_.center = 0.5 * (start.left + start.right);
+    } else if (Status s = replica::solveFacingHands(params.arm.ma, models, robot::panda::kHome,
+                                                    grasp_.center, grasp_.half_width, q);
+               !s.ok()) {
       throw config::ConfigError("config field 'grasp.center': " + s.message());
     }
     sim::ArmPlantConfig pc;

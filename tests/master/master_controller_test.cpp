@@ -1,3 +1,4 @@
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -159,6 +160,60 @@ TEST(MasterController, ModeSwitchOnlineDoesNotMoveTheTarget) {
   // Velocity mode moves x_d by at most 0.25 m/s·1 ms; position mode by the handle's step.
   EXPECT_LT(max_step, 2.6e-4);
   EXPECT_EQ(rig.master.state(), OperatorState::kEnabled);
+}
+
+// One device, two arms, switched online by the console: the handle moves the selected arm only
+// (re-indexed at the switch, so no target jumps), the other keeps its target where the handle left
+// it and is still commanded; the operator feels the selected arm's h_e alone.
+TEST(MasterController, SwitchingTheDeviceBetweenArmsFreezesTheOtherArmsTarget) {
+  MasterParams p;
+  p.driven_arms = link::kAllArms;
+  p.feedback.k_h.from_grasp = false;
+  p.feedback.k_h.fixed = 1.0;
+  MasterRig rig(p);
+  EXPECT_FALSE(rig.master.selectArms(0));
+  EXPECT_FALSE(rig.master.selectArms(0x04));
+  EXPECT_EQ(rig.master.selectedArms(), link::kAllArms);
+  rig.engage();
+  link::Feedback fb = feedbackWith(Vec6::Zero());
+  fb.active_arms = link::kAllArms;
+  std::uint64_t seq = 1;
+  const auto tick = [&] {  // a fresh message every tick: it never ages
+    fb.header.sequence = ++seq;
+    fb.header.send_time_s = rig.time();
+    rig.tick(&fb, 0.0);
+  };
+  rig.intent.pose_D.p = Vec3(0.02, 0.0, 0.0);
+  for (int k = 0; k < 1500; ++k) tick();
+  ASSERT_TRUE(rig.master.selectArms(0x02));
+  std::array<Vec3, 2> prev{rig.master.mapping().desired(0).p, rig.master.mapping().desired(1).p};
+  const Vec3 frozen = prev[0];
+  double max_step = 0.0;  // across the switch, the handle at rest
+  for (int k = 0; k < 50; ++k) {
+    tick();
+    max_step = std::max(max_step, (rig.master.mapping().desired(1).p - prev[1]).norm());
+    prev[1] = rig.master.mapping().desired(1).p;
+  }
+  EXPECT_LT(max_step, 1e-6);
+  const Vec3 at_switch = prev[1];
+  rig.intent.pose_D.p = Vec3(-0.02, 0.01, 0.0);
+  for (int k = 0; k < 1500; ++k) {
+    tick();
+    ASSERT_EQ(rig.master.mapping().desired(0).p, frozen);
+    ASSERT_EQ(link::toVec6(rig.master.command().arms[0].v_W_ee_d), Vec6::Zero());
+  }
+  EXPECT_EQ(rig.master.selectedArms(), 0x02);
+  EXPECT_EQ(rig.master.command().target_arms, link::kAllArms);  // both still commanded
+  EXPECT_NEAR((rig.master.mapping().desired(1).p - at_switch).x(), -0.04, 2e-3);  // followed
+  // Arm 0 presses on something, arm 1 touches nothing: the operator feels arm 1 only.
+  fb.arms[0].h_e_W = {0.0, 0.0, 3.0, 0.0, 0.0, 0.0};
+  for (int k = 0; k < 200; ++k) tick();
+  EXPECT_NEAR(rig.master.diagnostics().feedback.haptic_D(2), 0.0, 1e-9);
+  ASSERT_TRUE(rig.master.selectArms(link::kAllArms));
+  for (int k = 0; k < 200; ++k) tick();
+  EXPECT_NEAR(rig.master.diagnostics().feedback.haptic_D(2), 3.0, 1e-3);
+  EXPECT_EQ(rig.master.state(), OperatorState::kEnabled);
+  EXPECT_TRUE(link::validate(rig.master.command()).ok());
 }
 
 // NaN from the device: zero wrench written, x_d held, no NaN anywhere in the command, the fault

@@ -62,7 +62,12 @@ class Config {
   std::vector<double> numbers(const std::string& key) const;
   std::vector<std::string> texts(const std::string& key) const;  ///< a list of strings
   /// A list of rows, each exactly `columns` finite numbers (e.g. timed waypoints).
-  std::vector<std::vector<double>> rows(const std::string& key, std::size_t columns) const;
+  std::vector<std::vector<double>> rows(const std::string& key, std::size_t columns) const {
+    return rows(key, columns, columns);
+  }
+  /// Rows of min_columns … max_columns finite numbers each (each row as long as written).
+  std::vector<std::vector<double>> rows(const std::string& key, std::size_t min_columns,
+                                        std::size_t max_columns) const;
   /// A file path, absolute: relative to the directory of the config file that set the value (so a
   /// user's file can name a model beside it), or to the working directory for set() and parse().
   std::string path(const std::string& key) const;

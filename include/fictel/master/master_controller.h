@@ -128,6 +128,14 @@ class MasterController {
   /// Returns false (nothing changed) for invalid values.
   bool setSwitches(const MasterSwitches& switches);
   const MasterSwitches& switches() const { return switches_; }
+  /// The operator's console switching the device between arms: from the next update the handle
+  /// moves `arms` (a non-empty subset of params().driven_arms) and renders their h_e; the other
+  /// driven arms keep their targets where the handle left them, still commanded (an arm pressing
+  /// on something keeps pressing). C_M restarts on the switch (its contact model was the other
+  /// arm's). False, changing nothing, for any other mask.
+  bool selectArms(link::ArmMask arms);
+  /// The arms the handle moves (params().driven_arms until selectArms()).
+  link::ArmMask selectedArms() const { return selected_; }
   /// Stops teleoperation at the next update.
   void requestDisable() { states_.requestDisable(); }
 
@@ -152,7 +160,9 @@ class MasterController {
   HapticDevice* device_;
   MasterParams params_{};
   bool configured_ = false;
-  int primary_arm_ = 0;
+  int primary_arm_ = 0;               // the lowest selected arm
+  link::ArmMask selected_ = 0x01;     // the arms the handle moves (⊆ driven_arms)
+  link::ArmMask pending_select_ = 0;  // asked by selectArms(), applied at the next update
   TeleopMapping mapping_;
   VirtualFeedback cm_;
   OperatorStateMachine states_;

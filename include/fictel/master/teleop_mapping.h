@@ -15,7 +15,9 @@
 // operator re-grasps or switches mode. While not following (hold()), x_d holds.
 //
 // One device may drive several arms (link::ArmMask): each driven arm keeps its own x_d and
-// receives the same world-frame displacement, applied about its own end-effector.
+// receives the same world-frame displacement, applied about its own end-effector. Of the driven
+// arms the handle moves those selected (setMovingArms: the operator's console switching the device
+// between arms); the others keep their x_d where the handle left them.
 #pragma once
 
 #include <array>
@@ -94,6 +96,10 @@ class TeleopMapping {
   void hold() { following_ = false; }
   /// Online mode change: re-indexes when following, so x_d does not jump.
   void setMode(link::TeleopMode mode, const math::Pose& handle_D);
+  /// Online: the handle moves these arms from now on (re-indexed there, so no x_d jumps); the
+  /// others hold their x_d. False, changing nothing, unless `arms` is a non-empty subset of the
+  /// driven arms.
+  bool setMovingArms(link::ArmMask arms, const math::Pose& handle_D);
 
   /// One tick: moves x_d when following. A non-finite handle state leaves x_d and returns false.
   bool update(const math::Pose& handle_D, const Vec6& twist_D);
@@ -111,6 +117,7 @@ class TeleopMapping {
   bool following() const { return following_; }
   link::TeleopMode mode() const { return mode_; }
   link::ArmMask drivenArms() const { return driven_; }
+  link::ArmMask movingArms() const { return moving_; }
   const TeleopMappingParams& params() const { return params_; }
   const Mat3& rotationWD() const { return R_WD_; }
 
@@ -121,6 +128,7 @@ class TeleopMapping {
   Mat3 R_WD_ = Mat3::Identity();
   link::TeleopMode mode_ = link::TeleopMode::kPosition;
   link::ArmMask driven_ = 0x01;
+  link::ArmMask moving_ = 0x01;  // ⊆ driven_
   bool following_ = false;
   std::array<math::Pose, link::kMaxArms> x_d_{};
   std::array<math::Pose, link::kMaxArms> x_d_anchor_{};

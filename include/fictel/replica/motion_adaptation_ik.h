@@ -35,4 +35,16 @@ Status solveFacingHands(const MotionAdaptationParams& params,
                         const JointVec& q_start, const Vec3& center, double half_width,
                         std::array<JointVec, 2>& q, const PoseSolveTolerance& tol = {});
 
+/// Each arm's control site at its own target (world), solved for each arm from `q_start` by
+/// solvePoseByAdaptation; the message says which arm was not reached.
+Status solveArmPoses(const MotionAdaptationParams& params,
+                     const std::array<const robot::ArmModel*, 2>& models, const JointVec& q_start,
+                     const std::array<math::Pose, 2>& targets, std::array<JointVec, 2>& q,
+                     const PoseSolveTolerance& tol = {});
+
+/// The orientation of the control site at `q_start` (e.g. the Panda's home: the tool pointing
+/// down) turned by `yaw` [rad] about the world's z axis.
+Quat siteOrientationTurned(const MotionAdaptationParams& params, const robot::ArmModel& model,
+                           const JointVec& q_start, double yaw);
+
 }  // namespace fictel::replica

@@ -17,7 +17,8 @@ namespace fictel::scenarios {
 std::vector<std::vector<double>> readSwitchRows(const config::Config& c, const std::string& key,
                                                 std::size_t columns);
 
-/// Rows [time s, x, y, z (handle position in the device frame, m), grasp 0…1, buttons bits].
+/// Rows [time s, x, y, z (handle position in the device frame, m), grasp 0…1, buttons bits] and
+/// optionally a 7th, yaw [rad]: the handle turned about the device's z axis (else unturned).
 sim::KeyframeScript readKeyframeScript(const config::Config& c);
 
 struct ForceControlEvent {

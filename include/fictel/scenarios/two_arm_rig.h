@@ -3,8 +3,9 @@
 // arm's controller model mounted where its arm is (robot/mujoco_arm_mount.h) and off by
 // `plant.model_mismatch`, and the BimanualController (gains of `interaction` and
 // `motion_adaptation`, section `bimanual` for the coordination, contact and relative term).
-// The arms start with their hands facing each other across `bimanual.grasp` (found by the MA's own
-// inverse kinematics from the Panda's home pose). Each arm's h_e is estimated from its joint
+// The arms start with their hands facing each other across `grasp`, or with each tool where
+// `start` puts it, pointing down (found by the MA's own inverse kinematics from the Panda's home
+// pose). Each arm's h_e is estimated from its joint
 // torques (replica/tool_wrench_estimator.h, section `wrench_observer`), tared at the start.
 #pragma once
 
@@ -31,6 +32,27 @@ requires params::Describes<P, GraspStart>
 void describeParams(P& p, V& v) {
   v(p.center, {"center", "m", params::kAnyFinite, "midway between the hands at the start (world)"});
   v(p.half_width, {"half_width", "m", params::kPositive, "each hand this far from it, facing it"});
+}
+
+/// Section `start`, instead of `grasp`: each tool where a task wants it, pointing down as at the
+/// Panda's home pose, turned about the vertical (e.g. one hand holding a pad down, a scalpel
+/// beside it).
+struct ToolsDownStart {
+  Vec3 left = Vec3(0.5, 0.15, 0.3);    ///< [m] world, the left arm's control site
+  Vec3 right = Vec3(0.5, -0.15, 0.3);  ///< [m] the right arm's
+  double left_yaw = 0.0;               ///< [rad] about the world's z, from the home orientation
+  double right_yaw = 0.0;
+};
+
+template <class P, class V>
+requires params::Describes<P, ToolsDownStart>
+void describeParams(P& p, V& v) {
+  using params::kAnyFinite;
+  const params::Bounds turn{-M_PI, M_PI, false, false};
+  v(p.left, {"left", "m", kAnyFinite, "the left tool at the start (world)"});
+  v(p.right, {"right", "m", kAnyFinite, "the right tool at the start (world)"});
+  v(p.left_yaw, {"left_yaw", "rad", turn, "the left tool turned about the vertical"});
+  v(p.right_yaw, {"right_yaw", "rad", turn, "the right tool turned about the vertical"});
 }
 
 /// Sections `bimanual` (coordination weights, relative term, wrench ramp) and `grasp.contact`
