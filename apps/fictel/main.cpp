@@ -65,6 +65,11 @@ std::string writtenFiles(const nlohmann::json& summary) {
   if (!plot.empty()) {  // the figure and the gnuplot script that drew it (to re-plot by hand)
     files += "," + plot.substr(0, plot.size() - std::string(".png").size()) + ".gp," + plot;
   }
+  if (summary.contains("files") && summary["files"].is_array()) {  // a scenario's own outputs
+    for (const auto& f : summary["files"]) {
+      if (f.is_string()) files += "," + f.get<std::string>();
+    }
+  }
   for (const char* list : {"snapshots", "bmode_images"}) {
     if (!summary.contains(list) || !summary[list].is_array()) continue;
     for (const auto& item : summary[list]) {

@@ -180,4 +180,42 @@ std::string plotHeatMaps(const std::string& png_path, const HeatMapSpec& spec) {
   return runGnuplot(script_path);
 }
 
+std::string plotPaths(const std::string& png_path, const PathPlotSpec& spec) {
+  if (!(spec.x_hi > spec.x_lo) || !(spec.y_hi > spec.y_lo)) return "path plot: empty view";
+  const std::string script_path = scriptPathFor(png_path);
+  std::ofstream gp(script_path);
+  if (!gp) return "cannot write '" + script_path + "'";
+  gp << "set terminal pngcairo size 900,900 font 'Sans,10'\n";
+  gp << "set termoption noenhanced\n";
+  gp << "set output " << gnuplotPath(png_path) << "\n";
+  gp << "set title \"" << escape(spec.title) << "\"\nset xlabel \"" << escape(spec.x_label)
+     << "\"\nset ylabel \"" << escape(spec.y_label) << "\"\n";
+  gp << "set size ratio -1\nset grid\nunset key\n";
+  gp << "set xrange [" << spec.x_lo << ":" << spec.x_hi << "]\nset yrange [" << spec.y_lo << ":"
+     << spec.y_hi << "]\n";
+  gp << "set object 1 rect from " << spec.x_lo << "," << spec.y_lo << " to " << spec.x_hi << ","
+     << spec.y_hi << " fc rgb '#f3d8cc' fs solid 0.6 behind\n";
+  for (std::size_t i = 0; i < spec.paths.size(); ++i) {
+    gp << "$P" << i << " << EOD\n";
+    for (const auto& [x, y] : spec.paths[i]) gp << x << " " << y << "\n";
+    gp << "EOD\n";
+    if (i < spec.labels.size() && !spec.paths[i].empty()) {
+      gp << "set label " << i + 2 << " \"" << escape(spec.labels[i]) << "\" at "
+         << spec.paths[i].front().first << "," << spec.paths[i].front().second
+         << " offset -1.2,0.4 font 'Sans,8'\n";
+    }
+  }
+  if (spec.paths.empty()) {
+    gp << "plot NaN notitle\n";
+  } else {
+    gp << "plot ";
+    for (std::size_t i = 0; i < spec.paths.size(); ++i) {
+      gp << (i ? ", " : "") << "$P" << i << " with lines lw 1.5 lc rgb '#7a1f1f'";
+    }
+    gp << "\n";
+  }
+  gp.close();
+  return runGnuplot(script_path);
+}
+
 }  // namespace fictel::scenarios

@@ -44,6 +44,9 @@ constexpr std::array kScenarios{
     ScenarioInfo{"bimanual-teleop",
                  "one haptic device carries a box with two arms through a delayed link",
                  &runBimanualTeleop},
+    ScenarioInfo{"scalpel",
+                 "a hand holds a silicone pad down, a scalpel makes 16 cuts (one device, switched)",
+                 &runScalpel},
 };
 
 std::atomic<bool> g_stop{false};

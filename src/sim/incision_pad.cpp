@@ -76,7 +76,7 @@ Vec3 IncisionPad::bladeForce(const Vec3& r, const Vec3& v, const Vec2& c, double
   const bool on = onPad(rxy);
   const bool have_heading = c.squaredNorm() > 0.5;
   const int self = in_ ? static_cast<int>(cuts_used_) : 0;
-  const int id = on ? cutAt(rxy) : 0;
+  const int id = on && depth > 0.0 ? cutAt(rxy) : 0;  // in (or on) the pad, over a cut cell
   crossing_ = id != 0 && id != self;
   const double strength = crossing_ ? p_.crossed_strength : 1.0;
   engaged_ = 0.0;

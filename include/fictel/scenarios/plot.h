@@ -50,4 +50,17 @@ struct HeatMapSpec {
 /// Writes `<png_path minus .png>.gp` (the data inline) and runs gnuplot on it; "" on success.
 std::string plotHeatMaps(const std::string& png_path, const HeatMapSpec& spec);
 
+/// Polylines in a plane seen from above (e.g. incisions on a pad), equal axes, each labelled at
+/// its start.
+struct PathPlotSpec {
+  std::string title;
+  std::string x_label, y_label;
+  double x_lo = 0.0, x_hi = 1.0, y_lo = 0.0, y_hi = 1.0;  ///< the view (and outline) [units]
+  std::vector<std::vector<std::pair<double, double>>> paths;
+  std::vector<std::string> labels;  ///< per path (optional)
+};
+
+/// Writes `<png_path minus .png>.gp` (the data inline) and runs gnuplot on it; "" on success.
+std::string plotPaths(const std::string& png_path, const PathPlotSpec& spec);
+
 }  // namespace fictel::scenarios

@@ -126,5 +126,8 @@ nlohmann::json runBimanualLift(const config::Config& config, const ScenarioConte
 nlohmann::json runChip(const config::Config& config, const ScenarioContext& ctx);
 /// `bimanual-teleop`: one device carries a box with two arms through the link (docs/bimanual.md).
 nlohmann::json runBimanualTeleop(const config::Config& config, const ScenarioContext& ctx);
+/// `scalpel`: a hand holds a silicone pad down while a scalpel cuts it, one device switched
+/// between the arms (docs/bimanual.md).
+nlohmann::json runScalpel(const config::Config& config, const ScenarioContext& ctx);
 
 }  // namespace fictel::scenarios

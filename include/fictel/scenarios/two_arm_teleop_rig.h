@@ -55,6 +55,9 @@ class TwoArmTeleopRig {
   /// The operator's console: the master's switches (coordination, relative term, …), sent with
   /// the next command.
   bool setSwitches(const master::MasterSwitches& s) { return master_.setSwitches(s); }
+  /// The console switching the device between the arms (master::MasterController::selectArms):
+  /// the other arm keeps the target the handle left it, and its h_e is no longer felt.
+  bool selectArms(link::ArmMask arms) { return master_.selectArms(arms); }
 
   double time() const { return device_.time(); }
   TwoArmRig& replica() { return replica_; }
