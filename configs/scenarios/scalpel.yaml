@@ -126,12 +126,12 @@ master:                # the master side (other fields: MasterParams defaults)
       model_radius_m: 0.04
       friction_limit: 1.0
       bound_margin_n: 3.0
-snapshots:
-  times_s: [2.5, 20.0, 60.0]
+snapshots:                  # from in front of the pad (from above the arms hide it): the cut marks
+  times_s: [2.5, 40.0, 88.5]
   width_px: 640
   height_px: 480
   camera:
-    lookat: [0.54, 0.0, 0.1]
-    distance_m: 0.9
-    azimuth_deg: 180.0
-    elevation_deg: -60.0
+    lookat: [0.50, -0.03, 0.1]
+    distance_m: 0.35
+    azimuth_deg: 0.0
+    elevation_deg: -35.0

@@ -1,3 +1,6 @@
+#include <cmath>
+#include <cstdio>
+
 #include <mujoco/mujoco.h>
 
 #include <fictel/sim/cut_pad_scene.h>
@@ -40,10 +43,27 @@ CutPadScene::Ids CutPadScene::resolve(const ArmPlant& plant, const CutPadSetup& 
 CutPadScene::CutPadScene(ArmPlant& plant, const CutPadSetup& setup, const std::string& prefix)
     : CutPadScene(plant, setup, resolve(plant, setup, prefix)) {}
 
+std::vector<int> CutPadScene::resolveMarks(const ArmPlant& plant, const std::string& prefix) {
+  std::vector<int> ids;
+  if (prefix.empty()) return ids;
+  for (int i = 0;; ++i) {
+    char name[128];
+    std::snprintf(name, sizeof name, "%s%03d", prefix.c_str(), i);
+    const int body = mj_name2id(&plant.model(), mjOBJ_BODY, name);
+    if (body < 0 || plant.model().body_mocapid[body] < 0) break;
+    ids.push_back(plant.model().body_mocapid[body]);
+  }
+  return ids;
+}
+
 CutPadScene::CutPadScene(ArmPlant& plant, const CutPadSetup& s, const Ids& ids)
     : pad_(s.pad, Eigen::Map<const Vec3>(plant.model().opt.gravity)),
       ids_(ids),
-      tip_offset_(s.blade_tip_m) {
+      tip_offset_(s.blade_tip_m),
+      mark_mocap_(resolveMarks(plant, s.mark_prefix)),
+      mark_ends_(mark_mocap_.size()),
+      mark_length_(s.mark_length_m) {
+  if (!(s.mark_length_m > 0.0)) throw SimError("pad.mark_length_m must be positive");
   const ToolPoint blade = motion(plant, 1, tip_offset_);
   tip_ = blade.position;
   draw(plant);
@@ -77,7 +97,34 @@ void CutPadScene::apply(ArmPlant& plant) {
   w.tail<3>() =
       (tip_ - Eigen::Map<const Vec3>(d.site_xpos + 3 * ids_.site[1])).cross(pad_.forceOnBlade());
   plant.setExternalWrench(ids_.site[1], w);
+  placeMarks();
   draw(plant);
+}
+
+void CutPadScene::placeMarks() {
+  // Walks the record from where it was read last: a mark each mark_length along an incision,
+  // and one for the rest when an incision ends.
+  const std::vector<Vec2>& pts = pad_.points();
+  while (marked_incisions_ < pad_.incisions()) {
+    const Incision& cut = pad_.incision(marked_incisions_);
+    if (marked_point_ < cut.first) {
+      marked_point_ = cut.first;
+      mark_anchor_ = pts[cut.first];
+    }
+    for (; marked_point_ < cut.first + cut.count; ++marked_point_) {
+      const Vec2& p = pts[marked_point_];
+      if ((p - mark_anchor_).norm() >= mark_length_ && marks_used_ < mark_ends_.size()) {
+        mark_ends_[marks_used_++] = {mark_anchor_, p};
+        mark_anchor_ = p;
+      }
+    }
+    if (cut.open) return;
+    const Vec2& last = pts[cut.first + cut.count - 1];
+    if ((last - mark_anchor_).norm() >= 0.25 * mark_length_ && marks_used_ < mark_ends_.size()) {
+      mark_ends_[marks_used_++] = {mark_anchor_, last};
+    }
+    ++marked_incisions_;
+  }
 }
 
 void CutPadScene::draw(ArmPlant& plant) const {
@@ -90,6 +137,19 @@ void CutPadScene::draw(ArmPlant& plant) const {
     if (mocap < 0) continue;
     Eigen::Map<Vec3>(d.mocap_pos + 3 * mocap) = Eigen::Map<const Vec3>(d.site_xpos + 3 * site);
     mju_mat2Quat(d.mocap_quat + 4 * mocap, d.site_xmat + 9 * site);
+  }
+  // The marks lie on the pad's top and slide with it.
+  const Vec3 c = pad_.center();
+  for (std::size_t i = 0; i < marks_used_; ++i) {
+    const auto& [a, b] = mark_ends_[i];
+    const Vec2 mid = 0.5 * (a + b);
+    const int mocap = mark_mocap_[i];
+    Eigen::Map<Vec3>(d.mocap_pos + 3 * mocap) = c + Vec3(mid.x(), mid.y(), 0.0002);
+    const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
+    d.mocap_quat[4 * mocap] = std::cos(0.5 * yaw);
+    d.mocap_quat[4 * mocap + 1] = 0.0;
+    d.mocap_quat[4 * mocap + 2] = 0.0;
+    d.mocap_quat[4 * mocap + 3] = std::sin(0.5 * yaw);
   }
 }
 

@@ -12,6 +12,8 @@
 
 #include <array>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fictel/sim/arm_plant.h>
 #include <fictel/sim/environment.h>
@@ -26,6 +28,10 @@ struct CutPadSetup {
   std::string pad_body = "pad";        ///< mocap: drawn where the pad has slid
   std::string palm_body = "palm";      ///< mocap; "" = not drawn
   std::string blade_body = "scalpel";  ///< mocap; "" = not drawn
+  /// Mocap bodies <prefix>000, <prefix>001, … drawing the incisions in marks of mark_length_m
+  /// (as many as the scene has; "" = none).
+  std::string mark_prefix = "mark_";
+  double mark_length_m = 0.004;
 };
 
 class CutPadScene final : public Environment {
@@ -42,6 +48,8 @@ class CutPadScene final : public Environment {
   /// The blade's tip [m] and heading (unit, world) at the last step.
   const Vec3& bladeTip() const { return tip_; }
   const Vec3& bladeHeading() const { return heading_; }
+  std::size_t marksPlaced() const { return marks_used_; }
+  std::size_t markCapacity() const { return mark_mocap_.size(); }
 
  private:
   struct Ids {
@@ -49,6 +57,8 @@ class CutPadScene final : public Environment {
     int pad_mocap = -1, palm_mocap = -1, blade_mocap = -1;
   };
   static Ids resolve(const ArmPlant& plant, const CutPadSetup& setup, const std::string& prefix);
+  static std::vector<int> resolveMarks(const ArmPlant& plant, const std::string& prefix);
+  void placeMarks();
   CutPadScene(ArmPlant& plant, const CutPadSetup& setup, const Ids& ids);
   ToolPoint motion(const ArmPlant& plant, int h, double offset) const;
   void draw(ArmPlant& plant) const;
@@ -56,6 +66,12 @@ class CutPadScene final : public Environment {
   IncisionPad pad_;
   Ids ids_;
   double tip_offset_ = 0.0;
+  // The marks: mocap ids, and each placed one's ends (pad frame); the record read up to here.
+  std::vector<int> mark_mocap_;
+  std::vector<std::pair<Vec2, Vec2>> mark_ends_;
+  std::size_t marks_used_ = 0, marked_incisions_ = 0, marked_point_ = 0;
+  Vec2 mark_anchor_ = Vec2::Zero();
+  double mark_length_ = 0.004;
   Vec3 tip_ = Vec3::Zero(), heading_ = Vec3::UnitX();
 };
 
