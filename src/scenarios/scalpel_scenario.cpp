@@ -103,8 +103,8 @@ std::vector<CutPlan> readCuts(const config::Config& c, const sim::IncisionPadPar
     }
     k.yaw = std::remainder(rows[i][2] - heading0, 2.0 * M_PI);
     if (std::abs(k.yaw) > kWristLimit) {
-      throw config::ConfigError(field + "[2]' (heading) turns the handle " +
-                                std::to_string(k.yaw) + " rad from the blade's start, beyond " +
+      throw config::ConfigError(field + "[2]' (heading) turns the handle " + std::to_string(k.yaw) +
+                                " rad from the blade's start, beyond " +
                                 std::to_string(kWristLimit) + " (the device's wrist)");
     }
     cuts.push_back(k);
@@ -158,8 +158,8 @@ OperatorPlan planOperator(const ScalpelTask& task, std::vector<CutPlan>& cuts, c
     t += travel;
     key(t + 0.5, handle(k.from, -task.puncture_depth_m), k.yaw, task.grasp_cutting, 0);
     t += 0.5;
-    key(t + task.puncture_hold_s, handle(k.from, -task.puncture_depth_m), k.yaw,
-        task.grasp_cutting, 0);
+    key(t + task.puncture_hold_s, handle(k.from, -task.puncture_depth_m), k.yaw, task.grasp_cutting,
+        0);
     t += task.puncture_hold_s;
     key(t + 0.2, handle(k.from, -task.cut_depth_m), k.yaw, task.grasp_cutting, 0);
     t += 0.2;
@@ -176,8 +176,8 @@ OperatorPlan planOperator(const ScalpelTask& task, std::vector<CutPlan>& cuts, c
     at = handle(to, task.approach_height_m);
     yaw = k.yaw;
   }
-  const Vec3 home = handle(Vec2(blade0.x() - pad0.x(), blade0.y() - pad0.y()),
-                           task.approach_height_m + 0.01);
+  const Vec3 home =
+      handle(Vec2(blade0.x() - pad0.x(), blade0.y() - pad0.y()), task.approach_height_m + 0.01);
   key(t + 1.0, home, 0.0, task.grasp_cutting, 0);
   plan.end_s = t + 1.0 + task.end_hold_s;
   (void)yaw;
@@ -216,10 +216,9 @@ void measureCut(const sim::IncisionPad& pad, const CutPlan& plan, CutResult& r) 
 std::vector<std::string> logColumns() {
   std::vector<std::string> cols{"time"};
   for (const char* c :
-       {"blade_force",   "blade_fx",        "blade_fy",    "blade_fz",     "blade_h_e",
-        "palm_force",    "palm_pull",       "palm_h_e",    "depth_mm",     "blade_in",
-        "crossing",      "tip_x_mm",        "tip_y_mm",    "pad_slip_mm",  "felt_force",
-        "selected_arm",  "sliding",         "cycle_us"}) {
+       {"blade_force", "blade_fx", "blade_fy", "blade_fz", "blade_h_e", "palm_force", "palm_pull",
+        "palm_h_e", "depth_mm", "blade_in", "crossing", "tip_x_mm", "tip_y_mm", "pad_slip_mm",
+        "felt_force", "selected_arm", "sliding", "cycle_us"}) {
     cols.emplace_back(c);
   }
   appendTwoArmColumns(cols);
@@ -252,8 +251,8 @@ nlohmann::json runScalpel(const config::Config& c, const ScenarioContext& ctx) {
   const OperatorPlan plan =
       planOperator(task, cuts, setup.pad.center, scene->bladeTip(),
                    mapping.q_W_D.toRotationMatrix(), mapping.translation_scale);
-  if (!(task.press_s + task.press_duration_s <= task.relax_s && task.relax_s + 0.3 <= task.switch_s &&
-        task.switch_s < task.first_cut_s)) {
+  if (!(task.press_s + task.press_duration_s <= task.relax_s &&
+        task.relax_s + 0.3 <= task.switch_s && task.switch_s < task.first_cut_s)) {
     throw config::ConfigError(
         "config field 'task': press_s + press_duration_s ≤ relax_s, relax_s + 0.3 ≤ switch_s < "
         "first_cut_s");
@@ -352,8 +351,7 @@ nlohmann::json runScalpel(const config::Config& c, const ScenarioContext& ctx) {
   spec.title = "fictel scalpel: a hand holds a silicone pad down, a scalpel cuts it (teleoperated)";
   spec.panels = {
       {"scalpel arm [N]",
-       {{"blade_force", "|force on the blade| (true)"},
-        {"blade_h_e", "|h_e| from joint torques"}}},
+       {{"blade_force", "|force on the blade| (true)"}, {"blade_h_e", "|h_e| from joint torques"}}},
       {"hand arm [N]",
        {{"palm_force", "palm pressing (true)"},
         {"palm_pull", "pad's pull on the palm"},
@@ -431,20 +429,21 @@ nlohmann::json runScalpel(const config::Config& c, const ScenarioContext& ctx) {
   s["right"]["peak_force_n"] = peak_force[1];
   const double hold_mean = hold_n > 0 ? hold_sum / static_cast<double>(hold_n) : 0.0;
   const double hold_std =
-      hold_n > 0 ? std::sqrt(std::max(0.0, hold_sq / static_cast<double>(hold_n) -
-                                               hold_mean * hold_mean))
-                 : 0.0;
+      hold_n > 0
+          ? std::sqrt(std::max(0.0, hold_sq / static_cast<double>(hold_n) - hold_mean * hold_mean))
+          : 0.0;
   s["hold_force_n"] = hold_mean;
   s["hold_force_std_n"] = hold_std;
   s["hold_force_min_n"] = hold_n > 0 ? hold_min : 0.0;
   s["pad_max_slip_mm"] = 1e3 * pad.maxSlip();
   s["record_full"] = pad.recordFull();
+  s["marks_drawn"] = scene->marksPlaced();  // the incisions in the snapshots, 4 mm a mark
   const bool faulted = rig.plant().faulted(0) || rig.plant().faulted(1);
   // Stable: the whole plan ran, nothing faulted, every stroke made one incision and stayed in
   // the pad for ≥ 90 % of its draw, the pad did not slide (≤ 1 mm) and the hand held it down
   // steadily throughout (never under 1 N, σ under 20 % of its mean).
-  s["stable"] = !run.interrupted() && !faulted && all_cut && pad.maxSlip() <= 1e-3 &&
-                hold_n > 0 && hold_min >= 1.0 && hold_std <= 0.2 * hold_mean;
+  s["stable"] = !run.interrupted() && !faulted && all_cut && pad.maxSlip() <= 1e-3 && hold_n > 0 &&
+                hold_min >= 1.0 && hold_std <= 0.2 * hold_mean;
   return s;
 }
 

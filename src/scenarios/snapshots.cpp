@@ -35,7 +35,7 @@ void Snapshots::update(const sim::ArmPlant& plant, double t) {
       renderer_ = sim::OffscreenRenderer::create(plant.model(), width_, height_, &error_);
       if (!renderer_) continue;
     }
-    if (!renderer_->render(plant.data(), camera_, rgb_, &error_)) continue;
+    if (!renderer_->render(plant.data(), camera_, rgb_, &error_, plant.environment())) continue;
     char name[64];
     std::snprintf(name, sizeof name, "snapshot_%06.2fs.png", times_[next_]);
     writeRgbPng((std::filesystem::path(dir_) / name).string(), width_, height_, rgb_);

@@ -43,25 +43,11 @@ CutPadScene::Ids CutPadScene::resolve(const ArmPlant& plant, const CutPadSetup& 
 CutPadScene::CutPadScene(ArmPlant& plant, const CutPadSetup& setup, const std::string& prefix)
     : CutPadScene(plant, setup, resolve(plant, setup, prefix)) {}
 
-std::vector<int> CutPadScene::resolveMarks(const ArmPlant& plant, const std::string& prefix) {
-  std::vector<int> ids;
-  if (prefix.empty()) return ids;
-  for (int i = 0;; ++i) {
-    char name[128];
-    std::snprintf(name, sizeof name, "%s%03d", prefix.c_str(), i);
-    const int body = mj_name2id(&plant.model(), mjOBJ_BODY, name);
-    if (body < 0 || plant.model().body_mocapid[body] < 0) break;
-    ids.push_back(plant.model().body_mocapid[body]);
-  }
-  return ids;
-}
-
 CutPadScene::CutPadScene(ArmPlant& plant, const CutPadSetup& s, const Ids& ids)
     : pad_(s.pad, Eigen::Map<const Vec3>(plant.model().opt.gravity)),
       ids_(ids),
       tip_offset_(s.blade_tip_m),
-      mark_mocap_(resolveMarks(plant, s.mark_prefix)),
-      mark_ends_(mark_mocap_.size()),
+      mark_ends_(s.max_marks),
       mark_length_(s.mark_length_m) {
   if (!(s.mark_length_m > 0.0)) throw SimError("pad.mark_length_m must be positive");
   const ToolPoint blade = motion(plant, 1, tip_offset_);
@@ -107,9 +93,11 @@ void CutPadScene::placeMarks() {
   const std::vector<Vec2>& pts = pad_.points();
   while (marked_incisions_ < pad_.incisions()) {
     const Incision& cut = pad_.incision(marked_incisions_);
-    if (marked_point_ < cut.first) {
+    if (cut.count == 0) return;
+    if (!anchored_) {
       marked_point_ = cut.first;
       mark_anchor_ = pts[cut.first];
+      anchored_ = true;
     }
     for (; marked_point_ < cut.first + cut.count; ++marked_point_) {
       const Vec2& p = pts[marked_point_];
@@ -124,6 +112,7 @@ void CutPadScene::placeMarks() {
       mark_ends_[marks_used_++] = {mark_anchor_, last};
     }
     ++marked_incisions_;
+    anchored_ = false;
   }
 }
 
@@ -138,18 +127,23 @@ void CutPadScene::draw(ArmPlant& plant) const {
     Eigen::Map<Vec3>(d.mocap_pos + 3 * mocap) = Eigen::Map<const Vec3>(d.site_xpos + 3 * site);
     mju_mat2Quat(d.mocap_quat + 4 * mocap, d.site_xmat + 9 * site);
   }
-  // The marks lie on the pad's top and slide with it.
+}
+
+void CutPadScene::decorate(mjvScene& scene) const {
+  // Thin dark boxes on the pad's top, sliding with it.
   const Vec3 c = pad_.center();
-  for (std::size_t i = 0; i < marks_used_; ++i) {
+  const float rgba[4] = {0.45f, 0.08f, 0.08f, 1.0f};
+  for (std::size_t i = 0; i < marks_used_ && scene.ngeom < scene.maxgeom; ++i) {
     const auto& [a, b] = mark_ends_[i];
     const Vec2 mid = 0.5 * (a + b);
-    const int mocap = mark_mocap_[i];
-    Eigen::Map<Vec3>(d.mocap_pos + 3 * mocap) = c + Vec3(mid.x(), mid.y(), 0.0002);
     const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
-    d.mocap_quat[4 * mocap] = std::cos(0.5 * yaw);
-    d.mocap_quat[4 * mocap + 1] = 0.0;
-    d.mocap_quat[4 * mocap + 2] = 0.0;
-    d.mocap_quat[4 * mocap + 3] = std::sin(0.5 * yaw);
+    const mjtNum size[3] = {0.5 * (b - a).norm(), 0.0005, 0.0003};
+    const mjtNum pos[3] = {c.x() + mid.x(), c.y() + mid.y(), c.z() + 0.0002};
+    const mjtNum mat[9] = {
+        std::cos(yaw), -std::sin(yaw), 0.0, std::sin(yaw), std::cos(yaw), 0.0, 0.0, 0.0, 1.0};
+    mjvGeom* g = scene.geoms + scene.ngeom++;
+    mjv_initGeom(g, mjGEOM_BOX, size, pos, mat, rgba);
+    g->category = mjCAT_DECOR;
   }
 }
 

@@ -109,7 +109,8 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 bool OffscreenRenderer::render(const mjData& data, const SnapshotCamera& camera,
-                               std::vector<std::uint8_t>& rgb, std::string* error) {
+                               std::vector<std::uint8_t>& rgb, std::string* error,
+                               const Environment* decor) {
   if (eglMakeCurrent(egl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_->context) != EGL_TRUE) {
     *error = eglError("eglMakeCurrent");
     return false;
@@ -123,6 +124,7 @@ bool OffscreenRenderer::render(const mjData& data, const SnapshotCamera& camera,
   cam.elevation = camera.elevation_deg;
   // mjv_updateScene reads the data only; MuJoCo's signature takes it non-const.
   mjv_updateScene(model_, const_cast<mjData*>(&data), &option_, nullptr, &cam, mjCAT_ALL, &scene_);
+  if (decor != nullptr) decor->decorate(scene_);
   const mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
   std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(width_) * height_ * 3);

@@ -50,6 +50,11 @@ TEST(Scalpel, SixteenCutsWhileTheHandHoldsThePadDown) {
       EXPECT_EQ(c["crossed_incisions"], 0);
     }
   }
+  // The snapshots draw every incision: a mark per 4 mm of it.
+  double total_mm = 0.0;
+  for (const nlohmann::json& c : s["cuts"]) total_mm += c["length_mm"].get<double>();
+  EXPECT_GE(s["marks_drawn"].get<double>(), 0.9 * total_mm / 4.0);
+  EXPECT_LE(s["marks_drawn"].get<double>(), 1.1 * total_mm / 4.0 + 16);
   // The last two run across most of the first fourteen.
   EXPECT_GE(s["cuts"][14]["crossed_incisions"].get<int>(), 8);
   EXPECT_GE(s["cuts"][15]["crossed_incisions"].get<int>(), 8);

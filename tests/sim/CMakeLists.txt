@@ -22,5 +22,5 @@ fictel_add_test(test_gel_phantom SOURCES gel_phantom_test.cpp bmode_image_test.c
 fictel_add_test(test_chip_between_domes SOURCES chip_between_domes_test.cpp held_chip_test.cpp
                 LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit sim)
 # The silicone pad a scalpel cuts and a hand holds down (no MuJoCo), and the same pad in the plant.
-fictel_add_test(test_incision_pad SOURCES incision_pad_test.cpp
-                LIBS fictel_test_alloc_counter LABELS unit sim)
+fictel_add_test(test_incision_pad SOURCES incision_pad_test.cpp cut_pad_scene_test.cpp
+                LIBS mujoco::mujoco fictel_test_alloc_counter LABELS unit sim)

@@ -6,6 +6,8 @@
 
 #include <fictel/math/types.h>
 
+struct mjvScene_;  // MuJoCo's mjvScene
+
 namespace fictel::sim {
 
 class ArmPlant;
@@ -20,6 +22,9 @@ class Environment {
   /// The force it applied to arm `arm`'s tool in this step [N], world frame (ground truth:
   /// ArmPlant::contactForce adds it).
   virtual Vec3 forceOnArm(int arm) const = 0;
+  /// What it draws beyond the scene's bodies (e.g. marks it made), added to a rendered scene's
+  /// geoms while room is left. Rendering only: off the control path.
+  virtual void decorate(mjvScene_& /*scene*/) const {}
 };
 
 }  // namespace fictel::sim

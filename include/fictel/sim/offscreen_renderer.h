@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include <fictel/math/types.h>
+#include <fictel/sim/environment.h>
 
 namespace fictel::sim {
 
@@ -33,8 +34,9 @@ class OffscreenRenderer {
 
   /// Renders `data` (of the model it was made for) from `camera`: RGB rows, top first. False
   /// (and *error) if the context cannot be made current.
+  /// `decor`: an environment that draws into the scene too (Environment::decorate), or null.
   bool render(const mjData& data, const SnapshotCamera& camera, std::vector<std::uint8_t>& rgb,
-              std::string* error);
+              std::string* error, const Environment* decor = nullptr);
   int width() const { return width_; }
   int height() const { return height_; }
 
