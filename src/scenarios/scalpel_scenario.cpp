@@ -280,6 +280,8 @@ nlohmann::json runScalpel(const config::Config& c, const ScenarioContext& ctx) {
   std::array<double, 2> peak_force{0.0, 0.0};
   double hold_sum = 0.0, hold_sq = 0.0, hold_min = 1e9;
   long hold_n = 0;
+  double est_sq = 0.0, est_sum = 0.0;  // |h_e| from joint torques against the blade's true force
+  long est_n = 0;
   bool switched = false, ok = true, was_crossing = false;
   std::size_t current = 0;
   int selected = 0;
@@ -312,6 +314,12 @@ nlohmann::json runScalpel(const config::Config& c, const ScenarioContext& ctx) {
       if (pad.crossing() && !was_crossing) ++r.crossings;
     }
     was_crossing = pad.crossing();
+    if (pad.bladeIn()) {
+      const double e = rig.wrenchEstimate(1).head<3>().norm() - fb.norm();
+      est_sum += e;
+      est_sq += e * e;
+      ++est_n;
+    }
     if (t >= task.first_cut_s) {  // the hand holds the pad while the scalpel works
       hold_sum += fp.z();
       hold_sq += fp.z() * fp.z();
@@ -437,7 +445,12 @@ nlohmann::json runScalpel(const config::Config& c, const ScenarioContext& ctx) {
   s["hold_force_min_n"] = hold_n > 0 ? hold_min : 0.0;
   s["pad_max_slip_mm"] = 1e3 * pad.maxSlip();
   s["record_full"] = pad.recordFull();
-  s["marks_drawn"] = scene->marksPlaced();  // the incisions in the snapshots, 4 mm a mark
+  s["marks_drawn"] = scene->marksPlaced();
+  // What the operator's feedback is made of while the blade is in: the joint-torque estimate.
+  s["blade_estimate"]["bias_n"] = est_n > 0 ? est_sum / static_cast<double>(est_n) : 0.0;
+  s["blade_estimate"]["rms_error_n"] = est_n > 0
+                                           ? std::sqrt(est_sq / static_cast<double>(est_n))
+                                           : 0.0;  // the incisions in the snapshots, 4 mm a mark
   const bool faulted = rig.plant().faulted(0) || rig.plant().faulted(1);
   // Stable: the whole plan ran, nothing faulted, every stroke made one incision and stayed in
   // the pad for ≥ 90 % of its draw, the pad did not slide (≤ 1 mm) and the hand held it down

@@ -5,7 +5,8 @@
 //   LatestReceiver → a CommandGate per arm → BimanualController (TwoArmRig: MA → IC → plant)
 //   ──Feedback (link.feedback_hz)──▶ master
 //
-// Independent, each arm follows its own commanded pose (the device moves both alike). While the
+// Independent, each arm follows its own commanded pose (the device moves those the console selects
+// alike, selectArms(); the other keeps the target it was left). While the
 // command asks for multi-arm coordination and both gates follow, the device moves the object:
 // its target is the hands' midpoint when coordination started, moved by the left arm's commanded
 // motion since then (translated, and turned about the object's frame). A gate that holds (stale
