@@ -28,6 +28,7 @@ bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, Eigen::M
     for (int k = 0; k < j; ++k) {
       const double* lk = &L(0, k);
       const double f = lk[j];
+      if (f == 0.0) continue;  // a block-diagonal H (the two-arm MA's) leaves whole blocks zero
       for (int i = j; i < n; ++i) lj[i] -= f * lk[i];
     }
     if (!(lj[j] > min_pivot)) return false;
@@ -87,6 +88,7 @@ void invertTransposed(const Eigen::MatrixXd& L, Eigen::MatrixXd& J, double* x,
       const double* lj = &L(0, j);
       const double v = x[j] * inv_diag[j];
       x[j] = v;
+      if (v == 0.0) continue;  // outside k's block of a block-diagonal L: nothing to subtract
       for (int i = j + 1; i < n; ++i) x[i] -= v * lj[i];
     }
     for (int i = k; i < n; ++i) J(k, i) = x[i];

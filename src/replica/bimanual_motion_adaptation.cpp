@@ -360,25 +360,55 @@ void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
   allowance_set_ = true;
 }
 
-bool BimanualMotionAdaptation::reduce() {
-  // x = x₀ + Z·y with A·x₀ = b and A·Z = 0, A block diagonal: the closure rows act on Δq only,
-  // the equilibrium rows on Δw only. Δq: Z_q the null space of the closure rows from a QR of
-  // their transpose, x_q0 their least-norm solution. Δw: with G_h = [I 0; S_h I] (S_h = [p_h −
-  // c]×), G_R⁻¹G_L = [I 0; S_L − S_R I], so Z_w = [I; −G_R⁻¹G_L] and w₀ = [0; G_R⁻¹ b_w].
+bool BimanualMotionAdaptation::closureBasis() {
+  // The closure rows A_L·Δq_L + A_R·Δq_R = b_c (A_R = J_R, 6 × 7). While the right arm is well
+  // away from a singularity, Δq_L stays free and the right arm makes up for it:
+  //   Δq_R = J_R⁺(b_c − A_L·Δq_L) + n_R·s,   J_R⁺ = J_Rᵀ(J_R J_Rᵀ)⁻¹, n_R spanning J_R's null
+  //   space,
+  // so Z_q = [I 0; −J_R⁺A_L n_R], x_q0 = [0; J_R⁺b_c] — a 6 × 6 Cholesky where a QR of the
+  // 14 × 6 rows costs three times as much. Any basis of the null space gives the same optimum.
+  // Near the right arm's singularity: the orthonormal basis from that QR.
+  using Mat67 = Eigen::Matrix<double, 6, kArmDof>;
+  const Mat67 a_l = problem_.A.block<6, kArmDof>(6, dqIndex(kLeft));
+  const Mat67 a_r = problem_.A.block<6, kArmDof>(6, dqIndex(kRight));
+  const Vec6 b_c = problem_.b.segment<6>(6);
+  const Eigen::LLT<Mat6> llt(a_r * a_r.transpose());
+  const Vec6 l_diag = llt.matrixLLT().diagonal();
+  if (llt.info() == Eigen::Success && l_diag.minCoeff() > 1e-3 * l_diag.maxCoeff()) {
+    const Eigen::Matrix<double, kArmDof, 6> pinv = llt.solve(a_r).transpose();
+    const JointMat proj = JointMat::Identity() - pinv * a_r;  // onto J_R's null space (rank 1)
+    int k = 0;
+    proj.colwise().squaredNorm().maxCoeff(&k);
+    zq_.setZero();
+    zq_.topLeftCorner<kArmDof, kArmDof>().setIdentity();
+    zq_.bottomLeftCorner<kArmDof, kArmDof>().noalias() = -pinv * a_l;
+    zq_.bottomRightCorner<kArmDof, 1>() = proj.col(k).normalized();
+    xq0_.head<kArmDof>().setZero();
+    xq0_.tail<kArmDof>().noalias() = pinv * b_c;
+    return true;
+  }
   const Eigen::Matrix<double, 2 * kArmDof, 6> act =
       problem_.A.block<6, 2 * kArmDof>(6, 0).transpose();
   qr_.compute(act);
   const auto r = qr_.matrixQR().topLeftCorner<6, 6>();
   const double r_max = r.diagonal().cwiseAbs().maxCoeff();
-  if (!(r.diagonal().cwiseAbs().minCoeff() > 1e-9 * r_max)) return false;  // singular closure
+  if (!(r.diagonal().cwiseAbs().minCoeff() > 1e-9 * r_max)) return false;
   // Z_q = Q·[0; I] and x_q0 = Q·[R⁻ᵀb; 0]: the reflectors applied to what is needed, not Q formed.
   zq_.setZero();
   zq_.bottomRows<kNullQ>().setIdentity();
   zq_.applyOnTheLeft(qr_.householderQ());
   xq0_.setZero();
-  xq0_.head<6>() =
-      r.transpose().triangularView<Eigen::Lower>().solve(Vec6(problem_.b.segment<6>(6)));
+  xq0_.head<6>() = r.transpose().triangularView<Eigen::Lower>().solve(b_c);
   xq0_.applyOnTheLeft(qr_.householderQ());
+  return true;
+}
+
+bool BimanualMotionAdaptation::reduce() {
+  // x = x₀ + Z·y with A·x₀ = b and A·Z = 0, A block diagonal: the closure rows act on Δq only,
+  // the equilibrium rows on Δw only. Δq: Z_q the null space of the closure rows from a QR of
+  // their transpose, x_q0 their least-norm solution. Δw: with G_h = [I 0; S_h I] (S_h = [p_h −
+  // c]×), G_R⁻¹G_L = [I 0; S_L − S_R I], so Z_w = [I; −G_R⁻¹G_L] and w₀ = [0; G_R⁻¹ b_w].
+  if (!closureBasis()) return false;  // singular closure
 
   const Mat3 s_l = problem_.A.block<3, 3>(3, wIndex(kLeft));
   const Mat3 s_r = problem_.A.block<3, 3>(3, wIndex(kRight));

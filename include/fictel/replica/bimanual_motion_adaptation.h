@@ -218,7 +218,8 @@ class BimanualMotionAdaptation {
   void evaluate(const ArmPair& arms, int h);
   void buildProblem(const math::Pose& object_target);
   void buildContactRows(int h, int row);
-  bool reduce();  // false: the closure rows are rank deficient
+  bool reduce();        // false: the closure rows are rank deficient
+  bool closureBasis();  // Z_q, x_q0 of the closure rows; false: rank deficient
   math::Pose objectPose() const;
   Vec3 objectCom() const;
   Vec6 closureError() const;
