@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # A second build with assertions on (no NDEBUG: Eigen checks every index, size and aliasing it can),
 # with DEBUG_SANITIZE=1 also AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the
-# test), running the fast labelled subset: unit, property, maros and layers tests. CI runs it
-# without the sanitizers: their build takes longer than its budget allows (docs/fuzzing.md). The closed-loop simulation tests run in
-# the Release build only (under the sanitizers they would take far longer than CI allows).
+# test), running the fast labelled subset: unit, property, maros and layers tests. CI runs it with
+# the sanitizers (18 min from scratch on 2 cores, docs/fuzzing.md). The closed-loop simulation
+# tests run in the Release build only (under the sanitizers they would take far longer than CI
+# allows).
 #   scripts/debug_check.sh                 build into ./build-debug and run the subset
 #   DEBUG_LABELS='.*' scripts/debug_check.sh   every label
 #   DEBUG_SANITIZE=1 DEBUG_BUILD_DIR=build-asan scripts/debug_check.sh   with ASan + UBSan

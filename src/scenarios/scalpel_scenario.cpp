@@ -130,7 +130,8 @@ OperatorPlan planOperator(const ScalpelTask& task, std::vector<CutPlan>& cuts, c
     k.pose_D = {p, Quat(Eigen::AngleAxisd(yaw, R_DW * Vec3::UnitZ()))};
     k.grasp = grasp;
     k.buttons = buttons;
-    if (!plan.frames.empty() && !(t > plan.frames.back().time_s)) return;  // keep times rising
+    // A step of no length (e.g. puncture_hold_s = 0) adds no keyframe: times must rise.
+    if (!plan.frames.empty() && !(t > plan.frames.back().time_s)) return;
     plan.frames.push_back(k);
   };
   // Engage (grasp closed + button), press the hand down, open the grasp before the switch.
@@ -149,7 +150,6 @@ OperatorPlan planOperator(const ScalpelTask& task, std::vector<CutPlan>& cuts, c
   };
   double t = task.first_cut_s;
   Vec3 at = handle(Vec2(blade0.x() - pad0.x(), blade0.y() - pad0.y()), blade0.z() - pad0.z());
-  double yaw = 0.0;
   for (CutPlan& k : cuts) {
     const Vec3 above = handle(k.from, task.approach_height_m);
     const double travel = std::max(0.8, (above - at).norm() * scale / task.travel_speed_m_s);
@@ -174,13 +174,11 @@ OperatorPlan planOperator(const ScalpelTask& task, std::vector<CutPlan>& cuts, c
     key(t + 0.2, handle(to, task.approach_height_m), k.yaw, task.grasp_cutting, 0);
     t += 0.2;
     at = handle(to, task.approach_height_m);
-    yaw = k.yaw;
   }
   const Vec3 home =
       handle(Vec2(blade0.x() - pad0.x(), blade0.y() - pad0.y()), task.approach_height_m + 0.01);
   key(t + 1.0, home, 0.0, task.grasp_cutting, 0);
   plan.end_s = t + 1.0 + task.end_hold_s;
-  (void)yaw;
   return plan;
 }
 

@@ -53,6 +53,32 @@ TEST(Plot, AHostilePathIsPlottedAndNeverExecuted) {
   fs::remove_all(dir);
 }
 
+// The incisions' view (scalpel): polylines from above, each labelled, through the same quoting.
+TEST(Plot, PathsAreDrawnUnderAHostilePathWithHostileLabels) {
+  const fs::path dir = hostileDir("paths");
+  PathPlotSpec spec;
+  spec.title = "cuts \"from above\"";
+  spec.x_label = "x [mm]";
+  spec.y_label = "y [mm]";
+  spec.x_lo = -10.0;
+  spec.x_hi = 10.0;
+  spec.y_lo = -5.0;
+  spec.y_hi = 5.0;
+  spec.paths = {{{-8.0, -4.0}, {0.0, 0.5}, {8.0, 4.0}}, {{-8.0, 4.0}, {8.0, -4.0}}};
+  spec.labels = {"1 \"a\"", "2 $(touch pwned)"};
+  const fs::path png = dir / "cuts \"1\".png";
+  const std::string err = plotPaths(png.string(), spec);
+  if (err.find("not installed") != std::string::npos) GTEST_SKIP() << err;
+  EXPECT_EQ(err, "");
+  ASSERT_TRUE(fs::exists(png));
+  EXPECT_GT(fs::file_size(png), 1000u);
+  EXPECT_FALSE(fs::exists("pwned"));
+  EXPECT_FALSE(fs::exists(dir / "pwned"));
+  spec.x_hi = spec.x_lo;
+  EXPECT_EQ(plotPaths(png.string(), spec), "path plot: empty view");
+  fs::remove_all(dir);
+}
+
 TEST(Plot, AMissingGnuplotIsReportedWithTheScriptKept) {
   const fs::path dir = hostileDir("missing");
   const fs::path csv = dir / "log.csv";
