@@ -15,34 +15,16 @@
 namespace fictel::sim {
 namespace {
 
-ArmPlantConfig scalpelScene() {
-  ArmPlantConfig c = testing::sceneConfig("scalpel");
-  c.arms = {ArmSetup{"left_"}, ArmSetup{"right_"}};
-  return c;
-}
-
-void brake(ArmPlant& plant) {
-  JointVec nan = JointVec::Zero();
-  nan[0] = std::numeric_limits<double>::quiet_NaN();
-  const std::array<JointVec, 2> tau{nan, nan};
-  ASSERT_FALSE(plant.step(tau));
-}
-
-void run(ArmPlant& plant, int steps) {
-  const std::array<JointVec, 2> tau{JointVec::Zero(), JointVec::Zero()};
-  for (int k = 0; k < steps; ++k) plant.step(tau);
-}
-
 TEST(CutPadScene, ThePalmPressedIntoThePadFeelsIt) {
-  ArmPlant plant(scalpelScene());
-  brake(plant);
+  ArmPlant plant(testing::twoArmSceneConfig("scalpel"));
+  testing::brakeBothArms(plant);
   // The pad's top 1 mm above the left palm, the palm over its middle; the blade far above it.
   const Vec3 palm = Eigen::Map<const Vec3>(plant.data().site_xpos + 3 * plant.siteId("left_ee"));
   CutPadSetup s;
   s.pad.center = palm + Vec3(0.0, 0.0, 0.001);
   CutPadScene scene(plant, s, "pad");
   plant.setEnvironment(&scene);
-  run(plant, 500);
+  testing::stepBothIdle(plant, 500);
 
   const double expected = s.pad.modulus_pa * 0.04 * 0.04 / s.pad.thickness_m * 0.001;
   EXPECT_NEAR(scene.forceOnArm(0).z(), expected, 2e-3 * expected);  // the braked arm yields µm
@@ -63,7 +45,7 @@ TEST(CutPadScene, ThePalmPressedIntoThePadFeelsIt) {
   std::size_t allocations = 0, env_alloc = 0;
   {
     const fictel::testing::AllocationGuard guard;
-    run(plant, 10);
+    testing::stepBothIdle(plant, 10);
     allocations = guard.count();
   }
   {
@@ -76,7 +58,7 @@ TEST(CutPadScene, ThePalmPressedIntoThePadFeelsIt) {
 }
 
 TEST(CutPadScene, RefusesABadNameOrPadNamingTheField) {
-  ArmPlant plant(scalpelScene());
+  ArmPlant plant(testing::twoArmSceneConfig("scalpel"));
   const auto error = [&](const CutPadSetup& s) {
     try {
       CutPadScene scene(plant, s, "pad");

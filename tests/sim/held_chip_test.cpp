@@ -15,28 +15,9 @@
 namespace fictel::sim {
 namespace {
 
-ArmPlantConfig chipScene() {
-  ArmPlantConfig c = testing::sceneConfig("bimanual_chip");
-  c.arms = {ArmSetup{"left_"}, ArmSetup{"right_"}};
-  return c;
-}
-
-// Both arms on their brakes (a NaN command): rigid mounts for the domes.
-void brake(ArmPlant& plant) {
-  JointVec nan = JointVec::Zero();
-  nan[0] = std::numeric_limits<double>::quiet_NaN();
-  const std::array<JointVec, 2> tau{nan, nan};
-  ASSERT_FALSE(plant.step(tau));
-}
-
-void run(ArmPlant& plant, int steps) {
-  const std::array<JointVec, 2> tau{JointVec::Zero(), JointVec::Zero()};
-  for (int k = 0; k < steps; ++k) plant.step(tau);
-}
-
 TEST(HeldChip, TheLeftDomePressesTheChipIntoItsHolderAndTheArmFeelsIt) {
-  ArmPlant plant(chipScene());
-  brake(plant);
+  ArmPlant plant(testing::twoArmSceneConfig("bimanual_chip"));
+  testing::brakeBothArms(plant);
   // Put the chip 2 mm into the left dome, along the tool's z.
   HeldChipSetup s;
   const int ee = plant.siteId("left_ee");
@@ -50,7 +31,7 @@ TEST(HeldChip, TheLeftDomePressesTheChipIntoItsHolderAndTheArmFeelsIt) {
       (s.dome.radius_m + s.chip.half_thickness_m - 0.002) * z;
   HeldChip chip(plant, s, "chip");
   plant.setEnvironment(&chip);
-  run(plant, 2000);
+  testing::stepBothIdle(plant, 2000);
 
   const Vec3 f = chip.forceOnArm(0);
   EXPECT_GT(f.norm(), 0.1);
@@ -74,14 +55,14 @@ TEST(HeldChip, TheLeftDomePressesTheChipIntoItsHolderAndTheArmFeelsIt) {
   std::size_t allocations = 0;
   {
     const fictel::testing::AllocationGuard guard;
-    run(plant, 10);
+    testing::stepBothIdle(plant, 10);
     allocations = guard.count();
   }
   EXPECT_EQ(allocations, 0u);
 }
 
 TEST(HeldChip, RefusesASceneWithoutItsBodiesNamingTheField) {
-  ArmPlant plant(chipScene());
+  ArmPlant plant(testing::twoArmSceneConfig("bimanual_chip"));
   HeldChipSetup s;
   s.chip_body = "crisp";
   try {

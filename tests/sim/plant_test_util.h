@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,6 +27,27 @@ inline sim::ArmPlantConfig sceneConfig(const std::string& name) {
   sim::ArmPlantConfig c;
   c.model_path = std::string(FICTEL_SOURCE_DIR "/models/scenes/") + name + ".xml";
   return c;
+}
+
+/// A two-arm scene (models/scenes/<name>.xml) with both arms, "left_" and "right_".
+inline sim::ArmPlantConfig twoArmSceneConfig(const std::string& name) {
+  sim::ArmPlantConfig c = sceneConfig(name);
+  c.arms = {sim::ArmSetup{"left_"}, sim::ArmSetup{"right_"}};
+  return c;
+}
+
+/// Both arms of a two-arm plant on their brakes (a NaN command): rigid mounts for their tools.
+inline void brakeBothArms(sim::ArmPlant& plant) {
+  JointVec nan = JointVec::Zero();
+  nan[0] = std::numeric_limits<double>::quiet_NaN();
+  const std::array<JointVec, 2> tau{nan, nan};
+  ASSERT_FALSE(plant.step(tau));
+}
+
+/// `steps` steps of a two-arm plant with zero torque commands.
+inline void stepBothIdle(sim::ArmPlant& plant, int steps) {
+  const std::array<JointVec, 2> tau{JointVec::Zero(), JointVec::Zero()};
+  for (int k = 0; k < steps; ++k) plant.step(tau);
 }
 
 /// Joint PD towards q_ref, its output moved at most `max_step` [Nm] per call (stays under the
