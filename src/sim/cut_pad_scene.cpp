@@ -52,6 +52,7 @@ CutPadScene::CutPadScene(ArmPlant& plant, const CutPadSetup& s, const Ids& ids)
   if (!(s.mark_length_m > 0.0)) throw SimError("pad.mark_length_m must be positive");
   const ToolPoint blade = motion(plant, 1, tip_offset_);
   tip_ = blade.position;
+  heading_ = Eigen::Map<const RowMat3>(plant.data().site_xmat + 9 * ids_.site[1]).col(0);
   draw(plant);
 }
 

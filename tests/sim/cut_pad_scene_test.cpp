@@ -23,6 +23,11 @@ TEST(CutPadScene, ThePalmPressedIntoThePadFeelsIt) {
   CutPadSetup s;
   s.pad.center = palm + Vec3(0.0, 0.0, 0.001);
   CutPadScene scene(plant, s, "pad");
+  // The blade's heading is its site's x axis from the start (a plan is made from it).
+  const int blade_site = plant.siteId("right_ee");
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(plant.data().site_xmat +
+                                                                         9 * blade_site);
+  EXPECT_NEAR((scene.bladeHeading() - R.col(0)).norm(), 0.0, 1e-12);
   plant.setEnvironment(&scene);
   testing::stepBothIdle(plant, 500);
 
