@@ -6,20 +6,12 @@
 #include <fictel/sim/cut_pad_scene.h>
 #include <fictel/sim/sim_error.h>
 
+#include "mocap_lookup.h"
+
 namespace fictel::sim {
-namespace {
 
-using RowMat3 = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
-
-int mocapOf(const mjModel& m, const std::string& body, const std::string& field) {
-  if (body.empty()) return -1;
-  const int id = mj_name2id(&m, mjOBJ_BODY, body.c_str());
-  if (id < 0) throw SimError(field + ": the scene has no body '" + body + "'");
-  if (m.body_mocapid[id] < 0) throw SimError(field + ": body '" + body + "' is not a mocap body");
-  return m.body_mocapid[id];
-}
-
-}  // namespace
+using detail::mocapOf;
+using detail::RowMat3;
 
 CutPadScene::Ids CutPadScene::resolve(const ArmPlant& plant, const CutPadSetup& s,
                                       const std::string& prefix) {
@@ -35,8 +27,9 @@ CutPadScene::Ids CutPadScene::resolve(const ArmPlant& plant, const CutPadSetup& 
   const mjModel& m = plant.model();
   if (s.pad_body.empty()) throw SimError(prefix + ".pad_body must name the pad's mocap body");
   ids.pad_mocap = mocapOf(m, s.pad_body, prefix + ".pad_body");
-  ids.palm_mocap = mocapOf(m, s.palm_body, prefix + ".palm_body");
-  ids.blade_mocap = mocapOf(m, s.blade_body, prefix + ".blade_body");
+  // Not drawn when not named.
+  if (!s.palm_body.empty()) ids.palm_mocap = mocapOf(m, s.palm_body, prefix + ".palm_body");
+  if (!s.blade_body.empty()) ids.blade_mocap = mocapOf(m, s.blade_body, prefix + ".blade_body");
   return ids;
 }
 

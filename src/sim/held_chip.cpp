@@ -3,17 +3,13 @@
 #include <fictel/sim/held_chip.h>
 #include <fictel/sim/sim_error.h>
 
+#include "mocap_lookup.h"
+
 namespace fictel::sim {
 namespace {
 
-using RowMat3 = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
-
-int mocapOf(const mjModel& m, const std::string& body, const std::string& field) {
-  const int id = mj_name2id(&m, mjOBJ_BODY, body.c_str());
-  if (id < 0) throw SimError(field + ": the scene has no body '" + body + "'");
-  if (m.body_mocapid[id] < 0) throw SimError(field + ": body '" + body + "' is not a mocap body");
-  return m.body_mocapid[id];
-}
+using detail::mocapOf;
+using detail::RowMat3;
 
 Vec3 siteCentre(const mjData& d, int site, double offset) {
   const Eigen::Map<const RowMat3> R(d.site_xmat + 9 * site);
