@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(fictel VERSION 0.1.0 DESCRIPTION "Fractal Impedance Control teleoperation stack" LANGUAGES CXX)
+project(fictel VERSION 0.1.0 DESCRIPTION "Fractal Impedance Control teleoperation stack" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -48,6 +48,7 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(CycloneDDS REQUIRED)  # the link between two hosts (src/net)
 # ALGLIB is only a test and benchmark oracle for the QP solver, never a dependency of libfictel.
 find_package(ALGLIB QUIET)
 if(ALGLIB_FOUND)
@@ -63,7 +64,7 @@ endif()
 # and devices and the scenarios. The allowed includes between modules are checked by
 # tests/layers (CTest label `layers`).
 set(FICTEL_CORE_MODULES math qp fic link replica master)
-set(FICTEL_MODULES ${FICTEL_CORE_MODULES} robot config sim scenarios)
+set(FICTEL_MODULES ${FICTEL_CORE_MODULES} robot config sim net scenarios)
 foreach(mod IN LISTS FICTEL_MODULES)
   if(EXISTS ${CMAKE_SOURCE_DIR}/src/${mod}/CMakeLists.txt)
     add_subdirectory(src/${mod})

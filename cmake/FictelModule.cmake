@@ -6,16 +6,18 @@ target_include_directories(fictel_headers INTERFACE ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(fictel_headers INTERFACE "FICTEL_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
 add_library(fictel_warnings INTERFACE)
-target_compile_options(fictel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                       -Wnon-virtual-dtor -Wcast-align -Wunused -Woverloaded-virtual
-                       -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough)
+# C++ only: the one C source is idlc's generated DDS type (src/net), compiled as it comes.
+set(_fictel_warning_flags -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
+    -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough)
+target_compile_options(fictel_warnings INTERFACE
+                       "$<$<COMPILE_LANGUAGE:CXX>:${_fictel_warning_flags}>")
 # GCC 12 reports false -Wrestrict positives inside libstdc++ for `"literal" + std::string` at -O3
 # (GCC bug 105329); the warning is unusable until GCC 13.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(fictel_warnings INTERFACE -Wno-restrict)
+  target_compile_options(fictel_warnings INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
 endif()
 if(FICTEL_WERROR)
-  target_compile_options(fictel_warnings INTERFACE -Werror)
+  target_compile_options(fictel_warnings INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
 endif()
 
 # fictel_add_module(<name> SOURCES ... [DEPS ...])

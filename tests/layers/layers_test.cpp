@@ -33,9 +33,10 @@ const std::map<std::string, std::set<std::string>>& allowedModules() {
       {"robot_mujoco", {"math", "robot"}},
       {"sim", {"math", "robot", "robot_mujoco", "master"}},
       {"config", {"math", "qp", "fic", "robot", "link", "replica", "master"}},
+      {"net", {"math", "link"}},
       {"scenarios",
        {"math", "qp", "fic", "robot", "link", "replica", "master", "robot_mujoco", "sim",
-        "config"}},
+        "config", "net"}},
   };
   return table;
 }
@@ -51,6 +52,7 @@ const std::map<std::string, std::set<std::string>>& allowedExternal() {
       {"robot_mujoco", {"mujoco"}},
       {"sim", {"mujoco", "EGL"}},  // EGL: the headless snapshots (offscreen_renderer.cpp)
       {"config", {"yaml-cpp"}},
+      {"net", {"dds", "fictel_frame.h"}},  // Cyclone DDS and idlc's type from idl/
       {"scenarios", {"nlohmann", "posix"}},  // posix: spawning gnuplot without a shell
   };
   return table;

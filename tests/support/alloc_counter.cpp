@@ -7,8 +7,11 @@
 namespace {
 std::atomic<int> g_armed{0};
 std::atomic<std::size_t> g_count{0};
+// Every allocation of the calling thread (the executable's static TLS: touching it never allocates).
+thread_local std::size_t t_count = 0;
 
 inline void note() {
+  ++t_count;
   if (g_armed.load(std::memory_order_relaxed) > 0) g_count.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
@@ -102,6 +105,14 @@ AllocationGuard::~AllocationGuard() {
 }
 std::size_t AllocationGuard::count() const {
   return g_count.load() - start_;
+}
+
+}  // namespace fictel::testing
+
+namespace fictel::testing {
+
+std::size_t threadAllocationCount() {
+  return t_count;
 }
 
 }  // namespace fictel::testing

@@ -11,6 +11,9 @@ namespace fictel::testing {
 
 /// Allocations counted while any guard was armed, since the start of the process.
 std::size_t allocationCount();
+/// Every allocation the calling thread has made since it started, armed or not: for a loop whose
+/// process has other threads that allocate (a transport's I/O threads).
+std::size_t threadAllocationCount();
 
 class AllocationGuard {
  public:

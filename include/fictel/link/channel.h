@@ -60,6 +60,9 @@ class ByteChannel {
   virtual const ChannelCounters& counters() const = 0;
   /// Largest datagram send() accepts [bytes].
   virtual std::size_t maxDatagramBytes() const = 0;
+  /// What the transport itself knows of the other end: false once it reports the sender gone
+  /// (DDS liveliness). A simulated wire has no such knowledge: always true.
+  virtual bool peerAlive() const { return true; }
 };
 
 /// Typed endpoint. Holds a reference to the transport, which must outlive it. Each side of a link
@@ -113,6 +116,8 @@ class Channel {
     c.rejected_malformed += rejected_malformed_;
     return c;
   }
+  /// The transport's own view of the other end (ByteChannel::peerAlive).
+  bool peerAlive() const { return transport_->peerAlive(); }
   CodecStatus lastDecodeError() const { return last_decode_error_; }
   CodecStatus lastEncodeError() const { return last_encode_error_; }
   std::uint64_t nextSequence() const { return next_sequence_; }

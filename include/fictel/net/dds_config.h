@@ -1,0 +1,45 @@
+// How a node joins the DDS network (section `dds` of a node's configuration): the domain, the
+// network interface, the peers to discover by unicast, and the QoS the link's watchdogs rely on.
+// Topic and type names follow the ROS 2 conventions (docs/network.md): topic `rt/<prefix>/<name>`,
+// type `fictel::msg::dds_::Frame_`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <fictel/math/param_table.h>
+
+namespace fictel::net {
+
+struct DdsConfig {
+  std::uint64_t domain_id = 0;  ///< DDS domain [0, 232]
+  /// Network interface by name or address ("lo", "eth0", "10.0.0.2"); empty: Cyclone's choice.
+  std::string interface;
+  /// Unicast discovery: the other host's addresses. Empty: multicast discovery.
+  std::vector<std::string> peers;
+  std::string topic_prefix = "fictel";  ///< topics rt/<prefix>/command and rt/<prefix>/feedback
+  /// Liveliness lease of each writer [s]: a reader that hears nothing from its writer for this long
+  /// reports the peer lost (feeds the replica's watchdog).
+  double liveliness_lease_s = 0.1;
+};
+
+/// Section `dds` (math/param_table.h); `peers`, a list, is read by the caller.
+template <class P, class V>
+requires params::Describes<P, DdsConfig>
+void describeParams(P& p, V& v) {
+  v(p.domain_id, {"domain_id", "", {0.0, 232.0, false, false}, "DDS domain id"});
+  v(p.interface, {"interface", "", {}, "network interface (name or address); empty: any"});
+  v(p.topic_prefix, {"topic_prefix", "", {}, "topics rt/<prefix>/command, rt/<prefix>/feedback"});
+  v(p.liveliness_lease_s, {"liveliness_lease_s", "s", {1e-3, 60.0, false, false},
+                           "a writer silent this long is reported lost"});
+}
+
+/// "" when the configuration is usable, else the reason naming the field (dds.<field>).
+std::string validate(const DdsConfig& c);
+
+/// The Cyclone DDS XML configuration of `c` (interface, multicast off when peers are given,
+/// the peers); every value XML-escaped.
+std::string cycloneXml(const DdsConfig& c);
+
+}  // namespace fictel::net
