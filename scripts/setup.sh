@@ -13,6 +13,8 @@ PACKAGES=(
   dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps finds the package's library dependencies
   clang libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz_smoke.sh): Clang and libFuzzer
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1  # headless snapshots: EGL, Mesa's software GL
+  cyclonedds-dev cyclonedds-tools  # the link between two hosts (src/net): DDS and its idlc
+  iproute2  # the two-host test: network namespaces joined by a veth pair
 )
 
 missing=()
