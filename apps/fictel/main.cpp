@@ -13,6 +13,7 @@
 #include <fictel/robot/model_error.h>
 #include <fictel/scenarios/delay_sweep.h>
 #include <fictel/scenarios/feedback_peers.h>
+#include <fictel/scenarios/node_runs.h>
 #include <fictel/scenarios/provenance.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/scenario_params.h>
@@ -98,6 +99,25 @@ int runCommand(const std::string& name, const std::string& out_dir,
     std::fprintf(stderr, "interrupted at t = %g s: the outputs hold what ran\n",
                  summary.value("sim_seconds", 0.0));
   }
+  return summary.value("completed", false) ? kExitOk : kExitRunFailed;
+}
+
+// `fictel master|replica`: one side of a teleoperation over DDS, on the wall clock.
+int nodeCommand(fictel::scenarios::NodeRole role, const std::string& name,
+                const std::string& out_dir, const std::vector<std::string>& config_files,
+                const std::vector<std::string>& overrides, bool quiet, bool force) {
+  const bool master = role == fictel::scenarios::NodeRole::kMaster;
+  const fictel::scenarios::ScenarioSource source = fictel::scenarios::resolveScenarioSource(name);
+  fictel::scenarios::ScenarioContext ctx;
+  ctx.out_dir =
+      out_dir.empty() ? "runs/" + source.label + (master ? "-master" : "-replica") : out_dir;
+  ctx.progress = !quiet;
+  ctx.out_dir_policy =
+      force ? fictel::scenarios::OutDirPolicy::kClear : fictel::scenarios::OutDirPolicy::kRefuse;
+  const nlohmann::json summary =
+      fictel::scenarios::runNode(role, name, overrides, ctx, config_files);
+  std::printf("%s\n", summary.dump(2).c_str());
+  std::fprintf(stderr, "wrote %s/{log.csv,summary.json,config.yaml}\n", ctx.out_dir.c_str());
   return summary.value("completed", false) ? kExitOk : kExitRunFailed;
 }
 
@@ -244,6 +264,34 @@ int main(int argc, char** argv) {
                    "Each run's log.csv keeps every N-th 1 ms cycle (default 10: 100 Hz; 1: all)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
 
+  // The two sides of a teleoperation as two processes (two hosts) over DDS: the same options.
+  struct NodeOptions {
+    std::string scenario, out_dir;
+    std::vector<std::string> overrides, config_files;
+    bool quiet = false, force = false;
+  };
+  NodeOptions node_opts[2];
+  CLI::App* node_cmds[2] = {
+      app.add_subcommand("master",
+                         "Run the operator's side (device, operator, master) over DDS, real time"),
+      app.add_subcommand("replica",
+                         "Run the patient's side (watchdog, arm, plant) over DDS, real time")};
+  for (int i = 0; i < 2; ++i) {
+    CLI::App* cmd = node_cmds[i];
+    NodeOptions& o = node_opts[i];
+    cmd->add_option("scenario", o.scenario,
+                    "Scenario: free-space, contact, contact-hold, or a YAML file over one")
+        ->required();
+    cmd->add_option("--out", o.out_dir,
+                    std::string("Output directory (default runs/<scenario>-") +
+                        (i == 0 ? "master)" : "replica)"));
+    cmd->add_option("--config", o.config_files, "A YAML file written over the config (repeatable)")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--set", o.overrides, "Override a config value: key=value (repeatable)");
+    cmd->add_flag("--quiet", o.quiet, "No progress line");
+    cmd->add_flag("--force", o.force, "Clear an output directory that holds another run's outputs");
+  }
+
   auto* list = app.add_subcommand("list", "List the scenarios `fictel run` knows");
   auto* params = app.add_subcommand(
       "params",
@@ -291,6 +339,13 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet, force);
+    for (int i = 0; i < 2; ++i) {
+      if (!*node_cmds[i]) continue;
+      const NodeOptions& o = node_opts[i];
+      return nodeCommand(
+          i == 0 ? fictel::scenarios::NodeRole::kMaster : fictel::scenarios::NodeRole::kReplica,
+          o.scenario, o.out_dir, o.config_files, o.overrides, o.quiet, o.force);
+    }
     if (*sweep && sweep_what == "peers") {
       return peersCommand(sweep_spec, scenario_opt->count() > 0,
                           delays_opt->count() + feedback_opt->count() + loss_opt->count() > 0,

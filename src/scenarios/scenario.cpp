@@ -3,11 +3,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <stdexcept>
 #include <system_error>
 
 #include <fictel/config/data_dir.h>
 #include <fictel/config/scenario_layers.h>
+#include <fictel/scenarios/node_runs.h>
 #include <fictel/scenarios/provenance.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/scenario_source.h>
@@ -169,13 +171,16 @@ const ScenarioInfo* findScenario(const std::string& name) {
   return nullptr;
 }
 
-config::Config loadScenarioConfig(const std::string& name,
-                                  const std::vector<std::string>& overrides,
-                                  const std::vector<std::string>& config_files) {
+namespace {
+
+config::Config loadConfig(const std::string& name, const std::vector<std::string>& overrides,
+                          const std::vector<std::string>& config_files, bool network) {
   const ScenarioSource source = resolveScenarioSource(name);
   const std::filesystem::path root = config::dataDir();
-  config::Config c = config::layeredScenarioConfig(
-      root, root / "configs" / "scenarios" / (source.base + ".yaml"));
+  config::Config c =
+      config::layeredScenarioConfig(root, root / "configs" / "scenarios" / (source.base + ".yaml"));
+  // The two node commands: how they meet over DDS (sections dds and node), under the user's files.
+  if (network) c.merge(config::Config::loadFile((root / "configs" / "network.yaml").string()));
   if (!source.file.empty()) {
     config::Config user = config::Config::loadFile(source.file);
     user.erase("scenario");  // named the base; not a key of the config
@@ -195,12 +200,24 @@ config::Config loadScenarioConfig(const std::string& name,
   return c;
 }
 
-nlohmann::json runScenario(const std::string& name, const std::vector<std::string>& overrides,
-                           const ScenarioContext& ctx,
-                           const std::vector<std::string>& config_files) {
+}  // namespace
+
+config::Config loadScenarioConfig(const std::string& name,
+                                  const std::vector<std::string>& overrides,
+                                  const std::vector<std::string>& config_files) {
+  return loadConfig(name, overrides, config_files, false);
+}
+
+namespace {
+
+// Loads the config, prepares the output directory when the run is ready, runs `run` and writes
+// the summary with its provenance.
+nlohmann::json runWith(
+    const std::string& name, const std::vector<std::string>& overrides, const ScenarioContext& ctx,
+    const std::vector<std::string>& config_files, bool network,
+    const std::function<nlohmann::json(const config::Config&, const ScenarioContext&)>& run) {
   const ScenarioSource source = resolveScenarioSource(name);
-  const ScenarioInfo* info = findScenario(source.base);
-  const config::Config c = loadScenarioConfig(name, overrides, config_files);
+  const config::Config c = loadConfig(name, overrides, config_files, network);
   checkResourceLimits(c);
   const std::string config_text = c.dump();
   const std::filesystem::path dir(ctx.out_dir);
@@ -215,7 +232,7 @@ nlohmann::json runScenario(const std::string& name, const std::vector<std::strin
   };
   nlohmann::json summary;
   try {
-    summary = info->run(c, run_ctx);
+    summary = run(c, run_ctx);
   } catch (const config::ConfigError&) {
     throw;
   } catch (const std::exception& e) {
@@ -232,6 +249,30 @@ nlohmann::json runScenario(const std::string& name, const std::vector<std::strin
   summary["provenance"] = provenance(c, config_text);
   writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
   return summary;
+}
+
+}  // namespace
+
+nlohmann::json runScenario(const std::string& name, const std::vector<std::string>& overrides,
+                           const ScenarioContext& ctx,
+                           const std::vector<std::string>& config_files) {
+  const ScenarioInfo* info = findScenario(resolveScenarioSource(name).base);
+  return runWith(name, overrides, ctx, config_files, false, info->run);
+}
+
+nlohmann::json runNode(NodeRole role, const std::string& name,
+                       const std::vector<std::string>& overrides, const ScenarioContext& ctx,
+                       const std::vector<std::string>& config_files) {
+  const std::string base = resolveScenarioSource(name).base;
+  if (!nodeScenarioSupported(base)) {
+    throw config::ConfigError("scenario '" + base +
+                              "' does not run as two nodes (free-space, contact, contact-hold do)");
+  }
+  return runWith(name, overrides, ctx, config_files, true,
+                 [&](const config::Config& c, const ScenarioContext& run_ctx) {
+                   return role == NodeRole::kMaster ? runMasterNode(c, run_ctx, base)
+                                                    : runReplicaNode(c, run_ctx, base);
+                 });
 }
 
 }  // namespace fictel::scenarios

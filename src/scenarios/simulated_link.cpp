@@ -41,33 +41,32 @@ link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std
   return w;
 }
 
-SimulatedLink::SimulatedLink(const LinkConfig& l) {
-  for (auto [wire, rate, seed] : {std::tuple{&command_wire_, kCommandRate_hz, l.seed},
-                                  std::tuple{&feedback_wire_, l.feedback_hz, l.seed + 1}}) {
+SimulatedWires::SimulatedWires(const LinkConfig& l) {
+  for (auto [wire, rate, seed] : {std::tuple{&command, kCommandRate_hz, l.seed},
+                                  std::tuple{&feedback, l.feedback_hz, l.seed + 1}}) {
     if (Status s = wire->configure(wireParams(l, rate, seed)); !s.ok()) {
       throw config::ConfigError("link: " + s.message());
     }
   }
-  if (Status s = replica_in_.configure({.silence_timeout_s = l.command_timeout_s}); !s.ok()) {
-    throw config::ConfigError("link.command_timeout_s: " + s.message());
-  }
-  const double feedback_silence_s = std::max(0.3, 3.0 / l.feedback_hz);
-  if (Status s = master_in_.configure({.silence_timeout_s = feedback_silence_s}); !s.ok()) {
-    throw config::ConfigError("link.feedback_hz: " + s.message());
-  }
 }
 
+SimulatedLink::SimulatedLink(const LinkConfig& l)
+    : wires_(l),
+      master_(wires_.command, wires_.feedback, l),
+      replica_(wires_.command, wires_.feedback, l) {}
+
 const link::Feedback* SimulatedLink::masterReceive(double t, double& age) {
-  master_in_.update(t);
-  const link::Feedback* fb = master_in_.hasMessage() ? &master_in_.latest() : nullptr;
-  age = fb != nullptr ? t - master_in_.monitor().lastArrivalTime() : 0.0;
-  return fb;
+  return master_.receive(t, age);
+}
+void SimulatedLink::sendCommand(const link::Command& c, double t) {
+  master_.send(c, t);
 }
 
 const link::Command* SimulatedLink::replicaReceive(double t, bool& fresh) {
-  replica_in_.update(t);
-  fresh = !replica_in_.stale(t);
-  return replica_in_.hasMessage() ? &replica_in_.latest() : nullptr;
+  return replica_.receive(t, fresh);
+}
+void SimulatedLink::sendFeedback(const link::Feedback& f, double t) {
+  replica_.send(f, t);
 }
 
 }  // namespace fictel::scenarios

@@ -61,6 +61,11 @@ TeleopOperator::TeleopOperator(const config::Config& c, double dt)
 }
 
 sim::OperatorIntent TeleopOperator::intent(double t, const TeleopRig& rig) {
+  return intent(t, rig.device(), rig.hand());
+}
+
+sim::OperatorIntent TeleopOperator::intent(double t, const sim::HapticDeviceSim& handle,
+                                           const sim::OperatorHand& hand) {
   sim::OperatorIntent in = script_.at(t);
   if (guidance_) {
     const sim::ExerciseSample e = guidance_->at(t);
@@ -72,10 +77,10 @@ sim::OperatorIntent TeleopOperator::intent(double t, const TeleopRig& rig) {
     goal_ = goals_[next_goal_].goal;
   }
   master::HapticDeviceState device;
-  device.pose_D_handle = rig.device().pose();
-  device.twist_D_handle = rig.device().twist();
-  device.grasp = rig.device().grasp();
-  return reactive_->update(in, goal_, rig.hand().feltWrench().head<3>(), device);
+  device.pose_D_handle = handle.pose();
+  device.twist_D_handle = handle.twist();
+  device.grasp = handle.grasp();
+  return reactive_->update(in, goal_, hand.feltWrench().head<3>(), device);
 }
 
 }  // namespace fictel::scenarios

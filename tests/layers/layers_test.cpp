@@ -35,14 +35,15 @@ const std::map<std::string, std::set<std::string>>& allowedModules() {
       {"config", {"math", "qp", "fic", "robot", "link", "replica", "master"}},
       {"net", {"math", "link"}},
       {"scenarios",
-       {"math", "qp", "fic", "robot", "link", "replica", "master", "robot_mujoco", "sim",
-        "config", "net"}},
+       {"math", "qp", "fic", "robot", "link", "replica", "master", "robot_mujoco", "sim", "config",
+        "net"}},
   };
   return table;
 }
 
 // The POSIX headers a layer may be allowed ("posix" in allowedExternal()).
-const std::set<std::string> kPosixHeaders = {"fcntl.h", "spawn.h", "unistd.h", "sys/wait.h"};
+const std::set<std::string> kPosixHeaders = {"fcntl.h",    "spawn.h",     "unistd.h",
+                                             "sys/wait.h", "sys/prctl.h", "time.h"};
 
 const std::set<std::string> kCore = {"math", "qp", "fic", "robot", "link", "replica", "master"};
 
@@ -53,7 +54,8 @@ const std::map<std::string, std::set<std::string>>& allowedExternal() {
       {"sim", {"mujoco", "EGL"}},  // EGL: the headless snapshots (offscreen_renderer.cpp)
       {"config", {"yaml-cpp"}},
       {"net", {"dds", "fictel_frame.h"}},  // Cyclone DDS and idlc's type from idl/
-      {"scenarios", {"nlohmann", "posix"}},  // posix: spawning gnuplot without a shell
+      // posix: spawning gnuplot without a shell; the nodes' 1 kHz loop (clock_nanosleep, prctl)
+      {"scenarios", {"nlohmann", "posix"}},
   };
   return table;
 }

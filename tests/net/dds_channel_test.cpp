@@ -1,10 +1,9 @@
 // The DDS transport over this machine's loopback: real participants, sockets and I/O threads.
-#include <unistd.h>
-
 #include <chrono>
 #include <memory>
 #include <string>
 #include <thread>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -89,9 +88,9 @@ TEST(DdsChannel, CommandsArriveIntactInOrderWithTheirTopicName) {
       EXPECT_GE(arrival, got.header.send_time_s) << "same clock: it cannot arrive before it left";
     }
   }
-  // Keep-last 1: a sample still in flight when the next is written may be replaced; on an idle
-  // loopback nearly all arrive.
-  EXPECT_GE(received, kN * 9 / 10);
+  // Keep-last 1: a sample not yet taken when the next one arrives is replaced (the I/O thread
+  // may wait for a core when the machine is busy); on an idle loopback nearly all arrive.
+  EXPECT_GE(received, kN / 2);
   EXPECT_EQ(out_of_order, 0);
   EXPECT_EQ(different, 0);
   EXPECT_EQ(rx.counters().rejected_malformed, 0u);

@@ -52,11 +52,14 @@ class DdsParticipant {
 enum class DdsRole : std::uint8_t { kWriter, kReader };
 
 struct DdsChannelParams {
-  std::string name;     ///< topic rt/<prefix>/<name>
+  std::string name;  ///< topic rt/<prefix>/<name>
   DdsRole role = DdsRole::kReader;
   /// Deadline QoS [s] (offered by the writer, requested by the reader): a reader that gets no
   /// sample for this long counts a deadline miss. 0: none.
   double deadline_s = 0.0;
+  /// Writer: at most this many samples per second (the feedback's 10 Hz); send() refuses the
+  /// rest with kRateLimited. 0: unlimited.
+  double max_rate_hz = 0.0;
 };
 
 class DdsChannel final : public link::ByteChannel {
@@ -93,6 +96,9 @@ class DdsChannel final : public link::ByteChannel {
   static constexpr std::size_t kRingSlots = 64;
   DdsChannel(DdsParticipant& p, std::string topic, DdsRole role, const NodeClock& clock);
   Status start(double deadline_s);
+  double min_period_s_ = 0.0;
+  double last_accepted_s_ = 0.0;
+  bool accepted_any_ = false;
   void writerLoop();
   void readerLoop();
   void refreshStatus();

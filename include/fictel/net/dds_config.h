@@ -24,14 +24,16 @@ struct DdsConfig {
   double liveliness_lease_s = 0.1;
 };
 
-/// Section `dds` (math/param_table.h); `peers`, a list, is read by the caller.
+/// Section `dds` (math/param_table.h); `interface` (may be empty) and `peers` (a list) are read
+/// by the caller.
 template <class P, class V>
 requires params::Describes<P, DdsConfig>
 void describeParams(P& p, V& v) {
   v(p.domain_id, {"domain_id", "", {0.0, 232.0, false, false}, "DDS domain id"});
-  v(p.interface, {"interface", "", {}, "network interface (name or address); empty: any"});
   v(p.topic_prefix, {"topic_prefix", "", {}, "topics rt/<prefix>/command, rt/<prefix>/feedback"});
-  v(p.liveliness_lease_s, {"liveliness_lease_s", "s", {1e-3, 60.0, false, false},
+  v(p.liveliness_lease_s, {"liveliness_lease_s",
+                           "s",
+                           {1e-3, 60.0, false, false},
                            "a writer silent this long is reported lost"});
 }
 

@@ -36,6 +36,9 @@ class TeleopOperator {
 
   /// The hand's intent this tick, from the script and what the hand feels on the rig now.
   sim::OperatorIntent intent(double t, const TeleopRig& rig);
+  /// The same on a master node's own device and hand (`fictel master`).
+  sim::OperatorIntent intent(double t, const sim::HapticDeviceSim& device,
+                             const sim::OperatorHand& hand);
 
   const sim::KeyframeScript& script() const { return script_; }
   bool reactive() const { return reactive_.has_value(); }
