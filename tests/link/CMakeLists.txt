@@ -8,6 +8,7 @@ fictel_add_test(test_link
     freshness_monitor_test.cpp
     link_endpoint_test.cpp
     wave_receiver_test.cpp
+    impaired_channel_test.cpp
   CORE LABELS unit)
 
 # Own executable: it links the allocation counter, which interposes the heap functions.
