@@ -196,7 +196,8 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
   std::vector<double> rtt;
   rtt.reserve(static_cast<std::size_t>(duration * l.feedback_hz * 2.0) + 64);
   std::uint64_t last_fb_seq = first->header.sequence;
-  double last_rtt = 0.0, max_device_force = 0.0, replica_lost_s = 0.0;
+  double last_rtt = 0.0, max_device_force = 0.0, replica_lost_s = 0.0, feedback_stale_s = 0.0;
+  const double lost_after_s = std::max(1.0, 10.0 / l.feedback_hz);
   std::size_t next_fc = 0, k = 0;
   const double goodbye_cycles = kGoodbye_s / kTick_s;
   for (; k < cycles + static_cast<std::size_t>(goodbye_cycles); ++k) {
@@ -219,8 +220,12 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
       if (rtt.size() < rtt.capacity()) rtt.push_back(last_rtt);
     }
     last_fb_seq = fb.header.sequence;
-    const bool alive = node.linkEnd().replicaAlive() && !in.stale(now);
+    // Lost: the transport says so, or no feedback for ten of its periods (at least 1 s): a few
+    // feedback messages lost in a row only make it stale for a while (feedback_stale_s).
+    const double silence = in.hasMessage() ? now - in.monitor().lastArrivalTime() : now - t_begin;
+    const bool alive = node.linkEnd().replicaAlive() && silence <= lost_after_s;
     if (!alive) replica_lost_s += kTick_s;
+    if (in.stale(now)) feedback_stale_s += kTick_s;
     const master::MasterController& m = node.master();
     const double device_force = m.wrench().head<3>().norm();
     max_device_force = std::max(max_device_force, device_force);
@@ -263,6 +268,7 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
                          {"max", rtt.empty() ? 0.0 : *std::max_element(rtt.begin(), rtt.end())},
                          {"samples", rtt.size()}};
   s["replica_lost_s"] = replica_lost_s;
+  s["feedback_stale_s"] = feedback_stale_s;
   s["replica_losses"] = node.linkEnd().replicaLosses();
   s["device_force_peak_n"] = max_device_force;
   s["device_force_saturations"] = node.device().counters().force_saturations;

@@ -7,3 +7,8 @@ fictel_add_test(test_two_nodes SOURCES two_nodes_test.cpp LIBS fictel_test_suppo
                 LABELS network TIMEOUT 300)
 target_compile_definitions(test_two_nodes PRIVATE "FICTEL_CLI=\"$<TARGET_FILE:fictel_cli>\"")
 add_dependencies(test_two_nodes fictel_cli)
+# Two network namespaces joined by a veth pair (needs root or CAP_NET_ADMIN; else skipped).
+fictel_add_test(test_two_hosts SOURCES two_hosts_test.cpp LIBS fictel_test_support_headers
+                LABELS network TIMEOUT 300)
+target_compile_definitions(test_two_hosts PRIVATE "FICTEL_CLI=\"$<TARGET_FILE:fictel_cli>\"")
+add_dependencies(test_two_hosts fictel_cli)

@@ -7,7 +7,9 @@
 namespace fictel::net {
 namespace {
 
-TEST(DdsConfig, DefaultsAreValid) { EXPECT_EQ(validate(DdsConfig{}), ""); }
+TEST(DdsConfig, DefaultsAreValid) {
+  EXPECT_EQ(validate(DdsConfig{}), "");
+}
 
 TEST(DdsConfig, BadFieldsAreNamed) {
   DdsConfig c;
