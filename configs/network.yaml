@@ -6,6 +6,11 @@ dds:
   peers: []                 # the other host's addresses: unicast discovery (multicast off)
   topic_prefix: fictel      # topics rt/fictel/command and rt/fictel/feedback
   liveliness_lease_s: 0.1   # [s] a writer silent this long is reported lost
+  secure: false             # DDS Security (--secure): authenticated, access-controlled, encrypted
+  security:
+    dir: ""                 # what scripts/make_test_security.sh DIR wrote: ca.pem,
+                            # <role>_cert.pem, <role>_key.pem, governance.p7s, permissions_<role>.p7s
+    plugin_dir: ""          # Cyclone's libdds_security_*.so; "": Debian's libddsc0debian
 node:
   impairment: true          # link.delay_s, jitter_s, loss applied where each side receives
   wait_for_peer_s: 30.0     # [s] how long a node waits for the other side before it gives up

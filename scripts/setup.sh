@@ -15,6 +15,7 @@ PACKAGES=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgbm1  # headless snapshots: EGL, Mesa's software GL
   cyclonedds-dev cyclonedds-tools  # the link between two hosts (src/net): DDS and its idlc
   iproute2  # the two-host test: network namespaces joined by a veth pair
+  openssl  # scripts/make_test_security.sh: the test PKI of DDS Security
 )
 
 missing=()

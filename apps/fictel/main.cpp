@@ -268,7 +268,7 @@ int main(int argc, char** argv) {
   struct NodeOptions {
     std::string scenario, out_dir;
     std::vector<std::string> overrides, config_files;
-    bool quiet = false, force = false;
+    bool quiet = false, force = false, secure = false;
   };
   NodeOptions node_opts[2];
   CLI::App* node_cmds[2] = {
@@ -290,6 +290,9 @@ int main(int argc, char** argv) {
     cmd->add_option("--set", o.overrides, "Override a config value: key=value (repeatable)");
     cmd->add_flag("--quiet", o.quiet, "No progress line");
     cmd->add_flag("--force", o.force, "Clear an output directory that holds another run's outputs");
+    cmd->add_flag("--secure", o.secure,
+                  "DDS Security: authenticated, access-controlled, encrypted, with the files in "
+                  "dds.security.dir (scripts/make_test_security.sh writes a test set)");
   }
 
   auto* list = app.add_subcommand("list", "List the scenarios `fictel run` knows");
@@ -341,7 +344,9 @@ int main(int argc, char** argv) {
     if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet, force);
     for (int i = 0; i < 2; ++i) {
       if (!*node_cmds[i]) continue;
-      const NodeOptions& o = node_opts[i];
+      NodeOptions o = node_opts[i];
+      // --secure is dds.secure=true, before the user's own --set (which may name the files).
+      if (o.secure) o.overrides.insert(o.overrides.begin(), "dds.secure=true");
       return nodeCommand(
           i == 0 ? fictel::scenarios::NodeRole::kMaster : fictel::scenarios::NodeRole::kReplica,
           o.scenario, o.out_dir, o.config_files, o.overrides, o.quiet, o.force);

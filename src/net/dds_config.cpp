@@ -1,5 +1,8 @@
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <filesystem>
+#include <system_error>
 
 #include <fictel/net/dds_config.h>
 
@@ -35,7 +38,32 @@ std::string escaped(const std::string& s) {
   return out;
 }
 
+bool isFile(const std::string& path) {
+  std::error_code ec;
+  return !path.empty() && std::filesystem::is_regular_file(path, ec);
+}
+
+constexpr std::array<const char*, 3> kPlugins = {"auth", "ac", "crypto"};
+
+std::string pluginPath(const std::string& dir, const char* which) {
+  return dir + "/libdds_security_" + which + ".so";
+}
+
 }  // namespace
+
+std::string securityPluginDir(const DdsSecurity& s) {
+  const std::array<std::string, 3> candidates = {
+      s.plugin_dir, "/usr/lib/x86_64-linux-gnu/libddsc0debian", "/usr/lib/libddsc0debian"};
+  for (const std::string& dir : candidates) {
+    if (dir.empty()) continue;
+    if (std::all_of(kPlugins.begin(), kPlugins.end(),
+                    [&](const char* p) { return isFile(pluginPath(dir, p)); })) {
+      return dir;
+    }
+    if (dir == s.plugin_dir) return "";  // named explicitly: no fallback
+  }
+  return "";
+}
 
 std::string validate(const DdsConfig& c) {
   if (c.domain_id > 232) {
@@ -63,6 +91,22 @@ std::string validate(const DdsConfig& c) {
     return "dds.liveliness_lease_s (" + std::to_string(c.liveliness_lease_s) +
            ") must be in [0.001, 60]";
   }
+  if (c.secure) {
+    const DdsSecurity& s = c.security;
+    const std::pair<const char*, const std::string*> files[] = {
+        {"identity_ca", &s.identity_ca}, {"certificate", &s.certificate},
+        {"private_key", &s.private_key}, {"permissions_ca", &s.permissions_ca},
+        {"governance", &s.governance},   {"permissions", &s.permissions}};
+    for (const auto& [key, path] : files) {
+      if (!isFile(*path)) {
+        return std::string("dds.security.") + key + " ('" + *path + "') names no file";
+      }
+    }
+    if (securityPluginDir(s).empty()) {
+      return "dds.security.plugin_dir ('" + s.plugin_dir +
+             "'): Cyclone's security plugins (libdds_security_auth.so, _ac, _crypto) not found";
+    }
+  }
   return {};
 }
 
@@ -84,6 +128,25 @@ std::string cycloneXml(const DdsConfig& c) {
     xml += "</Peers>";
   }
   xml += "</Discovery>";
+  if (c.secure) {
+    const DdsSecurity& s = c.security;
+    const std::string dir = securityPluginDir(s);
+    const auto library = [&](const char* which, const char* init, const char* fini) {
+      return "<Library path=\"" + escaped(pluginPath(dir, which)) + "\" initFunction=\"" + init +
+             "\" finalizeFunction=\"" + fini + "\"/>";
+    };
+    const auto file = [](const std::string& path) { return "file:" + escaped(path); };
+    xml += "<Security><Authentication>" +
+           library("auth", "init_authentication", "finalize_authentication") +
+           "<IdentityCA>" + file(s.identity_ca) + "</IdentityCA><IdentityCertificate>" +
+           file(s.certificate) + "</IdentityCertificate><PrivateKey>" + file(s.private_key) +
+           "</PrivateKey></Authentication><AccessControl>" +
+           library("ac", "init_access_control", "finalize_access_control") +
+           "<PermissionsCA>" + file(s.permissions_ca) + "</PermissionsCA><Governance>" +
+           file(s.governance) + "</Governance><Permissions>" + file(s.permissions) +
+           "</Permissions></AccessControl><Cryptographic>" +
+           library("crypto", "init_crypto", "finalize_crypto") + "</Cryptographic></Security>";
+  }
   return xml;
 }
 

@@ -45,7 +45,7 @@ struct NodeTransport {
 NodeTransport openTransport(const config::Config& c, NodeRole role, const LinkConfig& l,
                             const net::NodeClock& clock) {
   NodeTransport t;
-  if (Status s = net::DdsParticipant::create(readDdsConfig(c), t.participant); !s.ok()) {
+  if (Status s = net::DdsParticipant::create(readDdsConfig(c, role), t.participant); !s.ok()) {
     throw config::ConfigError(s.message());
   }
   const bool master = role == NodeRole::kMaster;
@@ -88,9 +88,10 @@ nlohmann::json counters(const link::ChannelCounters& k) {
           {"rejected_malformed", k.rejected_malformed}};
 }
 
-nlohmann::json ddsSummary(const config::Config& c, const NodeTransport& t) {
-  const net::DdsConfig d = readDdsConfig(c);
+nlohmann::json ddsSummary(const config::Config& c, NodeRole role, const NodeTransport& t) {
+  const net::DdsConfig d = readDdsConfig(c, role);
   return {{"domain_id", d.domain_id},
+          {"secure", d.secure},
           {"interface", d.interface},
           {"peers", d.peers},
           {"command_topic", t.command->topic()},
@@ -129,11 +130,29 @@ const std::vector<std::string>& masterColumns() {
 
 }  // namespace
 
-net::DdsConfig readDdsConfig(const config::Config& c) {
+net::DdsConfig readDdsConfig(const config::Config& c, NodeRole role) {
   net::DdsConfig d;
   config::loadDeclared(c, "dds", d);
   d.interface = c.text("dds.interface");
   d.peers = c.texts("dds.peers");
+  d.secure = c.flag("dds.secure");
+  if (d.secure) {
+    const std::string dir = c.text("dds.security.dir");
+    if (dir.empty()) {
+      throw config::ConfigError(
+          "config field 'dds.security.dir' must name the security files' directory with "
+          "dds.secure (scripts/make_test_security.sh DIR writes a test set)");
+    }
+    const std::string who = role == NodeRole::kMaster ? "master" : "replica";
+    const std::filesystem::path root = std::filesystem::absolute(dir);
+    d.security.identity_ca = (root / "ca.pem").string();
+    d.security.permissions_ca = d.security.identity_ca;
+    d.security.certificate = (root / (who + "_cert.pem")).string();
+    d.security.private_key = (root / (who + "_key.pem")).string();
+    d.security.governance = (root / "governance.p7s").string();
+    d.security.permissions = (root / ("permissions_" + who + ".p7s")).string();
+    d.security.plugin_dir = c.text("dds.security.plugin_dir");
+  }
   if (Status s = Status::fromMessage(net::validate(d)); !s.ok()) {
     throw config::ConfigError("config field '" + s.message());
   }
@@ -277,7 +296,7 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
   s["command_link"] = counters(node.linkEnd().commandOut().counters());
   s["feedback_link"] = counters(transport.in->counters());
   s["impairment"] = impairmentSummary(c, l);
-  s["dds"] = ddsSummary(c, transport);
+  s["dds"] = ddsSummary(c, NodeRole::kMaster, transport);
   loop.writeTo(s);
   s["log_rows"] = rec.rows();
   s["scenario_run"] = name;
@@ -450,7 +469,7 @@ nlohmann::json runReplicaNode(const config::Config& c, const ScenarioContext& ct
   s["command_link"] = counters(transport.in->counters());
   s["feedback_link"] = counters(transport.out->counters());
   s["impairment"] = impairmentSummary(c, l);
-  s["dds"] = ddsSummary(c, transport);
+  s["dds"] = ddsSummary(c, NodeRole::kReplica, transport);
   loop.writeTo(s);
   s["log_rows"] = rec.rows();
   s["scenario_run"] = name;

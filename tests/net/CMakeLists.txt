@@ -12,3 +12,12 @@ fictel_add_test(test_two_hosts SOURCES two_hosts_test.cpp LIBS fictel_test_suppo
                 LABELS network TIMEOUT 300)
 target_compile_definitions(test_two_hosts PRIVATE "FICTEL_CLI=\"$<TARGET_FILE:fictel_cli>\"")
 add_dependencies(test_two_hosts fictel_cli)
+# DDS Security: the secure nodes against rogue participants (tests/net/rogue_participant.cpp).
+add_executable(fictel_rogue_participant rogue_participant.cpp)
+target_link_libraries(fictel_rogue_participant PRIVATE fictel fictel_warnings)
+fictel_add_test(test_dds_security SOURCES dds_security_test.cpp LIBS fictel_test_support_headers
+                LABELS network TIMEOUT 300)
+target_compile_definitions(test_dds_security PRIVATE
+                           "FICTEL_CLI=\"$<TARGET_FILE:fictel_cli>\""
+                           "ROGUE=\"$<TARGET_FILE:fictel_rogue_participant>\"")
+add_dependencies(test_dds_security fictel_cli fictel_rogue_participant)

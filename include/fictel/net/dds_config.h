@@ -12,6 +12,19 @@
 
 namespace fictel::net {
 
+/// DDS Security (authentication, access control, encryption) with Cyclone's plugins: this
+/// participant's files (absolute paths; scripts/make_test_security.sh writes a test set).
+struct DdsSecurity {
+  std::string identity_ca;     ///< the CA that signed every participant's identity (PEM)
+  std::string certificate;     ///< this participant's identity certificate (PEM)
+  std::string private_key;     ///< its private key (PEM)
+  std::string permissions_ca;  ///< the CA that signed governance and permissions (PEM)
+  std::string governance;      ///< the domain's rules, signed (S/MIME)
+  std::string permissions;     ///< what this participant may publish and read, signed (S/MIME)
+  /// Where libdds_security_{auth,ac,crypto}.so are; empty: Debian's libddsc0debian directory.
+  std::string plugin_dir;
+};
+
 struct DdsConfig {
   std::uint64_t domain_id = 0;  ///< DDS domain [0, 232]
   /// Network interface by name or address ("lo", "eth0", "10.0.0.2"); empty: Cyclone's choice.
@@ -22,6 +35,8 @@ struct DdsConfig {
   /// Liveliness lease of each writer [s]: a reader that hears nothing from its writer for this long
   /// reports the peer lost (feeds the replica's watchdog).
   double liveliness_lease_s = 0.1;
+  bool secure = false;    ///< join with DDS Security (`security` must name every file)
+  DdsSecurity security;
 };
 
 /// Section `dds` (math/param_table.h); `interface` (may be empty) and `peers` (a list) are read
@@ -37,8 +52,12 @@ void describeParams(P& p, V& v) {
                            "a writer silent this long is reported lost"});
 }
 
-/// "" when the configuration is usable, else the reason naming the field (dds.<field>).
+/// "" when the configuration is usable, else the reason naming the field (dds.<field>); with
+/// `secure`, every security file must exist and the plugins be found.
 std::string validate(const DdsConfig& c);
+
+/// The directory of Cyclone's security plugins for `s` ("" when none is found).
+std::string securityPluginDir(const DdsSecurity& s);
 
 /// The Cyclone DDS XML configuration of `c` (interface, multicast off when peers are given,
 /// the peers); every value XML-escaped.

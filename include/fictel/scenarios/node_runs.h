@@ -22,6 +22,7 @@ namespace fictel::scenarios {
 
 enum class NodeRole { kMaster, kReplica };
 
+
 /// Section `node`.
 struct NodeParams {
   double wait_for_peer_s = 30.0;      ///< a node gives up when the other side never appears
@@ -29,8 +30,9 @@ struct NodeParams {
   double max_session_s = 3600.0;      ///< the replica stops after this long whatever happens
 };
 
-/// Section `dds` (net::DdsConfig) and section `node`; throws config::ConfigError naming the key.
-net::DdsConfig readDdsConfig(const config::Config& c);
+/// Section `dds` (net::DdsConfig) for `role` (with dds.secure: its files in dds.security.dir)
+/// and section `node`; throws config::ConfigError naming the key.
+net::DdsConfig readDdsConfig(const config::Config& c, NodeRole role);
 NodeParams readNodeParams(const config::Config& c);
 
 /// The scenarios a node can run (one arm, the TeleopRig's): free-space, contact, contact-hold.
