@@ -17,6 +17,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-malloc_context_size=0:quarantine_size_mb=16}
 # Warnings are errors in the GCC builds; Clang warns about some deliberate code there (branch-free
 # `&` of booleans in the QP solver), so here they are only shown.
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_COMPILER=clang \
   -DFICTEL_FUZZ=ON -DFICTEL_BUILD_TESTS=OFF -DFICTEL_BUILD_BENCH=OFF -DFICTEL_WERROR=OFF >/dev/null
 cmake --build "$BUILD_DIR" --parallel "$(nproc)" --target "${TARGETS[@]}"
 mkdir -p "$BUILD_DIR/crashes"
