@@ -16,3 +16,6 @@ node:
   wait_for_peer_s: 30.0     # [s] how long a node waits for the other side before it gives up
   replica_stop_after_s: 1.0 # [s] the replica stops once the master has been gone this long
   max_session_s: 3600.0     # [s] the replica stops after this long whatever happens
+  realtime_priority: 0      # SCHED_FIFO priority of the node's threads, 1-99 (0: normal); needs
+                            # root or CAP_SYS_NICE, else the summary's `realtime` says why not
+  lock_memory: false        # mlockall: the loop takes no page fault

@@ -47,6 +47,8 @@ link:
   seed: 1
   command_timeout_s: 0.1  # [s] replica watchdog: hold after this much silence
 master:                # the master side (other fields: MasterParams defaults)
+  operator:
+    require_deadman: false   # true: teleoperate only while button 8 (the deadman) is held
   mapping:
     translation_scale: 1.0   # handle displacement → replica displacement
   feedback:

@@ -55,6 +55,8 @@ link:
   seed: 1
   command_timeout_s: 0.1  # [s] replica watchdog: hold after this much silence
 master:                # the master side (other fields: MasterParams defaults)
+  operator:
+    require_deadman: false   # true: teleoperate only while button 8 (the deadman) is held
   mapping:
     translation_scale: 1.5   # handle displacement → replica displacement: the exercise (and a
                              # push across it) spans more than the Sigma.7's 7.5 cm radius

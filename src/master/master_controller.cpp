@@ -121,6 +121,7 @@ Status MasterController::reset(const std::array<math::Pose, link::kMaxArms>& x_d
   cm_.reset(switches_.mode);
   history_.clear();
   has_feedback_ = false;
+  replica_stop_seen_ = false;
   held_feedback_ = {};
   last_bad_send_time_s_ = -1.0;
   diag_ = {};
@@ -283,7 +284,27 @@ MasterStatus MasterController::update(const link::Feedback* feedback, double fee
   in.alignment_error_rad = diag_.alignment_error_rad;
   in.alignment_needed =
       params_.mapping.rotation_enabled && mapping_.mode() == link::TeleopMode::kPosition;
+  // The replica's own stop (a fault there) latches the operator's too, once, as it appears: the
+  // operator resets it here, and the replica clears it on the Disabled commands that follow.
+  const bool replica_stopped =
+      feedback != nullptr && (feedback->status & link::kReplicaStopLatched) != 0;
+  if (replica_stopped && !replica_stop_seen_) states_.requestStop();
+  replica_stop_seen_ = replica_stopped;
+  const OperatorState before = states_.state();
   const OperatorState state = states_.update(in);
+  if (before == OperatorState::kStopped && state == OperatorState::kDisabled && has_feedback_) {
+    // Reset from a stop: the targets start again where the replica last said its arms are, so
+    // engaging again does not drive them back to where they were sent before the stop (into the
+    // tissue the operator was pressing). A pose the mapping refuses keeps the held targets.
+    std::array<math::Pose, link::kMaxArms> x;
+    for (int i = 0; i < link::kMaxArms; ++i) {
+      const auto idx = static_cast<std::size_t>(i);
+      x[idx] = link::armSelected(params_.driven_arms, i)
+                   ? link::measuredPose(held_feedback_.arms[idx])
+                   : mapping_.desired(i);
+    }
+    (void)reseed(x);
+  }
   if (states_.enteredEnabled()) {
     mapping_.engage(handle);
   } else if (state != OperatorState::kEnabled) {

@@ -1,5 +1,7 @@
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include <fictel/master/operator_state_machine.h>
 #include <fictel/math/param_check.h>
@@ -10,8 +12,19 @@ std::string OperatorStateMachineParams::validate(std::string_view prefix) const 
   using params::fieldMessage;
   if (engage_button == 0) return params::join(prefix, "engage_button must name a button bit");
   if (clutch_button == 0) return params::join(prefix, "clutch_button must name a button bit");
-  if ((engage_button & clutch_button) != 0) {
-    return params::join(prefix, "engage_button and clutch_button must not share bits");
+  if (stop_button == 0) return params::join(prefix, "stop_button must name a button bit");
+  if (deadman_button == 0) return params::join(prefix, "deadman_button must name a button bit");
+  const std::pair<const char*, std::uint32_t> bits[] = {{"engage_button", engage_button},
+                                                        {"clutch_button", clutch_button},
+                                                        {"stop_button", stop_button},
+                                                        {"deadman_button", deadman_button}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      if ((bits[i].second & bits[j].second) != 0) {
+        return params::join(
+            prefix, std::string(bits[i].first) + " and " + bits[j].first + " must not share bits");
+      }
+    }
   }
   if (!std::isfinite(grasp_closed) || !(grasp_closed > 0.0) || grasp_closed > 1.0) {
     return fieldMessage(prefix, "grasp_closed", grasp_closed, "must be in (0, 1]");
@@ -40,6 +53,12 @@ const char* toString(TransitionCause cause) {
       return "fault";
     case TransitionCause::kRequest:
       return "request";
+    case TransitionCause::kStop:
+      return "stop";
+    case TransitionCause::kStopReset:
+      return "stop reset";
+    case TransitionCause::kDeadmanReleased:
+      return "deadman released";
   }
   return "unknown";
 }
@@ -54,6 +73,8 @@ const char* toString(OperatorState state) {
       return "enabled";
     case OperatorState::kClutched:
       return "clutched";
+    case OperatorState::kStopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -72,6 +93,8 @@ void OperatorStateMachine::reset() {
   engage_was_held_ = true;
   gesture_was_on_ = true;
   disable_requested_ = false;
+  stop_requested_ = false;
+  stop_reset_requested_ = false;
   events_ = {};
   event_count_ = 0;
 }
@@ -111,7 +134,27 @@ OperatorState OperatorStateMachine::update(const OperatorInputs& in) {
       !in.alignment_needed || (std::isfinite(in.alignment_error_rad) &&
                                in.alignment_error_rad <= params_.alignment_tolerance_rad);
   const double t = in.time_s;
+  const bool stop_held = (in.buttons & params_.stop_button) != 0;
+  const bool deadman_ok = !params_.require_deadman || (in.buttons & params_.deadman_button) != 0;
+  // Held, not only pressed: a stop button stuck down keeps the stop in force after a reset.
+  const bool stop = stop_requested_ || stop_held;
+  stop_requested_ = false;
 
+  if (state_ == OperatorState::kStopped) {
+    // Latched: only an explicit reset, with the stop no longer asked for, leaves it.
+    if (stop_reset_requested_ && !stop) {
+      transition(t, OperatorState::kDisabled, TransitionCause::kStopReset);
+    }
+    stop_reset_requested_ = false;
+    disable_requested_ = false;
+    return state_;
+  }
+  stop_reset_requested_ = false;
+  if (stop) {
+    transition(t, OperatorState::kStopped, TransitionCause::kStop);
+    disable_requested_ = false;
+    return state_;
+  }
   if (in.fault) {
     transition(t, OperatorState::kDisabled, TransitionCause::kFault);
     disable_requested_ = false;
@@ -145,15 +188,19 @@ OperatorState OperatorStateMachine::update(const OperatorInputs& in) {
         transition(t, OperatorState::kDisabled, TransitionCause::kEngagePressed);
       } else if (clutch_held) {
         transition(t, OperatorState::kClutched, TransitionCause::kClutchPressed);
+      } else if (!deadman_ok) {
+        transition(t, OperatorState::kClutched, TransitionCause::kDeadmanReleased);
       }
       break;
     case OperatorState::kClutched:
       if (engage_pressed) {
         transition(t, OperatorState::kDisabled, TransitionCause::kEngagePressed);
-      } else if (!clutch_held) {
+      } else if (!clutch_held && deadman_ok) {
         transition(t, OperatorState::kEnabled, TransitionCause::kClutchReleased);
       }
       break;
+    case OperatorState::kStopped:
+      break;  // handled above
   }
   return state_;
 }

@@ -67,6 +67,9 @@ Status CommandGate::reset(const math::Pose& x_measured, const InteractionSwitche
   hold_ = x_measured;
   switches_ = switches;
   blend_ = 0.0;
+  stop_latched_ = false;
+  stop_acknowledged_ = false;
+  stop_counted_ = false;
   return {};
 }
 
@@ -84,6 +87,28 @@ void CommandGate::update(const link::Command* cmd, bool fresh, const math::Pose&
     reason = HoldReason::kBadCommand;
   } else if (cmd->operator_state != link::OperatorState::kEnabled) {
     reason = HoldReason::kNotEngaged;
+  }
+  // The stop latches on a fresh Stopped command (or latchStop()) and clears only on a fresh
+  // Disabled command after the master has said Stopped: the operator saw the stop and reset it
+  // through its state machine. A stale or lost command never clears it; an Enabled one is held.
+  const bool fresh_state = cmd && fresh;
+  if (fresh_state && cmd->operator_state == link::OperatorState::kStopped) {
+    stop_latched_ = true;
+    stop_acknowledged_ = true;
+  }
+  if (stop_latched_ && !stop_counted_) {
+    ++stops_;
+    stop_counted_ = true;
+  }
+  if (stop_latched_) {
+    if (stop_acknowledged_ && fresh_state &&
+        cmd->operator_state == link::OperatorState::kDisabled) {
+      stop_latched_ = false;
+      stop_acknowledged_ = false;
+      stop_counted_ = false;
+    } else {
+      reason = HoldReason::kStopped;
+    }
   }
   // Switches follow any fresh, valid command, even while the operator is not engaged.
   if (arm && fresh && reason != HoldReason::kBadCommand && reason != HoldReason::kNotAddressed) {

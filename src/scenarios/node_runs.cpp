@@ -1,9 +1,14 @@
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
 #include <vector>
 
 #include <fictel/config/gains.h>
@@ -79,6 +84,29 @@ NodeTransport openTransport(const config::Config& c, NodeRole role, const LinkCo
   return t;
 }
 
+// Real-time scheduling for the node's threads, before any is started (DDS's and the channels'
+// inherit it): SCHED_FIFO at the configured priority, memory locked. What was granted is reported.
+nlohmann::json enterRealtime(const NodeParams& p) {
+  nlohmann::json j = {
+      {"priority", p.realtime_priority}, {"scheduling", "normal"}, {"memory_locked", false}};
+  if (p.lock_memory) {
+    const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+    j["memory_locked"] = locked;
+    if (!locked) j["lock_memory_error"] = std::strerror(errno);
+  }
+  if (p.realtime_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = p.realtime_priority;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    if (rc == 0) {
+      j["scheduling"] = "fifo";
+    } else {
+      j["scheduling_error"] = std::strerror(rc);
+    }
+  }
+  return j;
+}
+
 nlohmann::json counters(const link::ChannelCounters& k) {
   return {{"sent", k.sent},
           {"delivered", k.delivered},
@@ -101,13 +129,21 @@ nlohmann::json ddsSummary(const config::Config& c, NodeRole role, const NodeTran
           {"write_errors", t.command->writeErrors() + t.feedback->writeErrors()}};
 }
 
-// What the receiver-side stage adds to the network (none when node.impairment is off).
-nlohmann::json impairmentSummary(const config::Config& c, const LinkConfig& l) {
+// What the receiver-side stage adds to the network (none when node.impairment is off), and what
+// it did to what arrived.
+nlohmann::json impairmentSummary(const config::Config& c, const LinkConfig& l,
+                                 const NodeTransport& t) {
   const bool on = c.flag("node.impairment");
-  return {{"enabled", on},
-          {"delay_s", on ? l.delay_s : 0.0},
-          {"jitter_s", on ? std::min(l.jitter_s, l.delay_s) : 0.0},
-          {"loss", on ? l.loss : 0.0}};
+  nlohmann::json j = {{"enabled", on},
+                      {"delay_s", on ? l.delay_s : 0.0},
+                      {"jitter_s", on ? std::min(l.jitter_s, l.delay_s) : 0.0},
+                      {"loss", on ? l.loss : 0.0}};
+  if (t.impaired) {
+    const link::ChannelCounters& k = t.impaired->stage().counters();
+    j["offered"] = k.sent;  // what DDS delivered into the stage
+    j["lost"] = k.lost;
+  }
+  return j;
 }
 
 double median(std::vector<double> v) {
@@ -117,14 +153,30 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+using VirtualFeedbackParts = master::VirtualFeedbackOutput;
+
 // The master's own log: what its side commanded, rendered and heard.
 const std::vector<std::string>& masterColumns() {
-  static const std::vector<std::string> cols = {"time",     "node_time", "x_d",
-                                                "y_d",      "z_d",       "handle_x",
-                                                "handle_y", "handle_z",  "device_force_n",
-                                                "k_h",      "op_state",  "fb_age",
-                                                "h_e_norm", "x",         "y",
-                                                "z",        "rtt_s",     "replica_alive"};
+  static const std::vector<std::string> cols = {"time",
+                                                "node_time",
+                                                "x_d",
+                                                "y_d",
+                                                "z_d",
+                                                "handle_x",
+                                                "handle_y",
+                                                "handle_z",
+                                                "device_force_n",
+                                                "k_h",
+                                                "op_state",
+                                                "fb_age",
+                                                "h_e_norm",
+                                                "x",
+                                                "y",
+                                                "z",
+                                                "rtt_s",
+                                                "replica_alive",
+                                                "felt_from_replica_n",
+                                                "feedback_weight"};
   return cols;
 }
 
@@ -164,6 +216,13 @@ NodeParams readNodeParams(const config::Config& c) {
   p.wait_for_peer_s = c.positive("node.wait_for_peer_s");
   p.replica_stop_after_s = c.positive("node.replica_stop_after_s");
   p.max_session_s = c.positive("node.max_session_s");
+  const int prio = c.integer("node.realtime_priority");
+  if (prio < 0 || prio > 99) {
+    throw config::ConfigError("config field 'node.realtime_priority' (" + std::to_string(prio) +
+                              ") must be in [0, 99]");
+  }
+  p.realtime_priority = prio;
+  p.lock_memory = c.flag("node.lock_memory");
   return p;
 }
 
@@ -175,6 +234,7 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
                              const std::string& name) {
   const LinkConfig l = readLinkConfig(c);
   const NodeParams np = readNodeParams(c);
+  const nlohmann::json realtime = enterRealtime(np);
   const net::NodeClock clock;
   NodeTransport transport = openTransport(c, NodeRole::kMaster, l, clock);
   MasterNode node(l, *transport.out, *transport.in);
@@ -190,6 +250,7 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
   RealtimeLoop loop(clock, kTick_s);
   nlohmann::json s;
   s["role"] = "master";
+  s["realtime"] = realtime;
   // The replica's first feedback says where its tool is: the master starts from there.
   double now = 0.0;
   const link::Feedback* first = nullptr;
@@ -261,6 +322,11 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
     rec.pushAll(link::measuredPose(fb.arms[0]).p);
     rec.push(last_rtt);
     rec.push(alive ? 1.0 : 0.0);
+    // What of the felt force comes from the replica's feedback (h_e or its model, the replica's
+    // limits): zero once that feedback has faded.
+    const VirtualFeedbackParts& parts = m.diagnostics().feedback;
+    rec.push((parts.haptic_D.head<3>() + parts.replica_limit_D.head<3>()).norm());
+    rec.push(parts.feedback_weight);
     rec.endRow();
     loop.endCycle();
   }
@@ -295,10 +361,11 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
   s["master_feedback_faults"] = node.master().counters().feedback_faults;
   s["command_link"] = counters(node.linkEnd().commandOut().counters());
   s["feedback_link"] = counters(transport.in->counters());
-  s["impairment"] = impairmentSummary(c, l);
+  s["impairment"] = impairmentSummary(c, l, transport);
   s["dds"] = ddsSummary(c, NodeRole::kMaster, transport);
   loop.writeTo(s);
   s["log_rows"] = rec.rows();
+  s["log_rows_dropped"] = rec.droppedRows();  // rows of the wrong width: 0 unless a bug
   s["scenario_run"] = name;
   return s;
 }
@@ -307,6 +374,7 @@ nlohmann::json runReplicaNode(const config::Config& c, const ScenarioContext& ct
                               const std::string& name) {
   const LinkConfig l = readLinkConfig(c);
   const NodeParams np = readNodeParams(c);
+  const nlohmann::json realtime = enterRealtime(np);
   const net::NodeClock clock;
   NodeTransport transport = openTransport(c, NodeRole::kReplica, l, clock);
   ReplicaNode node(c, l, *transport.in, *transport.out);
@@ -445,6 +513,7 @@ nlohmann::json runReplicaNode(const config::Config& c, const ScenarioContext& ct
   }
   nlohmann::json s;
   s["role"] = "replica";
+  s["realtime"] = realtime;
   metrics.writeTo(s);
   teleop.writeTo(s, metrics, end);
   // What the operator felt is the master's to say (its log and summary): not known here.
@@ -468,10 +537,11 @@ nlohmann::json runReplicaNode(const config::Config& c, const ScenarioContext& ct
   s["plant_fault"] = fault ? std::string(replica.plant().fault().message()) : "";
   s["command_link"] = counters(transport.in->counters());
   s["feedback_link"] = counters(transport.out->counters());
-  s["impairment"] = impairmentSummary(c, l);
+  s["impairment"] = impairmentSummary(c, l, transport);
   s["dds"] = ddsSummary(c, NodeRole::kReplica, transport);
   loop.writeTo(s);
   s["log_rows"] = rec.rows();
+  s["log_rows_dropped"] = rec.droppedRows();  // rows of the wrong width: 0 unless a bug
   s["scenario_run"] = name;
   return s;
 }

@@ -56,6 +56,9 @@ bool ReplicaNode::tick(double now_s) {
   // Latest command → watchdog gate → MA/IC → plant.
   bool in_time = false;  // the watchdog: not stale
   const link::Command* cmd = end_.receive(now_s, in_time);
+  // A faulted plant (the Panda's reflex) is the replica's own stop: latched until the operator
+  // resets it.
+  if (replica_.plant().faulted()) gate_.latchStop();
   gate_.update(cmd, in_time, x_measured_, gate_out_);
   replica::ArmCommand ac;
   ac.x_d = gate_out_.x_d;
@@ -117,6 +120,7 @@ bool ReplicaNode::tick(double now_s) {
   if (gate_out_.reason == replica::HoldReason::kStale) {
     feedback_.status |= link::kReplicaWatchdogHolding;
   }
+  if (gate_.stopLatched()) feedback_.status |= link::kReplicaStopLatched;
   link::ArmFeedback& arm = feedback_.arms[0];
   // The freshest h_e (the observer's at the state of this step's update, or the F/T after the
   // step; plant.sensors.wrench_source): a 10 Hz link holds it for a whole period.

@@ -20,3 +20,4 @@ fictel_add_test(test_bimanual_lift SOURCES bimanual_lift_test.cpp LABELS integra
 fictel_add_test(test_chip SOURCES chip_test.cpp LABELS integration TIMEOUT 600)
 fictel_add_test(test_bimanual_teleop SOURCES bimanual_teleop_test.cpp LABELS integration TIMEOUT 600)
 fictel_add_test(test_scalpel SOURCES scalpel_test.cpp LABELS integration TIMEOUT 600)
+fictel_add_test(test_estop SOURCES estop_test.cpp LABELS integration TIMEOUT 600)

@@ -43,7 +43,8 @@ const std::map<std::string, std::set<std::string>>& allowedModules() {
 
 // The POSIX headers a layer may be allowed ("posix" in allowedExternal()).
 const std::set<std::string> kPosixHeaders = {"fcntl.h",    "spawn.h",     "unistd.h",
-                                             "sys/wait.h", "sys/prctl.h", "time.h"};
+                                             "sys/wait.h", "sys/prctl.h", "time.h",
+                                             "pthread.h",  "sched.h",     "sys/mman.h"};
 
 const std::set<std::string> kCore = {"math", "qp", "fic", "robot", "link", "replica", "master"};
 

@@ -548,5 +548,27 @@ TEST(MasterController, ReseedRefusesABadPoseAndAnEngagedOperator) {
   EXPECT_EQ(rig.master.mapping().desired(0).p, engaged.p);
 }
 
+TEST(MasterController, TheReplicasOwnStopLatchesTheOperatorsOnceAndTheResetHoldsUntilReengaged) {
+  MasterRig rig;
+  rig.engage();
+  ASSERT_EQ(rig.master.state(), OperatorState::kEnabled);
+  link::Feedback fb = feedbackWith(Vec6::Zero());
+  fb.status = link::kReplicaStopLatched;  // a fault on the replica
+  rig.run(5, &fb);
+  EXPECT_EQ(rig.master.state(), OperatorState::kStopped);
+  EXPECT_EQ(rig.master.command().operator_state, OperatorState::kStopped);
+  // The operator resets while the replica still reports the stop (a round trip away): it is not
+  // latched again by the same report.
+  rig.master.requestStopReset();
+  rig.run(5, &fb);
+  EXPECT_EQ(rig.master.state(), OperatorState::kDisabled);
+  fb.status = 0;  // the replica cleared it on the Disabled commands
+  rig.run(5, &fb);
+  EXPECT_EQ(rig.master.state(), OperatorState::kDisabled) << "engaging again takes a gesture";
+  rig.master.requestStop();  // a console's stop
+  rig.run(1, &fb);
+  EXPECT_EQ(rig.master.state(), OperatorState::kStopped);
+}
+
 }  // namespace
 }  // namespace fictel::master

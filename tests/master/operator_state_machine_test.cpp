@@ -176,5 +176,90 @@ TEST(OperatorStateMachine, RandomSequencesFollowTheDiagram) {
   EXPECT_EQ(d.sm.event(kept - 1).to, d.sm.state());
 }
 
+TEST(OperatorStateMachine, TheStopLatchesFromEveryStateAndOnlyAnExplicitResetLeavesIt) {
+  constexpr std::uint32_t kStop = kButtonStop;
+  for (const S from : {S::kDisabled, S::kAligning, S::kEnabled, S::kClutched}) {
+    Driver d;
+    d.tick(0, 0.0);
+    if (from != S::kDisabled) {
+      d.tick(kEngage, 1.0, from == S::kAligning ? 1.0 : 0.0);  // gesture
+      d.tick(0, 1.0, from == S::kAligning ? 1.0 : 0.0);
+      if (from == S::kClutched) d.tick(kClutch, 1.0);
+    }
+    ASSERT_EQ(d.sm.state(), from);
+    EXPECT_EQ(d.tick(kStop, 1.0), S::kStopped) << toString(from);
+    EXPECT_EQ(d.sm.lastEvent().cause, TransitionCause::kStop);
+    // Nothing else leaves it: the stop released, gestures, clutch, a fault, a disable request.
+    d.tick(0, 1.0);
+    d.tick(kEngage, 1.0);
+    d.tick(0, 1.0);
+    d.tick(kClutch, 1.0);
+    d.tick(0, 1.0, 0.0, true, /*fault=*/true);
+    d.sm.requestDisable();
+    EXPECT_EQ(d.tick(0, 1.0), S::kStopped);
+    // A reset asked while the stop button is still held is ignored.
+    d.sm.requestStopReset();
+    EXPECT_EQ(d.tick(kStop, 1.0), S::kStopped);
+    EXPECT_EQ(d.tick(0, 1.0), S::kStopped) << "the ignored reset is not kept for later";
+    d.sm.requestStopReset();
+    EXPECT_EQ(d.tick(0, 1.0), S::kDisabled);
+    EXPECT_EQ(d.sm.lastEvent().cause, TransitionCause::kStopReset);
+    // Then the usual engagement, and a requestStop() latches again.
+    d.tick(kEngage, 1.0);
+    EXPECT_EQ(d.tick(0, 1.0), S::kEnabled);
+    d.sm.requestStop();
+    EXPECT_EQ(d.tick(0, 1.0), S::kStopped);
+  }
+}
+
+TEST(OperatorStateMachine, WithADeadmanEnabledLastsOnlyWhileItIsHeld) {
+  OperatorStateMachine sm;
+  OperatorStateMachineParams p;
+  p.require_deadman = true;
+  ASSERT_TRUE(sm.configure(p).ok());
+  double t = 0.0;
+  auto tick = [&](std::uint32_t b, double grasp = 1.0) {
+    OperatorInputs in;
+    in.time_s = t += 1e-3;
+    in.buttons = b;
+    in.grasp = grasp;
+    return sm.update(in);
+  };
+  constexpr std::uint32_t kDead = kButtonDeadman;
+  tick(0);
+  tick(kEngage | kDead);
+  EXPECT_EQ(tick(kDead), S::kEnabled);
+  EXPECT_EQ(tick(0), S::kClutched) << "deadman released: the replica holds";
+  EXPECT_EQ(sm.lastEvent().cause, TransitionCause::kDeadmanReleased);
+  EXPECT_EQ(tick(0), S::kClutched);
+  EXPECT_EQ(tick(kDead), S::kEnabled);
+  EXPECT_TRUE(sm.enteredEnabled()) << "re-indexed: the target does not jump";
+  // Clutch and deadman: Enabled again only with the clutch released and the deadman held.
+  EXPECT_EQ(tick(kDead | kClutch), S::kClutched);
+  EXPECT_EQ(tick(0), S::kClutched);
+  EXPECT_EQ(tick(kDead), S::kEnabled);
+  // Without require_deadman the button means nothing.
+  OperatorStateMachine free;
+  ASSERT_TRUE(free.configure({}).ok());
+  OperatorInputs in;
+  in.grasp = 1.0;
+  free.update(in);
+  in.buttons = kEngage;
+  free.update(in);
+  in.buttons = 0;
+  EXPECT_EQ(free.update(in), S::kEnabled);
+  EXPECT_EQ(free.update(in), S::kEnabled);
+}
+
+TEST(OperatorStateMachine, TheStopAndDeadmanButtonsMayNotShareBits) {
+  OperatorStateMachine sm;
+  OperatorStateMachineParams p;
+  p.stop_button = p.engage_button;
+  EXPECT_NE(sm.configure(p).message().find("must not share bits"), std::string::npos);
+  p = {};
+  p.deadman_button = 0;
+  EXPECT_EQ(sm.configure(p).message(), "operator.deadman_button must name a button bit");
+}
+
 }  // namespace
 }  // namespace fictel::master

@@ -79,7 +79,11 @@ TEST(DdsSecurity, RogueParticipantsNeitherCommandTheReplicaNorReadItAndTheMaster
                                     "--set",
                                     "dds.topic_prefix=" + prefix,
                                     "--set",
-                                    "dds.security.dir=" + (d / "pki").string()};
+                                    "dds.security.dir=" + (d / "pki").string(),
+                                    "--set",
+                                    "node.realtime_priority=20",
+                                    "--set",
+                                    "node.lock_memory=true"};
   };
   Child replica(node("replica"), (d / "replica.txt").string());
   Child master(node("master"), (d / "master.txt").string());

@@ -34,12 +34,11 @@ fs::path dirFor(const std::string& name) {
 std::vector<std::string> nodeArgs(const std::string& role, const std::string& scenario,
                                   const fs::path& out, const std::string& topic,
                                   const std::vector<std::string>& sets) {
-  std::vector<std::string> a = {FICTEL_CLI,   role,
-                                scenario,     "--out",
-                                out.string(), "--quiet",
-                                "--set",      "dds.interface=lo",
-                                "--set",      "dds.peers=[127.0.0.1]",
-                                "--set",      "dds.topic_prefix=" + topic};
+  std::vector<std::string> a = {
+      FICTEL_CLI, role, scenario, "--out", out.string(), "--quiet", "--set", "dds.interface=lo",
+      "--set", "dds.peers=[127.0.0.1]", "--set", "dds.topic_prefix=" + topic,
+      // what a deployment runs with (granted to root; else reported)
+      "--set", "node.realtime_priority=20", "--set", "node.lock_memory=true"};
   for (const std::string& s : sets) {
     a.push_back("--set");
     a.push_back(s);
@@ -110,6 +109,9 @@ TEST(TwoNodes, TheHeldPressOverDdsMeetsTheHeldContactCriteriaAndMeasuresItsDelay
   EXPECT_EQ(r.value("limit_violations", -1), 0);
   EXPECT_TRUE(r.contains("loop") && r["loop"].contains("deadline_misses"));
   EXPECT_GT(r["loop"].value("cycles", 0), 37000);
+  EXPECT_EQ(m.value("log_rows_dropped", 1), 0);
+  EXPECT_EQ(r.value("log_rows_dropped", 1), 0);
+  EXPECT_GT(m.value("log_rows", 0), 37000);
 }
 
 TEST(TwoNodes, AKilledMasterLeavesTheReplicaHoldingWithinTheWatchdogTimeAndSaySo) {
@@ -173,18 +175,23 @@ TEST(TwoNodes, AKilledReplicaShowsOnTheMasterWhichRendersNoStaleForce) {
   const auto& t = log.at("time");
   const auto& alive = log.at("replica_alive");
   const auto& force = log.at("device_force_n");
+  const auto& from_replica = log.at("felt_from_replica_n");
   std::size_t lost = 0;
   for (std::size_t i = 1; i < alive.size(); ++i) {
     if (alive[i - 1] == 1.0 && alive[i] == 0.0) lost = i;
   }
   ASSERT_GT(lost, 0u);
-  double before = 0.0, after = 0.0;
+  double before = 0.0, after = 0.0, total_after = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < t[lost] && t[i] > t[lost] - 1.0) before = std::max(before, force[i]);
-    if (t[i] > t[lost] + 0.6) after = std::max(after, force[i]);
+    if (t[i] > t[lost] + 0.6) {
+      after = std::max(after, from_replica[i]);
+      total_after = std::max(total_after, force[i]);
+    }
   }
   EXPECT_GT(before, 2.0) << "the operator felt the table";
-  EXPECT_LT(after, 0.5) << "and no stale force after the replica went";
+  EXPECT_EQ(after, 0.0) << "no stale force from the replica once it went";
+  EXPECT_LT(total_after, 1.0) << "N: what is left is the master's own (centring, limits)";
 }
 
 TEST(TwoNodes, ARestartedMasterReengagesThroughTheOperatorStateMachineWithoutAJump) {

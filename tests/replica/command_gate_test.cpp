@@ -94,5 +94,60 @@ TEST(CommandGate, RejectsBadParameters) {
   EXPECT_NE(s.message().find("command_gate.arm_index (5)"), std::string::npos) << s.message();
 }
 
+TEST(CommandGate, AStopLatchesAndOnlyADisabledCommandAfterItClearsIt) {
+  Gate g;
+  GateOutput out;
+  const math::Pose x{Vec3(0.5, 0, 0.5), Quat::Identity()};
+  link::Command c = commandAt(Vec3(0.5, 0, 0.5));
+  for (int k = 0; k < 500; ++k) g.gate.update(&c, true, x, out);
+  ASSERT_EQ(out.state, GateState::kFollowing);
+  link::Command stop = c;
+  stop.operator_state = link::OperatorState::kStopped;
+  g.gate.update(&stop, true, x, out);
+  EXPECT_EQ(out.reason, HoldReason::kStopped);
+  EXPECT_TRUE(g.gate.stopLatched());
+  EXPECT_EQ(g.gate.stopCount(), 1u);
+  // Enabled commands (a master that never heard of the stop, a replayed one) are held; so are
+  // stale Disabled ones.
+  link::Command far = commandAt(Vec3(0.8, 0.2, 0.3));
+  for (int k = 0; k < 100; ++k) g.gate.update(&far, true, x, out);
+  EXPECT_EQ(out.reason, HoldReason::kStopped);
+  EXPECT_NEAR((out.x_d.p - x.p).norm(), 0.0, 1e-15);
+  link::Command disabled = c;
+  disabled.operator_state = link::OperatorState::kDisabled;
+  g.gate.update(&disabled, false, x, out);
+  EXPECT_EQ(out.reason, HoldReason::kStopped) << "a stale Disabled command does not clear it";
+  g.gate.update(&disabled, true, x, out);
+  EXPECT_FALSE(g.gate.stopLatched());
+  EXPECT_EQ(out.reason, HoldReason::kNotEngaged);
+  // Engaging again ramps in from the held pose.
+  g.gate.update(&far, true, x, out);
+  EXPECT_EQ(out.state, GateState::kFollowing);
+  EXPECT_LT((out.x_d.p - x.p).norm(), 0.01);
+  EXPECT_EQ(g.gate.stopCount(), 1u);
+}
+
+TEST(CommandGate, TheReplicasOwnStopNeedsTheMasterToSayStoppedBeforeItClears) {
+  Gate g;
+  GateOutput out;
+  const math::Pose x{Vec3(0.5, 0, 0.5), Quat::Identity()};
+  link::Command disabled = commandAt(Vec3(0.5, 0, 0.5));
+  disabled.operator_state = link::OperatorState::kDisabled;
+  g.gate.latchStop();  // a fault here, while the operator is not engaged
+  g.gate.update(&disabled, true, x, out);
+  EXPECT_EQ(out.reason, HoldReason::kStopped) << "not acknowledged: Disabled does not clear it";
+  link::Command stopped = disabled;
+  stopped.operator_state = link::OperatorState::kStopped;
+  g.gate.update(&stopped, true, x, out);
+  g.gate.update(&disabled, true, x, out);
+  EXPECT_FALSE(g.gate.stopLatched());
+  // reset() forgets a latched stop.
+  g.gate.latchStop();
+  g.gate.update(&disabled, true, x, out);
+  ASSERT_TRUE(g.gate.stopLatched());
+  ASSERT_TRUE(g.gate.reset(x, {}).ok());
+  EXPECT_FALSE(g.gate.stopLatched());
+}
+
 }  // namespace
 }  // namespace fictel::replica

@@ -37,8 +37,11 @@ enum class OperatorState : std::uint8_t {
   kAligning = 1,  ///< orientation alignment before engagement: the replica holds its pose
   kEnabled = 2,   ///< the replica follows x_d
   kClutched = 3,  ///< the operator re-indexes the device: the replica holds its pose
+  /// Emergency stop, latched: the replica holds its pose until the operator resets the stop
+  /// (→ Disabled) and engages again.
+  kStopped = 4,
 };
-inline constexpr std::uint8_t kOperatorStateCount = 4;
+inline constexpr std::uint8_t kOperatorStateCount = 5;
 
 /// A passivity controller that spans the channel: both sides run it and exchange energy.
 enum class ChannelPassivity : std::uint8_t {
@@ -122,8 +125,11 @@ enum ReplicaStatus : std::uint32_t {
   kReplicaWatchdogHolding = 1u << 1,     ///< command stream stale: the replica holds its pose
   kReplicaCoordinationActive = 1u << 2,  ///< multi-arm coordination constraints are active
   kReplicaCommandRejected = 1u << 3,     ///< the last command received was refused (see logs)
+  /// An emergency stop is latched on the replica (the master's, or its own on a fault): it holds
+  /// until a Disabled command (the operator reset the stop) clears it.
+  kReplicaStopLatched = 1u << 4,
 };
-inline constexpr std::uint32_t kKnownReplicaStatus = 0x0F;
+inline constexpr std::uint32_t kKnownReplicaStatus = 0x1F;
 
 /// Flags about one arm (ArmFeedback::status).
 enum ArmStatus : std::uint32_t {

@@ -19,6 +19,10 @@ namespace fictel::master {
 enum DeviceButton : std::uint32_t {
   kButtonClutch = 1u << 0,  ///< held: the operator re-indexes the handle (the replica holds)
   kButtonEngage = 1u << 1,  ///< pressed with the grasp closed: start (or stop) teleoperation
+  kButtonStop = 1u << 2,    ///< pressed: the latched emergency stop (the replica holds)
+  /// Held by the operator while teleoperating, when the master requires a deadman: released, the
+  /// replica holds as with the clutch.
+  kButtonDeadman = 1u << 3,
 };
 
 /// What the device can render and where its handle can go.

@@ -72,6 +72,7 @@ requires params::Describes<P, MasterParams>
 void describeParams(P& p, V& v) {
   params::describeSection(v, "mapping", p.mapping);
   params::describeSection(v, "feedback", p.feedback);
+  params::describeSection(v, "operator", p.operator_states);
 }
 
 enum class MasterStatus : std::uint8_t {
@@ -138,6 +139,11 @@ class MasterController {
   link::ArmMask selectedArms() const { return selected_; }
   /// Stops teleoperation at the next update.
   void requestDisable() { states_.requestDisable(); }
+  /// The emergency stop (a console's, an application's): latched from the next update; the
+  /// replica holds until requestStopReset() and a new engagement. A replica that reports its own
+  /// stop (kReplicaStopLatched appearing in the feedback) latches it here too.
+  void requestStop() { states_.requestStop(); }
+  void requestStopReset() { states_.requestStopReset(); }
 
   /// The command of the last tick (header unstamped: Channel::publish stamps it).
   const link::Command& command() const { return command_; }
@@ -166,6 +172,7 @@ class MasterController {
   TeleopMapping mapping_;
   VirtualFeedback cm_;
   OperatorStateMachine states_;
+  bool replica_stop_seen_ = false;  // kReplicaStopLatched in the latest feedback
   DesiredPoseHistory history_;
   MasterSwitches switches_{};
   link::Command command_{};

@@ -5,6 +5,8 @@
 //       │                   │  no alignment needed)   │                         │
 //       └── engage press / fault / request ───────────┴─────────────────────────┘
 //
+//   any state ──stop button / requestStop()──▶ Stopped ──requestStopReset()──▶ Disabled
+//
 // - gesture: the rising edge of "engage button held AND grasp ≥ grasp_closed", so a single
 //   accidental press (grasp open) or a squeeze alone never engages;
 // - aligned: the alignment error (handle orientation mapped to W vs the replica's desired
@@ -13,7 +15,11 @@
 // - a new press of the engage button while Aligning, Enabled or Clutched stops teleoperation
 //   (→ Disabled); a fault or requestDisable() does the same from any state;
 // - the master re-indexes T_M whenever Enabled is entered (enteredEnabled()), so the replica
-//   target never jumps.
+//   target never jumps;
+// - the emergency stop latches: nothing but an explicit requestStopReset() leaves Stopped, and
+//   then only to Disabled (a new gesture engages); a fault does not clear it;
+// - with require_deadman, Enabled needs the deadman held: released, Enabled → Clutched (the
+//   replica holds), and back to Enabled (re-indexed) once it is held again, clutch released.
 // Every transition is logged (time, from, to, cause) in a fixed-size ring; update() never
 // allocates and never throws.
 #pragma once
@@ -26,6 +32,7 @@
 
 #include <fictel/link/messages.h>
 #include <fictel/master/haptic_device.h>
+#include <fictel/math/param_table.h>
 #include <fictel/math/status.h>
 
 namespace fictel::master {
@@ -33,22 +40,36 @@ namespace fictel::master {
 using OperatorState = link::OperatorState;
 
 struct OperatorStateMachineParams {
-  std::uint32_t engage_button = kButtonEngage;  ///< button bit(s) of the engage gesture
-  std::uint32_t clutch_button = kButtonClutch;  ///< button bit(s) of the clutch
-  double grasp_closed = 0.8;                    ///< grasp ≥ this counts as closed, in (0, 1]
+  std::uint32_t engage_button = kButtonEngage;    ///< button bit(s) of the engage gesture
+  std::uint32_t clutch_button = kButtonClutch;    ///< button bit(s) of the clutch
+  std::uint32_t stop_button = kButtonStop;        ///< button bit(s) of the emergency stop
+  std::uint32_t deadman_button = kButtonDeadman;  ///< button bit(s) of the deadman
+  bool require_deadman = false;                   ///< Enabled only while the deadman is held
+  double grasp_closed = 0.8;                      ///< grasp ≥ this counts as closed, in (0, 1]
   double alignment_tolerance_rad = 5.0 * 3.14159265358979323846 / 180.0;  ///< (0, π]
 
   std::string validate(std::string_view prefix = "operator") const;
 };
 
+/// Section `master.operator` (math/param_table.h): what a scenario may set.
+template <class P, class V>
+requires params::Describes<P, OperatorStateMachineParams>
+void describeParams(P& p, V& v) {
+  v(p.require_deadman,
+    {"require_deadman", "", {}, "teleoperate only while the deadman is held", params::kOptional});
+}
+
 enum class TransitionCause : std::uint8_t {
-  kGesture,         ///< engage gesture (Disabled → Aligning, or → Enabled without alignment)
-  kAligned,         ///< alignment reached (Aligning → Enabled)
-  kClutchPressed,   ///< Enabled → Clutched
-  kClutchReleased,  ///< Clutched → Enabled
-  kEngagePressed,   ///< a new engage press stopped teleoperation (→ Disabled)
-  kFault,           ///< device or input fault (→ Disabled)
-  kRequest,         ///< requestDisable() (→ Disabled)
+  kGesture,          ///< engage gesture (Disabled → Aligning, or → Enabled without alignment)
+  kAligned,          ///< alignment reached (Aligning → Enabled)
+  kClutchPressed,    ///< Enabled → Clutched
+  kClutchReleased,   ///< Clutched → Enabled
+  kEngagePressed,    ///< a new engage press stopped teleoperation (→ Disabled)
+  kFault,            ///< device or input fault (→ Disabled)
+  kRequest,          ///< requestDisable() (→ Disabled)
+  kStop,             ///< stop button or requestStop() (→ Stopped, latched)
+  kStopReset,        ///< requestStopReset() (Stopped → Disabled)
+  kDeadmanReleased,  ///< the deadman let go (Enabled → Clutched)
 };
 const char* toString(TransitionCause cause);
 const char* toString(OperatorState state);
@@ -81,6 +102,10 @@ class OperatorStateMachine {
   OperatorState update(const OperatorInputs& in);
   /// Stops teleoperation at the next update (e.g. an application's stop button).
   void requestDisable() { disable_requested_ = true; }
+  /// Latches the emergency stop at the next update (a console, the replica's report).
+  void requestStop() { stop_requested_ = true; }
+  /// Clears a latched stop at the next update (→ Disabled); ignored when not Stopped.
+  void requestStopReset() { stop_reset_requested_ = true; }
 
   OperatorState state() const { return state_; }
   /// True during the tick in which the state became Enabled (re-index the mapping then).
@@ -103,6 +128,7 @@ class OperatorStateMachine {
   bool engage_was_held_ = true;  // a button held at start is not a press
   bool gesture_was_on_ = true;
   bool disable_requested_ = false;
+  bool stop_requested_ = false, stop_reset_requested_ = false;
   std::array<OperatorEvent, kEventCapacity> events_{};
   std::uint64_t event_count_ = 0;
 };

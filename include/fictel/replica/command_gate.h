@@ -30,6 +30,10 @@ enum class HoldReason : std::uint8_t {
   kNotEngaged,    ///< operator disabled / aligning / clutched
   kNotAddressed,  ///< the command does not target this arm
   kBadCommand,    ///< non-finite fields
+  /// An emergency stop is latched (a Stopped command, or latchStop() on a fault): every command
+  /// is held until a fresh Disabled one after a Stopped one — the operator saw the stop and reset
+  /// it — clears it.
+  kStopped,
 };
 
 struct GateOutput {
@@ -53,6 +57,10 @@ class CommandGate {
 
   GateState state() const { return state_; }
   std::uint64_t holdCount() const { return holds_; }  ///< transitions following → holding
+  /// The replica's own stop (a fault): latched from the next update, as a Stopped command.
+  void latchStop() { stop_latched_ = true; }
+  bool stopLatched() const { return stop_latched_; }
+  std::uint64_t stopCount() const { return stops_; }  ///< times the stop latched
 
  private:
   CommandGateParams params_;
@@ -63,6 +71,10 @@ class CommandGate {
   InteractionSwitches switches_;
   double blend_ = 0.0;
   std::uint64_t holds_ = 0;
+  bool stop_latched_ = false;
+  bool stop_acknowledged_ = false;  // a Stopped command came since it latched
+  bool stop_counted_ = false;
+  std::uint64_t stops_ = 0;
 };
 
 }  // namespace fictel::replica

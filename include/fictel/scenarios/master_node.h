@@ -47,6 +47,9 @@ class MasterNode {
   /// Ends teleoperation (the operator state drops to Disabled: the replica holds); the next
   /// commands say so.
   void endSession() { master_.requestDisable(); }
+  /// The emergency stop (latched: the replica holds) and its reset (→ Disabled: engage again).
+  void requestStop() { master_.requestStop(); }
+  void requestStopReset() { master_.requestStopReset(); }
 
   /// The operator switches arm 0's FC (a pedal on the master side): sent with the next command.
   bool setForceControl(const link::ForceControlCommand& fc);

@@ -28,6 +28,8 @@ struct NodeParams {
   double wait_for_peer_s = 30.0;      ///< a node gives up when the other side never appears
   double replica_stop_after_s = 1.0;  ///< the replica stops once the master is gone this long
   double max_session_s = 3600.0;      ///< the replica stops after this long whatever happens
+  int realtime_priority = 0;          ///< SCHED_FIFO priority of the node's threads (0: normal)
+  bool lock_memory = false;           ///< mlockall before the loop
 };
 
 /// Section `dds` (net::DdsConfig) for `role` (with dds.secure: its files in dds.security.dir)

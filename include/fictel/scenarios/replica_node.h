@@ -35,6 +35,9 @@ class ReplicaNode {
   const ReplicaRig& replica() const { return replica_; }
   const replica::GateOutput& gate() const { return gate_out_; }
   std::uint64_t gateHolds() const { return gate_.holdCount(); }  ///< following → holding
+  /// Emergency stops latched (the master's, or the replica's own on a plant fault).
+  std::uint64_t stops() const { return gate_.stopCount(); }
+  bool stopLatched() const { return gate_.stopLatched(); }
   const ReplicaLinkEnd& linkEnd() const { return end_; }
   /// The state the controller saw this tick (before the plant step).
   const robot::ArmState& stateBefore() const { return before_; }

@@ -56,6 +56,9 @@ class TeleopRig {
   const replica::ForceControl& forceControl() const { return replica_.forceControl(); }
   /// The operator switches arm 0's FC (a pedal on the master side): sent with the next command.
   bool setForceControl(const link::ForceControlCommand& fc) { return master_.setForceControl(fc); }
+  /// The operator's emergency stop and its reset (a console's buttons).
+  void requestStop() { master_.requestStop(); }
+  void requestStopReset() { master_.requestStopReset(); }
 
   /// Total mechanical energy of the loop [J]: replica kinetic ½q̇ᵀM(q)q̇ + NLPD stored energy +
   /// device handle kinetic energy ½m|v|².
