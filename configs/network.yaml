@@ -5,7 +5,8 @@ dds:
   interface: ""             # a name (lo, eth0) or an address (10.0.0.2); "": Cyclone's choice
   peers: []                 # the other host's addresses: unicast discovery (multicast off)
   topic_prefix: fictel      # topics rt/fictel/command and rt/fictel/feedback
-  liveliness_lease_s: 0.1   # [s] a writer silent this long is reported lost
+  liveliness_lease_s: 0.2   # [s] a writer silent this long is reported lost (a stall of the
+                            # other process shorter than this is not a loss)
   secure: false             # DDS Security (--secure): authenticated, access-controlled, encrypted
   security:
     dir: ""                 # what scripts/make_test_security.sh DIR wrote: ca.pem,

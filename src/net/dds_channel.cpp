@@ -212,6 +212,7 @@ void DdsChannel::refreshStatus() {
   }
   dds_requested_deadline_missed_status_t d{};
   if (dds_get_requested_deadline_missed_status(endpoint_, &d) == DDS_RETCODE_OK) {
+    if (d.total_count_change > 0) overdue_.store(true, std::memory_order_release);
     deadline_misses_.store(d.total_count);
   }
   dds_sample_lost_status_t l{};
@@ -222,6 +223,8 @@ void DdsChannel::readerLoop() {
   constexpr int kBatch = 16;
   while (!stop_.load()) {
     dds_waitset_wait(waitset_, nullptr, 0, kIoWake);
+    // Statuses first: a deadline missed before the samples taken below is cleared by them.
+    refreshStatus();
     for (;;) {
       void* samples[kBatch] = {};
       dds_sample_info_t infos[kBatch];
@@ -233,10 +236,10 @@ void DdsChannel::readerLoop() {
         const auto* f = static_cast<const fictel_msg_dds__Frame_*>(samples[i]);
         const std::span<const std::uint8_t> bytes(f->data._buffer, f->data._length);
         if (!ring_.push(bytes, arrival)) overflow_.fetch_add(1);
+        overdue_.store(false, std::memory_order_release);
       }
       dds_return_loan(endpoint_, samples, n);
     }
-    refreshStatus();
   }
 }
 

@@ -18,21 +18,33 @@ bool plainToken(const std::string& s) {
 }
 
 bool looksLikeAddress(const std::string& s) {
-  return std::all_of(s.begin(), s.end(), [](unsigned char ch) {
-    return std::isxdigit(ch) != 0 || ch == '.' || ch == ':';
-  }) && (s.find('.') != std::string::npos || s.find(':') != std::string::npos);
+  return std::all_of(
+             s.begin(), s.end(),
+             [](unsigned char ch) { return std::isxdigit(ch) != 0 || ch == '.' || ch == ':'; }) &&
+         (s.find('.') != std::string::npos || s.find(':') != std::string::npos);
 }
 
 std::string escaped(const std::string& s) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += ch;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -78,11 +90,12 @@ std::string validate(const DdsConfig& c) {
              "') must be a host name or an address";
     }
   }
-  const bool prefix_ok =
-      !c.topic_prefix.empty() && c.topic_prefix.size() <= 64 &&
-      std::all_of(c.topic_prefix.begin(), c.topic_prefix.end(), [](unsigned char ch) {
-        return std::isalnum(ch) != 0 || ch == '_' || ch == '/';
-      }) && c.topic_prefix.front() != '/' && c.topic_prefix.back() != '/';
+  const bool prefix_ok = !c.topic_prefix.empty() && c.topic_prefix.size() <= 64 &&
+                         std::all_of(c.topic_prefix.begin(), c.topic_prefix.end(),
+                                     [](unsigned char ch) {
+                                       return std::isalnum(ch) != 0 || ch == '_' || ch == '/';
+                                     }) &&
+                         c.topic_prefix.front() != '/' && c.topic_prefix.back() != '/';
   if (!prefix_ok) {
     return "dds.topic_prefix ('" + c.topic_prefix +
            "') must be 1-64 letters, digits, '_' or inner '/' (a ROS 2 namespace)";
@@ -137,13 +150,13 @@ std::string cycloneXml(const DdsConfig& c) {
     };
     const auto file = [](const std::string& path) { return "file:" + escaped(path); };
     xml += "<Security><Authentication>" +
-           library("auth", "init_authentication", "finalize_authentication") +
-           "<IdentityCA>" + file(s.identity_ca) + "</IdentityCA><IdentityCertificate>" +
-           file(s.certificate) + "</IdentityCertificate><PrivateKey>" + file(s.private_key) +
+           library("auth", "init_authentication", "finalize_authentication") + "<IdentityCA>" +
+           file(s.identity_ca) + "</IdentityCA><IdentityCertificate>" + file(s.certificate) +
+           "</IdentityCertificate><PrivateKey>" + file(s.private_key) +
            "</PrivateKey></Authentication><AccessControl>" +
-           library("ac", "init_access_control", "finalize_access_control") +
-           "<PermissionsCA>" + file(s.permissions_ca) + "</PermissionsCA><Governance>" +
-           file(s.governance) + "</Governance><Permissions>" + file(s.permissions) +
+           library("ac", "init_access_control", "finalize_access_control") + "<PermissionsCA>" +
+           file(s.permissions_ca) + "</PermissionsCA><Governance>" + file(s.governance) +
+           "</Governance><Permissions>" + file(s.permissions) +
            "</Permissions></AccessControl><Cryptographic>" +
            library("crypto", "init_crypto", "finalize_crypto") + "</Cryptographic></Security>";
   }

@@ -49,7 +49,9 @@ const link::Command* ReplicaLinkEnd::receive(double t, bool& fresh) {
   const bool alive = command_rx_.peerAlive();
   forgetOnLoss(alive, was_alive_, losses_, command_in_);
   command_in_.update(t);
-  fresh = !command_in_.stale(t) && alive;
+  // Stale by its own silence timeout, or by the transport's: the master gone (liveliness), or
+  // overdue (the DDS deadline, the same time as the timeout, missed).
+  fresh = !command_in_.stale(t) && alive && !command_rx_.overdue();
   return command_in_.hasMessage() ? &command_in_.latest() : nullptr;
 }
 

@@ -115,6 +115,9 @@ TEST(DdsChannel, AReaderCountsDeadlineMissesWhileTheWriterIsSilent) {
   ASSERT_EQ(tx.publish(link::Command{}, clock.now()), link::SendResult::kQueued);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // 20 deadlines of silence
   EXPECT_GE(p.rx->deadlineMisses(), 5u);
+  EXPECT_TRUE(p.rx->overdue());
+  ASSERT_EQ(tx.publish(link::Command{}, clock.now()), link::SendResult::kQueued);
+  EXPECT_TRUE(waitFor([&] { return !p.rx->overdue(); }, 2.0)) << "a sample clears it";
 }
 
 TEST(DdsChannel, SendAndPollOnTheLoopsThreadAllocateNothing) {

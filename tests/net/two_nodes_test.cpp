@@ -170,7 +170,8 @@ TEST(TwoNodes, AKilledReplicaShowsOnTheMasterWhichRendersNoStaleForce) {
       << m.dump(2);
   EXPECT_GT(m.value("replica_lost_s", 0.0), 2.0);
 
-  // Pressing before the loss, then nothing felt from the replica once its feedback is gone.
+  // Pressing before the loss, then nothing felt from the replica once its last feedback has
+  // arrived and faded.
   const auto log = readLog(d / "master" / "log.csv");
   const auto& t = log.at("time");
   const auto& alive = log.at("replica_alive");
@@ -184,7 +185,8 @@ TEST(TwoNodes, AKilledReplicaShowsOnTheMasterWhichRendersNoStaleForce) {
   double before = 0.0, after = 0.0, total_after = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < t[lost] && t[i] > t[lost] - 1.0) before = std::max(before, force[i]);
-    if (t[i] > t[lost] + 0.6) {
+    // What was in flight still arrives (the link's 0.25 s), then the fade (0.25 + 0.25 s).
+    if (t[i] > t[lost] + 0.8) {
       after = std::max(after, from_replica[i]);
       total_after = std::max(total_after, force[i]);
     }

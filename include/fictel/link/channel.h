@@ -63,6 +63,9 @@ class ByteChannel {
   /// What the transport itself knows of the other end: false once it reports the sender gone
   /// (DDS liveliness). A simulated wire has no such knowledge: always true.
   virtual bool peerAlive() const { return true; }
+  /// The transport's own deadline: true while it has reported the sender overdue (DDS deadline
+  /// QoS missed) and no datagram has come since. A simulated wire has none: always false.
+  virtual bool overdue() const { return false; }
 };
 
 /// Typed endpoint. Holds a reference to the transport, which must outlive it. Each side of a link
@@ -118,6 +121,7 @@ class Channel {
   }
   /// The transport's own view of the other end (ByteChannel::peerAlive).
   bool peerAlive() const { return transport_->peerAlive(); }
+  bool overdue() const { return transport_->overdue(); }
   CodecStatus lastDecodeError() const { return last_decode_error_; }
   CodecStatus lastEncodeError() const { return last_encode_error_; }
   std::uint64_t nextSequence() const { return next_sequence_; }

@@ -49,6 +49,7 @@ class ImpairedChannel final : public ByteChannel {
   }
   std::size_t maxDatagramBytes() const override { return inner_->maxDatagramBytes(); }
   bool peerAlive() const override { return inner_->peerAlive(); }
+  bool overdue() const override { return inner_->overdue(); }
 
   const SimulatedChannel& stage() const { return stage_; }
 

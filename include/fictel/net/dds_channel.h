@@ -81,6 +81,8 @@ class DdsChannel final : public link::ByteChannel {
   /// Reader: false while DDS reports no live writer on the topic (liveliness lost or never
   /// seen). Writer: always true.
   bool peerAlive() const override;
+  /// Reader: the deadline QoS reported missed and no sample taken since.
+  bool overdue() const override { return overdue_.load(std::memory_order_acquire); }
 
   const std::string& topic() const { return topic_; }
   /// Reader: live writers matched now; writer: matched readers now.
@@ -112,6 +114,7 @@ class DdsChannel final : public link::ByteChannel {
   std::atomic<bool> stop_{false};
   std::atomic<std::uint32_t> matched_{0};
   std::atomic<bool> alive_{false};
+  std::atomic<bool> overdue_{false};
   std::atomic<std::uint64_t> lost_{0}, overflow_{0}, write_errors_{0}, deadline_misses_{0};
   std::atomic<std::uint32_t> wake_{0};  // the writer thread waits on it
   link::ChannelCounters own_{};         // counted by the loop's thread

@@ -34,8 +34,8 @@ struct DdsConfig {
   std::string topic_prefix = "fictel";  ///< topics rt/<prefix>/command and rt/<prefix>/feedback
   /// Liveliness lease of each writer [s]: a reader that hears nothing from its writer for this long
   /// reports the peer lost (feeds the replica's watchdog).
-  double liveliness_lease_s = 0.1;
-  bool secure = false;    ///< join with DDS Security (`security` must name every file)
+  double liveliness_lease_s = 0.2;
+  bool secure = false;  ///< join with DDS Security (`security` must name every file)
   DdsSecurity security;
 };
 
