@@ -146,6 +146,18 @@ nlohmann::json impairmentSummary(const config::Config& c, const LinkConfig& l,
   return j;
 }
 
+// What both nodes' summaries end with: the impairment, DDS, the loop, the log.
+void writeNodeSummary(nlohmann::json& s, const config::Config& c, NodeRole role,
+                      const LinkConfig& l, const NodeTransport& t, const RealtimeLoop& loop,
+                      const sim::Recorder& rec, const std::string& name) {
+  s["impairment"] = impairmentSummary(c, l, t);
+  s["dds"] = ddsSummary(c, role, t);
+  loop.writeTo(s);
+  s["log_rows"] = rec.rows();
+  s["log_rows_dropped"] = rec.droppedRows();  // rows of the wrong width: 0 unless a bug
+  s["scenario_run"] = name;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -206,7 +218,7 @@ net::DdsConfig readDdsConfig(const config::Config& c, NodeRole role) {
     d.security.plugin_dir = c.text("dds.security.plugin_dir");
   }
   if (Status s = Status::fromMessage(net::validate(d)); !s.ok()) {
-    throw config::ConfigError("config field '" + s.message());
+    throw config::ConfigError("config field " + s.message());
   }
   return d;
 }
@@ -361,12 +373,7 @@ nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx
   s["master_feedback_faults"] = node.master().counters().feedback_faults;
   s["command_link"] = counters(node.linkEnd().commandOut().counters());
   s["feedback_link"] = counters(transport.in->counters());
-  s["impairment"] = impairmentSummary(c, l, transport);
-  s["dds"] = ddsSummary(c, NodeRole::kMaster, transport);
-  loop.writeTo(s);
-  s["log_rows"] = rec.rows();
-  s["log_rows_dropped"] = rec.droppedRows();  // rows of the wrong width: 0 unless a bug
-  s["scenario_run"] = name;
+  writeNodeSummary(s, c, NodeRole::kMaster, l, transport, loop, rec, name);
   return s;
 }
 
@@ -537,12 +544,7 @@ nlohmann::json runReplicaNode(const config::Config& c, const ScenarioContext& ct
   s["plant_fault"] = fault ? std::string(replica.plant().fault().message()) : "";
   s["command_link"] = counters(transport.in->counters());
   s["feedback_link"] = counters(transport.out->counters());
-  s["impairment"] = impairmentSummary(c, l, transport);
-  s["dds"] = ddsSummary(c, NodeRole::kReplica, transport);
-  loop.writeTo(s);
-  s["log_rows"] = rec.rows();
-  s["log_rows_dropped"] = rec.droppedRows();  // rows of the wrong width: 0 unless a bug
-  s["scenario_run"] = name;
+  writeNodeSummary(s, c, NodeRole::kReplica, l, transport, loop, rec, name);
   return s;
 }
 

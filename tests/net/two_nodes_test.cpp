@@ -248,5 +248,35 @@ TEST(TwoNodes, ARestartedMasterReengagesThroughTheOperatorStateMachineWithoutAJu
   EXPECT_LT(max_speed, 0.2) << "m/s in the 2 s after re-engaging";
 }
 
+TEST(TwoNodes, BadInputIsRefusedNamingTheFieldBeforeAnythingRuns) {
+  const fs::path d = dirFor("bad_input");
+  struct Case {
+    std::vector<std::string> args;
+    std::string names;
+  };
+  const std::vector<Case> cases = {
+      {{"master", "rehab"}, "does not run as two nodes"},
+      {{"replica", "contact-hold", "--set", "dds.peers=[not a host]"}, "dds.peers[0]"},
+      {{"replica", "contact-hold", "--set", "dds.interface=eth0\"/><x"}, "dds.interface"},
+      {{"master", "contact-hold", "--secure"}, "dds.security.dir"},
+      {{"master", "contact-hold", "--secure", "--set", "dds.security.dir=/nonexistent"},
+       "dds.security.identity_ca"},
+      {{"replica", "free-space", "--set", "node.realtime_priority=120"}, "node.realtime_priority"},
+      {{"replica", "free-space", "--set", "dds.domain_id=300"}, "dds.domain_id"},
+  };
+  int i = 0;
+  for (const Case& k : cases) {
+    std::vector<std::string> argv = {FICTEL_CLI};
+    argv.insert(argv.end(), k.args.begin(), k.args.end());
+    argv.insert(argv.end(), {"--out", (d / std::to_string(i)).string()});
+    const fs::path log = d / (std::to_string(i++) + ".txt");
+    Child c(argv, log.string());
+    ASSERT_TRUE(c.waitFor(30.0));
+    EXPECT_EQ(c.exitCode(), 2) << text(log);
+    EXPECT_NE(text(log).find(k.names), std::string::npos) << text(log);
+    EXPECT_FALSE(fs::exists(d / std::to_string(i - 1) / "log.csv")) << "nothing ran";
+  }
+}
+
 }  // namespace
 }  // namespace fictel::testing
