@@ -5,7 +5,11 @@
 //                         steady_clock is one clock for both processes of a host.
 //   replica_link_dds      what DDS adds to the replica's 1 kHz cycle: draining and decoding the
 //                         commands that arrived, the watchdog, encoding and queueing the
-//                         feedback (budget: replica_cycle_1arm + 20 µs at p99).
+//                         feedback.
+//   replica_cycle_dds     the replica's cycle with DDS in the loop: that link work and the
+//                         controller of replica_cycle_1arm (models, MA, IC), once per 1 ms as on
+//                         the robot, so caches are as cold as there (budget: replica_cycle_1arm
+//                         + 20 µs at p99).
 #include <array>
 #include <chrono>
 #include <cstring>
@@ -23,6 +27,7 @@
 
 #include "latency_stats.h"
 #include "must_succeed.h"
+#include "one_arm_replica.h"
 
 namespace fictel::bench {
 namespace {
@@ -102,42 +107,71 @@ void BM_DdsLoopbackLatency(benchmark::State& state) {
 }
 BENCHMARK(BM_DdsLoopbackLatency)->Name("dds_loopback_latency")->UseRealTime();
 
-void BM_ReplicaLinkDds(benchmark::State& state) {
-  const std::string prefix = "bench_link_" + std::to_string(::getpid());
+// The replica's two topics over loopback, with a master writing commands.
+struct ReplicaDdsLink {
+  explicit ReplicaDdsLink(const std::string& prefix) {
+    mustSucceed(net::DdsParticipant::create(loopback(prefix), master_p));
+    mustSucceed(net::DdsParticipant::create(loopback(prefix), replica_p));
+    mustSucceed(net::DdsChannel::open(
+        *master_p, {.name = "command", .role = net::DdsRole::kWriter, .deadline_s = 0.1}, clock,
+        cmd_tx));
+    mustSucceed(net::DdsChannel::open(
+        *replica_p, {.name = "command", .role = net::DdsRole::kReader, .deadline_s = 0.1}, clock,
+        cmd_rx));
+    mustSucceed(net::DdsChannel::open(
+        *replica_p, {.name = "feedback", .role = net::DdsRole::kWriter, .max_rate_hz = 10.0}, clock,
+        fb_tx));
+    mustSucceed(net::DdsChannel::open(
+        *master_p, {.name = "feedback", .role = net::DdsRole::kReader}, clock, fb_rx));
+    end = std::make_unique<scenarios::ReplicaLinkEnd>(*cmd_rx, *fb_tx, scenarios::LinkConfig{});
+    master_out = std::make_unique<link::Channel<link::Command>>(*cmd_tx);
+  }
+  net::NodeClock clock;
   std::unique_ptr<net::DdsParticipant> master_p, replica_p;
   std::unique_ptr<net::DdsChannel> cmd_tx, cmd_rx, fb_tx, fb_rx;
-  const net::NodeClock clock;
-  mustSucceed(net::DdsParticipant::create(loopback(prefix), master_p));
-  mustSucceed(net::DdsParticipant::create(loopback(prefix), replica_p));
-  mustSucceed(net::DdsChannel::open(
-      *master_p, {.name = "command", .role = net::DdsRole::kWriter, .deadline_s = 0.1}, clock,
-      cmd_tx));
-  mustSucceed(net::DdsChannel::open(
-      *replica_p, {.name = "command", .role = net::DdsRole::kReader, .deadline_s = 0.1}, clock,
-      cmd_rx));
-  mustSucceed(net::DdsChannel::open(
-      *replica_p, {.name = "feedback", .role = net::DdsRole::kWriter, .max_rate_hz = 10.0}, clock,
-      fb_tx));
-  mustSucceed(net::DdsChannel::open(*master_p, {.name = "feedback", .role = net::DdsRole::kReader},
-                                    clock, fb_rx));
-  const scenarios::LinkConfig l;
-  scenarios::ReplicaLinkEnd end(*cmd_rx, *fb_tx, l);
-  link::Channel<link::Command> master_out(*cmd_tx);
+  std::unique_ptr<scenarios::ReplicaLinkEnd> end;
+  std::unique_ptr<link::Channel<link::Command>> master_out;
+};
+
+void BM_ReplicaCycleDds(benchmark::State& state) {
+  ReplicaDdsLink dds("bench_cycle_" + std::to_string(::getpid()));
+  OneArmReplica replica;
   LatencyStats stats;
   link::Feedback fb{};
-  const auto period = std::chrono::milliseconds(1);
+  auto next = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    (void)dds.master_out->publish(link::Command{}, dds.clock.now());
+    next += std::chrono::milliseconds(1);
+    std::this_thread::sleep_until(next);
+    const double now = dds.clock.now();
+    replica.tick([&](auto&& update) {
+      stats.add(timeUs([&] {
+        bool fresh = false;
+        benchmark::DoNotOptimize(dds.end->receive(now, fresh));
+        update();
+        dds.end->send(fb, now);
+      }));
+    });
+  }
+  stats.report(state);
+}
+BENCHMARK(BM_ReplicaCycleDds)->Name("replica_cycle_dds")->UseRealTime();
+
+void BM_ReplicaLinkDds(benchmark::State& state) {
+  ReplicaDdsLink dds("bench_link_" + std::to_string(::getpid()));
+  LatencyStats stats;
+  link::Feedback fb{};
   auto next = std::chrono::steady_clock::now();
   for (auto _ : state) {
     // The master's command of this millisecond, then the replica's cycle's link work.
-    (void)master_out.publish(link::Command{}, clock.now());
-    next += period;
+    (void)dds.master_out->publish(link::Command{}, dds.clock.now());
+    next += std::chrono::milliseconds(1);
     std::this_thread::sleep_until(next);
-    const double now = clock.now();
+    const double now = dds.clock.now();
     stats.add(timeUs([&] {
       bool fresh = false;
-      const link::Command* c = end.receive(now, fresh);
-      benchmark::DoNotOptimize(c);
-      end.send(fb, now);
+      benchmark::DoNotOptimize(dds.end->receive(now, fresh));
+      dds.end->send(fb, now);
     }));
   }
   stats.report(state);
