@@ -31,6 +31,9 @@ struct NodeClock {
 };
 
 /// One node's DDS domain and participant. Create once per process side; channels refer to it.
+/// The first participant of a domain in a process creates the domain with its configuration and
+/// deletes it (and every participant in it) when destroyed: in a process with several (tests,
+/// benchmarks), destroy that one last.
 class DdsParticipant {
  public:
   /// Joins the domain with `c` (cycloneXml). Fails naming the field or Cyclone's error.
