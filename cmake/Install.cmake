@@ -6,7 +6,10 @@ install(TARGETS fictel_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/configs ${CMAKE_SOURCE_DIR}/models
         DESTINATION ${CMAKE_INSTALL_DATADIR}/fictel)
 install(FILES ${CMAKE_SOURCE_DIR}/LICENSE ${CMAKE_SOURCE_DIR}/README.md
-        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+        ${CMAKE_SOURCE_DIR}/docs/network.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The test PKI for `fictel master|replica --secure` (docs/network.md).
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/make_test_security.sh
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/fictel/scripts)
 
 set(CPACK_PACKAGE_NAME fictel)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
