@@ -64,7 +64,7 @@ endif()
 # and devices and the scenarios. The allowed includes between modules are checked by
 # tests/layers (CTest label `layers`).
 set(FICTEL_CORE_MODULES math qp fic link replica master)
-set(FICTEL_MODULES ${FICTEL_CORE_MODULES} robot config sim net scenarios)
+set(FICTEL_MODULES ${FICTEL_CORE_MODULES} robot config sim net scenarios console)
 foreach(mod IN LISTS FICTEL_MODULES)
   if(EXISTS ${CMAKE_SOURCE_DIR}/src/${mod}/CMakeLists.txt)
     add_subdirectory(src/${mod})

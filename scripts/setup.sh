@@ -16,7 +16,14 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools  # the link between two hosts (src/net): DDS and its idlc
   iproute2  # the two-host test: network namespaces joined by a veth pair
   openssl  # scripts/make_test_security.sh: the test PKI of DDS Security
+  libboost-dev  # the console's web server (Boost.Asio and Beast, header-only)
+  chromium-headless-shell  # the console's browser tests (Playwright drives it; WebGL in software)
 )
+# The console page is bundled with npm's packages (web/package-lock.json): Node.js and npm from
+# Debian unless the machine already has them (its own Node.js ships npm, and Debian's npm package
+# would conflict with it).
+command -v node >/dev/null 2>&1 || PACKAGES+=(nodejs)
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -28,6 +35,13 @@ if ((${#missing[@]})); then
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# three.js, esbuild and playwright-core, as the lock file pins them (only when it changed).
+if [ ! -f web/node_modules/.package-lock.json ] ||
+   [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
+  echo "setup: installing the console page's npm packages (web/)"
+  (cd web && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
 BUILD_DIR=${BUILD_DIR:-build}

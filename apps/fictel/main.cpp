@@ -10,6 +10,7 @@
 
 #include <fictel/config/config.h>
 #include <fictel/config/declared_params.h>
+#include <fictel/console/console_run.h>
 #include <fictel/robot/model_error.h>
 #include <fictel/scenarios/delay_sweep.h>
 #include <fictel/scenarios/feedback_peers.h>
@@ -170,6 +171,17 @@ int peersCommand(fictel::scenarios::DelaySweepSpec spec, bool scenario_given, bo
   return code;
 }
 
+// `fictel console`: the operator console in the browser, until Ctrl-C.
+int consoleCommand(fictel::console::ConsoleRunOptions o) {
+  o.on_listening = [](const std::string& url) {
+    std::printf("console: %s\n", url.c_str());
+    std::fflush(stdout);
+  };
+  const nlohmann::json summary = fictel::console::runConsole(o);
+  std::printf("%s\n", summary.dump(2).c_str());
+  return summary.value("completed", false) ? kExitOk : kExitRunFailed;
+}
+
 #ifdef FICTEL_WITH_BENCH
 void printBench(const std::string& group, bool json, double min_time) {
   const auto rows = fictel::bench::runBenchmarks(group, min_time);
@@ -295,6 +307,31 @@ int main(int argc, char** argv) {
                   "dds.security.dir (scripts/make_test_security.sh writes a test set)");
   }
 
+  auto* console = app.add_subcommand(
+      "console", "Teleoperate the simulation by hand from a web page (keyboard, mouse, gamepad)");
+  fictel::console::ConsoleRunOptions console_opts;
+  console->add_option("scenario", console_opts.scenario,
+                      "Scenario: free-space, contact (default), contact-hold, or a YAML file over "
+                      "one");
+  console->add_option("--port", console_opts.server.port, "TCP port of the page (0: any free one)")
+      ->capture_default_str();
+  console
+      ->add_option("--bind", console_opts.server.bind,
+                   "Address to listen on; other than loopback it needs --token")
+      ->capture_default_str();
+  console->add_option("--token", console_opts.server.token,
+                      "A secret every request must carry (?token=...); needed off loopback");
+  console
+      ->add_option("--duration", console_opts.duration_s,
+                   "Stop after this many seconds (0: at Ctrl-C)")
+      ->check(CLI::Range(0.0, fictel::scenarios::kMaxDuration_s));
+  console
+      ->add_option("--config", console_opts.config_files,
+                   "A YAML file written over the config (repeatable)")
+      ->check(CLI::ExistingFile);
+  console->add_option("--set", console_opts.overrides,
+                      "Override a config value: key=value (repeatable)");
+
   auto* list = app.add_subcommand("list", "List the scenarios `fictel run` knows");
   auto* params = app.add_subcommand(
       "params",
@@ -341,6 +378,7 @@ int main(int argc, char** argv) {
       }
       return kExitOk;
     }
+    if (*console) return consoleCommand(console_opts);
     if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet, force);
     for (int i = 0; i < 2; ++i) {
       if (!*node_cmds[i]) continue;
@@ -364,6 +402,9 @@ int main(int argc, char** argv) {
     return kExitUsage;
 #endif
   } catch (const fictel::config::ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const fictel::console::ConsoleServerError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitUsage;
   } catch (const fictel::sim::SimError& e) {  // the simulated set-up refused a value or a model

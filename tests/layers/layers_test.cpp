@@ -37,6 +37,10 @@ const std::map<std::string, std::set<std::string>>& allowedModules() {
       {"scenarios",
        {"math", "qp", "fic", "robot", "link", "replica", "master", "robot_mujoco", "sim", "config",
         "net"}},
+      // The operator console: a web page that drives the in-process rig (console_run.h).
+      {"console",
+       {"math", "robot", "link", "replica", "master", "robot_mujoco", "sim", "config", "net",
+        "scenarios"}},
   };
   return table;
 }
@@ -57,6 +61,8 @@ const std::map<std::string, std::set<std::string>>& allowedExternal() {
       {"net", {"dds", "fictel_frame.h"}},  // Cyclone DDS and idlc's type from idl/
       // posix: spawning gnuplot without a shell; the nodes' 1 kHz loop (clock_nanosleep, prctl)
       {"scenarios", {"nlohmann", "posix"}},
+      // Boost.Asio/Beast: the web server; MuJoCo: the scene's geometry for the page
+      {"console", {"boost", "nlohmann", "mujoco"}},
   };
   return table;
 }

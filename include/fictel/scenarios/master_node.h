@@ -53,6 +53,9 @@ class MasterNode {
 
   /// The operator switches arm 0's FC (a pedal on the master side): sent with the next command.
   bool setForceControl(const link::ForceControlCommand& fc);
+  /// Every online switch at once (mode, K_H path, C_M's limit term, FC and IC terms per arm), sent
+  /// with the next command. False (nothing changed) when invalid.
+  bool setSwitches(const master::MasterSwitches& s) { return master_.setSwitches(s); }
 
   const master::MasterController& master() const { return master_; }
   const sim::HapticDeviceSim& device() const { return device_; }

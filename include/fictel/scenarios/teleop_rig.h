@@ -56,6 +56,8 @@ class TeleopRig {
   const replica::ForceControl& forceControl() const { return replica_.forceControl(); }
   /// The operator switches arm 0's FC (a pedal on the master side): sent with the next command.
   bool setForceControl(const link::ForceControlCommand& fc) { return master_.setForceControl(fc); }
+  /// The operator's online switches (a console's): sent with the next command.
+  bool setSwitches(const master::MasterSwitches& s) { return master_.setSwitches(s); }
   /// The operator's emergency stop and its reset (a console's buttons).
   void requestStop() { master_.requestStop(); }
   void requestStopReset() { master_.requestStopReset(); }

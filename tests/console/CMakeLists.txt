@@ -1,0 +1,22 @@
+fictel_add_test(test_console_unit SOURCES queues_test.cpp console_input_test.cpp
+                console_operator_test.cpp LIBS fictel_test_alloc_counter LABELS unit console)
+# Over the loopback: real sockets, the server's thread, a client that stops reading.
+find_package(Boost 1.74 REQUIRED)
+fictel_add_test(test_console_server SOURCES console_server_test.cpp LIBS Boost::headers
+                LABELS unit console TIMEOUT 120)
+set_source_files_properties(console_server_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+
+# The page in a real browser (Playwright driving Debian's chromium-headless-shell) against the
+# built binary: web/tests/console.test.mjs. Screenshots go to console-artifacts/ in the build tree.
+find_program(FICTEL_NODE node)
+find_program(FICTEL_CHROMIUM chromium-headless-shell)
+if(FICTEL_NODE AND FICTEL_CHROMIUM AND EXISTS ${CMAKE_SOURCE_DIR}/web/node_modules/playwright-core)
+  add_test(NAME console_browser
+           COMMAND ${FICTEL_NODE} --test --test-reporter=spec
+                   ${CMAKE_SOURCE_DIR}/web/tests/console.test.mjs)
+  set_tests_properties(console_browser PROPERTIES LABELS console TIMEOUT 300 ENVIRONMENT
+    "FICTEL_CLI=$<TARGET_FILE:fictel_cli>;CHROMIUM=${FICTEL_CHROMIUM};FICTEL_CONSOLE_ARTIFACTS=${CMAKE_BINARY_DIR}/console-artifacts")
+else()
+  message(WARNING "console_browser test off: needs node, chromium-headless-shell and "
+                  "web/node_modules (scripts/setup.sh installs them)")
+endif()

@@ -1,0 +1,152 @@
+// The console page: connects to the server's WebSocket, draws what it sends, and sends what the
+// operator does. window.fictel exposes the latest state (for the browser tests and for anyone
+// scripting the page).
+import { SceneView } from './scene_view.js';
+import { StripChart, drawHandle } from './plots.js';
+import { DriveInput } from './input.js';
+
+const kOperatorStates = ['Disabled', 'Aligning', 'Enabled', 'Clutched', 'Stopped'];
+const kHoldReasons = ['following', 'no command yet', 'watchdog: command stream stale', 'not engaged',
+  'not addressed', 'bad command', 'emergency stop latched'];
+const kSwitchLabels = {
+  force_control: 'FC (push along −z)', load_compensation: 'load compensation',
+  postural_pd: 'postural PD', dynamics_compensation: 'dynamics compensation',
+  haptic_feedback: 'haptic feedback (K_H)', limit_feedback: 'limit feedback (C_M)',
+  velocity_mode: 'velocity mode',
+};
+
+const $ = (id) => document.getElementById(id);
+const state = { connected: false, scene: null, frame: null, frames: 0, errors: [], sent: 0 };
+window.fictel = state;
+
+let socket = null;
+function send(message) {
+  if (!socket || socket.readyState !== WebSocket.OPEN) return;
+  socket.send(JSON.stringify(message));
+  state.sent += 1;
+}
+
+const view = new SceneView($('scene-canvas'), {
+  main: $('view-main'), front: $('view-front'), side: $('view-side'), top: $('view-top') });
+state.view = view;
+const charts = [
+  new StripChart($('plot-force'), '|F| measured', 'N', '#f66'),
+  new StripChart($('plot-error'), 'tracking error', 'mm', '#6cf'),
+  new StripChart($('plot-delay'), 'round trip', 'ms', '#fc6'),
+];
+
+const actions = {
+  engage: () => send({ type: 'button', name: 'engage', down: true }),
+  clutch: (down) => { $('btn-clutch').classList.toggle('held', down); send({ type: 'button', name: 'clutch', down }); },
+  stop: () => send({ type: 'button', name: 'stop', down: true }),
+  reset: () => send({ type: 'button', name: 'reset', down: true }),
+};
+const drive = new DriveInput(send, actions);
+
+$('btn-engage').addEventListener('click', actions.engage);
+$('btn-stop').addEventListener('click', actions.stop);
+$('btn-reset').addEventListener('click', actions.reset);
+$('btn-clutch').addEventListener('pointerdown', () => actions.clutch(true));
+$('btn-clutch').addEventListener('pointerup', () => actions.clutch(false));
+$('btn-clutch').addEventListener('pointerleave', () => { if ($('btn-clutch').classList.contains('held')) actions.clutch(false); });
+$('grasp').addEventListener('input', (e) => {
+  $('grasp-value').textContent = Number(e.target.value).toFixed(2);
+  send({ type: 'grasp', value: Number(e.target.value) });
+});
+$('force').addEventListener('input', (e) => {
+  $('force-value').textContent = e.target.value;
+  send({ type: 'force', value: Number(e.target.value) });
+});
+
+function buildSwitches(names) {
+  const box = $('switches');
+  box.textContent = '';
+  for (const name of names) {
+    const label = document.createElement('label');
+    const input = document.createElement('input');
+    input.type = 'checkbox';
+    input.id = `switch-${name}`;
+    input.addEventListener('change', () => send({ type: 'switch', name, on: input.checked }));
+    label.append(input, ' ', kSwitchLabels[name] || name);
+    box.append(label);
+  }
+}
+
+function warnings(f) {
+  const w = [];
+  if (f.plant_fault) w.push('plant fault: the arm is braked');
+  if (f.replica_status & 0x2) w.push('watchdog: the replica holds (command stream stale)');
+  if (f.replica_status & 0x10) w.push('emergency stop latched: reset, then engage');
+  if (f.replica_status & 0x8) w.push('the replica refused the last command');
+  if (f.arm_status & 0x1) w.push('MA: limits reached (closest feasible step)');
+  if (f.arm_status & 0x8) w.push('torque limit clipped the command');
+  if (f.arm_status & 0x10) w.push('a joint is near its limit');
+  if (f.deadline_misses > 0) w.push(`${f.deadline_misses} cycles missed their 1 ms deadline`);
+  return w;
+}
+
+function showFrame(f) {
+  view.update(f);
+  $('time').textContent = f.t.toFixed(1);
+  $('operator-state').textContent = kOperatorStates[f.operator_state] || f.operator_state;
+  $('replica-state').textContent = f.holding ? `holding (${kHoldReasons[f.hold_reason] || f.hold_reason})` : 'following';
+  $('delay').textContent = (1000 * f.one_way_delay_s).toFixed(0);
+  $('rtt').textContent = (1000 * f.round_trip_s).toFixed(0);
+  $('kh').textContent = f.k_h.toFixed(2);
+  const ul = $('warnings');
+  ul.textContent = '';
+  for (const text of warnings(f)) { const li = document.createElement('li'); li.textContent = text; ul.append(li); }
+  for (const [name, on] of Object.entries({ ...f.replica_switches, ...f.master_switches })) {
+    const input = $(`switch-${name}`);
+    if (input && document.activeElement !== input) input.checked = on;
+  }
+  const force = Math.hypot(f.wrench[0], f.wrench[1], f.wrench[2]);
+  charts[0].push(f.t, force);
+  charts[1].push(f.t, 1000 * f.tracking_error_m);
+  charts[2].push(f.t, 1000 * f.round_trip_s);
+  $('felt').textContent = Math.hypot(...f.felt_force).toFixed(1);
+  drawHandle($('handle'), f, state.scene ? state.scene.info.workspace_radius_m : 0.07);
+}
+
+function connect() {
+  const scheme = location.protocol === 'https:' ? 'wss' : 'ws';
+  socket = new WebSocket(`${scheme}://${location.host}/ws${location.search}`);
+  socket.addEventListener('open', () => {
+    state.connected = true;
+    $('connection').textContent = 'connected';
+    $('connection').className = 'ok';
+    send({ type: 'grasp', value: Number($('grasp').value) });
+  });
+  socket.addEventListener('close', () => {
+    state.connected = false;
+    $('connection').textContent = 'disconnected: retrying';
+    $('connection').className = 'bad';
+    setTimeout(connect, 1000);
+  });
+  socket.addEventListener('message', (e) => {
+    const m = JSON.parse(e.data);
+    if (m.type === 'scene') {
+      state.scene = m;
+      view.build(m);
+      $('scenario').textContent = m.info.scenario;
+      buildSwitches(m.info.switches);
+    } else if (m.type === 'frame') {
+      state.frame = m;
+      state.frames += 1;
+      showFrame(m);
+    } else if (m.type === 'error') {
+      state.errors.push(m.message);
+      console.warn('console:', m.message);
+    }
+  });
+}
+
+function animate() {
+  drive.pollGamepad();
+  view.render();
+  for (const c of charts) c.draw();
+  requestAnimationFrame(animate);
+}
+
+connect();
+requestAnimationFrame(animate);

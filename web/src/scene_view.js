@@ -1,0 +1,151 @@
+// The 3D view: the MuJoCo scene as the server describes it (geoms per body, Z up), one renderer
+// drawing four viewports (the orbit view and three fixed ones), and the overlays: the replica's
+// target pose, the FIC saturation box about it, the master's commanded point (before the link's
+// delay) and the measured wrench as an arrow at the tool.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+
+const kNewtonToMetre = 0.004; // arrow length per newton
+
+function quat(q) { return new THREE.Quaternion(q[1], q[2], q[3], q[0]); } // MuJoCo (w x y z)
+
+// MuJoCo's capsules and cylinders lie along their local z; three.js builds them along y.
+function alongZ(geometry) { geometry.rotateX(Math.PI / 2); return geometry; }
+
+function geomGeometry(g, meshes) {
+  const s = g.size;
+  switch (g.type) {
+    case 'box': return new THREE.BoxGeometry(2 * s[0], 2 * s[1], 2 * s[2]);
+    case 'sphere': return new THREE.SphereGeometry(s[0], 24, 16);
+    case 'ellipsoid': return new THREE.SphereGeometry(1, 24, 16).scale(s[0], s[1], s[2]);
+    case 'capsule': return alongZ(new THREE.CapsuleGeometry(s[0], 2 * s[1], 8, 16));
+    case 'cylinder': return alongZ(new THREE.CylinderGeometry(s[0], s[0], 2 * s[1], 24));
+    case 'plane': {
+      const w = s[0] > 0 ? 2 * s[0] : 4, h = s[1] > 0 ? 2 * s[1] : 4;
+      return new THREE.PlaneGeometry(w, h);
+    }
+    case 'mesh': {
+      const m = meshes[g.mesh];
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.Float32BufferAttribute(m.vertices, 3));
+      geometry.setIndex(m.faces);
+      geometry.computeVertexNormals();
+      return geometry;
+    }
+    default: return null;
+  }
+}
+
+export class SceneView {
+  constructor(canvas, viewports) {
+    this.canvas = canvas;
+    this.viewports = viewports; // {main, front, side, top}: the elements each view fills
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio);
+    this.renderer.setScissorTest(true);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0x20232b);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 2.0));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+    sun.position.set(1.5, -1, 3);
+    this.scene.add(sun);
+    const grid = new THREE.GridHelper(2, 20, 0x555566, 0x33343c);
+    grid.rotateX(Math.PI / 2); // the floor is z = 0
+    this.scene.add(grid);
+
+    this.cameras = {};
+    const lookAt = new THREE.Vector3(0.45, 0, 0.35);
+    const make = (name, position, up = new THREE.Vector3(0, 0, 1)) => {
+      const c = new THREE.PerspectiveCamera(40, 1, 0.01, 20);
+      c.up.copy(up);
+      c.position.copy(position);
+      c.lookAt(lookAt);
+      this.cameras[name] = c;
+      return c;
+    };
+    make('main', new THREE.Vector3(1.6, -1.2, 1.0));
+    make('front', new THREE.Vector3(2.0, 0, 0.5));
+    make('side', new THREE.Vector3(0.5, -1.8, 0.5));
+    make('top', new THREE.Vector3(0.45, 0, 2.2), new THREE.Vector3(1, 0, 0)); // x up the screen
+    this.orbit = new OrbitControls(this.cameras.main, viewports.main);
+    this.orbit.target.copy(lookAt);
+    this.orbit.update();
+
+    this.bodies = [];
+    this.overlays = this.makeOverlays();
+  }
+
+  makeOverlays() {
+    const o = {};
+    o.target = new THREE.AxesHelper(0.08);
+    o.box = new THREE.LineSegments(new THREE.EdgesGeometry(new THREE.BoxGeometry(1, 1, 1)),
+                                   new THREE.LineBasicMaterial({ color: 0x66ccff }));
+    o.commanded = new THREE.Mesh(new THREE.SphereGeometry(0.008, 12, 8),
+                                 new THREE.MeshBasicMaterial({ color: 0xffcc33 }));
+    o.wrench = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.01, 0xff4444, 0.02, 0.012);
+    for (const k of Object.keys(o)) { o[k].visible = false; this.scene.add(o[k]); }
+    return o;
+  }
+
+  // The scene message: one group per body, its geoms inside at their local poses.
+  build(scene) {
+    for (const b of this.bodies) this.scene.remove(b);
+    this.bodies = scene.bodies.map(() => { const g = new THREE.Group(); this.scene.add(g); return g; });
+    for (const g of scene.geoms) {
+      const geometry = geomGeometry(g, scene.meshes);
+      if (!geometry) continue;
+      const [r, gr, b, a] = g.rgba;
+      const material = new THREE.MeshStandardMaterial({
+        color: new THREE.Color(r, gr, b), transparent: a < 1, opacity: a, roughness: 0.6, metalness: 0.1,
+        side: g.type === 'plane' ? THREE.DoubleSide : THREE.FrontSide });
+      const mesh = new THREE.Mesh(geometry, material);
+      mesh.position.fromArray(g.pos);
+      mesh.quaternion.copy(quat(g.quat));
+      mesh.name = g.name || '';
+      this.bodies[g.body].add(mesh);
+    }
+    for (const k of Object.keys(this.overlays)) this.overlays[k].visible = true;
+  }
+
+  update(f) {
+    for (let i = 0; i < f.bodies.length && i < this.bodies.length; ++i) {
+      const p = f.bodies[i];
+      this.bodies[i].position.set(p[0], p[1], p[2]);
+      this.bodies[i].quaternion.set(p[4], p[5], p[6], p[3]);
+    }
+    const o = this.overlays;
+    o.target.position.fromArray(f.target_p);
+    o.target.quaternion.copy(quat(f.target_q));
+    o.box.position.fromArray(f.target_p);
+    o.box.scale.setScalar(2 * f.fic_saturation_m);
+    o.commanded.position.fromArray(f.commanded_p);
+    const force = new THREE.Vector3(f.wrench[0], f.wrench[1], f.wrench[2]);
+    const n = force.length();
+    o.wrench.visible = n > 0.5;
+    if (o.wrench.visible) {
+      o.wrench.position.fromArray(f.tcp_p);
+      o.wrench.setDirection(force.clone().normalize());
+      o.wrench.setLength(Math.max(0.03, n * kNewtonToMetre), 0.02, 0.012);
+    }
+  }
+
+  render() {
+    const { renderer, canvas } = this;
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    if (canvas.width !== Math.floor(w * window.devicePixelRatio) ||
+        canvas.height !== Math.floor(h * window.devicePixelRatio)) {
+      renderer.setSize(w, h, false);
+    }
+    const base = canvas.getBoundingClientRect();
+    for (const [name, el] of Object.entries(this.viewports)) {
+      const r = el.getBoundingClientRect();
+      const x = r.left - base.left, y = base.bottom - r.bottom;
+      renderer.setViewport(x, y, r.width, r.height);
+      renderer.setScissor(x, y, r.width, r.height);
+      const cam = this.cameras[name];
+      cam.aspect = r.width / Math.max(1, r.height);
+      cam.updateProjectionMatrix();
+      renderer.render(this.scene, cam);
+    }
+  }
+}

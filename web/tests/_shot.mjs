@@ -1,0 +1,16 @@
+import { chromium } from 'playwright-core';
+const url = process.argv[2];
+const args = process.argv[3] ? process.argv[3].split(' ') : [];
+const browser = await chromium.launch({ executablePath: '/usr/bin/chromium-headless-shell', args });
+const page = await browser.newPage({ viewport: { width: 1000, height: 640 } });
+page.on('console', (m) => console.log('page:', m.text()));
+page.on('pageerror', (e) => console.log('pageerror:', e.message));
+await page.goto(url);
+await page.waitForFunction(() => window.fictel && window.fictel.frames > 10, null, { timeout: 15000 });
+const fps = await page.evaluate(() => new Promise((res) => { let n = 0; const t0 = performance.now(); const f = () => { n++; if (performance.now() - t0 < 2000) requestAnimationFrame(f); else res(n / 2); }; requestAnimationFrame(f); }));
+console.log('fps', fps);
+const gl = await page.evaluate(() => { const c = document.createElement('canvas').getContext('webgl2'); const d = c && c.getExtension('WEBGL_debug_renderer_info'); return c ? c.getParameter(d ? d.UNMASKED_RENDERER_WEBGL : c.RENDERER) : 'none'; });
+console.log('gl', gl);
+await page.screenshot({ path: '/tmp/console.png', timeout: 60000 });
+console.log(JSON.stringify(await page.evaluate(() => ({ frames: window.fictel.frames, t: window.fictel.frame.t, tcp: window.fictel.frame.tcp_p }))));
+await browser.close();

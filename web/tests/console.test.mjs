@@ -1,0 +1,133 @@
+// The console in a real browser (Debian's chromium-headless-shell, WebGL in software) against
+// `fictel console`: the 3D view draws the arm, a button and a switch clicked in the page reach the
+// replica, and a keyboard drive moves the replica's tool by the amount it asks for.
+// Env: FICTEL_CLI (the fictel binary), CHROMIUM (default /usr/bin/chromium-headless-shell),
+// FICTEL_CONSOLE_ARTIFACTS (where the screenshots go).
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+
+const cli = process.env.FICTEL_CLI;
+const browserPath = process.env.CHROMIUM || '/usr/bin/chromium-headless-shell';
+const artifacts = process.env.FICTEL_CONSOLE_ARTIFACTS || 'console-artifacts';
+mkdirSync(artifacts, { recursive: true });
+
+let server, browser, page;
+const frame = () => page.evaluate(() => window.fictel.frame);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// Starts `fictel console` on a free port and resolves its URL from the line it prints.
+function startConsole(args) {
+  return new Promise((resolve, reject) => {
+    const child = spawn(cli, ['console', ...args, '--port', '0', '--duration', '600'],
+                        { stdio: ['ignore', 'pipe', 'inherit'] });
+    let out = '';
+    child.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/console: (http:\/\/\S+)/);
+      if (m) resolve({ child, url: m[1] });
+    });
+    child.on('exit', (code) => reject(new Error(`fictel console exited (${code}) before listening: ${out}`)));
+  });
+}
+
+// The main view's pixels (the renderer keeps its drawing buffer), rendered now.
+async function mainViewPixels() {
+  return page.evaluate(() => {
+    window.fictel.view.render();
+    const canvas = document.getElementById('scene-canvas');
+    const r = document.getElementById('view-main').getBoundingClientRect();
+    const base = canvas.getBoundingClientRect();
+    const k = canvas.width / base.width;
+    const copy = document.createElement('canvas');
+    copy.width = Math.floor(r.width * k); copy.height = Math.floor(r.height * k);
+    copy.getContext('2d').drawImage(canvas, (r.left - base.left) * k, (r.top - base.top) * k,
+                                    copy.width, copy.height, 0, 0, copy.width, copy.height);
+    return Array.from(copy.getContext('2d').getImageData(0, 0, copy.width, copy.height).data);
+  });
+}
+
+describe('fictel console in the browser', () => {
+  before(async () => {
+    assert.ok(cli, 'FICTEL_CLI names the fictel binary');
+    server = await startConsole(['contact']);
+    browser = await chromium.launch({ executablePath: browserPath, args: ['--enable-unsafe-swiftshader'] });
+    page = await browser.newPage({ viewport: { width: 1000, height: 640 } });
+    page.on('pageerror', (e) => console.log('page error:', e.message));
+    await page.goto(server.url);
+    await page.waitForFunction(() => window.fictel.scene && window.fictel.frames > 3, null, { timeout: 30000 });
+  });
+
+  after(async () => {
+    if (browser) await browser.close();
+    if (server) server.child.kill('SIGINT');
+  });
+
+  test('the 3D view is drawn and shows the arm', async () => {
+    await page.screenshot({ path: join(artifacts, 'console.png'), timeout: 60000 });
+    const withArm = await mainViewPixels();
+    // Not blank: many distinct colours, not only the background.
+    const colours = new Set();
+    for (let i = 0; i < withArm.length; i += 4 * 7) colours.add((withArm[i] << 16) | (withArm[i + 1] << 8) | withArm[i + 2]);
+    assert.ok(colours.size > 50, `only ${colours.size} colours in the main view`);
+    // The arm: hiding the Panda's bodies (every body but the world's) changes a good part of the view.
+    await page.evaluate(() => window.fictel.view.bodies.forEach((b, i) => { if (i > 0) b.visible = false; }));
+    const withoutArm = await mainViewPixels();
+    await page.evaluate(() => window.fictel.view.bodies.forEach((b) => { b.visible = true; }));
+    let changed = 0;
+    for (let i = 0; i < withArm.length; i += 4) {
+      if (Math.abs(withArm[i] - withoutArm[i]) + Math.abs(withArm[i + 1] - withoutArm[i + 1]) > 30) ++changed;
+    }
+    const share = changed / (withArm.length / 4);
+    console.log(`view: ${colours.size} colours sampled, the arm covers ${(100 * share).toFixed(1)} % of it`);
+    assert.ok(share > 0.03, `the arm covers ${(100 * share).toFixed(1)} % of the main view`);
+    const scene = await page.evaluate(() => window.fictel.scene);
+    assert.ok(scene.geoms.length >= 20, `${scene.geoms.length} geoms from the MJCF`);
+  });
+
+  test('the emergency stop clicked in the page latches on the replica, and its reset clears it', async () => {
+    await page.click('#btn-stop');
+    await page.waitForFunction(() => (window.fictel.frame.replica_status & 0x10) !== 0 && window.fictel.frame.hold_reason === 6,
+                               null, { timeout: 10000 });
+    assert.equal((await frame()).operator_state, 4); // Stopped
+    await page.screenshot({ path: join(artifacts, 'console-stopped.png'), timeout: 60000 });
+    await page.click('#btn-reset');
+    await page.waitForFunction(() => (window.fictel.frame.replica_status & 0x10) === 0, null, { timeout: 10000 });
+    assert.equal((await frame()).operator_state, 0); // Disabled: engage again
+  });
+
+  test('a switch clicked in the page reaches the replica', async () => {
+    assert.equal((await frame()).replica_switches.postural_pd, true);
+    await page.click('#switch-postural_pd');
+    await page.waitForFunction(() => window.fictel.frame.replica_switches.postural_pd === false, null, { timeout: 10000 });
+    await page.click('#switch-postural_pd');
+    await page.waitForFunction(() => window.fictel.frame.replica_switches.postural_pd === true, null, { timeout: 10000 });
+  });
+
+  test('a keyboard drive moves the replica tool by the expected amount', async () => {
+    await page.keyboard.press('Enter'); // the engage gesture
+    await page.waitForFunction(() => window.fictel.frame.operator_state === 2 && !window.fictel.frame.holding,
+                               null, { timeout: 10000 });
+    await sleep(1000);
+    const info = (await page.evaluate(() => window.fictel.scene.info));
+    const start = await frame();
+    await page.keyboard.down('a'); // +y of the device (= of the replica's world)
+    await sleep(1000);
+    await page.keyboard.up('a');
+    await sleep(2000); // the link's delay and the arm's settling
+    const end = await frame();
+    const intentDy = end.intent_p[1] - start.intent_p[1];
+    const toolD = end.tcp_p.map((v, i) => v - start.tcp_p[i]);
+    const expected = info.drive_speed_m_s * 1.0; // full speed for the key's second
+    console.log(`drive: hand ${(1000 * intentDy).toFixed(1)} mm in y (expected ${(1000 * expected).toFixed(1)}), ` +
+                `tool [${toolD.map((v) => (1000 * v).toFixed(1)).join(', ')}] mm`);
+    await page.screenshot({ path: join(artifacts, 'console-driven.png'), timeout: 60000 });
+    assert.ok(Math.abs(intentDy - expected) < 0.3 * expected, `the hand moved ${intentDy} m, expected ≈ ${expected}`);
+    const wanted = info.translation_scale * intentDy;
+    assert.ok(Math.abs(toolD[1] - wanted) < 0.005, `the tool moved ${toolD[1]} m in y, the hand asked ${wanted}`);
+    assert.ok(Math.abs(toolD[0]) < 0.005 && Math.abs(toolD[2]) < 0.005, `the tool strayed: ${toolD}`);
+  });
+});
