@@ -14,7 +14,8 @@ if(FICTEL_NODE AND FICTEL_CHROMIUM AND EXISTS ${CMAKE_SOURCE_DIR}/web/node_modul
   add_test(NAME console_browser
            COMMAND ${FICTEL_NODE} --test --test-reporter=spec
                    ${CMAKE_SOURCE_DIR}/web/tests/console.test.mjs)
-  set_tests_properties(console_browser PROPERTIES LABELS console TIMEOUT 300 ENVIRONMENT
+  # Alone: a browser rendering in software beside the wall-clock network tests would disturb them.
+  set_tests_properties(console_browser PROPERTIES LABELS console TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT
     "FICTEL_CLI=$<TARGET_FILE:fictel_cli>;CHROMIUM=${FICTEL_CHROMIUM};FICTEL_CONSOLE_ARTIFACTS=${CMAKE_BINARY_DIR}/console-artifacts")
 else()
   message(WARNING "console_browser test off: needs node, chromium-headless-shell and "

@@ -39,11 +39,25 @@ case $what in
     prefix="$tmp/pre fix"
     cmake --install "$build" --prefix "$prefix" >/dev/null
     for f in bin/fictel share/fictel/configs/gains.yaml share/fictel/configs/scenarios/reach.yaml \
-      share/fictel/models/panda.xml share/fictel/models/scenes/contact.xml share/doc/fictel/LICENSE; do
+      share/fictel/models/panda.xml share/fictel/models/scenes/contact.xml share/doc/fictel/LICENSE \
+      share/fictel/web/index.html share/fictel/web/console.js; do
       [ -e "$prefix/$f" ] || fail "not installed: $f"
     done
     "$prefix/bin/fictel" --version | grep -q '^fictel ' || fail "--version"
     run_short "$prefix/bin/fictel" "$tmp/out"
+    # The installed console serves its installed page (bash's /dev/tcp: no HTTP client needed).
+    "$prefix/bin/fictel" console free-space --port 0 --duration 20 >"$tmp/console.out" 2>&1 &
+    console_pid=$!
+    for _ in $(seq 100); do grep -q '^console: ' "$tmp/console.out" && break; sleep 0.1; done
+    port=$(sed -n 's|^console: http://127.0.0.1:\([0-9]*\)/$|\1|p' "$tmp/console.out")
+    [ -n "$port" ] || fail "fictel console printed no URL: $(cat "$tmp/console.out")"
+    exec 3<>"/dev/tcp/127.0.0.1/$port"
+    printf 'GET /console.js HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n' >&3
+    status=$(head -1 <&3 | tr -d '\r')
+    exec 3<&-
+    kill -INT "$console_pid"
+    wait "$console_pid" || fail "fictel console exited $? after SIGINT"
+    [ "$status" = "HTTP/1.1 200 OK" ] || fail "the installed console's page: $status"
     grep -qF "$prefix/share/fictel/models/panda.xml" "$tmp/out/config.yaml" ||
       fail "the run's model is not the installed one: $(grep model: "$tmp/out/config.yaml")"
     # Without its data the installed binary stops and says where it looked.
@@ -77,7 +91,8 @@ case $what in
       grep -qF "$dep" <<<"$depends" || fail "Depends lacks $dep: $depends"
     done
     dpkg-deb -c "$deb" >"$tmp/contents"
-    for f in ./usr/bin/fictel ./usr/share/fictel/configs/gains.yaml ./usr/share/fictel/models/panda.xml; do
+    for f in ./usr/bin/fictel ./usr/share/fictel/configs/gains.yaml ./usr/share/fictel/models/panda.xml \
+      ./usr/share/fictel/web/index.html; do
       grep -q " $f\$" "$tmp/contents" || fail "no $f in the package"
     done
     # Unpacked anywhere (not installed: that needs root), the package's binary runs.
