@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <malloc.h>
+#include <memory>
 #include <signal.h>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <fictel/config/config.h>
 #include <fictel/config/declared_params.h>
 #include <fictel/console/console_run.h>
+#include <fictel/console/live_console.h>
 #include <fictel/robot/model_error.h>
 #include <fictel/scenarios/delay_sweep.h>
 #include <fictel/scenarios/feedback_peers.h>
@@ -83,17 +85,47 @@ std::string writtenFiles(const nlohmann::json& summary) {
   return files;
 }
 
+void printConsoleUrl(const std::string& url) {
+  std::printf("console: %s\n", url.c_str());
+  std::fflush(stdout);
+}
+
+// `--console` of `fictel run`: the page the scripted run is shown in, or none.
+struct RunConsoleOptions {
+  bool on = false;
+  fictel::console::ConsoleServerOptions server;
+};
+
 int runCommand(const std::string& name, const std::string& out_dir,
                const std::vector<std::string>& config_files,
-               const std::vector<std::string>& overrides, bool quiet, bool force) {
+               const std::vector<std::string>& overrides, bool quiet, bool force,
+               const RunConsoleOptions& live) {
   const fictel::scenarios::ScenarioSource source = fictel::scenarios::resolveScenarioSource(name);
   fictel::scenarios::ScenarioContext ctx;
+  std::unique_ptr<fictel::console::LiveConsole> console;
+  if (live.on) {
+    const auto ok = fictel::console::liveScenarios();
+    if (std::find(ok.begin(), ok.end(), source.base) == ok.end()) {
+      throw fictel::config::ConfigError("--console: scenario '" + name +
+                                        "' is not a one-arm teleoperation (free-space, contact, "
+                                        "contact-hold, rehab, ultrasound)");
+    }
+    console =
+        std::make_unique<fictel::console::LiveConsole>(live.server, source.label, printConsoleUrl);
+    ctx.live_tick = [&console](fictel::scenarios::TeleopRig& rig) { console->tick(rig); };
+  }
   ctx.out_dir = out_dir.empty() ? "runs/" + source.label : out_dir;
   ctx.progress = !quiet;
   ctx.snapshots = true;  // a run writes the scene's snapshots (sweeps opt in with --snapshots)
   ctx.out_dir_policy =
       force ? fictel::scenarios::OutDirPolicy::kClear : fictel::scenarios::OutDirPolicy::kRefuse;
-  const nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx, config_files);
+  nlohmann::json summary = fictel::scenarios::runScenario(name, overrides, ctx, config_files);
+  if (console) {
+    nlohmann::json c;
+    console->writeTo(c);
+    summary["console"] = c;
+    if (!console->error().empty()) std::fprintf(stderr, "console: %s\n", console->error().c_str());
+  }
   std::printf("%s\n", summary.dump(2).c_str());
   std::fprintf(stderr, "wrote %s/{%s}\n", ctx.out_dir.c_str(), writtenFiles(summary).c_str());
   if (summary.value("interrupted", false)) {
@@ -173,10 +205,7 @@ int peersCommand(fictel::scenarios::DelaySweepSpec spec, bool scenario_given, bo
 
 // `fictel console`: the operator console in the browser, until Ctrl-C.
 int consoleCommand(fictel::console::ConsoleRunOptions o) {
-  o.on_listening = [](const std::string& url) {
-    std::printf("console: %s\n", url.c_str());
-    std::fflush(stdout);
-  };
+  o.on_listening = printConsoleUrl;
   const nlohmann::json summary = fictel::console::runConsole(o);
   std::printf("%s\n", summary.dump(2).c_str());
   return summary.value("completed", false) ? kExitOk : kExitRunFailed;
@@ -226,6 +255,16 @@ int main(int argc, char** argv) {
   bool force = false;
   run->add_flag("--force", force,
                 "Clear an output directory that holds another run's outputs (else refused)");
+  RunConsoleOptions run_console;
+  run->add_flag("--console", run_console.on,
+                "Run on the wall clock and show it live in a web page (one-arm teleoperation)");
+  run->add_option("--port", run_console.server.port, "With --console: the page's TCP port")
+      ->capture_default_str();
+  run->add_option("--bind", run_console.server.bind,
+                  "With --console: the address; other than loopback it needs --token")
+      ->capture_default_str();
+  run->add_option("--token", run_console.server.token,
+                  "With --console: a secret every request must carry (?token=...)");
 
   auto* sweep = app.add_subcommand(
       "sweep", "Run a teleoperation scenario over a grid of link delays, feedback rates, losses");
@@ -379,7 +418,9 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (*console) return consoleCommand(console_opts);
-    if (*run) return runCommand(scenario, out_dir, config_files, overrides, quiet, force);
+    if (*run) {
+      return runCommand(scenario, out_dir, config_files, overrides, quiet, force, run_console);
+    }
     for (int i = 0; i < 2; ++i) {
       if (!*node_cmds[i]) continue;
       NodeOptions o = node_opts[i];

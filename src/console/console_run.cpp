@@ -8,6 +8,7 @@
 #include <fictel/config/config.h>
 #include <fictel/console/console_operator.h>
 #include <fictel/console/console_run.h>
+#include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
 #include <fictel/link/messages.h>
 #include <fictel/scenarios/realtime_loop.h>
@@ -20,121 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kPeriod_s = 1e-3;
-
-// The console's switches onto the master's (arm 0), and the FC's push along −z of W.
-void applySwitch(scenarios::TeleopRig& rig, const ConsoleInput& in, double force_target_N) {
-  master::MasterSwitches s = rig.master().switches();
-  auto& terms = s.interaction[0];
-  switch (in.which) {
-    case ConsoleSwitch::kForceControl:
-      s.force[0].enabled = in.on;
-      s.force[0].axes = 1u << 2;
-      s.force[0].h_d_W = {0.0, 0.0, -force_target_N, 0.0, 0.0, 0.0};
-      break;
-    case ConsoleSwitch::kLoadCompensation:
-      terms.load_compensation = in.on;
-      break;
-    case ConsoleSwitch::kPosturalPd:
-      terms.postural_pd = in.on;
-      break;
-    case ConsoleSwitch::kDynamicsCompensation:
-      terms.dynamics_compensation = in.on;
-      break;
-    case ConsoleSwitch::kHapticFeedback:
-      s.haptic_feedback = in.on;
-      break;
-    case ConsoleSwitch::kLimitFeedback:
-      s.replica_limit_feedback = in.on;
-      break;
-    case ConsoleSwitch::kVelocityMode:
-      s.mode = in.on ? link::TeleopMode::kVelocity : link::TeleopMode::kPosition;
-      break;
-  }
-  rig.setSwitches(s);
-}
-
-template <std::size_t N>
-void copy3(const Vec3& v, std::array<double, N>& out) {
-  for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = v[i];
-}
-
-void copyQuat(const Quat& q, std::array<double, 4>& out) {
-  out = {q.w(), q.x(), q.y(), q.z()};
-}
-
-// What the page shows of this cycle. No allocation.
-void fillFrame(const scenarios::TeleopRig& rig, const ConsoleOperator& op,
-               const scenarios::RealtimeLoop& loop, double force_target_N, std::uint64_t inputs,
-               ConsoleFrame& f) {
-  const auto& plant = rig.replica().plant();
-  f.cycle = loop.cycles();
-  f.time_s = rig.time();
-  copyBodyPoses(plant.model(), plant.data(), f);
-  const math::Pose& tcp = rig.replicaPose();
-  copy3(tcp.p, f.tcp_p);
-  copyQuat(tcp.q, f.tcp_q);
-  const replica::GateOutput& gate = rig.gate();
-  copy3(gate.x_d.p, f.target_p);
-  copyQuat(gate.x_d.q, f.target_q);
-  f.commanded_p = rig.master().command().arms[0].p_W_ee_d;
-  const Vec6& h = rig.replica().wrench();
-  for (int i = 0; i < 6; ++i) f.wrench[static_cast<std::size_t>(i)] = h[i];
-  copy3(Vec3(rig.device().renderedWrench().head<3>()), f.felt_force);
-  copy3(rig.device().pose().p, f.handle_p);
-  copy3(op.intendedPose().p, f.intent_p);
-  const auto& nlpd = rig.replica().controller().ic().params().nlpd.linear;
-  f.fic_saturation_m = nlpd.saturation;
-  f.fic_max_force_N = nlpd.max_force;
-  f.tracking_error_m = (gate.x_d.p - tcp.p).norm();
-  const auto& fb_in = rig.masterNode().linkEnd().feedbackIn();
-  if (fb_in.hasMessage()) {
-    f.one_way_delay_s = fb_in.monitor().lastLatency();
-    f.round_trip_s = fb_in.monitor().lastArrivalTime() - fb_in.latest().last_command_send_time_s;
-  }
-  f.k_h = rig.master().command().k_h;
-  f.grasp = rig.device().grasp();
-  f.force_target_N = force_target_N;
-  f.operator_state = static_cast<std::uint8_t>(rig.master().state());
-  f.hold_reason = static_cast<std::uint8_t>(gate.reason);
-  f.holding = gate.state != replica::GateState::kFollowing;
-  const link::Feedback& fb = rig.lastFeedback();
-  f.replica_status = fb.status;
-  f.arm_status = fb.arms[0].status;
-  f.plant_fault = (fb.arms[0].status & link::kArmPlantFault) != 0;
-  f.fc_active = (fb.arms[0].status & link::kArmForceControlActive) != 0;
-  f.load_compensation = gate.switches.load_compensation;
-  f.postural_pd = gate.switches.postural;
-  f.dynamics_compensation = gate.switches.dynamics_compensation;
-  const master::MasterSwitches& s = rig.master().switches();
-  f.haptic_feedback = s.haptic_feedback;
-  f.limit_feedback = s.replica_limit_feedback;
-  f.velocity_mode = s.mode == link::TeleopMode::kVelocity;
-  f.fc_enabled = s.force[0].enabled;
-  f.deadline_misses = loop.deadlineMisses();
-  f.cycle_work_max_us = loop.maxWork() * 1e6;
-  f.inputs = inputs;
-}
-
-std::string sceneInfo(const scenarios::TeleopRig& rig, const std::string& scenario,
-                      const ConsoleOperatorParams& op) {
-  const auto& nlpd = rig.replica().controller().ic().params().nlpd.linear;
-  const double scale = rig.master().params().mapping.translation_scale;
-  return nlohmann::json{{"scenario", scenario},
-                        {"period_s", kPeriod_s},
-                        {"drive_speed_m_s", op.speed_linear_m_s},
-                        {"drive_rate_rad_s", op.speed_angular_rad_s},
-                        {"workspace_radius_m", op.workspace_radius_m},
-                        {"translation_scale", scale},
-                        {"fic_saturation_m", nlpd.saturation},
-                        {"fic_max_force_N", nlpd.max_force},
-                        {"delay_s", rig.linkConfig().delay_s},
-                        {"loss", rig.linkConfig().loss},
-                        {"feedback_hz", rig.linkConfig().feedback_hz},
-                        {"switches", kSwitchNames},
-                        {"force_target_max_N", kMaxForceTarget_N}}
-      .dump();
-}
+constexpr double kPeriod_s = kConsolePeriod_s;
 
 }  // namespace
 
@@ -184,8 +71,11 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
 
   ConsoleServerOptions server_options = o.server;
   if (server_options.web_root.empty()) server_options.web_root = consoleWebRoot();
-  ConsoleServer server(server_options, sceneJson(rig.replica().plant().model(),
-                                                 sceneInfo(rig, source.label, op_params)));
+  ConsoleServer server(
+      server_options,
+      sceneJson(rig.replica().plant().model(),
+                sceneInfo(rig, source.label, op_params.speed_linear_m_s,
+                          op_params.speed_angular_rad_s, op_params.workspace_radius_m, true)));
   if (o.on_listening) o.on_listening(server.url());
 
   scenarios::RealtimeLoop loop(net::NodeClock{}, kPeriod_s);
@@ -224,7 +114,7 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
     faulted |= !rig.tick(op.intent(now, kPeriod_s));
     // Twice the page's frame rate, so each frame it sends is at most half a frame old.
     if (loop.cycles() % static_cast<std::uint64_t>(publish_every) == 0) {
-      fillFrame(rig, op, loop, force_target_N, inputs, frame);
+      fillFrame(rig, op.intendedPose().p, loop, force_target_N, inputs, frame);
       server.publish(frame);
     }
     loop.endCycle();

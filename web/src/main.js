@@ -68,6 +68,7 @@ function buildSwitches(names) {
     input.id = `switch-${name}`;
     input.addEventListener('change', () => send({ type: 'switch', name, on: input.checked }));
     label.append(input, ' ', kSwitchLabels[name] || name);
+    if (name === 'force_control') label.classList.add('drive-only'); // a script owns its FC
     box.append(label);
   }
 }
@@ -127,6 +128,7 @@ function connect() {
     const m = JSON.parse(e.data);
     if (m.type === 'scene') {
       state.scene = m;
+      document.body.classList.toggle('watching', !m.info.interactive);
       view.build(m);
       $('scenario').textContent = m.info.scenario;
       buildSwitches(m.info.switches);

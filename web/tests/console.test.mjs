@@ -131,3 +131,42 @@ describe('fictel console in the browser', () => {
     assert.ok(Math.abs(toolD[0]) < 0.005 && Math.abs(toolD[2]) < 0.005, `the tool strayed: ${toolD}`);
   });
 });
+
+describe('fictel run --console: a scripted run shown live', () => {
+  test('the page shows the run as it goes, paced to the wall clock, and the run ends by itself', async () => {
+    assert.ok(cli, 'FICTEL_CLI names the fictel binary');
+    const out = join(artifacts, 'live-run');
+    const child = spawn(cli, ['run', 'free-space', '--console', '--port', '0', '--quiet', '--force',
+                              '--out', out, '--set', 'teleop.duration=8'],
+                        { stdio: ['ignore', 'pipe', 'inherit'] });
+    let stdout = '';
+    const url = await new Promise((resolve, reject) => {
+      child.stdout.on('data', (d) => { stdout += d; const m = stdout.match(/console: (http:\/\/\S+)/); if (m) resolve(m[1]); });
+      child.on('exit', (code) => reject(new Error(`exited ${code} before listening`)));
+    });
+    const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+    const b = await chromium.launch({ executablePath: browserPath, args: ['--enable-unsafe-swiftshader'] });
+    try {
+      const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
+      await p.goto(url);
+      await p.waitForFunction(() => window.fictel.frame, null, { timeout: 30000 });
+      assert.equal(await p.evaluate(() => window.fictel.scene.info.interactive), false);
+      assert.equal(await p.evaluate(() => getComputedStyle(document.getElementById('btn-engage')).display), 'none');
+      const t0 = await p.evaluate(() => window.fictel.frame.t);
+      const wall0 = Date.now();
+      await sleep(2000);
+      const t1 = await p.evaluate(() => window.fictel.frame.t);
+      const rate = (t1 - t0) / ((Date.now() - wall0) / 1000);
+      console.log(`live run: ${rate.toFixed(2)} simulated s per wall-clock s`);
+      // Paced: never ahead of the wall clock (a loaded machine may hold it behind).
+      assert.ok(rate > 0.02 && rate < 1.15, `the run advanced ${rate} s per s (paced: ≤ 1)`);
+      await p.screenshot({ path: join(artifacts, 'console-live-run.png'), timeout: 60000 });
+    } finally {
+      await b.close();
+    }
+    assert.equal(await exited, 0);
+    const summary = JSON.parse(stdout.slice(stdout.indexOf('{')));
+    assert.equal(summary.completed, true);
+    assert.ok(summary.console.server.frames_sent > 10, JSON.stringify(summary.console));
+  });
+});

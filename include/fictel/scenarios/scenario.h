@@ -15,6 +15,8 @@
 
 namespace fictel::scenarios {
 
+class TeleopRig;
+
 /// What to do with an output directory that already holds files.
 enum class OutDirPolicy {
   kOverwrite,  ///< write over whatever is there (the library default, as before)
@@ -33,6 +35,11 @@ struct ScenarioContext {
   /// Write the scene's snapshots at the config's `snapshots.times_s` (MuJoCo offscreen, EGL):
   /// `fictel run` does; sweeps opt in (--snapshots); off for the library's other callers (tests).
   bool snapshots = false;
+  /// Called after every 1 ms cycle of a one-arm teleoperation run (free-space, contact,
+  /// contact-hold, rehab, ultrasound) with its rig: `fictel run --console` paces the run to the
+  /// wall clock there and shows it in a web page (console/live_console.h). It may request the
+  /// emergency stop or change the master's switches; it must not throw.
+  std::function<void(TeleopRig& rig)> live_tick{};
   /// Set by runScenario: prepares out_dir and writes config.yaml. A scenario calls ready() once
   /// its configuration is fully checked (its rig built), before it writes anything, so a config
   /// error is reported as such whatever the directory holds.

@@ -1,0 +1,54 @@
+// `fictel run SCENARIO --console`: a scripted one-arm teleoperation (free-space, contact,
+// contact-hold, rehab, ultrasound) paced to the wall clock and shown live in the console page.
+// The script drives the operator; the page watches, and may stop the run's replica (STOP, Reset)
+// or change the master's switches. Install tick() as ScenarioContext::live_tick.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <fictel/console/console_server.h>
+#include <fictel/scenarios/realtime_loop.h>
+#include <fictel/scenarios/teleop_rig.h>
+
+namespace fictel::console {
+
+/// The scenarios a live console can watch.
+std::vector<std::string> liveScenarios();
+
+class LiveConsole {
+ public:
+  /// The server starts at the first tick (it needs the rig's scene). `on_listening` gets its URL.
+  LiveConsole(ConsoleServerOptions options, std::string scenario,
+              void (*on_listening)(const std::string& url));
+  ~LiveConsole();
+  LiveConsole(const LiveConsole&) = delete;
+  LiveConsole& operator=(const LiveConsole&) = delete;
+
+  /// After each cycle of the run: waits for the cycle's wall-clock slot, applies the page's inputs,
+  /// publishes a frame. Never throws: a server that cannot start is reported by error() and the
+  /// run goes on unpaced.
+  void tick(scenarios::TeleopRig& rig) noexcept;
+
+  const std::string& error() const { return error_; }
+  /// {"url", "cycles", "deadline_misses", "inputs_applied", "server": {...}}.
+  void writeTo(nlohmann::json& s) const;
+
+ private:
+  ConsoleServerOptions options_;
+  std::string scenario_;
+  void (*on_listening_)(const std::string& url);
+  std::unique_ptr<ConsoleServer> server_;
+  std::optional<scenarios::RealtimeLoop> loop_;
+  std::string error_;
+  std::uint64_t inputs_ = 0;
+  int publish_every_ = 16;
+  ConsoleFrame frame_;
+};
+
+}  // namespace fictel::console

@@ -1,0 +1,80 @@
+#include <algorithm>
+#include <exception>
+
+#include <nlohmann/json.hpp>
+
+#include <fictel/console/console_run.h>
+#include <fictel/console/live_console.h>
+#include <fictel/console/rig_view.h>
+#include <fictel/console/scene_json.h>
+
+namespace fictel::console {
+
+std::vector<std::string> liveScenarios() {
+  return {"free-space", "contact", "contact-hold", "rehab", "ultrasound"};
+}
+
+LiveConsole::LiveConsole(ConsoleServerOptions options, std::string scenario,
+                         void (*on_listening)(const std::string& url))
+    : options_(std::move(options)), scenario_(std::move(scenario)), on_listening_(on_listening) {
+  if (options_.web_root.empty()) options_.web_root = consoleWebRoot();  // throws before the run
+  publish_every_ =
+      std::max(1, static_cast<int>(1.0 / (options_.frame_hz * kConsolePeriod_s) / 2.0));
+}
+
+LiveConsole::~LiveConsole() = default;
+
+void LiveConsole::tick(scenarios::TeleopRig& rig) noexcept {
+  if (!error_.empty()) return;
+  if (!server_) {
+    try {
+      const double ws = rig.device().limits().workspace_radius_m;
+      server_ = std::make_unique<ConsoleServer>(
+          options_, sceneJson(rig.replica().plant().model(),
+                              sceneInfo(rig, scenario_, 0.0, 0.0, ws, /*interactive=*/false)));
+      loop_.emplace(net::NodeClock{}, kConsolePeriod_s);
+      if (on_listening_) on_listening_(server_->url());
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      return;
+    }
+  }
+  (void)loop_->waitNext();
+  ConsoleInput in;
+  while (server_->pollInput(in)) {
+    ++inputs_;
+    // The script is the operator: the page may stop the replica and switch, not drive.
+    if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kStop) {
+      rig.requestStop();
+    } else if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kReset) {
+      rig.requestStopReset();
+    } else if (in.kind == InputKind::kSwitch && in.which != ConsoleSwitch::kForceControl) {
+      (void)applySwitch(rig, in, 0.0);  // the script's FC schedule owns the FC
+    }
+  }
+  if (loop_->cycles() % static_cast<std::uint64_t>(publish_every_) == 0) {
+    fillFrame(rig, rig.device().pose().p, *loop_, 0.0, inputs_, frame_);
+    server_->publish(frame_);
+  }
+  loop_->endCycle();
+}
+
+void LiveConsole::writeTo(nlohmann::json& s) const {
+  if (!error_.empty()) {
+    s["error"] = error_;
+    return;
+  }
+  if (!server_) return;
+  const ConsoleServerCounters& k = server_->counters();
+  s["url"] = server_->url();
+  s["inputs_applied"] = inputs_;
+  s["server"] = {{"clients_total", k.clients_total.load()},
+                 {"frames_sent", k.frames_sent.load()},
+                 {"frames_skipped", k.frames_skipped.load()},
+                 {"inputs_refused", k.inputs_refused.load()}};
+  nlohmann::json rt;
+  loop_->writeTo(rt);
+  s["realtime"] = rt;
+}
+
+}  // namespace fictel::console
