@@ -85,6 +85,22 @@ std::string writtenFiles(const nlohmann::json& summary) {
   return files;
 }
 
+// An --operator-from file holds the operator and nothing else: a recording that changed gains or
+// the link would not compare methods on the same footing.
+void checkOperatorFile(const std::string& path) {
+  const fictel::config::Config f = fictel::config::Config::loadFile(path);
+  for (const std::string& key : f.leafKeys()) {
+    if (key.rfind("teleop.keyframes", 0) != 0 && key != "teleop.duration") {
+      throw fictel::config::ConfigError("--operator-from '" + path + "': key '" + key +
+                                        "' is not the operator's (teleop.keyframes, "
+                                        "teleop.duration)");
+    }
+  }
+  if (!f.has("teleop.keyframes")) {
+    throw fictel::config::ConfigError("--operator-from '" + path + "': no 'teleop.keyframes'");
+  }
+}
+
 void printConsoleUrl(const std::string& url) {
   std::printf("console: %s\n", url.c_str());
   std::fflush(stdout);
@@ -255,6 +271,11 @@ int main(int argc, char** argv) {
   bool force = false;
   run->add_flag("--force", force,
                 "Clear an output directory that holds another run's outputs (else refused)");
+  std::string operator_from;
+  run->add_option("--operator-from", operator_from,
+                  "Replay an operator recorded by `fictel console --record` (a teleop.keyframes "
+                  "file) instead of the scenario's script")
+      ->check(CLI::ExistingFile);
   RunConsoleOptions run_console;
   run->add_flag("--console", run_console.on,
                 "Run on the wall clock and show it live in a web page (one-arm teleoperation)");
@@ -370,6 +391,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   console->add_option("--set", console_opts.overrides,
                       "Override a config value: key=value (repeatable)");
+  console->add_option("--record", console_opts.record_path,
+                      "Record the operator's hand to FILE (replay: fictel run SCENARIO "
+                      "--operator-from FILE)");
 
   auto* list = app.add_subcommand("list", "List the scenarios `fictel run` knows");
   auto* params = app.add_subcommand(
@@ -419,6 +443,10 @@ int main(int argc, char** argv) {
     }
     if (*console) return consoleCommand(console_opts);
     if (*run) {
+      if (!operator_from.empty()) {
+        checkOperatorFile(operator_from);
+        config_files.push_back(operator_from);  // over the scenario, before the other --config
+      }
       return runCommand(scenario, out_dir, config_files, overrides, quiet, force, run_console);
     }
     for (int i = 0; i < 2; ++i) {

@@ -5,7 +5,7 @@ include(GNUInstallDirs)
 find_package(Boost 1.74 REQUIRED)
 fictel_add_module(console
   SOURCES console_input.cpp console_operator.cpp scene_json.cpp console_server.cpp rig_view.cpp
-          console_run.cpp live_console.cpp
+          console_run.cpp live_console.cpp session_recorder.cpp
   DEPS fictel_scenarios Boost::headers mujoco::mujoco nlohmann_json::nlohmann_json
        Threads::Threads)
 # GCC 12's -Wnull-dereference is a middle-end warning: it fires inside Asio's inlined scheduler

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include <fictel/console/console_run.h>
 #include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
+#include <fictel/console/session_recorder.h>
 #include <fictel/link/messages.h>
 #include <fictel/scenarios/realtime_loop.h>
 #include <fictel/scenarios/scenario.h>
@@ -78,6 +80,11 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
                           op_params.speed_angular_rad_s, op_params.workspace_radius_m, true)));
   if (o.on_listening) o.on_listening(server.url());
 
+  std::unique_ptr<SessionRecorder> recorder;
+  if (!o.record_path.empty()) {
+    recorder = std::make_unique<SessionRecorder>(o.record_path, source.label);
+  }
+
   scenarios::RealtimeLoop loop(net::NodeClock{}, kPeriod_s);
   ConsoleFrame frame;
   double force_target_N = 10.0;
@@ -111,7 +118,9 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
         op.apply(in, now);
       }
     }
-    faulted |= !rig.tick(op.intent(now, kPeriod_s));
+    const sim::OperatorIntent intent = op.intent(now, kPeriod_s);
+    if (recorder) recorder->record(now, intent);
+    faulted |= !rig.tick(intent);
     // Twice the page's frame rate, so each frame it sends is at most half a frame old.
     if (loop.cycles() % static_cast<std::uint64_t>(publish_every) == 0) {
       fillFrame(rig, op.intendedPose().p, loop, force_target_N, inputs, frame);
@@ -120,6 +129,7 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
     loop.endCycle();
   }
 
+  if (recorder) recorder->finish(rig.time());
   const ConsoleServerCounters& k = server.counters();
   // Ctrl-C is how a console session normally ends: it completes either way.
   nlohmann::json summary = {{"completed", true},
@@ -141,6 +151,12 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
   nlohmann::json rt;
   loop.writeTo(rt);
   summary["realtime"] = rt;
+  if (recorder) {
+    summary["recording"] = {{"file", recorder->path()},
+                            {"keyframes", recorder->keyframes()},
+                            {"lost", recorder->lost()},
+                            {"tilt_not_recorded", recorder->tiltSeen()}};
+  }
   return summary;
 }
 

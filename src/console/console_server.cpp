@@ -88,6 +88,7 @@ struct ConsoleServer::Impl {
   void tick();
   void onHttpRequest(tcp::socket socket, http::request<http::string_body> req);
   void onInput(WsSession& from, const std::string& text);
+  void onClientGone();
   void closeAll();
   ConsoleServerCounters& counters() { return owner.counters_; }
 
@@ -159,7 +160,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   }
 
   void close() {
-    if (open_) --server_.counters().clients_connected;
+    if (open_) {
+      --server_.counters().clients_connected;
+      server_.onClientGone();
+    }
     open_ = false;
     beast::error_code ec;
     ws_.next_layer().shutdown(tcp::socket::shutdown_both, ec);
@@ -316,6 +320,14 @@ void ConsoleServer::Impl::onInput(WsSession& from, const std::string& text) {
   } else {
     ++counters().inputs_overflow;
   }
+}
+
+// A page that goes away (closed, crashed, dropped) can no longer release a key it held: the hand
+// stops where it is (the clutch and every switch stay as they were).
+void ConsoleServer::Impl::onClientGone() {
+  ConsoleInput stop_driving;
+  stop_driving.kind = InputKind::kDrive;
+  if (!owner.inputs_.push(stop_driving)) ++counters().inputs_overflow;
 }
 
 void ConsoleServer::Impl::tick() {

@@ -21,3 +21,6 @@ else()
   message(WARNING "console_browser test off: needs node, chromium-headless-shell and "
                   "web/node_modules (scripts/setup.sh installs them)")
 endif()
+# A recorded console session replayed through the closed loop (the contact scene, 2 × 6 s).
+fictel_add_test(test_console_replay SOURCES session_recorder_test.cpp LABELS integration console
+                TIMEOUT 300)

@@ -239,6 +239,31 @@ TEST(ConsoleServer, AClientThatStopsReadingIsDroppedAndNeverStallsTheLoopOrTheOt
   EXPECT_EQ(server.counters().clients_connected.load(), 1u);
 }
 
+TEST(ConsoleServer, APageThatGoesAwayStopsTheDrive) {
+  ConsoleServer server(options(), R"({"type":"scene"})");
+  {
+    Client c;
+    c.open(server.port());
+    ASSERT_EQ(c.read()["type"], "scene");
+    c.send(R"({"type":"drive","v":[1,0,0],"w":[0,0,0]})");
+    ConsoleInput in;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!server.pollInput(in) && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_DOUBLE_EQ(in.v[0], 1.0);
+  }  // the page's connection closes with the key still held
+  ConsoleInput in;
+  in.v = {9.0, 9.0, 9.0};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!server.pollInput(in) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(in.kind, InputKind::kDrive);
+  EXPECT_EQ(in.v, (std::array<double, 3>{0.0, 0.0, 0.0}));
+  EXPECT_EQ(in.w, (std::array<double, 3>{0.0, 0.0, 0.0}));
+}
+
 TEST(ConsoleServer, LoopbackAddresses) {
   EXPECT_TRUE(isLoopback("127.0.0.1"));
   EXPECT_TRUE(isLoopback("127.3.2.1"));

@@ -16,6 +16,8 @@ const artifacts = process.env.FICTEL_CONSOLE_ARTIFACTS || 'console-artifacts';
 mkdirSync(artifacts, { recursive: true });
 
 let server, browser, page;
+const recording = join(artifacts, 'session.yaml');
+let driven = null; // the keyboard test's tool displacement, for the replay
 const frame = () => page.evaluate(() => window.fictel.frame);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
@@ -53,7 +55,7 @@ async function mainViewPixels() {
 describe('fictel console in the browser', () => {
   before(async () => {
     assert.ok(cli, 'FICTEL_CLI names the fictel binary');
-    server = await startConsole(['contact']);
+    server = await startConsole(['contact', '--record', recording]);
     browser = await chromium.launch({ executablePath: browserPath, args: ['--enable-unsafe-swiftshader'] });
     page = await browser.newPage({ viewport: { width: 1000, height: 640 } });
     page.on('pageerror', (e) => console.log('page error:', e.message));
@@ -63,7 +65,11 @@ describe('fictel console in the browser', () => {
 
   after(async () => {
     if (browser) await browser.close();
-    if (server) server.child.kill('SIGINT');
+    if (server) {
+      const exited = new Promise((resolve) => server.child.on('exit', resolve));
+      server.child.kill('SIGINT');
+      await exited; // the recording is complete once the console has stopped
+    }
   });
 
   test('the 3D view is drawn and shows the arm', async () => {
@@ -126,6 +132,7 @@ describe('fictel console in the browser', () => {
                 `tool [${toolD.map((v) => (1000 * v).toFixed(1)).join(', ')}] mm`);
     await page.screenshot({ path: join(artifacts, 'console-driven.png'), timeout: 60000 });
     assert.ok(Math.abs(intentDy - expected) < 0.3 * expected, `the hand moved ${intentDy} m, expected ≈ ${expected}`);
+    driven = { start: start.t, tool: toolD };
     const wanted = info.translation_scale * intentDy;
     assert.ok(Math.abs(toolD[1] - wanted) < 0.005, `the tool moved ${toolD[1]} m in y, the hand asked ${wanted}`);
     assert.ok(Math.abs(toolD[0]) < 0.005 && Math.abs(toolD[2]) < 0.005, `the tool strayed: ${toolD}`);
@@ -168,5 +175,38 @@ describe('fictel run --console: a scripted run shown live', () => {
     const summary = JSON.parse(stdout.slice(stdout.indexOf('{')));
     assert.equal(summary.completed, true);
     assert.ok(summary.console.server.frames_sent > 10, JSON.stringify(summary.console));
+  });
+});
+
+describe('a recorded console session, replayed', () => {
+  test('fictel run contact --operator-from replays the hand: the tool moves as it did', async () => {
+    assert.ok(driven, 'the keyboard test ran and recorded');
+    const run = (extra) => new Promise((resolve) => {
+      const out = join(artifacts, `replay${extra.length ? '-' + extra[1].split('=')[1] : ''}`);
+      const child = spawn(cli, ['run', 'contact', '--operator-from', recording, '--quiet', '--force', '--out', out, ...extra],
+                          { stdio: ['ignore', 'pipe', 'inherit'] });
+      let stdout = '';
+      child.stdout.on('data', (d) => { stdout += d; });
+      child.on('exit', (code) => resolve({ code, summary: JSON.parse(stdout.slice(stdout.indexOf('{'))), out }));
+    });
+    const replay = await run([]);
+    assert.equal(replay.code, 0);
+    assert.equal(replay.summary.completed, true);
+    // The replayed tool's path at the keyboard test's times: from its log (t, x, y, z columns).
+    const { readFileSync } = await import('node:fs');
+    const rows = readFileSync(join(replay.out, 'log.csv'), 'utf8').trim().split('\n');
+    const header = rows[0].split(',');
+    const col = (name) => header.indexOf(name);
+    const [it, iy] = ['time', 'y'].map(col);
+    assert.ok(it >= 0 && iy >= 0, `log columns: ${header.slice(0, 12)}`);
+    const at = (t) => rows.slice(1).map((r) => r.split(',').map(Number)).find((r) => r[it] >= t - 1e-9);
+    const a = at(driven.start), b = at(driven.start + 3.0);
+    const dy = b[iy] - a[iy];
+    console.log(`replay: the tool moved ${(1000 * dy).toFixed(1)} mm in y (live: ${(1000 * driven.tool[1]).toFixed(1)} mm)`);
+    assert.ok(Math.abs(dy - driven.tool[1]) < 0.002, `replayed ${dy} m, live ${driven.tool[1]} m`);
+    // Against another feedback method: the same hand, another controller.
+    const direct = await run(['--set', 'master.feedback.method=direct']);
+    assert.equal(direct.code, 0);
+    assert.equal(direct.summary.completed, true);
   });
 });

@@ -24,6 +24,9 @@ struct ConsoleRunOptions {
   std::vector<std::string> overrides, config_files;
   ConsoleServerOptions server;
   double duration_s = 0.0;  ///< 0: until stopped
+  /// Non-empty: the operator's hand is recorded there (session_recorder.h), for
+  /// `fictel run SCENARIO --operator-from FILE`.
+  std::string record_path;
   bool quiet = false;
   /// Called once the server listens, with its URL (the CLI prints it; tests read it).
   void (*on_listening)(const std::string& url) = nullptr;
