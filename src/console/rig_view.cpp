@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include <fictel/console/rig_view.h>
@@ -98,10 +101,29 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
   f.limit_feedback = s.replica_limit_feedback;
   f.velocity_mode = s.mode == link::TeleopMode::kVelocity;
   f.fc_enabled = s.force[0].enabled;
+  const robot::JointLimits& lim = rig.replica().model().limits();
+  const JointVec& q = rig.replicaStateBefore().q;
+  for (int i = 0; i < 7; ++i) {
+    const double half = 0.5 * (lim.q_max[i] - lim.q_min[i]);
+    const double margin = std::min(q[i] - lim.q_min[i], lim.q_max[i] - q[i]) / half;
+    f.joint_margin[static_cast<std::size_t>(i)] = static_cast<float>(std::clamp(margin, 0.0, 1.0));
+  }
   f.deadline_misses = loop.deadlineMisses();
   f.cycle_work_max_us = loop.maxWork() * 1e6;
   f.inputs = inputs;
 }
+
+namespace {
+
+// The MuJoCo body each of the replica's joints moves (the page tints it near a limit).
+std::vector<int> jointBodies(const scenarios::TeleopRig& rig) {
+  const auto& plant = rig.replica().plant();
+  std::vector<int> bodies;
+  for (const int j : plant.joints(0).joint_id) bodies.push_back(plant.model().jnt_bodyid[j]);
+  return bodies;
+}
+
+}  // namespace
 
 std::string sceneInfo(const scenarios::TeleopRig& rig, const std::string& scenario,
                       double drive_speed_m_s, double drive_rate_rad_s, double workspace_radius_m,
@@ -121,6 +143,7 @@ std::string sceneInfo(const scenarios::TeleopRig& rig, const std::string& scenar
                         {"loss", rig.linkConfig().loss},
                         {"feedback_hz", rig.linkConfig().feedback_hz},
                         {"switches", kSwitchNames},
+                        {"joint_bodies", jointBodies(rig)},
                         {"force_target_max_N", kMaxForceTarget_N}}
       .dump();
 }

@@ -144,6 +144,7 @@ std::string frameJson(const ConsoleFrame& f) {
               {"haptic_feedback", f.haptic_feedback},
               {"limit_feedback", f.limit_feedback},
               {"velocity_mode", f.velocity_mode}}},
+            {"joint_margin", f.joint_margin},
             {"deadline_misses", f.deadline_misses},
             {"cycle_work_max_us", f.cycle_work_max_us},
             {"inputs", f.inputs}};

@@ -24,3 +24,5 @@ endif()
 # A recorded console session replayed through the closed loop (the contact scene, 2 × 6 s).
 fictel_add_test(test_console_replay SOURCES session_recorder_test.cpp LABELS integration console
                 TIMEOUT 300)
+fictel_add_test(test_console_rig_view SOURCES rig_view_test.cpp LIBS fictel_test_alloc_counter
+                LABELS integration console)

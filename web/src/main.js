@@ -82,12 +82,16 @@ function warnings(f) {
   if (f.arm_status & 0x1) w.push('MA: limits reached (closest feasible step)');
   if (f.arm_status & 0x8) w.push('torque limit clipped the command');
   if (f.arm_status & 0x10) w.push('a joint is near its limit');
+  (f.joint_margin || []).forEach((m, i) => {
+    if (m < 0.1) w.push(`joint ${i + 1}: ${(100 * m).toFixed(0)} % of its half-range left before its limit`);
+  });
   if (f.deadline_misses > 0) w.push(`${f.deadline_misses} cycles missed their 1 ms deadline`);
   return w;
 }
 
 function showFrame(f) {
   view.update(f);
+  if (state.scene) view.tintJoints(state.scene.info.joint_bodies, f.joint_margin || []);
   $('time').textContent = f.t.toFixed(1);
   $('operator-state').textContent = kOperatorStates[f.operator_state] || f.operator_state;
   $('replica-state').textContent = f.holding ? `holding (${kHoldReasons[f.hold_reason] || f.hold_reason})` : 'following';

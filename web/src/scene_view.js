@@ -6,6 +6,8 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 const kNewtonToMetre = 0.004; // arrow length per newton
+const kTintFrom = 0.2;        // a joint's body turns red as its residual range goes below this
+const kLimitRed = new THREE.Color(1, 0.1, 0.05);
 
 function quat(q) { return new THREE.Quaternion(q[1], q[2], q[3], q[0]); } // MuJoCo (w x y z)
 
@@ -102,6 +104,7 @@ export class SceneView {
       mesh.position.fromArray(g.pos);
       mesh.quaternion.copy(quat(g.quat));
       mesh.name = g.name || '';
+      material.userData.base = material.color.clone();
       this.bodies[g.body].add(mesh);
     }
     for (const k of Object.keys(this.overlays)) this.overlays[k].visible = true;
@@ -127,6 +130,20 @@ export class SceneView {
       o.wrench.setDirection(force.clone().normalize());
       o.wrench.setLength(Math.max(0.03, n * kNewtonToMetre), 0.02, 0.012);
     }
+  }
+
+  // The residual range of motion as a cue: each joint's body reddens as it nears a limit.
+  tintJoints(jointBodies, margins) {
+    if (!jointBodies) return;
+    jointBodies.forEach((b, i) => {
+      const group = this.bodies[b];
+      if (!group) return;
+      const s = Math.min(1, Math.max(0, 1 - margins[i] / kTintFrom));
+      for (const mesh of group.children) {
+        const m = mesh.material;
+        if (m && m.userData.base) m.color.copy(m.userData.base).lerp(kLimitRed, s);
+      }
+    });
   }
 
   render() {

@@ -36,6 +36,10 @@ struct ConsoleFrame {
   double grasp = 0.0;                   ///< the device's grasp DoF
   double force_target_N = 0.0;          ///< the FC's target push [N]
 
+  /// Each joint's residual range: the distance to its nearer limit over half its range (1 at
+  /// mid-range, 0 at a limit), from the replica's measured q.
+  std::array<float, 7> joint_margin{};
+
   std::uint8_t operator_state = 0;  ///< link::OperatorState
   std::uint8_t hold_reason = 0;     ///< replica::HoldReason of the gate
   bool holding = false;             ///< the replica holds (watchdog, clutch, stop, ...)

@@ -1,0 +1,54 @@
+// What the console reads from the rig: the frame (poses, the residual range of each joint), the
+// scene's info, without allocating in the loop.
+#include <alloc_counter.h>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fictel/console/rig_view.h>
+#include <fictel/console/scene_json.h>
+#include <fictel/scenarios/scenario.h>
+
+namespace fictel::console {
+namespace {
+
+TEST(RigView, TheFrameGivesEachJointsResidualRangeAndAllocatesNothing) {
+  // Joint 1 at 2.75 rad: 0.147 rad from its 2.8973 rad limit, 5 % of its half-range.
+  const config::Config c = scenarios::loadScenarioConfig(
+      "contact", {"plant.initial_q=[2.75, 0, 0, -1.5707963, 0, 1.5707963, 0.7853982]"});
+  scenarios::TeleopRig rig(c);
+  ASSERT_TRUE(rig.tick(sim::OperatorIntent{}));
+  scenarios::RealtimeLoop loop(net::NodeClock{}, kConsolePeriod_s);
+  ConsoleFrame f;
+  {
+    fictel::testing::AllocationGuard guard;
+    fillFrame(rig, Vec3::Zero(), loop, 10.0, 0, f);
+    EXPECT_EQ(guard.count(), 0u);
+  }
+  EXPECT_NEAR(f.joint_margin[0], (2.8973 - 2.75) / 2.8973, 0.01);
+  EXPECT_GT(f.joint_margin[3], 0.95);  // joint 4 at mid-range
+  for (float m : f.joint_margin) {
+    EXPECT_GE(m, 0.0f);
+    EXPECT_LE(m, 1.0f);
+  }
+  EXPECT_GT(f.body_count, 8);
+  EXPECT_NEAR(f.tcp_p[2], rig.replicaPose().p.z(), 1e-12);
+  const nlohmann::json j = nlohmann::json::parse(frameJson(f));
+  EXPECT_EQ(j["joint_margin"].size(), 7u);
+  EXPECT_EQ(j["bodies"].size(), static_cast<std::size_t>(f.body_count));
+
+  const nlohmann::json info =
+      nlohmann::json::parse(sceneInfo(rig, "contact", 0.04, 0.5, 0.07, true));
+  const auto bodies = info["joint_bodies"].get<std::vector<int>>();
+  ASSERT_EQ(bodies.size(), 7u);
+  EXPECT_EQ(std::set<int>(bodies.begin(), bodies.end()).size(), 7u);  // one body per joint
+  EXPECT_TRUE(std::is_sorted(bodies.begin(), bodies.end()));          // the chain, base to hand
+  const nlohmann::json scene =
+      nlohmann::json::parse(sceneJson(rig.replica().plant().model(), info.dump()));
+  EXPECT_GE(scene["geoms"].size(), 20u);
+  EXPECT_EQ(scene["info"]["scenario"], "contact");
+}
+
+}  // namespace
+}  // namespace fictel::console
