@@ -32,6 +32,16 @@ bool readNumber(const json& j, const std::string& field, double lo, double hi, d
   return true;
 }
 
+// The field "value", a finite number in [0, hi].
+bool readValue(const json& msg, double hi, double& out, std::string& error) {
+  const auto it = msg.find("value");
+  if (it == msg.end()) {
+    error = "'value' must be a number";
+    return false;
+  }
+  return readNumber(*it, "value", 0.0, hi, out, error);
+}
+
 bool readVector(const json& msg, const char* key, std::array<double, 3>& out, std::string& error) {
   const auto it = msg.find(key);
   if (it == msg.end() || !it->is_array() || it->size() != 3) {
@@ -102,18 +112,14 @@ ParsedInput parseConsoleInput(std::string_view text) {
     in.button = static_cast<ConsoleButton>(index);
   } else if (type == "grasp") {
     in.kind = InputKind::kGrasp;
-    const auto it = msg.find("value");
-    ok = it != msg.end() && readNumber(*it, "value", 0.0, 1.0, in.value, error);
-    if (it == msg.end()) error = "'value' must be a number";
+    ok = readValue(msg, 1.0, in.value, error);
   } else if (type == "switch") {
     in.kind = InputKind::kSwitch;
     ok = readName(msg, kSwitchNames, index, error) && readFlag(msg, "on", in.on, error);
     in.which = static_cast<ConsoleSwitch>(index);
   } else if (type == "force") {
     in.kind = InputKind::kForceTarget;
-    const auto it = msg.find("value");
-    ok = it != msg.end() && readNumber(*it, "value", 0.0, kMaxForceTarget_N, in.value, error);
-    if (it == msg.end()) error = "'value' must be a number";
+    ok = readValue(msg, kMaxForceTarget_N, in.value, error);
   } else {
     return failure("'type' is " + json(type).dump() +
                    ": not one of drive, button, grasp, switch, force");
