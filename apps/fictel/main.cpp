@@ -391,6 +391,11 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   console->add_option("--set", console_opts.overrides,
                       "Override a config value: key=value (repeatable)");
+  console
+      ->add_option("--max-delay", console_opts.max_delay_s,
+                   "Longest one-way link delay [s] the page may set (sizes the link's queues)")
+      ->check(CLI::Range(0.0, fictel::scenarios::kMaxLinkDelay_s))
+      ->capture_default_str();
   console->add_option("--record", console_opts.record_path,
                       "Record the operator's hand to FILE (replay: fictel run SCENARIO "
                       "--operator-from FILE)");

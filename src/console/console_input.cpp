@@ -120,9 +120,18 @@ ParsedInput parseConsoleInput(std::string_view text) {
   } else if (type == "force") {
     in.kind = InputKind::kForceTarget;
     ok = readValue(msg, kMaxForceTarget_N, in.value, error);
+  } else if (type == "link") {
+    in.kind = InputKind::kLink;
+    const auto d = msg.find("delay_s");
+    const auto l = msg.find("loss");
+    ok = d != msg.end() && l != msg.end() &&
+         readNumber(*d, "delay_s", 0.0, kMaxConsoleDelay_s, in.delay_s, error) &&
+         readNumber(*l, "loss", 0.0, 1.0, in.value, error);
+    if (d == msg.end()) error = "'delay_s' must be a number";
+    if (d != msg.end() && l == msg.end()) error = "'loss' must be a number";
   } else {
     return failure("'type' is " + json(type).dump() +
-                   ": not one of drive, button, grasp, switch, force");
+                   ": not one of drive, button, grasp, switch, force, link");
   }
   if (!ok) return failure(error);
   p.ok = true;

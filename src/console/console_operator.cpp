@@ -56,6 +56,7 @@ void ConsoleOperator::apply(const ConsoleInput& in, double now_s) {
       break;
     case InputKind::kSwitch:
     case InputKind::kForceTarget:
+    case InputKind::kLink:
       break;
   }
 }

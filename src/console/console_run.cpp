@@ -65,7 +65,8 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
                               "contact, contact-hold or a file over one");
   }
   const config::Config c = scenarios::loadScenarioConfig(o.scenario, o.overrides, o.config_files);
-  scenarios::TeleopRig rig(c);
+  const double configured = c.number("link.delay_s") + c.number("link.jitter_s");
+  scenarios::TeleopRig rig(c, std::max(o.max_delay_s, configured));
 
   ConsoleOperatorParams op_params;
   op_params.workspace_radius_m = 0.9 * rig.device().limits().workspace_radius_m;
@@ -88,7 +89,7 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
   scenarios::RealtimeLoop loop(net::NodeClock{}, kPeriod_s);
   ConsoleFrame frame;
   double force_target_N = 10.0;
-  std::uint64_t inputs = 0;
+  std::uint64_t inputs = 0, link_refused = 0;
   bool faulted = false;
   const int publish_every =
       std::max(1, static_cast<int>(1.0 / (server_options.frame_hz * kPeriod_s) / 2.0));
@@ -105,6 +106,8 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
         rig.requestStopReset();
       } else if (in.kind == InputKind::kSwitch) {
         applySwitch(rig, in, force_target_N);
+      } else if (in.kind == InputKind::kLink) {
+        if (!rig.setLinkImpairment(in.delay_s, in.value).empty()) ++link_refused;
       } else if (in.kind == InputKind::kForceTarget) {
         force_target_N = in.value;
         if (rig.master().switches().force[0].enabled) {
@@ -124,6 +127,7 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
     // Twice the page's frame rate, so each frame it sends is at most half a frame old.
     if (loop.cycles() % static_cast<std::uint64_t>(publish_every) == 0) {
       fillFrame(rig, op.intendedPose().p, loop, force_target_N, inputs, frame);
+      frame.link_refused = link_refused;
       server.publish(frame);
     }
     loop.endCycle();

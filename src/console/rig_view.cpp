@@ -85,6 +85,8 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
   f.k_h = rig.master().command().k_h;
   f.grasp = rig.device().grasp();
   f.force_target_N = force_target_N;
+  f.link_delay_s = rig.linkConfig().delay_s;
+  f.link_loss = rig.linkConfig().loss;
   f.operator_state = static_cast<std::uint8_t>(rig.master().state());
   f.hold_reason = static_cast<std::uint8_t>(gate.reason);
   f.holding = gate.state != replica::GateState::kFollowing;
@@ -130,21 +132,23 @@ std::string sceneInfo(const scenarios::TeleopRig& rig, const std::string& scenar
                       bool interactive) {
   const auto& nlpd = rig.replica().controller().ic().params().nlpd.linear;
   const double scale = rig.master().params().mapping.translation_scale;
-  return nlohmann::json{{"scenario", scenario},
-                        {"interactive", interactive},
-                        {"period_s", kConsolePeriod_s},
-                        {"drive_speed_m_s", drive_speed_m_s},
-                        {"drive_rate_rad_s", drive_rate_rad_s},
-                        {"workspace_radius_m", workspace_radius_m},
-                        {"translation_scale", scale},
-                        {"fic_saturation_m", nlpd.saturation},
-                        {"fic_max_force_N", nlpd.max_force},
-                        {"delay_s", rig.linkConfig().delay_s},
-                        {"loss", rig.linkConfig().loss},
-                        {"feedback_hz", rig.linkConfig().feedback_hz},
-                        {"switches", kSwitchNames},
-                        {"joint_bodies", jointBodies(rig)},
-                        {"force_target_max_N", kMaxForceTarget_N}}
+  return nlohmann::json{
+      {"scenario", scenario},
+      {"interactive", interactive},
+      {"period_s", kConsolePeriod_s},
+      {"drive_speed_m_s", drive_speed_m_s},
+      {"drive_rate_rad_s", drive_rate_rad_s},
+      {"workspace_radius_m", workspace_radius_m},
+      {"translation_scale", scale},
+      {"fic_saturation_m", nlpd.saturation},
+      {"fic_max_force_N", nlpd.max_force},
+      {"delay_s", rig.linkConfig().delay_s},
+      {"loss", rig.linkConfig().loss},
+      {"feedback_hz", rig.linkConfig().feedback_hz},
+      {"max_delay_s", scenarios::sizingDelay(rig.linkConfig()) - rig.linkConfig().jitter_s},
+      {"switches", kSwitchNames},
+      {"joint_bodies", jointBodies(rig)},
+      {"force_target_max_N", kMaxForceTarget_N}}
       .dump();
 }
 

@@ -39,6 +39,26 @@ Status SimulatedChannel::configure(const SimulatedChannelParams& params) {
   return {};
 }
 
+Status SimulatedChannel::retune(const SimulatedChannelParams& params) {
+  if (std::string err = params.validate(); !err.empty()) return Status::invalid(std::move(err));
+  if (params.max_datagram_bytes != params_.max_datagram_bytes) {
+    return Status::invalid("max_datagram_bytes cannot change online");
+  }
+  if ((params.duplicate_probability > 0.0) != (params_.duplicate_probability > 0.0)) {
+    return Status::invalid("duplicate_probability cannot be switched on or off online");
+  }
+  SimulatedChannelParams need = params;
+  need.capacity = 0;  // what the new delay needs, not what was asked for
+  if (need.effectiveCapacity() > capacity_) {
+    return Status::invalid("delay_s = " + std::to_string(params.maxDelay()) + " s needs " +
+                           std::to_string(need.effectiveCapacity()) +
+                           " datagrams in flight; the queue holds " + std::to_string(capacity_));
+  }
+  params_ = params;
+  params_.capacity = capacity_;
+  return {};
+}
+
 void SimulatedChannel::reset() {
   // Highest slot ids at the bottom so slots are handed out 0, 1, 2, ...
   free_.resize(capacity_);  // within the capacity reserved by configure(): no allocation

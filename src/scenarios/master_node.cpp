@@ -28,7 +28,7 @@ master::MasterParams masterParams(const config::Config& c, const LinkConfig& l,
   p.mapping.q_handle_ee = master::alignedHandleOffset(p.mapping.q_W_D, start.q);
   // The echoed send time of a feedback is up to a round trip plus a feedback period old (more
   // under loss): keep the sent targets for longer than that.
-  p.history_s = 2.0 * (l.delay_s + l.jitter_s) + 4.0 / l.feedback_hz + 1.0;
+  p.history_s = 2.0 * sizingDelay(l) + 4.0 / l.feedback_hz + 1.0;
   return p;
 }
 

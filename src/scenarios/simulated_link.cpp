@@ -38,6 +38,11 @@ link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std
   w.sender_rate_hz = kCommandRate_hz;
   w.receiver_poll_period_s = kTick_s;
   w.seed = seed;
+  if (sizingDelay(l) > l.delay_s + l.jitter_s) {  // room for a longer delay set online
+    link::SimulatedChannelParams longest = w;
+    longest.delay_s = sizingDelay(l);
+    w.capacity = longest.effectiveCapacity();
+  }
   return w;
 }
 

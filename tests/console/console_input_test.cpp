@@ -30,6 +30,12 @@ TEST(ConsoleInput, ParsesEachKind) {
   ASSERT_TRUE(p.ok) << p.error;
   EXPECT_DOUBLE_EQ(p.input.value, 0.75);
 
+  p = parseConsoleInput(R"({"type":"link","delay_s":0.25,"loss":0.1})");
+  ASSERT_TRUE(p.ok) << p.error;
+  EXPECT_EQ(p.input.kind, InputKind::kLink);
+  EXPECT_DOUBLE_EQ(p.input.delay_s, 0.25);
+  EXPECT_DOUBLE_EQ(p.input.value, 0.1);
+
   p = parseConsoleInput(R"({"type":"force","value":40})");
   ASSERT_TRUE(p.ok) << p.error;
   EXPECT_EQ(p.input.kind, InputKind::kForceTarget);
@@ -74,6 +80,10 @@ TEST(ConsoleInput, AMalformedMessageIsRefusedNamingItsField) {
       {R"({"type":"grasp"})", "'value'"},
       {R"({"type":"force","value":-1})", "'value'"},
       {R"({"type":"force","value":1000})", "'value'"},
+      {R"({"type":"link","loss":0.1})", "'delay_s'"},
+      {R"({"type":"link","delay_s":0.2})", "'loss'"},
+      {R"({"type":"link","delay_s":-1,"loss":0})", "'delay_s'"},
+      {R"({"type":"link","delay_s":0.2,"loss":1.5})", "'loss'"},
   };
   for (const auto& c : cases) {
     const ParsedInput p = parseConsoleInput(c.text);

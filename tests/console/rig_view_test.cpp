@@ -50,5 +50,23 @@ TEST(RigView, TheFrameGivesEachJointsResidualRangeAndAllocatesNothing) {
   EXPECT_EQ(scene["info"]["scenario"], "contact");
 }
 
+TEST(RigView, TheLinkDelayChangesOnlineUpToWhatTheRigWasSizedFor) {
+  const config::Config c = scenarios::loadScenarioConfig("contact", {});
+  scenarios::TeleopRig sized(c, 1.0);
+  EXPECT_EQ(sized.setLinkImpairment(0.8, 0.1), "");
+  EXPECT_DOUBLE_EQ(sized.linkConfig().delay_s, 0.8);
+  EXPECT_DOUBLE_EQ(sized.commandWire().params().delay_s, 0.8);
+  EXPECT_DOUBLE_EQ(sized.feedbackWire().params().loss_probability, 0.1);
+  const std::string refused = sized.setLinkImpairment(1.5, 0.0);
+  EXPECT_NE(refused.find("link.delay_s"), std::string::npos) << refused;
+  EXPECT_DOUBLE_EQ(sized.linkConfig().delay_s, 0.8);  // nothing changed
+  EXPECT_NE(sized.setLinkImpairment(0.2, 1.5), "");
+  for (int k = 0; k < 2000; ++k) ASSERT_TRUE(sized.tick(sim::OperatorIntent{}));
+  // As configured (0.05 s + 2 ms of jitter), a rig can shorten its delay, not lengthen it.
+  scenarios::TeleopRig plain(c);
+  EXPECT_NE(plain.setLinkImpairment(0.2, 0.0), "");
+  EXPECT_EQ(plain.setLinkImpairment(0.01, 0.0), "");
+}
+
 }  // namespace
 }  // namespace fictel::console

@@ -93,3 +93,49 @@ TEST(Allocation, SendPollEncodeDecodeAfterConfigureAllocateNothing) {
 
 }  // namespace
 }  // namespace fictel::link
+
+namespace fictel::link {
+namespace {
+
+// The console's live link: a delay changed online keeps what is in flight, applies to what is sent
+// next, allocates nothing, and is refused beyond what the queue was sized for.
+TEST(SimulatedChannelRetune, ANewDelayAppliesToWhatIsSentNextWithoutAllocating) {
+  SimulatedChannelParams p;
+  p.delay_s = 0.05;
+  SimulatedChannelParams longest = p;
+  longest.delay_s = 1.0;
+  p.capacity = longest.effectiveCapacity();  // sized for up to 1 s
+  SimulatedChannel ch;
+  ASSERT_TRUE(ch.configure(p).ok());
+  const std::vector<std::uint8_t> a = {1, 2, 3}, b = {4, 5, 6};
+  std::vector<std::uint8_t> out(64);
+  Delivery d;
+  SimulatedChannelParams slower = p;
+  slower.delay_s = 0.5;
+  slower.loss_probability = 0.0;
+  {
+    AllocationCounter counter;
+    ASSERT_EQ(ch.send(a, 0.0), SendResult::kQueued);
+    ASSERT_TRUE(ch.retune(slower).ok());
+    ASSERT_EQ(ch.send(b, 0.01), SendResult::kQueued);
+    EXPECT_TRUE(ch.poll(0.06, out, d));  // sent before the change: 50 ms
+    EXPECT_EQ(out[0], 1);
+    EXPECT_FALSE(ch.poll(0.4, out, d));  // sent after: 500 ms
+    EXPECT_TRUE(ch.poll(0.52, out, d));
+    EXPECT_EQ(out[0], 4);
+    EXPECT_EQ(counter.count(), 0u);
+  }
+  EXPECT_EQ(ch.counters().delivered, 2u);  // the counters went on
+  SimulatedChannelParams too_slow = p;
+  too_slow.delay_s = 5.0;
+  const Status s = ch.retune(too_slow);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("delay_s"), std::string::npos) << s.message();
+  EXPECT_DOUBLE_EQ(ch.params().delay_s, 0.5);  // unchanged
+  SimulatedChannelParams bad = p;
+  bad.loss_probability = 2.0;
+  EXPECT_FALSE(ch.retune(bad).ok());
+}
+
+}  // namespace
+}  // namespace fictel::link

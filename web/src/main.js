@@ -58,6 +58,15 @@ $('force').addEventListener('input', (e) => {
   send({ type: 'force', value: Number(e.target.value) });
 });
 
+function sendLink() {
+  const delay = Number($('link-delay').value), loss = Number($('link-loss').value);
+  $('link-delay-value').textContent = delay;
+  $('link-loss-value').textContent = loss;
+  send({ type: 'link', delay_s: delay / 1000, loss: loss / 100 });
+}
+$('link-delay').addEventListener('input', sendLink);
+$('link-loss').addEventListener('input', sendLink);
+
 function buildSwitches(names) {
   const box = $('switches');
   box.textContent = '';
@@ -85,6 +94,7 @@ function warnings(f) {
   (f.joint_margin || []).forEach((m, i) => {
     if (m < 0.1) w.push(`joint ${i + 1}: ${(100 * m).toFixed(0)} % of its half-range left before its limit`);
   });
+  if (f.link_refused > 0) w.push(`${f.link_refused} link settings refused (beyond --max-delay)`);
   if (f.deadline_misses > 0) w.push(`${f.deadline_misses} cycles missed their 1 ms deadline`);
   return w;
 }
@@ -135,6 +145,11 @@ function connect() {
       document.body.classList.toggle('watching', !m.info.interactive);
       view.build(m);
       $('scenario').textContent = m.info.scenario;
+      $('link-delay').max = String(Math.round(1000 * m.info.max_delay_s));
+      $('link-delay').value = String(Math.round(1000 * m.info.delay_s));
+      $('link-loss').value = String(Math.round(100 * m.info.loss));
+      $('link-delay-value').textContent = $('link-delay').value;
+      $('link-loss-value').textContent = $('link-loss').value;
       buildSwitches(m.info.switches);
     } else if (m.type === 'frame') {
       state.frame = m;

@@ -113,6 +113,15 @@ describe('fictel console in the browser', () => {
     await page.waitForFunction(() => window.fictel.frame.replica_switches.postural_pd === true, null, { timeout: 10000 });
   });
 
+  test('the link delay set in the page is the delay the link then has', async () => {
+    await page.locator('#link-delay').fill('300');
+    await page.waitForFunction(() => window.fictel.frame.link_delay_s === 0.3 &&
+                               Math.abs(window.fictel.frame.one_way_delay_s - 0.3) < 0.01, null, { timeout: 10000 });
+    await page.locator('#link-delay').fill('50');
+    await page.waitForFunction(() => Math.abs(window.fictel.frame.one_way_delay_s - 0.05) < 0.01, null, { timeout: 10000 });
+    console.log(`link: one way ${(1000 * (await frame()).one_way_delay_s).toFixed(1)} ms after 300 → 50 ms`);
+  });
+
   test('a keyboard drive moves the replica tool by the expected amount', async () => {
     await page.keyboard.press('Enter'); // the engage gesture
     await page.waitForFunction(() => window.fictel.frame.operator_state === 2 && !window.fictel.frame.holding,

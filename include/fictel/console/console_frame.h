@@ -35,6 +35,8 @@ struct ConsoleFrame {
   double k_h = 0.0;                     ///< the haptic gain in the command
   double grasp = 0.0;                   ///< the device's grasp DoF
   double force_target_N = 0.0;          ///< the FC's target push [N]
+  double link_delay_s = 0.0;            ///< the simulated link's one-way delay, as set [s]
+  double link_loss = 0.0;               ///< its loss probability, as set
 
   /// Each joint's residual range: the distance to its nearer limit over half its range (1 at
   /// mid-range, 0 at a limit), from the replica's measured q.
@@ -55,6 +57,7 @@ struct ConsoleFrame {
   std::uint64_t deadline_misses = 0;  ///< 1 ms cycles that overran
   double cycle_work_max_us = 0.0;     ///< the longest cycle's work so far [µs]
   std::uint64_t inputs = 0;           ///< page inputs applied
+  std::uint64_t link_refused = 0;     ///< link settings the loop refused (beyond its sizing)
 };
 
 }  // namespace fictel::console

@@ -8,6 +8,8 @@
 //   {"type":"grasp","value":g}                       the grasp DoF, 0 open … 1 closed (sets K_H)
 //   {"type":"switch","name":NAME,"on":true|false}    an online switch (kSwitchNames)
 //   {"type":"force","value":F}                       the FC's target push [N], 0 … 60
+//   {"type":"link","delay_s":d,"loss":p}             the simulated link's one-way delay [s] and
+//                                                    loss probability, both directions
 #pragma once
 
 #include <array>
@@ -17,7 +19,7 @@
 
 namespace fictel::console {
 
-enum class InputKind : std::uint8_t { kDrive, kButton, kGrasp, kSwitch, kForceTarget };
+enum class InputKind : std::uint8_t { kDrive, kButton, kGrasp, kSwitch, kForceTarget, kLink };
 
 enum class ConsoleButton : std::uint8_t { kEngage, kClutch, kStop, kReset };
 inline constexpr std::array<std::string_view, 4> kButtonNames = {"engage", "clutch", "stop",
@@ -39,6 +41,8 @@ inline constexpr std::array<std::string_view, 7> kSwitchNames = {
 
 /// Largest FC target the console sends [N] (the rehabilitation phases need ≈ 40 N).
 inline constexpr double kMaxForceTarget_N = 60.0;
+/// Longest one-way delay a page may ask for [s] (the loop refuses more than its link is sized for).
+inline constexpr double kMaxConsoleDelay_s = 30.0;
 
 struct ConsoleInput {
   InputKind kind = InputKind::kDrive;
@@ -46,8 +50,9 @@ struct ConsoleInput {
   std::array<double, 3> w{};  ///< kDrive: angular, each in [-1, 1]
   ConsoleButton button = ConsoleButton::kEngage;
   ConsoleSwitch which = ConsoleSwitch::kForceControl;
-  bool on = false;     ///< kButton: pressed (down); kSwitch: on
-  double value = 0.0;  ///< kGrasp [0, 1]; kForceTarget [N]
+  bool on = false;       ///< kButton: pressed (down); kSwitch: on
+  double value = 0.0;    ///< kGrasp [0, 1]; kForceTarget [N]; kLink: the loss [0, 1]
+  double delay_s = 0.0;  ///< kLink: the one-way delay [s], [0, kMaxConsoleDelay_s]
 };
 
 struct ParsedInput {

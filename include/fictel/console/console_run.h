@@ -24,6 +24,9 @@ struct ConsoleRunOptions {
   std::vector<std::string> overrides, config_files;
   ConsoleServerOptions server;
   double duration_s = 0.0;  ///< 0: until stopped
+  /// The page may set the link's one-way delay up to this [s] (its queues and the master's history
+  /// are sized for it at the start).
+  double max_delay_s = 2.0;
   /// Non-empty: the operator's hand is recorded there (session_recorder.h), for
   /// `fictel run SCENARIO --operator-from FILE`.
   std::string record_path;

@@ -96,6 +96,12 @@ class SimulatedChannel final : public ByteChannel {
   Status configure(const SimulatedChannelParams& params);
   /// Empties the queue, zeroes the counters and re-seeds: the run replays identically.
   void reset();
+  /// Changes the impairment online (delay, jitter, loss, ...) without allocating: what is in
+  /// flight keeps its arrival time (FIFO: a shorter delay waits behind it), the counters and the
+  /// random streams go on. Refused (nothing changed) when invalid, when the new delay needs more
+  /// datagrams in flight than the queue holds (configure() for the longest delay), or when the
+  /// slot size or the duplication would change.
+  Status retune(const SimulatedChannelParams& params);
 
   SendResult send(std::span<const std::uint8_t> bytes, double now_s) override;
   bool poll(double now_s, std::span<std::uint8_t> out, Delivery& delivery) override;

@@ -17,7 +17,16 @@ struct LinkConfig {
   double feedback_hz = 10.0;  ///< replica → master rate [Hz], (0, 1000]
   std::uint64_t seed = 1;     ///< seeds both channels (feedback gets seed + 1)
   double command_timeout_s = 0.1;  ///< replica watchdog silence timeout [s] > jitter
+  /// Not a config key: the one-way delay (jitter included) the link's queues and the master's
+  /// history are sized for, when the delay may change online (the console); 0: as configured.
+  double sized_for_delay_s = 0.0;
 };
+
+/// The one-way delay (with jitter) the link is sized for [s].
+inline double sizingDelay(const LinkConfig& l) {
+  return l.sized_for_delay_s > l.delay_s + l.jitter_s ? l.sized_for_delay_s
+                                                      : l.delay_s + l.jitter_s;
+}
 
 /// Section `link` (math/param_table.h).
 template <class P, class V>

@@ -22,6 +22,9 @@ class TeleopRig {
   /// Builds both sides from the scenario config (plant, interaction, motion_adaptation, link).
   /// Throws config::ConfigError naming the bad field.
   explicit TeleopRig(const config::Config& c);
+  /// The same, with the link sized for a one-way delay up to `sized_for_delay_s` (its queues and
+  /// the master's history) so that setLinkImpairment() can change it online.
+  TeleopRig(const config::Config& c, double sized_for_delay_s);
   TeleopRig(const TeleopRig&) = delete;
   TeleopRig& operator=(const TeleopRig&) = delete;
 
@@ -56,6 +59,10 @@ class TeleopRig {
   const replica::ForceControl& forceControl() const { return replica_.forceControl(); }
   /// The operator switches arm 0's FC (a pedal on the master side): sent with the next command.
   bool setForceControl(const link::ForceControlCommand& fc) { return master_.setForceControl(fc); }
+  /// Changes both directions' one-way delay [s] and loss probability online (the jitter stays as
+  /// configured, capped at the delay), without allocating. Empty when done, else why not (a delay
+  /// beyond what the link was sized for, a loss outside [0, 1]); nothing changed then.
+  std::string setLinkImpairment(double delay_s, double loss);
   /// The operator's online switches (a console's): sent with the next command.
   bool setSwitches(const master::MasterSwitches& s) { return master_.setSwitches(s); }
   /// The operator's emergency stop and its reset (a console's buttons).
