@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <stdexcept>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
@@ -72,6 +73,17 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
   op_params.workspace_radius_m = 0.9 * rig.device().limits().workspace_radius_m;
   ConsoleOperator op(op_params);
 
+  // The recording's file before the server: a path that cannot be written is a usage error, and
+  // nothing has been served yet.
+  std::unique_ptr<SessionRecorder> recorder;
+  if (!o.record_path.empty()) {
+    try {
+      recorder = std::make_unique<SessionRecorder>(o.record_path, source.label);
+    } catch (const std::runtime_error& e) {
+      throw config::ConfigError(e.what());
+    }
+  }
+
   ConsoleServerOptions server_options = o.server;
   if (server_options.web_root.empty()) server_options.web_root = consoleWebRoot();
   ConsoleServer server(
@@ -80,11 +92,6 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
                 sceneInfo(rig, source.label, op_params.speed_linear_m_s,
                           op_params.speed_angular_rad_s, op_params.workspace_radius_m, true)));
   if (o.on_listening) o.on_listening(server.url());
-
-  std::unique_ptr<SessionRecorder> recorder;
-  if (!o.record_path.empty()) {
-    recorder = std::make_unique<SessionRecorder>(o.record_path, source.label);
-  }
 
   scenarios::RealtimeLoop loop(net::NodeClock{}, kPeriod_s);
   ConsoleFrame frame;
