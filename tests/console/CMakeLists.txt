@@ -1,9 +1,9 @@
 fictel_add_test(test_console_unit SOURCES queues_test.cpp console_input_test.cpp
-                console_operator_test.cpp LIBS fictel_test_alloc_counter LABELS unit console)
+                console_operator_test.cpp LIBS fictel_test_alloc_counter LABELS unit)
 # Over the loopback: real sockets, the server's thread, a client that stops reading.
 find_package(Boost 1.74 REQUIRED)
 fictel_add_test(test_console_server SOURCES console_server_test.cpp LIBS Boost::headers
-                LABELS unit console TIMEOUT 120)
+                LABELS unit TIMEOUT 120)
 set_source_files_properties(console_server_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 # The page in a real browser (Playwright driving Debian's chromium-headless-shell) against the
@@ -22,7 +22,7 @@ else()
                   "web/node_modules (scripts/setup.sh installs them)")
 endif()
 # A recorded console session replayed through the closed loop (the contact scene, 2 × 6 s).
-fictel_add_test(test_console_replay SOURCES session_recorder_test.cpp LABELS integration console
+fictel_add_test(test_console_replay SOURCES session_recorder_test.cpp LABELS integration
                 TIMEOUT 300)
 fictel_add_test(test_console_rig_view SOURCES rig_view_test.cpp LIBS fictel_test_alloc_counter
-                LABELS integration console)
+                LABELS integration)

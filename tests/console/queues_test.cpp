@@ -17,7 +17,7 @@ struct Stamp {
   char pad[200] = {};
 };
 
-TEST(LatestSlot, TakesOnlyWhatIsNewAndTheNewest) {
+TEST(ConsoleLatestSlot, TakesOnlyWhatIsNewAndTheNewest) {
   LatestSlot<Stamp> slot;
   Stamp out;
   EXPECT_FALSE(slot.take(out));
@@ -30,7 +30,7 @@ TEST(LatestSlot, TakesOnlyWhatIsNewAndTheNewest) {
   EXPECT_EQ(out.a, 4u);
 }
 
-TEST(LatestSlot, AReaderOnAnotherThreadSeesWholeValuesInOrder) {
+TEST(ConsoleLatestSlot, AReaderOnAnotherThreadSeesWholeValuesInOrder) {
   LatestSlot<Stamp> slot;
   constexpr std::uint64_t kWrites = 200000;
   std::atomic<bool> done{false};
@@ -57,7 +57,7 @@ TEST(LatestSlot, AReaderOnAnotherThreadSeesWholeValuesInOrder) {
   EXPECT_GT(taken, 0u);
 }
 
-TEST(SpscQueue, RefusesWhenFullAndKeepsOrder) {
+TEST(ConsoleSpscQueue, RefusesWhenFullAndKeepsOrder) {
   SpscQueue<int, 4> q;
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(q.push(i));
   EXPECT_FALSE(q.push(4));
@@ -69,7 +69,7 @@ TEST(SpscQueue, RefusesWhenFullAndKeepsOrder) {
   EXPECT_FALSE(q.pop(v));
 }
 
-TEST(SpscQueue, CarriesEveryAcceptedValueAcrossThreadsInOrder) {
+TEST(ConsoleSpscQueue, CarriesEveryAcceptedValueAcrossThreadsInOrder) {
   SpscQueue<std::uint64_t, 64> q;
   constexpr std::uint64_t kValues = 300000;
   std::uint64_t refused = 0;

@@ -13,7 +13,7 @@
 namespace fictel::console {
 namespace {
 
-TEST(RigView, TheFrameGivesEachJointsResidualRangeAndAllocatesNothing) {
+TEST(ConsoleRigView, TheFrameGivesEachJointsResidualRangeAndAllocatesNothing) {
   // Joint 1 at 2.75 rad: 0.147 rad from its 2.8973 rad limit, 5 % of its half-range.
   const config::Config c = scenarios::loadScenarioConfig(
       "contact", {"plant.initial_q=[2.75, 0, 0, -1.5707963, 0, 1.5707963, 0.7853982]"});
@@ -50,7 +50,7 @@ TEST(RigView, TheFrameGivesEachJointsResidualRangeAndAllocatesNothing) {
   EXPECT_EQ(scene["info"]["scenario"], "contact");
 }
 
-TEST(RigView, TheLinkDelayChangesOnlineUpToWhatTheRigWasSizedFor) {
+TEST(ConsoleRigView, TheLinkDelayChangesOnlineUpToWhatTheRigWasSizedFor) {
   const config::Config c = scenarios::loadScenarioConfig("contact", {});
   scenarios::TeleopRig sized(c, 1.0);
   EXPECT_EQ(sized.setLinkImpairment(0.8, 0.1), "");

@@ -63,7 +63,7 @@ ConsoleInput randomInput(std::mt19937& rng) {
   return in;
 }
 
-TEST(KeyframeTrace, TheScriptOfARandomSessionGivesTheSameIntentEveryCycle) {
+TEST(ConsoleKeyframeTrace, TheScriptOfARandomSessionGivesTheSameIntentEveryCycle) {
   for (unsigned seed = 1; seed <= 20; ++seed) {
     std::mt19937 rng(seed);
     ConsoleOperatorParams p;
@@ -100,7 +100,7 @@ TEST(KeyframeTrace, TheScriptOfARandomSessionGivesTheSameIntentEveryCycle) {
   }
 }
 
-TEST(KeyframeTrace, ARollOrPitchIsReportedAsNotRecorded) {
+TEST(ConsoleKeyframeTrace, ARollOrPitchIsReportedAsNotRecorded) {
   KeyframeTrace trace;
   std::array<RecordedKeyframe, 2> kfs;
   sim::OperatorIntent in;
@@ -109,7 +109,7 @@ TEST(KeyframeTrace, ARollOrPitchIsReportedAsNotRecorded) {
   EXPECT_TRUE(trace.tiltSeen());
 }
 
-TEST(SessionRecorder, ARecordedConsoleSessionReplaysThroughTheClosedLoop) {
+TEST(ConsoleSessionRecorder, ARecordedConsoleSessionReplaysThroughTheClosedLoop) {
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("fictel_session_" + std::to_string(::getpid()) + ".yaml"))
                                .string();
