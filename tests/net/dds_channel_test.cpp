@@ -134,18 +134,26 @@ TEST(DdsChannel, SendAndPollOnTheLoopsThreadAllocateNothing) {
     while (rx.poll(clock.now(), got)) {
     }
   }
+  // The topic keeps the last sample only, so each send waits for its arrival (as a loop that
+  // polls every cycle would see it): on a loaded machine a fixed pause would lose samples to the
+  // scheduler, not to the path under test.
   int received = 0;
   const std::size_t before = fictel::testing::threadAllocationCount();
   for (int i = 0; i < 200; ++i) {
     (void)tx.publish(link::Command{}, clock.now());
-    std::this_thread::sleep_for(std::chrono::microseconds(500));
-    while (rx.poll(clock.now(), got)) ++received;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+    bool arrived = false;
+    while (!arrived && std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      while (rx.poll(clock.now(), got)) arrived = true;
+    }
+    received += arrived ? 1 : 0;
     (void)rx.counters();
     (void)rx.peerAlive();
   }
   const std::size_t allocations = fictel::testing::threadAllocationCount() - before;
   EXPECT_EQ(allocations, 0u);
-  EXPECT_GT(received, 100);
+  EXPECT_GT(received, 150);
 }
 
 TEST(DdsChannel, BadChannelNamesAndParticipantsAreRefusedNamingTheField) {
