@@ -13,6 +13,11 @@ option(FICTEL_WERROR "Treat compiler warnings as errors" ON)
 option(FICTEL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FICTEL_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(FICTEL_FUZZ "Build the libFuzzer targets in fuzz/ (Clang; instruments every module)" OFF)
+# The long campaigns of the config targets also run on an `undefined`-only build: ASan's allocator
+# is most of their cost (yaml-cpp allocates for every node); their corpora are then replayed on
+# the default build (docs/fuzzing.md).
+set(FICTEL_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers of the FICTEL_FUZZ build (-fsanitize list, with the fuzzer's coverage)")
 
 include(cmake/FictelModule.cmake)
 
@@ -22,9 +27,13 @@ if(FICTEL_FUZZ)
   endif()
   # Coverage for the fuzzer and both sanitizers in everything the targets link; a UBSan report
   # aborts like an ASan one, so the fuzzer records it as a crash.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  if(NOT FICTEL_FUZZ_SANITIZERS MATCHES "^(address,undefined|undefined,address|undefined)$")
+    message(FATAL_ERROR "FICTEL_FUZZ_SANITIZERS must be address,undefined or undefined "
+                        "(is '${FICTEL_FUZZ_SANITIZERS}')")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,${FICTEL_FUZZ_SANITIZERS}
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FICTEL_FUZZ_SANITIZERS})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

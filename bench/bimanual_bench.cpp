@@ -93,15 +93,20 @@ void replay(benchmark::State& state, const std::vector<qp::QpProblem>& set) {
   settings.warm_start = true;
   settings.compute_kkt_residuals = false;
   qp::DenseQpSolver solver;
-  const int n = set[0].numVars(), n_eq = set[0].numEq(), n_in = set[0].numIneq();
-  mustSucceed(solver.configure(n, n_eq, n_in, settings));
-  qp::QpProblem tick(n, n_eq, n_in);
+  const int n = set[0].numVars(), n_eq = set[0].numEq();
+  mustSucceed(solver.configure(n, n_eq, set[0].numIneq(), settings));
+  qp::QpProblem tick = set[0];
   Eigen::VectorXd x(n);
   qp::SolveReport rep;
   LatencyStats stats;
   std::size_t i = 0;
   long solves = 0, failures = 0, iterations = 0, active = 0;
   for (auto _ : state) {
+    if (set[i].numIneq() != solver.numIneq()) {  // the MA changed basis: its other solver
+      state.PauseTiming();
+      mustSucceed(solver.configure(n, n_eq, set[i].numIneq(), settings));
+      state.ResumeTiming();
+    }
     if (i == 0) solver.resetWarmStart();  // the replay starts over: no stale active set
     tick = set[i];                        // in cache, as right after the MA built it
     stats.add(timeUs([&] { solver.solve(tick, x, rep); }));
@@ -118,7 +123,8 @@ void replay(benchmark::State& state, const std::vector<qp::QpProblem>& set) {
   state.counters["failures"] = static_cast<double>(failures);
 }
 
-// What the MA solves each tick: 14 variables, 62 rows (goal median ≤ 25 µs).
+// What the MA solves each tick: 14 variables; 49 rows and 13 bounds in the closed-form basis, 62
+// rows in the orthonormal one (goal median ≤ 25 µs).
 void BM_QpBimanual(benchmark::State& state) {
   replay(state, recordedProblems().reduced);
 }

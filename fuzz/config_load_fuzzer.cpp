@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,13 +42,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::size_t base = data[0];
   const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
-  Config c = fictel::fuzz::baseConfig(base);
+  // The base is copied only for a file that parses (most mutated inputs do not): under ASan the
+  // copy of a whole layered scenario is most of an input's cost.
+  std::optional<Config> c;
   std::vector<std::string> written;
   try {
     Config user = Config::parse(text, "'user.yaml'");
     user.erase("scenario");
     written = user.leafKeys();
-    c.overlay(user);
+    c.emplace(fictel::fuzz::baseConfig(base));
+    c->overlay(user);
     // What was written is what config.yaml beside the run will say: it must read back the same.
     const std::string dumped = user.dump();
     if (Config::parse(dumped, "dump").dump() != dumped) fail("the dump does not parse back", "");
@@ -55,10 +59,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fictel::fuzz::requireNamedError(e.what(), "config load");
     return 0;
   }
-  requireTypesKept(base, c, written);
+  requireTypesKept(base, *c, written);
   if (std::none_of(written.begin(), written.end(), fictel::fuzz::checkedByARun)) return 0;
   try {
-    fictel::fuzz::checkLikeARun(c);
+    fictel::fuzz::checkLikeARun(*c);
   } catch (const ConfigError& e) {
     fictel::fuzz::requireNamedError(e.what(), "config load");
   }

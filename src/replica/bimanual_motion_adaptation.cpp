@@ -85,8 +85,12 @@ Status BimanualMotionAdaptation::configure(const BimanualParams& params, const A
   settings.warm_start = true;  // consecutive ticks differ little
   settings.compute_kkt_residuals = false;
   if (Status s = solver_.configure(kReducedVars, 0, kReducedRows, settings); !s.ok()) return s;
+  if (Status s = solver_closed_.configure(kReducedVars, 0, kClosedFormRows, settings); !s.ok()) {
+    return s;
+  }
   problem_.resize(kVars, kEq, kRows);
   reduced_.resize(kReducedVars, 0, kReducedRows);
+  reduced_closed_.resize(kReducedVars, 0, kClosedFormRows);
   x_ = Eigen::VectorXd::Zero(kVars);
   y_ = Eigen::VectorXd::Zero(kReducedVars);
   params_ = params;
@@ -142,6 +146,7 @@ Status BimanualMotionAdaptation::engage(const ArmPair& arms, const JointVec& q_l
 
   allowance_set_ = false;
   solver_.resetWarmStart();
+  solver_closed_.resetWarmStart();
   out_ = BimanualOutput{};
   for (int h = 0; h < 2; ++h) {
     BimanualArmOutput& o = out_.arm[h];
@@ -228,7 +233,15 @@ const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
   for (int h = 0; h < 2; ++h) evaluate(arms, h);
   buildProblem(last_target_);
 
-  out_.qp_status = reduce() ? solver_.solve(reduced_, y_, report_) : qp::SolveStatus::invalid_input;
+  const bool was_closed_form = closed_form_;
+  if (reduce()) {
+    // A basis change makes the other solver's remembered active set a stale one.
+    qp::DenseQpSolver& solver = closed_form_ ? solver_closed_ : solver_;
+    if (closed_form_ != was_closed_form) solver.resetWarmStart();
+    out_.qp_status = solver.solve(reducedProblem(), y_, report_);
+  } else {
+    out_.qp_status = qp::SolveStatus::invalid_input;
+  }
   out_.qp_iterations = report_.iterations;
   if (out_.qp_status == qp::SolveStatus::optimal) {
     x_.head<2 * kArmDof>() = xq0_ + zq_ * y_.head<kNullQ>();
@@ -247,15 +260,15 @@ const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
       const int v = dqIndex(h) + i;
       dq[i] = std::clamp(x_[v], problem_.lb[v], problem_.ub[v]);  // exact bounds
       const auto bit = static_cast<std::uint8_t>(1u << i);
-      const int side = solver_.rowSide(kRows + v);  // the bound, a row of the reduced QP
+      const int side = boundSide(v);
       const bool from_limit = (side > 0 && (a.bounds.lower_from_limit & bit)) ||
                               (side < 0 && (a.bounds.upper_from_limit & bit));
       if (side != 0) (from_limit ? o.active.joint_limit : o.active.velocity) |= bit;
-      if (solver_.rowSide(dqIndex(h) + i) != 0) o.active.torque |= bit;
+      if (solver().rowSide(dqIndex(h) + i) != 0) o.active.torque |= bit;
     }
     o.contact_active = 0;
     for (int r = 0; r < kContactRows; ++r) {
-      if (solver_.rowSide(2 * kArmDof + kContactRows * h + r) != 0) {
+      if (solver().rowSide(2 * kArmDof + kContactRows * h + r) != 0) {
         o.contact_active |= static_cast<std::uint16_t>(1u << r);
       }
     }
@@ -385,8 +398,10 @@ bool BimanualMotionAdaptation::closureBasis() {
     zq_.bottomRightCorner<kArmDof, 1>() = proj.col(k).normalized();
     xq0_.head<kArmDof>().setZero();
     xq0_.tail<kArmDof>().noalias() = pinv * b_c;
+    closed_form_ = true;
     return true;
   }
+  closed_form_ = false;
   const Eigen::Matrix<double, 2 * kArmDof, 6> act =
       problem_.A.block<6, 2 * kArmDof>(6, 0).transpose();
   qr_.compute(act);
@@ -420,6 +435,10 @@ bool BimanualMotionAdaptation::reduce() {
   w0_.setZero();
   w0_.segment<3>(6) = bw.head<3>();
   w0_.segment<3>(9) = bw.tail<3>() - s_r * bw.head<3>();
+  if (closed_form_) {
+    reduceClosedForm();
+    return true;
+  }
 
   // The reduced QP: H_r = ZᵀHZ (H is block diagonal between Δq and Δw), g_r = Zᵀ(g + Hx₀), the
   // rows C·Z with their sides moved by C·x₀, and the bounds as rows Z·y ∈ [lb − x₀, ub − x₀].
@@ -471,6 +490,74 @@ bool BimanualMotionAdaptation::reduce() {
   return true;
 }
 
+void BimanualMotionAdaptation::reduceClosedForm() {
+  // Z_q = [I 0; Z_R] and x_q0 = [0; x_R], Z_w = [I; Z_w,R] and w₀ = [0; w_R]: the left arm's Δq
+  // and Δw are y's first 7 and last 6 entries, so their bounds are y's bounds and every product
+  // with the identity blocks is a copy. H is block diagonal per arm (Δq_L, Δq_R, Δw_L, Δw_R);
+  // the right arm's bounds stay rows, Z_R·y ∈ [lb − x_R, ub − x_R]. The zero blocks (the null
+  // direction's column in the left rows, Δq and Δw apart) stay as resize() left them.
+  constexpr int kQ = 2 * kArmDof, kW = 6, kC = kContactRows;
+  qp::QpProblem& r = reduced_closed_;
+  const auto zr = zq_.bottomRows<kArmDof>();
+  const auto xr = xq0_.tail<kArmDof>();
+  const auto zw_r = zw_.bottomRows<kW>();
+  const auto w0_r = w0_.tail<kW>();
+  const auto h_l = problem_.H.block<kArmDof, kArmDof>(0, 0);
+  const auto h_r = problem_.H.block<kArmDof, kArmDof>(kArmDof, kArmDof);
+  const auto hw_l = problem_.H.block<kW, kW>(wIndex(kLeft), wIndex(kLeft));
+  const auto hw_r = problem_.H.block<kW, kW>(wIndex(kRight), wIndex(kRight));
+  auto hq = r.H.block<kNullQ, kNullQ>(0, 0);
+  hq.noalias() = zr.transpose().lazyProduct(h_r.lazyProduct(zr));
+  hq.topLeftCorner<kArmDof, kArmDof>() += h_l;
+  r.H.block<kW, kW>(kNullQ, kNullQ).noalias() =
+      hw_l + zw_r.transpose().lazyProduct(hw_r.lazyProduct(zw_r));
+  r.g.head<kNullQ>().noalias() =
+      zr.transpose().lazyProduct(problem_.g.segment<kArmDof>(kArmDof) + h_r.lazyProduct(xr));
+  r.g.head<kArmDof>() += problem_.g.head<kArmDof>();
+  r.g.tail<kW>().noalias() =
+      problem_.g.segment<kW>(wIndex(kLeft)) +
+      zw_r.transpose().lazyProduct(problem_.g.segment<kW>(wIndex(kRight)) + hw_r.lazyProduct(w0_r));
+  // Torque rows [T_h·Z_h | J_hᵀ·Z_w,h], contact rows [0 | c_h·Z_w,h], then the right arm's
+  // bound rows.
+  const auto tr = problem_.C.block<kArmDof, kArmDof>(kArmDof, kArmDof);
+  const auto jr = problem_.C.block<kArmDof, kW>(kArmDof, kQ + kW);
+  const auto cr = problem_.C.block<kC, kW>(kQ + kC, kQ + kW);
+  r.C.block<kArmDof, kArmDof>(0, 0) = problem_.C.block<kArmDof, kArmDof>(0, 0);
+  r.C.block<kArmDof, kW>(0, kNullQ) = problem_.C.block<kArmDof, kW>(0, kQ);
+  r.C.block<kArmDof, kNullQ>(kArmDof, 0).noalias() = tr.lazyProduct(zr);
+  r.C.block<kArmDof, kW>(kArmDof, kNullQ).noalias() = jr.lazyProduct(zw_r);
+  r.C.block<kC, kW>(kQ, kNullQ) = problem_.C.block<kC, kW>(kQ, kQ);
+  r.C.block<kC, kW>(kQ + kC, kNullQ).noalias() = cr.lazyProduct(zw_r);
+  r.C.block<kArmDof, kNullQ>(kRows, 0) = zr;
+  r.C.block<kW, kW>(kRows + kArmDof, kNullQ) = zw_r;
+  // The sides moved by C·x₀, which only the right arm's rows see.
+  r.l.head<kRows>() = problem_.l;
+  r.u.head<kRows>() = problem_.u;
+  Eigen::Matrix<double, kArmDof, 1> cx_torque = tr.lazyProduct(xr);
+  cx_torque.noalias() += jr.lazyProduct(w0_r);
+  r.l.segment<kArmDof>(kArmDof) -= cx_torque;
+  r.u.segment<kArmDof>(kArmDof) -= cx_torque;
+  const Eigen::Matrix<double, kC, 1> cx_contact = cr.lazyProduct(w0_r);
+  r.l.segment<kC>(kQ + kC) -= cx_contact;
+  r.u.segment<kC>(kQ + kC) -= cx_contact;
+  r.l.segment<kArmDof>(kRows) = problem_.lb.segment<kArmDof>(kArmDof) - xr;
+  r.u.segment<kArmDof>(kRows) = problem_.ub.segment<kArmDof>(kArmDof) - xr;
+  r.l.tail<kW>() = problem_.lb.segment<kW>(wIndex(kRight)) - w0_r;
+  r.u.tail<kW>() = problem_.ub.segment<kW>(wIndex(kRight)) - w0_r;
+  r.lb.head<kArmDof>() = problem_.lb.head<kArmDof>();
+  r.ub.head<kArmDof>() = problem_.ub.head<kArmDof>();
+  r.lb.tail<kW>() = problem_.lb.segment<kW>(wIndex(kLeft));
+  r.ub.tail<kW>() = problem_.ub.segment<kW>(wIndex(kLeft));
+}
+
+int BimanualMotionAdaptation::boundSide(int v) const {
+  if (!closed_form_) return solver_.rowSide(kRows + v);  // every bound a row
+  if (v < kArmDof) return solver_closed_.boundSide(v);     // Δq_L: y's own
+  if (v < 2 * kArmDof) return solver_closed_.rowSide(kRows + v - kArmDof);
+  if (v < wIndex(kRight)) return solver_closed_.boundSide(kNullQ + v - wIndex(kLeft));
+  return solver_closed_.rowSide(kRows + kArmDof + v - wIndex(kRight));
+}
+
 void BimanualMotionAdaptation::buildContactRows(int h, int row) {
   // Each row is a·(local wrench) with the local wrench [Rᵀf; Rᵀm]: over the world wrench that is
   // [R a_f; R a_m]. Rows of the form a·w ≤ 0 become a·Δw ≤ max(−a·w_a, 0): never worse.
@@ -518,6 +605,7 @@ void BimanualMotionAdaptation::failTick() {
   // Keep the last feasible state (the IC holds it); accept the present static torque as the
   // allowance so that "do not get worse" is feasible next tick, as the one-arm MA does.
   solver_.resetWarmStart();
+  solver_closed_.resetWarmStart();
   ++out_.failures;
   out_.status = MotionAdaptationStatus::qp_failed;
   for (int h = 0; h < 2; ++h) {

@@ -15,6 +15,7 @@ void MujocoArmWorkspace::compute(const JointVec& q, const JointVec& qd,
                                  ArmData::Terms& terms) noexcept {
   const mjModel* m = &m_;
   mjData* d = d_.get();
+  for (SiteCache& c : cache_) c.site = -1;
   for (int i = 0; i < kArmDof; ++i) {
     d->qpos[joints_.qpos_adr[i]] = q[i];
     d->qvel[joints_.dof_adr[i]] = 0.0;
@@ -44,14 +45,29 @@ void MujocoArmWorkspace::compute(const JointVec& q, const JointVec& qd,
   terms.qd = qd;
 }
 
+MujocoArmWorkspace::SiteCache& MujocoArmWorkspace::cacheFor(int site) const noexcept {
+  for (SiteCache& c : cache_) {
+    if (c.site == site) return c;
+  }
+  SiteCache& c = cache_[static_cast<std::size_t>(cache_next_)];
+  cache_next_ = (cache_next_ + 1) % static_cast<int>(cache_.size());
+  c.site = site;
+  c.has_pose = c.has_jacobian = false;
+  return c;
+}
+
 math::Pose MujocoArmWorkspace::sitePose(int site) const noexcept {
   if (site < 0 || site >= m_.nsite) return math::Pose::identity();
-  const mjData* d = d_.get();
-  math::Pose pose;
-  pose.p = Eigen::Map<const Vec3>(d->site_xpos + 3 * site);
-  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->site_xmat + 9 * site);
-  pose.q = Quat(Mat3(R)).normalized();
-  return pose;
+  SiteCache& c = cacheFor(site);
+  if (!c.has_pose) {
+    const mjData* d = d_.get();
+    c.pose.p = Eigen::Map<const Vec3>(d->site_xpos + 3 * site);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->site_xmat +
+                                                                            9 * site);
+    c.pose.q = Quat(Mat3(R)).normalized();
+    c.has_pose = true;
+  }
+  return c.pose;
 }
 
 void MujocoArmWorkspace::siteJacobian(int site, Jacobian& jac) const noexcept {
@@ -59,15 +75,20 @@ void MujocoArmWorkspace::siteJacobian(int site, Jacobian& jac) const noexcept {
     jac.setZero();
     return;
   }
-  mj_jacSite(&m_, d_.get(), jacp_.data(), jacr_.data(), site);
-  const int nv = m_.nv;
-  for (int j = 0; j < kArmDof; ++j) {
-    const int c = joints_.dof_adr[j];
-    for (int r = 0; r < 3; ++r) {
-      jac(r, j) = jacp_[r * nv + c];
-      jac(3 + r, j) = jacr_[r * nv + c];
+  SiteCache& c = cacheFor(site);
+  if (!c.has_jacobian) {
+    mj_jacSite(&m_, d_.get(), jacp_.data(), jacr_.data(), site);
+    const int nv = m_.nv;
+    for (int j = 0; j < kArmDof; ++j) {
+      const int col = joints_.dof_adr[j];
+      for (int r = 0; r < 3; ++r) {
+        c.jacobian(r, j) = jacp_[r * nv + col];
+        c.jacobian(3 + r, j) = jacr_[r * nv + col];
+      }
     }
+    c.has_jacobian = true;
   }
+  jac = c.jacobian;
 }
 
 void MujocoArmWorkspace::gravityJacobian(JointMat& dg_dq) const noexcept {

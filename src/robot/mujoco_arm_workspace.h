@@ -2,6 +2,7 @@
 // the queries. Private to robot_mujoco (src/robot/).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <fictel/robot/mujoco_arm_model.h>
@@ -29,6 +30,20 @@ class MujocoArmWorkspace final : public ArmWorkspace {
   std::vector<mjtNum> full_mass_;     // nv × nv, row-major
   mutable std::vector<mjtNum> jacp_;  // 3 × nv, row-major
   mutable std::vector<mjtNum> jacr_;  // 3 × nv, row-major
+
+  // The last queried sites' pose and Jacobian at the present evaluation (compute() clears them):
+  // a cycle asks for the same control and flange sites from several terms (the IC, the two-arm
+  // relative controller, the load and static-torque terms), and each answer is a copy after the
+  // first.
+  struct SiteCache {
+    int site = -1;
+    bool has_pose = false, has_jacobian = false;
+    math::Pose pose;
+    Jacobian jacobian;
+  };
+  SiteCache& cacheFor(int site) const noexcept;
+  mutable std::array<SiteCache, 2> cache_{};
+  mutable int cache_next_ = 0;
 };
 
 }  // namespace fictel::robot

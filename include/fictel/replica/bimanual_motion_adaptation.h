@@ -157,10 +157,13 @@ class BimanualMotionAdaptation {
   static constexpr int kContactRows = 11;
   static constexpr int kRows = 2 * kArmDof + 2 * kContactRows;
   /// The QP solved: the equalities eliminated (reduce()), 8 + 6 free directions, the rows and
-  /// the bounds as rows.
+  /// the bounds as rows. In the closed-form basis (the right arm away from its singularity) the
+  /// left arm's Δq and Δw are reduced variables themselves, so their 13 bounds stay bounds and
+  /// only the right arm's are rows (kClosedFormRows); in the orthonormal basis all 26 are rows.
   static constexpr int kNullQ = 2 * kArmDof - 6;
   static constexpr int kReducedVars = kNullQ + 6;
   static constexpr int kReducedRows = kRows + kVars;
+  static constexpr int kClosedFormRows = kRows + kArmDof + 6;
 
   /// Validates, resolves both arms' sites, sizes the QP (docs/contract.md). Then needs engage().
   Status configure(const BimanualParams& params, const ArmPair& arms);
@@ -193,11 +196,16 @@ class BimanualMotionAdaptation {
   double closing() const { return closing_; }
   /// The full QP of the last update() (26 variables; for tests and diagnostics).
   const qp::QpProblem& problem() const { return problem_; }
-  /// The QP actually solved: problem() with its equalities eliminated.
-  const qp::QpProblem& reducedProblem() const { return reduced_; }
+  /// The QP actually solved: problem() with its equalities eliminated, in the basis of the last
+  /// update() (closedFormBasis()).
+  const qp::QpProblem& reducedProblem() const {
+    return closed_form_ ? reduced_closed_ : reduced_;
+  }
+  /// The last update() used the closed-form null-space basis (else the orthonormal one).
+  bool closedFormBasis() const { return closed_form_; }
   /// The full step x of the last successful update() (before the exact clamp to the bounds).
   const Eigen::VectorXd& step() const { return x_; }
-  const qp::DenseQpSolver& solver() const { return solver_; }
+  const qp::DenseQpSolver& solver() const { return closed_form_ ? solver_closed_ : solver_; }
 
  private:
   struct Arm {
@@ -219,7 +227,10 @@ class BimanualMotionAdaptation {
   void buildProblem(const math::Pose& object_target);
   void buildContactRows(int h, int row);
   bool reduce();        // false: the closure rows are rank deficient
-  bool closureBasis();  // Z_q, x_q0 of the closure rows; false: rank deficient
+  bool closureBasis();  // Z_q, x_q0 of the closure rows, closed_form_; false: rank deficient
+  void reduceClosedForm();  // reduced_closed_ from Z_q = [I 0; ·], Z_w = [I; ·]
+  // Side of the bound of full variable v (Δq or Δw) in the last solve: −1 upper, 0, +1 lower.
+  int boundSide(int v) const;
   math::Pose objectPose() const;
   Vec3 objectCom() const;
   Vec6 closureError() const;
@@ -240,8 +251,10 @@ class BimanualMotionAdaptation {
   double closing_ = 0.0;
   math::Pose last_target_;
 
-  qp::DenseQpSolver solver_;
-  qp::QpProblem problem_, reduced_;
+  // One solver per basis (their problems differ in shape); each keeps its own warm start.
+  qp::DenseQpSolver solver_, solver_closed_;
+  qp::QpProblem problem_, reduced_, reduced_closed_;
+  bool closed_form_ = false;
   qp::SolveReport report_;
   Eigen::VectorXd x_, y_;
   Eigen::HouseholderQR<Eigen::Matrix<double, 2 * kArmDof, 6>> qr_;
