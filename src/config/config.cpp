@@ -35,14 +35,19 @@ bool parsesAsNumber(const YAML::Node& n, double& out) {
   return end != nullptr && *end == '\0';
 }
 
-void collectLeaves(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) {
-  if (n.IsMap()) {
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      collectLeaves(kv.second, prefix.empty() ? k : prefix + "." + k, out);
-    }
-  } else {
-    out.push_back(prefix);
+// One path buffer grown and cut back along the walk (a string per leaf, none per level). Keys are
+// scalars: parse(), set() and overlay() refuse any other (requireNamedKeys).
+void collectLeaves(const YAML::Node& n, std::string& path, std::vector<std::string>& out) {
+  if (!n.IsMap()) {
+    out.push_back(path);
+    return;
+  }
+  const std::size_t length = path.size();
+  for (const auto& kv : n) {
+    if (length > 0) path += '.';
+    path += kv.first.Scalar();
+    collectLeaves(kv.second, path, out);
+    path.resize(length);
   }
 }
 
@@ -429,7 +434,8 @@ Config Config::section(const std::string& key) const {
 
 std::vector<std::string> Config::leafKeys() const {
   std::vector<std::string> out;
-  collectLeaves(root_, "", out);
+  std::string path;
+  collectLeaves(root_, path, out);
   std::sort(out.begin(), out.end());
   return out;
 }

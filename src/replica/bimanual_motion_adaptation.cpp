@@ -387,7 +387,8 @@ bool BimanualMotionAdaptation::closureBasis() {
   const Vec6 b_c = problem_.b.segment<6>(6);
   const Eigen::LLT<Mat6> llt(a_r * a_r.transpose());
   const Vec6 l_diag = llt.matrixLLT().diagonal();
-  if (llt.info() == Eigen::Success && l_diag.minCoeff() > 1e-3 * l_diag.maxCoeff()) {
+  if (params_.closed_form_basis && llt.info() == Eigen::Success &&
+      l_diag.minCoeff() > 1e-3 * l_diag.maxCoeff()) {
     const Eigen::Matrix<double, kArmDof, 6> pinv = llt.solve(a_r).transpose();
     const JointMat proj = JointMat::Identity() - pinv * a_r;  // onto J_R's null space (rank 1)
     int k = 0;
@@ -552,7 +553,7 @@ void BimanualMotionAdaptation::reduceClosedForm() {
 
 int BimanualMotionAdaptation::boundSide(int v) const {
   if (!closed_form_) return solver_.rowSide(kRows + v);  // every bound a row
-  if (v < kArmDof) return solver_closed_.boundSide(v);     // Δq_L: y's own
+  if (v < kArmDof) return solver_closed_.boundSide(v);   // Δq_L: y's own
   if (v < 2 * kArmDof) return solver_closed_.rowSide(kRows + v - kArmDof);
   if (v < wIndex(kRight)) return solver_closed_.boundSide(kNullQ + v - wIndex(kLeft));
   return solver_closed_.rowSide(kRows + kArmDof + v - wIndex(kRight));

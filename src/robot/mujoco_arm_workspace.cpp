@@ -62,8 +62,7 @@ math::Pose MujocoArmWorkspace::sitePose(int site) const noexcept {
   if (!c.has_pose) {
     const mjData* d = d_.get();
     c.pose.p = Eigen::Map<const Vec3>(d->site_xpos + 3 * site);
-    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->site_xmat +
-                                                                            9 * site);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->site_xmat + 9 * site);
     c.pose.q = Quat(Mat3(R)).normalized();
     c.has_pose = true;
   }

@@ -234,6 +234,46 @@ TEST_F(BimanualTest, EachTicksStepIsTheQpsOptimum) {
   }
 }
 
+TEST_F(BimanualTest, BothClosureBasesTakeTheSameStepsWhileTheBoundsBind) {
+  // The closed-form basis hands the left arm's bounds to the solver as variable bounds and keeps
+  // the right arm's as rows; the orthonormal one has them all as rows. Same QP, same optimum.
+  ASSERT_TRUE(engage(0.2).ok());
+  BimanualParams orthonormal = params_;
+  orthonormal.closed_form_basis = false;
+  std::array<robot::ArmData, 2> own{model_[0]->makeData(), model_[1]->makeData()};
+  const ArmPair other_arms{{model_[0].get(), model_[1].get()}, {&own[0], &own[1]}};
+  BimanualMotionAdaptation other;
+  ASSERT_TRUE(other.configure(orthonormal, other_arms).ok());
+  ASSERT_TRUE(other.engage(other_arms, q_grasp_[0], q_grasp_[1], {0.2, Vec3(0.5, 0.0, 0.4)}).ok());
+  math::Pose target = ma_.output().object_pose;
+  target.p += Vec3(0.0, 0.2, 0.3);  // far: the joint speed bounds bind on both arms
+  target.q = Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())) * target.q;
+  int binding_left = 0, binding_right = 0;
+  for (int k = 0; k < 300; ++k) {
+    ma_.update(arms_, target);
+    other.update(other_arms, target);
+    ASSERT_EQ(ma_.output().qp_status, qp::SolveStatus::optimal) << k;
+    ASSERT_EQ(other.output().qp_status, qp::SolveStatus::optimal) << k;
+    ASSERT_TRUE(ma_.closedFormBasis()) << k;
+    ASSERT_FALSE(other.closedFormBasis()) << k;
+    EXPECT_EQ(ma_.reducedProblem().numIneq(), BimanualMotionAdaptation::kClosedFormRows);
+    EXPECT_EQ(other.reducedProblem().numIneq(), BimanualMotionAdaptation::kReducedRows);
+    const double scale = 1.0 + other.step().cwiseAbs().maxCoeff();
+    ASSERT_LT((ma_.step() - other.step()).cwiseAbs().maxCoeff(), 1e-8 * scale) << k;
+    for (int h = 0; h < 2; ++h) {
+      const MotionAdaptationActiveSet& a = ma_.output().arm[h].active;
+      const MotionAdaptationActiveSet& b = other.output().arm[h].active;
+      // A bound met to rounding may be active in one and not the other; the steps agree anyway.
+      if (a.velocity == b.velocity && a.joint_limit == b.joint_limit) {
+        ((h == 0) ? binding_left : binding_right) += (a.velocity | a.joint_limit) != 0;
+      }
+    }
+  }
+  // The property was checked where it matters: with bounds active on each arm.
+  EXPECT_GT(binding_left, 20);
+  EXPECT_GT(binding_right, 20);
+}
+
 TEST_F(BimanualTest, ABadTargetIsRejectedAndTheLastOneKept) {
   ASSERT_TRUE(engage(0.01).ok());
   const math::Pose start = ma_.output().object_pose;

@@ -195,6 +195,33 @@ TEST(MujocoArmModel, DataOfOneModelAreIndependent) {
   EXPECT_NE(b.massMatrix(), m);
 }
 
+// The pose and Jacobian of the last sites asked for are kept until the next compute(): asked
+// again, at a new q, or for three sites in turn, each answer is what fresh data says.
+TEST(MujocoArmModel, SiteQueriesAfterEachComputeAreThoseOfThatEvaluation) {
+  const MujocoArmModel model(pandaModelPath());
+  ArmData data = model.makeData();
+  const int sites[3] = {model.siteId("ee"), model.siteId("flange"), model.siteId("ee")};
+  ASSERT_GE(sites[0], 0);
+  ASSERT_GE(sites[1], 0);
+  std::mt19937 rng(35);
+  for (int k = 0; k < 20; ++k) {
+    const JointVec q = randomConfiguration(rng), qd = randomVelocity(rng);
+    model.compute(q, qd, data);
+    ArmData fresh = model.makeData();
+    model.compute(q, qd, fresh);
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      for (int site : sites) {
+        Jacobian j, j_fresh;
+        data.siteJacobian(site, j);
+        fresh.siteJacobian(site, j_fresh);
+        EXPECT_EQ(j, j_fresh) << k;
+        EXPECT_EQ(data.sitePose(site).p, fresh.sitePose(site).p) << k;
+        EXPECT_EQ(data.sitePose(site).q.coeffs(), fresh.sitePose(site).q.coeffs()) << k;
+      }
+    }
+  }
+}
+
 // Another model's data would be another mjModel's workspace: compute() refuses it (all NaN, which
 // every consumer's finiteness check rejects) rather than writing through it.
 TEST(MujocoArmModel, ComputeRefusesAnotherModelsData) {

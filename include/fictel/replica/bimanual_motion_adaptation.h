@@ -71,6 +71,10 @@ struct BimanualParams {
   double closure_clamp_position = 0.002;  ///< [m] largest closure error one QP corrects
   double closure_clamp_rotation = 0.01;   ///< [rad]
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);   ///< [m/s²] world
+  /// The closure's null space in closed form while the right arm is away from its singularity
+  /// (the fast path); false: always the orthonormal basis, the fallback (not a config key; the
+  /// same optimum, for comparison).
+  bool closed_form_basis = true;
 
   /// Empty when valid; otherwise a message naming the first bad field: the weights under
   /// `prefix`, the contact under `contact_prefix` (default `prefix`.contact).
@@ -198,9 +202,7 @@ class BimanualMotionAdaptation {
   const qp::QpProblem& problem() const { return problem_; }
   /// The QP actually solved: problem() with its equalities eliminated, in the basis of the last
   /// update() (closedFormBasis()).
-  const qp::QpProblem& reducedProblem() const {
-    return closed_form_ ? reduced_closed_ : reduced_;
-  }
+  const qp::QpProblem& reducedProblem() const { return closed_form_ ? reduced_closed_ : reduced_; }
   /// The last update() used the closed-form null-space basis (else the orthonormal one).
   bool closedFormBasis() const { return closed_form_; }
   /// The full step x of the last successful update() (before the exact clamp to the bounds).
@@ -226,8 +228,8 @@ class BimanualMotionAdaptation {
   void evaluate(const ArmPair& arms, int h);
   void buildProblem(const math::Pose& object_target);
   void buildContactRows(int h, int row);
-  bool reduce();        // false: the closure rows are rank deficient
-  bool closureBasis();  // Z_q, x_q0 of the closure rows, closed_form_; false: rank deficient
+  bool reduce();            // false: the closure rows are rank deficient
+  bool closureBasis();      // Z_q, x_q0 of the closure rows, closed_form_; false: rank deficient
   void reduceClosedForm();  // reduced_closed_ from Z_q = [I 0; ·], Z_w = [I; ·]
   // Side of the bound of full variable v (Δq or Δw) in the last solve: −1 upper, 0, +1 lower.
   int boundSide(int v) const;
