@@ -36,7 +36,7 @@ bool parsesAsNumber(const YAML::Node& n, double& out) {
 }
 
 // One path buffer grown and cut back along the walk (a string per leaf, none per level). Keys are
-// scalars: parse(), set() and overlay() refuse any other (requireNamedKeys).
+// scalars: parse(), set() and overlay() refuse any other (requirePlainTree).
 void collectLeaves(const YAML::Node& n, std::string& path, std::vector<std::string>& out) {
   if (!n.IsMap()) {
     out.push_back(path);
@@ -51,24 +51,44 @@ void collectLeaves(const YAML::Node& n, std::string& path, std::vector<std::stri
   }
 }
 
+// YAML tags ("!x", "!!float") mean nothing to a config and do not survive the dump beside a run
+// unchanged (found by fuzz_config_load: a tagged top-level map dumped as "!<!x>", read back
+// differently). Untagged nodes report "?" (plain), "!" (quoted) or "" (null).
+bool hasExplicitTag(const YAML::Node& n) {
+  return !n.Tag().empty() && n.Tag() != "?" && n.Tag() != "!";
+}
+
+std::string shownPath(const std::string& path) {
+  return path.empty() ? "<top level>" : path;
+}
+
+void refuseTag(const YAML::Node& n, const std::string& path, const std::string& source) {
+  if (!hasExplicitTag(n)) return;
+  throw ConfigError(source + ": '" + shownPath(path) + "' carries a YAML tag ('" + n.Tag() +
+                    "'); config files take plain values");
+}
+
 // Every map key must be a plain name: YAML also allows a list, a map or null as a key ("? [a]: 1"),
 // which no config field has and which the dotted-key code cannot name (it would throw yaml-cpp's
-// own conversion error instead of a ConfigError).
-void requireNamedKeys(const YAML::Node& n, const std::string& path, const std::string& source) {
+// own conversion error instead of a ConfigError). No node, key or value, carries a tag.
+void requirePlainTree(const YAML::Node& n, const std::string& path, const std::string& source) {
+  refuseTag(n, path, source);
   if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i) {
-      requireNamedKeys(n[i], path + "[" + std::to_string(i) + "]", source);
+      requirePlainTree(n[i], path + "[" + std::to_string(i) + "]", source);
     }
     return;
   }
   if (!n.IsMap()) return;
   for (const auto& kv : n) {
     if (!kv.first.IsScalar()) {
-      throw ConfigError(source + ": a key in '" + (path.empty() ? "<top level>" : path) +
+      throw ConfigError(source + ": a key in '" + shownPath(path) +
                         "' is not a name (a YAML list, map or null used as a key)");
     }
     const std::string& k = kv.first.Scalar();
-    requireNamedKeys(kv.second, path.empty() ? k : path + "." + k, source);
+    const std::string child = path.empty() ? k : path + "." + k;
+    refuseTag(kv.first, child, source);
+    requirePlainTree(kv.second, child, source);
   }
 }
 
@@ -103,7 +123,7 @@ Config Config::parse(const std::string& yaml_text, const std::string& source) {
   }
   if (c.root_.IsNull()) c.root_ = YAML::Node(YAML::NodeType::Map);
   if (!c.root_.IsMap()) throw ConfigError(source + ": the top level must be a map of sections");
-  requireNamedKeys(c.root_, "", source);
+  requirePlainTree(c.root_, "", source);
   return c;
 }
 
@@ -371,7 +391,7 @@ void Config::set(const std::string& key, const std::string& value_text) {
     throw ConfigError("bad value for config key '" + key + "': " + e.what());
   }
   try {
-    requireNamedKeys(value, key, "--set");
+    requirePlainTree(value, key, "--set");
   } catch (const ConfigError& e) {
     throw ConfigError("bad value for config key '" + key + "': " + e.what());
   }

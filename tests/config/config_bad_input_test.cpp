@@ -120,6 +120,31 @@ TEST(ConfigBadInput, AKeyThatIsNotANameIsAConfigErrorNamingItsSection) {
             std::string::npos);
 }
 
+TEST(ConfigBadInput, AYamlTagAnywhereIsAConfigErrorNamingWhereItIs) {
+  // Found by fuzz_config_load: a tagged map loaded, and the config.yaml dumped beside the run
+  // ("!<!x>") read back as a different tree.
+  const std::pair<const char*, const char*> cases[] = {
+      {"!knter?ts.:\nscenario:\n", "<top level>"},
+      {"link: !x {delay_s: 0.1}\n", "'link'"},
+      {"link:\n  !t delay_s: 0.1\n", "'link.delay_s'"},
+      {"link: {delay_s: !!float 0.1}\n", "'link.delay_s'"},
+      {"teleop: {keys: [1, !x 2]}\n", "'teleop.keys[1]'"},
+  };
+  for (const auto& [text, where] : cases) {
+    const std::string e = errorOf([&] { (void)Config::parse(text, "user.yaml"); });
+    EXPECT_NE(e.find("YAML tag"), std::string::npos) << text << " -> '" << e << "'";
+    EXPECT_NE(e.find(where), std::string::npos) << text << " -> '" << e << "'";
+    EXPECT_NE(e.find("user.yaml"), std::string::npos) << e;
+  }
+  // Quoted and plain values are untagged: they still load.
+  EXPECT_TRUE(errorOf([] { (void)Config::parse("link: {name: 'a', delay_s: 0.1}\n"); }).empty());
+  Config c = Config::parse("link: {delay_s: 0.1}");
+  const std::string e = errorOf([&] { c.set("link.delay_s", "!!str 0.2"); });
+  EXPECT_NE(e.find("link.delay_s"), std::string::npos) << e;
+  EXPECT_NE(e.find("YAML tag"), std::string::npos) << e;
+  EXPECT_EQ(c.number("link.delay_s"), 0.1);
+}
+
 // Removes `key` from the tree (a field missing from a user's gain file).
 Config without(const Config& c, const std::string& key) {
   YAML::Node root = YAML::Load(c.dump());
