@@ -86,7 +86,8 @@ std::string writtenFiles(const nlohmann::json& summary) {
 }
 
 // An --operator-from file holds the operator and nothing else: a recording that changed gains or
-// the link would not compare methods on the same footing.
+// the link would not compare methods on the same footing (the link changes the operator made at
+// the console are in the keyframes, operator_controls.h).
 void checkOperatorFile(const std::string& path) {
   const fictel::config::Config f = fictel::config::Config::loadFile(path);
   for (const std::string& key : f.leafKeys()) {

@@ -14,6 +14,7 @@
 #include <fictel/console/scene_json.h>
 #include <fictel/console/session_recorder.h>
 #include <fictel/link/messages.h>
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/realtime_loop.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/scenario_source.h>
@@ -105,12 +106,15 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
     (void)loop.waitNext();
     const double now = rig.time();
     ConsoleInput in;
+    std::uint32_t presses = 0;  // STOP and Reset this cycle, for the recording
     while (server.pollInput(in)) {
       ++inputs;
       if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kStop) {
         rig.requestStop();
+        presses |= scenarios::kControlStop;
       } else if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kReset) {
         rig.requestStopReset();
+        presses |= scenarios::kControlStopReset;
       } else if (in.kind == InputKind::kSwitch) {
         applySwitch(rig, in, force_target_N);
       } else if (in.kind == InputKind::kLink) {
@@ -129,7 +133,11 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
       }
     }
     const sim::OperatorIntent intent = op.intent(now, kPeriod_s);
-    if (recorder) recorder->record(now, intent);
+    if (recorder) {
+      scenarios::OperatorControls controls = scenarios::controlsOf(rig);
+      controls.bits |= presses;
+      recorder->record(now, intent, controls);
+    }
     faulted |= !rig.tick(intent);
     // Twice the page's frame rate, so each frame it sends is at most half a frame old.
     if (loop.cycles() % static_cast<std::uint64_t>(publish_every) == 0) {

@@ -6,39 +6,43 @@
 #include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
 #include <fictel/link/messages.h>
+#include <fictel/scenarios/operator_controls.h>
 
 namespace fictel::console {
 
-// The console's switches onto the master's (arm 0), and the FC's push along −z of W.
-bool applySwitch(scenarios::TeleopRig& rig, const ConsoleInput& in, double force_target_N) {
-  master::MasterSwitches s = rig.master().switches();
-  auto& terms = s.interaction[0];
-  switch (in.which) {
+namespace {
+
+scenarios::OperatorControlBit switchBit(ConsoleSwitch which) {
+  switch (which) {
     case ConsoleSwitch::kForceControl:
-      s.force[0].enabled = in.on;
-      s.force[0].axes = 1u << 2;
-      s.force[0].h_d_W = {0.0, 0.0, -force_target_N, 0.0, 0.0, 0.0};
-      break;
+      return scenarios::kControlForce;
     case ConsoleSwitch::kLoadCompensation:
-      terms.load_compensation = in.on;
-      break;
+      return scenarios::kControlLoadCompensation;
     case ConsoleSwitch::kPosturalPd:
-      terms.postural_pd = in.on;
-      break;
+      return scenarios::kControlPosturalPd;
     case ConsoleSwitch::kDynamicsCompensation:
-      terms.dynamics_compensation = in.on;
-      break;
+      return scenarios::kControlDynamicsCompensation;
     case ConsoleSwitch::kHapticFeedback:
-      s.haptic_feedback = in.on;
-      break;
+      return scenarios::kControlHapticFeedback;
     case ConsoleSwitch::kLimitFeedback:
-      s.replica_limit_feedback = in.on;
-      break;
+      return scenarios::kControlLimitFeedback;
     case ConsoleSwitch::kVelocityMode:
-      s.mode = in.on ? link::TeleopMode::kVelocity : link::TeleopMode::kPosition;
-      break;
+      return scenarios::kControlVelocityMode;
   }
-  return rig.setSwitches(s);
+  return scenarios::kControlForce;  // unreachable: the page's names are checked on parsing
+}
+
+}  // namespace
+
+// The console's switches through the controls a recording replays (operator_controls.h), so the
+// page and a replay change the rig the same way.
+bool applySwitch(scenarios::TeleopRig& rig, const ConsoleInput& in, double force_target_N) {
+  const scenarios::OperatorControls from = scenarios::controlsOf(rig);
+  scenarios::OperatorControls to = from;
+  const std::uint32_t bit = switchBit(in.which);
+  to.bits = in.on ? (to.bits | bit) : (to.bits & ~bit);
+  if (in.which == ConsoleSwitch::kForceControl) to.force_target_N = force_target_N;
+  return applyControls(rig, from, to).empty();
 }
 
 namespace {

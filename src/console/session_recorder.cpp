@@ -6,7 +6,8 @@
 
 namespace fictel::console {
 
-RecordedKeyframe KeyframeTrace::keyframe(double t_s, const sim::OperatorIntent& intent) {
+RecordedKeyframe KeyframeTrace::keyframe(double t_s, const sim::OperatorIntent& intent,
+                                         const scenarios::OperatorControls& controls) {
   RecordedKeyframe k;
   k.time_s = t_s;
   k.x = intent.pose_D.p.x();
@@ -16,29 +17,34 @@ RecordedKeyframe KeyframeTrace::keyframe(double t_s, const sim::OperatorIntent& 
   k.buttons = intent.buttons;
   const Quat& q = intent.pose_D.q;
   k.yaw_rad = 2.0 * std::atan2(q.z(), q.w());
+  k.controls = controls;
   return k;
 }
 
 int KeyframeTrace::observe(double t_s, const sim::OperatorIntent& intent,
+                           const scenarios::OperatorControls& controls,
                            std::array<RecordedKeyframe, 2>& out) {
   const Quat& q = intent.pose_D.q;
   if (std::abs(q.x()) > 1e-9 || std::abs(q.y()) > 1e-9) tilt_seen_ = true;
   int n = 0;
   if (!started_) {
-    out[n++] = keyframe(t_s, intent);
+    out[n++] = keyframe(t_s, intent, controls);
     started_ = true;
   } else {
     const bool changed = intent.twist_D != prev_.twist_D || intent.grasp != prev_.grasp ||
-                         intent.buttons != prev_.buttons;
+                         intent.buttons != prev_.buttons || !(controls == prev_controls_);
     const bool moving = intent.twist_D.squaredNorm() > 0.0;
     if (changed) {
-      if (!prev_kept_) out[n++] = keyframe(prev_t_, prev_);  // the end of the last segment
-      out[n++] = keyframe(t_s, intent);
+      if (!prev_kept_) {  // the end of the last segment
+        out[n++] = keyframe(prev_t_, prev_, prev_controls_);
+      }
+      out[n++] = keyframe(t_s, intent, controls);
     } else if (moving && t_s - last_kept_t_ >= kMaxSpacing_s) {
-      out[n++] = keyframe(t_s, intent);
+      out[n++] = keyframe(t_s, intent, controls);
     }
   }
   prev_ = intent;
+  prev_controls_ = controls;
   prev_t_ = t_s;
   prev_kept_ = n > 0;
   if (n > 0) last_kept_t_ = t_s;
@@ -47,7 +53,7 @@ int KeyframeTrace::observe(double t_s, const sim::OperatorIntent& intent,
 
 int KeyframeTrace::finish(std::array<RecordedKeyframe, 2>& out) {
   if (!started_ || prev_kept_) return 0;
-  out[0] = keyframe(prev_t_, prev_);
+  out[0] = keyframe(prev_t_, prev_, prev_controls_);
   prev_kept_ = true;
   return 1;
 }
@@ -59,7 +65,10 @@ SessionRecorder::SessionRecorder(const std::string& path, const std::string& sce
   std::fprintf(file_,
                "# The operator's hand at `fictel console %s`, recorded. Replay it against any\n"
                "# controller or link: fictel run %s --operator-from THIS_FILE [--set ...]\n"
-               "# Rows [t s, x, y, z m (device frame), grasp 0..1, buttons, heading rad].\n"
+               "# Rows [t s, x, y, z m (device frame), grasp 0..1, buttons, heading rad,\n"
+               "# controls, fc N, delay s, loss]: controls bits FC 1, load compensation 2,\n"
+               "# postural PD 4, dynamics compensation 8, haptic feedback 16, limit feedback 32,\n"
+               "# velocity mode 64, STOP pressed 128, Reset pressed 256 (docs/console.md).\n"
                "teleop:\n  keyframes:\n",
                scenario.c_str(), scenario.c_str());
   std::fflush(file_);
@@ -82,9 +91,10 @@ void SessionRecorder::push(const std::array<RecordedKeyframe, 2>& kfs, int n) {
   }
 }
 
-void SessionRecorder::record(double t_s, const sim::OperatorIntent& intent) {
+void SessionRecorder::record(double t_s, const sim::OperatorIntent& intent,
+                             const scenarios::OperatorControls& controls) {
   std::array<RecordedKeyframe, 2> kfs;
-  push(kfs, trace_.observe(t_s, intent, kfs));
+  push(kfs, trace_.observe(t_s, intent, controls, kfs));
 }
 
 void SessionRecorder::drain() {
@@ -92,8 +102,11 @@ void SessionRecorder::drain() {
   bool any = false;
   while (queue_.pop(k)) {
     // %.17g: the times and positions read back as the same doubles (the replay is exact).
-    std::fprintf(file_, "    - [%.17g, %.17g, %.17g, %.17g, %.17g, %u, %.17g]\n", k.time_s, k.x,
-                 k.y, k.z, k.grasp, k.buttons, k.yaw_rad);
+    const scenarios::OperatorControls& c = k.controls;
+    std::fprintf(file_,
+                 "    - [%.17g, %.17g, %.17g, %.17g, %.17g, %u, %.17g, %u, %.17g, %.17g, %.17g]\n",
+                 k.time_s, k.x, k.y, k.z, k.grasp, k.buttons, k.yaw_rad, c.bits, c.force_target_N,
+                 c.delay_s, c.loss);
     written_.fetch_add(1);
     any = true;
   }

@@ -12,7 +12,7 @@ fictel_add_module(scenarios
                           reach_scenario.cpp two_arm_rig.cpp two_arm_log.cpp two_arm_run.cpp simulated_link.cpp link_ends.cpp master_node.cpp replica_node.cpp realtime_loop.cpp node_runs.cpp two_arm_teleop_rig.cpp bimanual_lift_scenario.cpp chip_scenario.cpp bimanual_teleop_scenario.cpp scalpel_scenario.cpp teleop_rig.cpp teleop_scenario.cpp
                           teleop_log_row.cpp teleop_metrics.cpp teleop_script.cpp delay_sweep.cpp
                           hold_metrics.cpp feedback_peers.cpp provenance.cpp scenario_source.cpp
-                          environment_config.cpp teleop_operator.cpp phase_metrics.cpp
+                          environment_config.cpp teleop_operator.cpp operator_controls.cpp phase_metrics.cpp
                           png_writer.cpp ultrasound_scenario.cpp snapshots.cpp scenario_params.cpp
                           ${FICTEL_BUILD_INFO_CPP}
                   DEPS fictel_math fictel_config fictel_sim fictel_master fictel_link fictel_replica fictel_net Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include <fictel/config/param_loader.h>
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/plot.h>
 #include <fictel/scenarios/run_metrics.h>
 #include <fictel/scenarios/scenario.h>
@@ -36,6 +37,7 @@ std::vector<std::string> logColumns() {
 }  // namespace
 
 nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext& ctx) {
+  refuseControls(c, "bimanual-teleop");
   TwoArmTeleopRig rig(c);
   const sim::KeyframeScript script = readKeyframeScript(c);
   const double duration = c.positive("teleop.duration");

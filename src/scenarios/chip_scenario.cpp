@@ -19,6 +19,7 @@
 #include <fictel/replica/force_control.h>
 #include <fictel/replica/grasp_closing.h>
 #include <fictel/replica/squeeze_control.h>
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/plot.h>
 #include <fictel/scenarios/replica_rig.h>
 #include <fictel/scenarios/run_metrics.h>
@@ -126,6 +127,7 @@ struct EstimateError {
 }  // namespace
 
 nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
+  refuseControls(c, "chip");
   TwoArmTeleopRig teleop(c);
   TwoArmRig& rig = teleop.replica();
   const sim::KeyframeScript script = readKeyframeScript(c);

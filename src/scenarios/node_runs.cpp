@@ -18,6 +18,7 @@
 #include <fictel/net/dds_channel.h>
 #include <fictel/scenarios/master_node.h>
 #include <fictel/scenarios/node_runs.h>
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/realtime_loop.h>
 #include <fictel/scenarios/replica_node.h>
 #include <fictel/scenarios/run_metrics.h>
@@ -244,6 +245,7 @@ bool nodeScenarioSupported(const std::string& base) {
 
 nlohmann::json runMasterNode(const config::Config& c, const ScenarioContext& ctx,
                              const std::string& name) {
+  refuseControls(c, "fictel master");
   const LinkConfig l = readLinkConfig(c);
   const NodeParams np = readNodeParams(c);
   const nlohmann::json realtime = enterRealtime(np);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/phase_metrics.h>
 #include <fictel/scenarios/plot.h>
 #include <fictel/scenarios/run_metrics.h>
@@ -223,7 +224,9 @@ class ForceControlSchedule {
 
 nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, const char* name,
                          const TeleopExtras& extras) {
-  TeleopRig rig(c);
+  // A recorded console session's controls (its link changes: the link is sized for them).
+  ControlsTrack controls(c);
+  TeleopRig rig(c, controls.empty() ? 0.0 : controls.maxDelay() + c.number("link.jitter_s"));
   const double dt = 1e-3;
   TeleopOperator op(c, dt);
   const TeleopRunSpec run_spec = runSpec(c, rig, op.script(), dt);
@@ -249,6 +252,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     if (stopRequested()) break;  // SIGINT / SIGTERM: stop here, report what ran
     const double t = rig.time();
     fc_schedule.apply(rig, t);
+    controls.apply(rig, t);
     ok = rig.tick(op.intent(t, rig)) && ok;
     const TeleopLogRow row = logRow(rig, op, t, p0, p_prev, dt);
     p_prev = row.x;
@@ -285,6 +289,9 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
   s.update(own);
   observers.writeSnapshotsTo(s);
   writeRigSummary(s, rig);
+  if (!controls.empty()) {
+    s["operator_controls"] = {{"rows", controls.rows()}, {"changes", controls.changes()}};
+  }
   s["final_error_m"] = (rig.master().mapping().desired(0).p - rig.replicaPose().p).norm();
   s["plant_fault"] = fault ? std::string(rig.replica().plant().fault().message()) : "";
   s["completed"] = ok && !interrupted;

@@ -7,10 +7,15 @@
 namespace fictel::scenarios {
 
 sim::KeyframeScript readKeyframeScript(const config::Config& c) {
-  const auto rows = c.rows("teleop.keyframes", 6, 7);
+  // 6 or 7 columns; 11 with a console's controls (operator_controls.h, read by ControlsTrack).
+  const auto rows = c.rows("teleop.keyframes", 6, 11);
   std::vector<sim::IntentKeyframe> frames;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
+    if (r.size() > 7 && r.size() < 11) {
+      throw config::ConfigError("config field 'teleop.keyframes[" + std::to_string(i) +
+                                "]' must have 6, 7 or 11 numbers");
+    }
     sim::IntentKeyframe k;
     k.time_s = r[0];
     k.pose_D.p = Vec3(r[1], r[2], r[3]);

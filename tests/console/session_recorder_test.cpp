@@ -2,8 +2,10 @@
 // script gives the position, grasp and buttons the console's operator gave (random sessions),
 // and through the whole closed loop (the contact scene) the replayed tool follows the recorded
 // one.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -13,8 +15,10 @@
 
 #include <fictel/config/config.h>
 #include <fictel/console/console_operator.h>
+#include <fictel/console/rig_view.h>
 #include <fictel/console/session_recorder.h>
 #include <fictel/master/haptic_device.h>
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/teleop_operator.h>
 #include <fictel/scenarios/teleop_rig.h>
@@ -82,7 +86,7 @@ TEST(ConsoleKeyframeTrace, TheScriptOfARandomSessionGivesTheSameIntentEveryCycle
       }
       const sim::OperatorIntent in = op.intent(t, kDt);
       intents.push_back(in);
-      const int n = trace.observe(t, in, kfs);
+      const int n = trace.observe(t, in, {}, kfs);
       for (int i = 0; i < n; ++i) frames.push_back(toScript(kfs[static_cast<std::size_t>(i)]));
     }
     for (int i = 0, n = trace.finish(kfs); i < n; ++i) frames.push_back(toScript(kfs[0]));
@@ -105,7 +109,7 @@ TEST(ConsoleKeyframeTrace, ARollOrPitchIsReportedAsNotRecorded) {
   std::array<RecordedKeyframe, 2> kfs;
   sim::OperatorIntent in;
   in.pose_D.q = Quat(Eigen::AngleAxisd(0.2, Vec3::UnitX()));
-  (void)trace.observe(0.0, in, kfs);
+  (void)trace.observe(0.0, in, {}, kfs);
   EXPECT_TRUE(trace.tiltSeen());
 }
 
@@ -149,7 +153,7 @@ TEST(ConsoleSessionRecorder, ARecordedConsoleSessionReplaysThroughTheClosedLoop)
       const double t = live.time();
       for (; next < steps.size() && steps[next].t <= t; ++next) op.apply(steps[next].in, t);
       const sim::OperatorIntent in = op.intent(t, kDt);
-      rec.record(t, in);
+      rec.record(t, in, scenarios::controlsOf(live));
       intents.push_back(in);
       ASSERT_TRUE(live.tick(in));
       tool.push_back(live.replicaPose().p);
@@ -181,6 +185,140 @@ TEST(ConsoleSessionRecorder, ARecordedConsoleSessionReplaysThroughTheClosedLoop)
   // The hand's damper sees the new rate one cycle early at each change (the script's rate is its
   // segment's): the tool's path stays within a fraction of a millimetre of the session's.
   EXPECT_LT(worst_tool, 2e-4);
+  std::filesystem::remove(path);
+}
+
+// The operator's other controls ride in the keyframes: a session that switches the postural PD
+// off, pushes with the FC, raises the link's delay and loss, presses STOP and then Reset replays
+// each of them in the cycle the console applied it, and the replayed loop follows the live one.
+TEST(ConsoleSessionRecorder, TheSwitchesStopAndLinkChangesOfASessionReplayInTheirCycles) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("fictel_controls_" + std::to_string(::getpid()) + ".yaml"))
+                               .string();
+  const config::Config c = scenarios::loadScenarioConfig("contact", {});
+  scenarios::TeleopRig live(c, 0.3);  // the console sizes its link for the slider
+  ConsoleOperatorParams p;
+  p.workspace_radius_m = 0.9 * live.device().limits().workspace_radius_m;
+  ConsoleOperator op(p);
+  ConsoleInput engage;
+  engage.kind = InputKind::kButton;
+  engage.button = ConsoleButton::kEngage;
+  engage.on = true;
+  const auto toggle = [](ConsoleSwitch which, bool on) {
+    ConsoleInput in;
+    in.kind = InputKind::kSwitch;
+    in.which = which;
+    in.on = on;
+    return in;
+  };
+  ConsoleInput down;
+  down.v = {0.0, 0.0, -0.5};
+  ConsoleInput still;
+  // What the console's loop does with each kind of input (console_run.cpp).
+  std::uint32_t presses = 0;
+  const auto console = [&](double t, int step) {
+    switch (step) {
+      case 0:
+        op.apply(engage, t);
+        break;
+      case 1:
+        ASSERT_TRUE(applySwitch(live, toggle(ConsoleSwitch::kPosturalPd, false), 15.0));
+        break;
+      case 2:
+        op.apply(down, t);
+        break;
+      case 3:
+        ASSERT_TRUE(applySwitch(live, toggle(ConsoleSwitch::kForceControl, true), 15.0));
+        break;
+      case 4:
+        op.apply(still, t);
+        break;
+      case 5:
+        ASSERT_EQ(live.setLinkImpairment(0.12, 0.1), "");
+        break;
+      case 6:
+        live.requestStop();
+        presses |= scenarios::kControlStop;
+        break;
+      case 7:
+        live.requestStopReset();
+        presses |= scenarios::kControlStopReset;
+        break;
+      case 8:
+        ASSERT_TRUE(applySwitch(live, toggle(ConsoleSwitch::kForceControl, false), 15.0));
+        break;
+      default:
+        ASSERT_TRUE(applySwitch(live, toggle(ConsoleSwitch::kPosturalPd, true), 15.0));
+        break;
+    }
+  };
+  const double step_times[] = {0.2, 0.8, 1.0, 1.6, 1.9, 2.2, 3.0, 3.4, 3.8, 4.1};
+  const int cycles = 5000;
+  std::vector<Vec3> tool;
+  std::vector<scenarios::OperatorControls> applied;
+  std::vector<link::OperatorState> states;
+  std::vector<replica::HoldReason> holding;
+  {
+    SessionRecorder rec(path, "contact");
+    std::size_t next = 0;
+    for (int k = 0; k < cycles; ++k) {
+      const double t = live.time();
+      presses = 0;
+      for (; next < std::size(step_times) && step_times[next] <= t; ++next) {
+        console(t, static_cast<int>(next));
+      }
+      scenarios::OperatorControls now = scenarios::controlsOf(live);
+      applied.push_back(now);
+      now.bits |= presses;
+      const sim::OperatorIntent in = op.intent(t, kDt);
+      rec.record(t, in, now);
+      ASSERT_TRUE(live.tick(in));
+      tool.push_back(live.replicaPose().p);
+      states.push_back(live.master().state());
+      holding.push_back(live.gate().reason);
+    }
+    rec.finish(live.time());
+    EXPECT_EQ(rec.lost(), 0u);
+  }
+  // The session did what it says: FC on, the stop held the replica, the link changed.
+  const auto count = [&](auto pred) { return std::count_if(applied.begin(), applied.end(), pred); };
+  EXPECT_GT(count([](const auto& a) { return (a.bits & scenarios::kControlForce) != 0; }), 1500);
+  EXPECT_GT(count([](const auto& a) { return a.delay_s == 0.12 && a.loss == 0.1; }), 2000);
+  EXPECT_GT(std::count(states.begin(), states.end(), link::OperatorState::kStopped), 300);
+
+  const config::Config r = scenarios::loadScenarioConfig("contact", {}, {path});
+  scenarios::ControlsTrack track(r);
+  ASSERT_FALSE(track.empty());
+  EXPECT_DOUBLE_EQ(track.maxDelay(), 0.12);
+  scenarios::TeleopRig replay(r, track.maxDelay() + r.number("link.jitter_s"));
+  scenarios::TeleopOperator scripted(r, kDt);
+  double worst_tool = 0.0;
+  for (int k = 0; k < cycles; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const double t = replay.time();
+    track.apply(replay, t);
+    ASSERT_EQ(scenarios::controlsOf(replay), applied[kk]) << "cycle " << k;
+    ASSERT_TRUE(replay.tick(scripted.intent(t, replay)));
+    ASSERT_EQ(replay.master().state(), states[kk]) << "cycle " << k;
+    ASSERT_EQ(replay.gate().reason, holding[kk]) << "cycle " << k;
+    worst_tool = std::max(worst_tool, (replay.replicaPose().p - tool[kk]).norm());
+  }
+  EXPECT_LT(worst_tool, 5e-4);
+  // PD off, FC on, the link, STOP, Reset, FC off, PD on.
+  EXPECT_EQ(track.changes(), 7u);
+
+  // A replay with a link of its own (--set) keeps it until the session changed the link.
+  const config::Config r2 = scenarios::loadScenarioConfig("contact", {"link.delay_s=0.2"}, {path});
+  scenarios::ControlsTrack track2(r2);
+  scenarios::TeleopRig replay2(r2, track2.maxDelay() + r2.number("link.jitter_s"));
+  scenarios::TeleopOperator scripted2(r2, kDt);
+  for (int k = 0; k < cycles; ++k) {
+    const double t = replay2.time();
+    track2.apply(replay2, t);
+    const double expected = applied[static_cast<std::size_t>(k)].delay_s == 0.12 ? 0.12 : 0.2;
+    ASSERT_EQ(replay2.linkConfig().delay_s, expected) << "cycle " << k;
+    ASSERT_TRUE(replay2.tick(scripted2.intent(t, replay2)));
+  }
   std::filesystem::remove(path);
 }
 

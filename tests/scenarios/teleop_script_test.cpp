@@ -1,8 +1,11 @@
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
 #include <fictel/config/config.h>
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/teleop_script.h>
 
 namespace fictel::scenarios {
@@ -34,7 +37,59 @@ TEST(TeleopScript, AnOptionalSeventhColumnTurnsTheHandle) {
 TEST(TeleopScript, ARowOfTheWrongLengthIsNamed) {
   const config::Config c = config::Config::parse(
       "teleop: {keyframes: [[0, 0, 0, 0, 1, 0], [1, 0, 0, 0, 1, 0, 0.1, 2]]}");
-  EXPECT_EQ(errorOf(c), "config field 'teleop.keyframes[1]' must have 6 or 7 numbers");
+  EXPECT_EQ(errorOf(c), "config field 'teleop.keyframes[1]' must have 6, 7 or 11 numbers");
+  EXPECT_EQ(errorOf(config::Config::parse("teleop: {keyframes: [[0, 0, 0, 0, 1, 0, 0, 0, 0, 0, "
+                                          "0, 0]]}")),
+            "config field 'teleop.keyframes[0]' must have 6 or up to 11 numbers");
+}
+
+std::string controlsError(const std::string& rows) {
+  try {
+    (void)ControlsTrack(config::Config::parse("teleop: {keyframes: [" + rows + "]}"));
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(OperatorControls, EveryBadControlsColumnIsNamed) {
+  const std::string ok = "[0, 0, 0, 0, 1, 0, 0, 20, 10, 0.1, 0.05]";
+  EXPECT_EQ(controlsError(ok), "");
+  EXPECT_TRUE(
+      ControlsTrack(config::Config::parse("teleop: {keyframes: [[0, 0, 0, 0, 1, 0]]}")).empty());
+  EXPECT_EQ(controlsError(ok + ", [1, 0, 0, 0, 1, 0, 0]"),
+            "config field 'teleop.keyframes[1]' has 7 numbers: with the controls columns (11) "
+            "every row has them");
+  const std::pair<const char*, const char*> bad[] = {
+      {"[0, 0, 0, 0, 1, 0, 0, 512, 10, 0.1, 0]", "[7]' (controls"},
+      {"[0, 0, 0, 0, 1, 0, 0, 1.5, 10, 0.1, 0]", "[7]' (controls"},
+      {"[0, 0, 0, 0, 1, 0, 0, -1, 10, 0.1, 0]", "[7]' (controls"},
+      {"[0, 0, 0, 0, 1, 0, 0, 1, -1, 0.1, 0]", "[8]' (fc_N"},
+      {"[0, 0, 0, 0, 1, 0, 0, 1, 101, 0.1, 0]", "[8]' (fc_N"},
+      {"[0, 0, 0, 0, 1, 0, 0, 1, 10, -0.1, 0]", "[9]' (delay_s"},
+      {"[0, 0, 0, 0, 1, 0, 0, 1, 10, 9000, 0]", "[9]' (delay_s"},
+      {"[0, 0, 0, 0, 1, 0, 0, 1, 10, 0.1, 1.5]", "[10]' (loss"},
+      {"[0, 0, 0, 0, 1, 0, 0, 1, 10, .nan, 0]", "[9]'"},
+  };
+  for (const auto& [row, field] : bad) {
+    const std::string e = controlsError(ok + ", " + row);
+    EXPECT_NE(e.find(std::string("'teleop.keyframes[1]") + field), std::string::npos)
+        << row << " -> '" << e << "'";
+  }
+}
+
+TEST(OperatorControls, RunsThatCannotReplayThemRefuseThem) {
+  const config::Config with =
+      config::Config::parse("teleop: {keyframes: [[0, 0, 0, 0, 1, 0, 0, 20, 10, 0.1, 0.05]]}");
+  try {
+    refuseControls(with, "chip");
+    ADD_FAILURE() << "accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("which chip does not replay"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(
+      refuseControls(config::Config::parse("teleop: {keyframes: [[0, 0, 0, 0, 1, 0]]}"), "chip"));
 }
 
 }  // namespace

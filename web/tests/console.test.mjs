@@ -201,6 +201,10 @@ describe('a recorded console session, replayed', () => {
     const replay = await run([]);
     assert.equal(replay.code, 0);
     assert.equal(replay.summary.completed, true);
+    // The page's STOP and Reset, the postural PD's two clicks and the two delays were recorded
+    // with the hand, and the replay applied them.
+    console.log(`replay: operator controls ${JSON.stringify(replay.summary.operator_controls)}`);
+    assert.ok(replay.summary.operator_controls.changes >= 6, JSON.stringify(replay.summary.operator_controls));
     // The replayed tool's path at the keyboard test's times: from its log (t, x, y, z columns).
     const { readFileSync } = await import('node:fs');
     const rows = readFileSync(join(replay.out, 'log.csv'), 'utf8').trim().split('\n');

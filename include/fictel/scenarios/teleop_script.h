@@ -18,7 +18,8 @@ std::vector<std::vector<double>> readSwitchRows(const config::Config& c, const s
                                                 std::size_t columns);
 
 /// Rows [time s, x, y, z (handle position in the device frame, m), grasp 0…1, buttons bits] and
-/// optionally a 7th, yaw [rad]: the handle turned about the device's z axis (else unturned).
+/// optionally a 7th, yaw [rad]: the handle turned about the device's z axis (else unturned); a
+/// recorded console session adds four (the operator's controls, operator_controls.h).
 sim::KeyframeScript readKeyframeScript(const config::Config& c);
 
 struct ForceControlEvent {

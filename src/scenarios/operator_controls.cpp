@@ -1,0 +1,151 @@
+#include <algorithm>
+#include <cmath>
+
+#include <fictel/scenarios/operator_controls.h>
+
+namespace fictel::scenarios {
+namespace {
+
+constexpr std::uint32_t kPressBits = kControlStop | kControlStopReset;
+
+bool on(std::uint32_t bits, std::uint32_t bit) {
+  return (bits & bit) != 0;
+}
+
+// The console's FC: along −z of the world with the push as its target.
+link::ForceControlCommand forceCommand(bool enabled, double push_N) {
+  link::ForceControlCommand fc;
+  fc.enabled = enabled;
+  fc.axes = 1u << 2;
+  fc.h_d_W = {0.0, 0.0, -push_N, 0.0, 0.0, 0.0};
+  return fc;
+}
+
+}  // namespace
+
+OperatorControls controlsOf(const TeleopRig& rig) {
+  const master::MasterSwitches& s = rig.master().switches();
+  const auto& terms = s.interaction[0];
+  OperatorControls c;
+  const auto set = [&c](bool b, std::uint32_t bit) {
+    if (b) c.bits |= bit;
+  };
+  set(s.force[0].enabled, kControlForce);
+  set(terms.load_compensation, kControlLoadCompensation);
+  set(terms.postural_pd, kControlPosturalPd);
+  set(terms.dynamics_compensation, kControlDynamicsCompensation);
+  set(s.haptic_feedback, kControlHapticFeedback);
+  set(s.replica_limit_feedback, kControlLimitFeedback);
+  set(s.mode == link::TeleopMode::kVelocity, kControlVelocityMode);
+  c.force_target_N = std::max(0.0, -s.force[0].h_d_W[2]);
+  c.delay_s = rig.linkConfig().delay_s;
+  c.loss = rig.linkConfig().loss;
+  return c;
+}
+
+std::string applyControls(TeleopRig& rig, const OperatorControls& from,
+                          const OperatorControls& to) {
+  const std::uint32_t changed = (from.bits ^ to.bits) & ~kPressBits;
+  const bool push_changed = on(to.bits, kControlForce) && to.force_target_N != from.force_target_N;
+  if (changed != 0 || push_changed) {
+    master::MasterSwitches s = rig.master().switches();
+    auto& terms = s.interaction[0];
+    const auto take = [&](std::uint32_t bit, bool& field) {
+      if (on(changed, bit)) field = on(to.bits, bit);
+    };
+    if (on(changed, kControlForce) || push_changed) {
+      s.force[0] = forceCommand(on(to.bits, kControlForce), to.force_target_N);
+    }
+    take(kControlLoadCompensation, terms.load_compensation);
+    take(kControlPosturalPd, terms.postural_pd);
+    take(kControlDynamicsCompensation, terms.dynamics_compensation);
+    take(kControlHapticFeedback, s.haptic_feedback);
+    take(kControlLimitFeedback, s.replica_limit_feedback);
+    if (on(changed, kControlVelocityMode)) {
+      s.mode = on(to.bits, kControlVelocityMode) ? link::TeleopMode::kVelocity
+                                                 : link::TeleopMode::kPosition;
+    }
+    if (!rig.setSwitches(s)) return "the master refused the switches";
+  }
+  if (on(to.bits, kControlStop) && !on(from.bits, kControlStop)) rig.requestStop();
+  if (on(to.bits, kControlStopReset) && !on(from.bits, kControlStopReset)) {
+    rig.requestStopReset();
+  }
+  if (to.delay_s != from.delay_s || to.loss != from.loss) {
+    return rig.setLinkImpairment(to.delay_s, to.loss);
+  }
+  return {};
+}
+
+ControlsTrack::ControlsTrack(const config::Config& c) {
+  const auto rows = c.rows("teleop.keyframes", 6, 11);
+  const bool with_controls = !rows.empty() && rows.front().size() == 11;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    const std::string field = "config field 'teleop.keyframes[" + std::to_string(i) + "]";
+    if ((r.size() == 11) != with_controls) {
+      throw config::ConfigError(field + "' has " + std::to_string(r.size()) +
+                                " numbers: with the controls columns (11) every row has them");
+    }
+    if (!with_controls) continue;
+    const auto bad = [&](int column, const char* what) {
+      return config::ConfigError(field + "[" + std::to_string(column) + "]' (" + what + ")");
+    };
+    if (!(r[7] >= 0.0 && r[7] <= kControlBitsMask) || r[7] != std::floor(r[7])) {
+      throw bad(7, "controls must be an integer in [0, 511]");
+    }
+    if (!(r[8] >= 0.0 && r[8] <= kMaxControlForce_N)) {
+      throw bad(8, "fc_N must be in [0, 100] N");
+    }
+    if (!(r[9] >= 0.0 && r[9] <= kMaxControlDelay_s)) throw bad(9, "delay_s must be in [0, 30] s");
+    if (!(r[10] >= 0.0 && r[10] <= 1.0)) throw bad(10, "loss must be in [0, 1]");
+    // The times are the keyframe script's (checked there: in order).
+    rows_.push_back({r[0], {static_cast<std::uint32_t>(r[7]), r[8], r[9], r[10]}});
+  }
+}
+
+void refuseControls(const config::Config& c, const std::string& run) {
+  if (ControlsTrack(c).empty()) return;
+  throw config::ConfigError(
+      "config field 'teleop.keyframes' carries a console's controls "
+      "(11 columns), which " +
+      run + " does not replay: fictel run free-space|contact|contact-hold does");
+}
+
+double ControlsTrack::maxDelay() const {
+  double d = 0.0;
+  for (const Row& r : rows_) d = std::max(d, r.controls.delay_s);
+  return d;
+}
+
+void ControlsTrack::apply(TeleopRig& rig, double t) {
+  if (rows_.empty() || rows_.front().time_s > t) return;
+  std::size_t now = next_;
+  while (now < rows_.size() && rows_[now].time_s <= t) ++now;
+  if (now == next_) return;  // still the row applied last
+  next_ = now;
+  const std::size_t row = now - 1;
+  if (!started_) {
+    // The first row is where the session started: the run's own switches and link stand (a
+    // replay with --set keeps them); only a press in it is applied. Later rows apply the
+    // operator's changes.
+    started_ = true;
+    applied_ = rows_.front().controls;
+    applied_.bits &= ~kPressBits;
+  }
+  const OperatorControls& to = rows_[row].controls;
+  const bool press = (to.bits & ~applied_.bits & kPressBits) != 0;
+  if (press || ((to.bits ^ applied_.bits) & ~kPressBits) != 0 || to.delay_s != applied_.delay_s ||
+      to.loss != applied_.loss ||
+      ((to.bits & kControlForce) != 0 && to.force_target_N != applied_.force_target_N)) {
+    ++changes_;
+  }
+  const std::string refused = applyControls(rig, applied_, to);
+  if (!refused.empty()) {
+    throw config::ConfigError("config field 'teleop.keyframes[" + std::to_string(row) +
+                              "]' (controls): " + refused);
+  }
+  applied_ = rows_[row].controls;
+}
+
+}  // namespace fictel::scenarios
