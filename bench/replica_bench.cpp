@@ -4,9 +4,11 @@
 // excursion makes the speed and joint-limit bounds bind part of the time, so the QP sees both
 // inactive and active constraint sets.
 #include <cmath>
+#include <vector>
 
 #include <fictel/config/gains.h>
 #include <fictel/replica/arm_controller.h>
+#include <fictel/replica/tracking_margin.h>
 #include <fictel/robot/mujoco_arm_model.h>
 #include <fictel/robot/panda_limits.h>
 
@@ -55,6 +57,31 @@ void BM_MaUpdate(benchmark::State& state) {
       ticks > 0 ? static_cast<double>(active) / static_cast<double>(ticks) : 0.0;
 }
 BENCHMARK(BM_MaUpdate)->Name("ma_update");
+
+// The singularity cue's cost (replica/tracking_margin.h): the MA's weighted 6×6 eigenproblem at
+// the control site, at postures along a 10 s sweep of joint 6 towards the wrist singularity.
+void BM_TrackingMargin(benchmark::State& state) {
+  const robot::MujocoArmModel model(kModel);
+  robot::ArmData data = model.makeData();
+  const int site = model.siteId("ee");
+  const replica::MotionAdaptationParams ma;
+  std::vector<Jacobian> jacobians;
+  for (int k = 0; k < 64; ++k) {
+    JointVec q = robot::panda::kHome;
+    q[5] = 1.8 * (1.0 - k / 63.0);
+    model.compute(q, JointVec::Zero(), data);
+    data.siteJacobian(site, jacobians.emplace_back());
+  }
+  LatencyStats stats;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    replica::TrackingMargin m;
+    stats.add(timeUs([&] { m = replica::trackingMargin(jacobians[k++ % jacobians.size()], ma); }));
+    benchmark::DoNotOptimize(m.gain);
+  }
+  stats.report(state);
+}
+BENCHMARK(BM_TrackingMargin)->Name("tracking_margin");
 
 }  // namespace
 }  // namespace fictel::bench

@@ -17,6 +17,7 @@ PACKAGES=(
   iproute2  # the two-host test: network namespaces joined by a veth pair
   openssl  # scripts/make_test_security.sh: the test PKI of DDS Security
   libboost-dev  # the console's web server (Boost.Asio and Beast, header-only)
+  libspnav-dev  # the console's 3Dconnexion space mouse (through the spacenavd daemon)
   chromium-headless-shell  # the console's browser tests (Playwright drives it; WebGL in software)
 )
 # The console page is bundled with npm's packages (web/package-lock.json): Node.js and npm from

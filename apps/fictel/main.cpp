@@ -369,7 +369,8 @@ int main(int argc, char** argv) {
   }
 
   auto* console = app.add_subcommand(
-      "console", "Teleoperate the simulation by hand from a web page (keyboard, mouse, gamepad)");
+      "console", "Teleoperate the simulation by hand from a web page (keyboard, mouse, gamepad, space "
+      "mouse)");
   fictel::console::ConsoleRunOptions console_opts;
   console->add_option("scenario", console_opts.scenario,
                       "Scenario: free-space, contact (default), contact-hold, or a YAML file over "
@@ -400,6 +401,18 @@ int main(int argc, char** argv) {
   console->add_option("--record", console_opts.record_path,
                       "Record the operator's hand to FILE (replay: fictel run SCENARIO "
                       "--operator-from FILE)");
+  console->add_flag("--spacemouse", console_opts.space_mouse,
+                    "A 3Dconnexion space mouse drives the hand too (through spacenavd)");
+  console
+      ->add_option("--spacemouse-socket", console_opts.space_mouse_params.socket,
+                   "spacenavd's socket (default: $SPNAV_SOCKET, else /var/run/spnav.sock)")
+      ->needs("--spacemouse");
+  console
+      ->add_option("--spacemouse-full-scale", console_opts.space_mouse_params.full_scale,
+                   "The space mouse's count at full deflection")
+      ->check(CLI::PositiveNumber)
+      ->needs("--spacemouse")
+      ->capture_default_str();
 
   auto* list = app.add_subcommand("list", "List the scenarios `fictel run` knows");
   auto* params = app.add_subcommand(

@@ -3,11 +3,16 @@
 # ${CMAKE_BINARY_DIR}/web.
 include(GNUInstallDirs)
 find_package(Boost 1.74 REQUIRED)
+# libspnav (Debian: libspnav-dev) for the 3Dconnexion space mouse; it ships no CMake or pkg-config
+# file.
+find_path(SPNAV_INCLUDE_DIR spnav.h REQUIRED)
+find_library(SPNAV_LIBRARY spnav REQUIRED)
 fictel_add_module(console
   SOURCES console_input.cpp console_operator.cpp scene_json.cpp console_server.cpp rig_view.cpp
-          console_run.cpp live_console.cpp session_recorder.cpp
+          console_run.cpp live_console.cpp session_recorder.cpp space_mouse.cpp
   DEPS fictel_scenarios Boost::headers mujoco::mujoco nlohmann_json::nlohmann_json
-       Threads::Threads)
+       Threads::Threads ${SPNAV_LIBRARY})
+target_include_directories(fictel_console SYSTEM PRIVATE ${SPNAV_INCLUDE_DIR})
 # GCC 12's -Wnull-dereference is a middle-end warning: it fires inside Asio's inlined scheduler
 # (boost/asio/detail/impl/scheduler.ipp), which the system-header exemption does not cover.
 set_source_files_properties(console_server.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

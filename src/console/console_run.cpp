@@ -85,6 +85,16 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
     }
   }
 
+  // The space mouse before the server too: no daemon is a usage error, said before serving.
+  std::unique_ptr<SpaceMouse> space_mouse;
+  if (o.space_mouse) {
+    try {
+      space_mouse = std::make_unique<SpaceMouse>(o.space_mouse_params);
+    } catch (const std::exception& e) {
+      throw config::ConfigError(e.what());
+    }
+  }
+
   ConsoleServerOptions server_options = o.server;
   if (server_options.web_root.empty()) server_options.web_root = consoleWebRoot();
   ConsoleServer server(
@@ -132,6 +142,11 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
         op.apply(in, now);
       }
     }
+    // The space mouse moves the hand only (its buttons: clutch, engage).
+    while (space_mouse && space_mouse->pop(in)) {
+      ++inputs;
+      op.apply(in, now);
+    }
     const sim::OperatorIntent intent = op.intent(now, kPeriod_s);
     if (recorder) {
       scenarios::OperatorControls controls = scenarios::controlsOf(rig);
@@ -170,6 +185,14 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
   nlohmann::json rt;
   loop.writeTo(rt);
   summary["realtime"] = rt;
+  if (space_mouse) {
+    const SpaceMouseCounters& m = space_mouse->counters();
+    summary["space_mouse"] = {{"socket", space_mouse->socketPath()},
+                              {"motion_events", m.motion_events.load()},
+                              {"button_events", m.button_events.load()},
+                              {"releases", m.releases.load()},
+                              {"dropped", m.dropped.load()}};
+  }
   if (recorder) {
     summary["recording"] = {{"file", recorder->path()},
                             {"keyframes", recorder->keyframes()},

@@ -114,6 +114,11 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
     const double margin = std::min(q[i] - lim.q_min[i], lim.q_max[i] - q[i]) / half;
     f.joint_margin[static_cast<std::size_t>(i)] = static_cast<float>(std::clamp(margin, 0.0, 1.0));
   }
+  const replica::TrackingMargin& margin = rig.replicaNode().trackingMargin();
+  f.tracking_lag_s = static_cast<float>(margin.lag_s);
+  for (int i = 0; i < 6; ++i) {
+    f.weak_direction[static_cast<std::size_t>(i)] = static_cast<float>(margin.direction[i]);
+  }
   f.deadline_misses = loop.deadlineMisses();
   f.cycle_work_max_us = loop.maxWork() * 1e6;
   f.inputs = inputs;

@@ -148,6 +148,8 @@ std::string frameJson(const ConsoleFrame& f) {
               {"limit_feedback", f.limit_feedback},
               {"velocity_mode", f.velocity_mode}}},
             {"joint_margin", f.joint_margin},
+            {"tracking_lag_s", f.tracking_lag_s},
+            {"weak_direction", f.weak_direction},
             {"deadline_misses", f.deadline_misses},
             {"cycle_work_max_us", f.cycle_work_max_us},
             {"inputs", f.inputs}};

@@ -6,5 +6,5 @@ fictel_add_module(replica
                           bimanual_motion_adaptation.cpp relative_cartesian.cpp bimanual_controller.cpp
                           workspace_envelope.cpp arm_controller.cpp two_port_tdpa.cpp wave_command.cpp
                           momentum_observer.cpp tool_wrench_estimator.cpp force_control.cpp
-                          squeeze_control.cpp
+                          squeeze_control.cpp tracking_margin.cpp
                   DEPS fictel_math fictel_qp fictel_fic fictel_link Eigen3::Eigen)

@@ -5,6 +5,7 @@
 #include <fictel/config/param_loader.h>
 #include <fictel/link/message_conversions.h>
 #include <fictel/master/master_controller.h>
+#include <fictel/replica/tracking_margin.h>
 #include <fictel/scenarios/replica_node.h>
 
 namespace fictel::scenarios {
@@ -132,6 +133,17 @@ bool ReplicaNode::tick(double now_s) {
   if (replica_.maEnabled() &&
       (ma.active.any() || ma.status != replica::MotionAdaptationStatus::ok)) {
     arm.status |= link::kArmMaInfeasible;
+  }
+  // The singularity cue at 100 Hz (a 6×6 eigenproblem: ≈ 1.3 µs; the feedback goes out at
+  // feedback_hz ≤ the margin's rate in practice), from the IC's Jacobian at the measured state.
+  if (margin_countdown_-- == 0) {
+    margin_countdown_ = kTrackingMarginEvery - 1;
+    Jacobian J;
+    replica_.icData().siteJacobian(replica_.controller().ic().controlSite(), J);
+    margin_ = replica::trackingMargin(J, replica_.controller().params().ma);
+  }
+  if (replica_.maEnabled() && margin_.singularityNear()) {
+    arm.status |= link::kArmSingularityNear;
   }
   if (replica_.plant().faulted()) arm.status |= link::kArmPlantFault;
   if (fc_.output().active()) arm.status |= link::kArmForceControlActive;

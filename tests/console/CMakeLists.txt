@@ -26,3 +26,5 @@ fictel_add_test(test_console_replay SOURCES session_recorder_test.cpp LABELS int
                 TIMEOUT 300)
 fictel_add_test(test_console_rig_view SOURCES rig_view_test.cpp LIBS fictel_test_alloc_counter
                 LABELS integration)
+# The space mouse against a stand-in spacenavd on a scratch UNIX socket (libspnav's protocol).
+fictel_add_test(test_console_space_mouse SOURCES space_mouse_test.cpp LABELS unit TIMEOUT 60)

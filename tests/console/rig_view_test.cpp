@@ -8,6 +8,7 @@
 
 #include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
+#include <fictel/link/messages.h>
 #include <fictel/scenarios/scenario.h>
 
 namespace fictel::console {
@@ -48,6 +49,34 @@ TEST(ConsoleRigView, TheFrameGivesEachJointsResidualRangeAndAllocatesNothing) {
       nlohmann::json::parse(sceneJson(rig.replica().plant().model(), info.dump()));
   EXPECT_GE(scene["geoms"].size(), 20u);
   EXPECT_EQ(scene["info"]["scenario"], "contact");
+}
+
+TEST(ConsoleRigView, NearASingularityTheFrameShowsTheLagAndTheFeedbackSaysSo) {
+  // Joint 4 at −0.5 rad from the home posture: the wrist over joint 1's axis (tracking_margin.h).
+  const config::Config near = scenarios::loadScenarioConfig(
+      "free-space", {"plant.initial_q=[0, 0, 0, -0.5, 0, 1.5707963, 0.7853982]"});
+  const config::Config home = scenarios::loadScenarioConfig("free-space", {});
+  scenarios::RealtimeLoop loop(net::NodeClock{}, kConsolePeriod_s);
+  for (const bool singular : {true, false}) {
+    scenarios::TeleopRig rig(singular ? near : home);
+    for (int k = 0; k < 20; ++k) ASSERT_TRUE(rig.tick(sim::OperatorIntent{}));
+    ConsoleFrame f;
+    fillFrame(rig, Vec3::Zero(), loop, 10.0, 0, f);
+    const bool flagged = (rig.lastFeedback().arms[0].status & link::kArmSingularityNear) != 0;
+    if (singular) {
+      EXPECT_GT(f.tracking_lag_s, 0.3f);
+      EXPECT_TRUE(flagged);
+    } else {
+      EXPECT_LT(f.tracking_lag_s, 0.005f);
+      EXPECT_FALSE(flagged);
+    }
+    double norm = 0.0;
+    for (float d : f.weak_direction) norm += static_cast<double>(d) * static_cast<double>(d);
+    EXPECT_NEAR(norm, 1.0, 1e-5);
+    const nlohmann::json j = nlohmann::json::parse(frameJson(f));
+    EXPECT_EQ(j["weak_direction"].size(), 6u);
+    EXPECT_NEAR(j["tracking_lag_s"].get<double>(), f.tracking_lag_s, 1e-6);
+  }
 }
 
 TEST(ConsoleRigView, TheLinkDelayChangesOnlineUpToWhatTheRigWasSizedFor) {

@@ -46,9 +46,9 @@ const std::map<std::string, std::set<std::string>>& allowedModules() {
 }
 
 // The POSIX headers a layer may be allowed ("posix" in allowedExternal()).
-const std::set<std::string> kPosixHeaders = {"fcntl.h",    "spawn.h",     "unistd.h",
-                                             "sys/wait.h", "sys/prctl.h", "time.h",
-                                             "pthread.h",  "sched.h",     "sys/mman.h"};
+const std::set<std::string> kPosixHeaders = {
+    "fcntl.h",   "spawn.h", "unistd.h",   "sys/wait.h",   "sys/prctl.h", "time.h",
+    "pthread.h", "sched.h", "sys/mman.h", "sys/socket.h", "sys/un.h",    "poll.h"};
 
 const std::set<std::string> kCore = {"math", "qp", "fic", "robot", "link", "replica", "master"};
 
@@ -61,8 +61,9 @@ const std::map<std::string, std::set<std::string>>& allowedExternal() {
       {"net", {"dds", "fictel_frame.h"}},  // Cyclone DDS and idlc's type from idl/
       // posix: spawning gnuplot without a shell; the nodes' 1 kHz loop (clock_nanosleep, prctl)
       {"scenarios", {"nlohmann", "posix"}},
-      // Boost.Asio/Beast: the web server; MuJoCo: the scene's geometry for the page
-      {"console", {"boost", "nlohmann", "mujoco"}},
+      // Boost.Asio/Beast: the web server; MuJoCo: the scene's geometry for the page; libspnav
+      // and a UNIX socket: the space mouse's daemon
+      {"console", {"boost", "nlohmann", "mujoco", "spnav.h", "posix"}},
   };
   return table;
 }

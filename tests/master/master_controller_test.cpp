@@ -328,6 +328,12 @@ TEST(MasterController, ReplicaLagIsMeasuredAgainstTheEchoedTarget) {
   rig.tick(&fb, 0.0);
   EXPECT_FALSE(rig.master.diagnostics().replica_at_limit);
   EXPECT_EQ(rig.master.diagnostics().feedback.replica_limit_D, Vec6::Zero());
+  // Near a singularity (the MA's weakest direction covers < half a step) the lag is rendered too.
+  fb.header.sequence = 7;
+  fb.arms[0].status = link::kArmSingularityNear;
+  rig.tick(&fb, 0.0);
+  EXPECT_TRUE(rig.master.diagnostics().replica_at_limit);
+  EXPECT_LT(rig.master.diagnostics().feedback.replica_limit_D.head<3>().dot(lag), 0.0);
   // An echo older than the history is a counted miss.
   fb.header.sequence = 7;
   fb.arms[0].status = link::kArmMaInfeasible;

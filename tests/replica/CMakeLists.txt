@@ -19,3 +19,5 @@ fictel_add_test(test_motion_adaptation_ik SOURCES motion_adaptation_ik_test.cpp
 fictel_add_test(test_relative_cartesian SOURCES relative_cartesian_test.cpp LABELS unit property)
 fictel_add_test(test_squeeze_control SOURCES squeeze_control_test.cpp
                 LIBS fictel_test_alloc_counter LABELS unit property)
+fictel_add_test(test_tracking_margin SOURCES tracking_margin_test.cpp LIBS mujoco::mujoco
+                LABELS unit property)

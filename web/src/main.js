@@ -94,6 +94,13 @@ function warnings(f) {
   (f.joint_margin || []).forEach((m, i) => {
     if (m < 0.1) w.push(`joint ${i + 1}: ${(100 * m).toFixed(0)} % of its half-range left before its limit`);
   });
+  if (f.arm_status & 0x20 || f.tracking_lag_s > 0.05) {
+    const d = f.weak_direction || [];
+    const move = Math.hypot(d[0], d[1], d[2]) >= Math.hypot(d[3], d[4], d[5]);
+    const v = (move ? d.slice(0, 3) : d.slice(3, 6)).map((x) => x.toFixed(2)).join(', ');
+    w.push(`near a singularity: the arm follows ${move ? 'along' : 'about'} [${v}] ` +
+           `with a ${(1000 * f.tracking_lag_s).toFixed(0)} ms lag`);
+  }
   if (f.link_refused > 0) w.push(`${f.link_refused} link settings refused (beyond --max-delay)`);
   if (f.deadline_misses > 0) w.push(`${f.deadline_misses} cycles missed their 1 ms deadline`);
   return w;

@@ -1,13 +1,17 @@
 // The 3D view: the MuJoCo scene as the server describes it (geoms per body, Z up), one renderer
 // drawing four viewports (the orbit view and three fixed ones), and the overlays: the replica's
 // target pose, the FIC saturation box about it, the master's commanded point (before the link's
-// delay) and the measured wrench as an arrow at the tool.
+// delay) and the measured wrench as an arrow at the tool; near a singularity, the direction the
+// arm can hardly follow.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 const kNewtonToMetre = 0.004; // arrow length per newton
 const kTintFrom = 0.2;        // a joint's body turns red as its residual range goes below this
 const kLimitRed = new THREE.Color(1, 0.1, 0.05);
+const kSingularFrom_s = 0.01;  // the weak-direction cue shows once the MA lags more than this
+const kSingularFull_s = 1.0;   // ... and is longest from this lag on
+const kSingularLength = 0.15;  // [m] its longest half-length
 
 function quat(q) { return new THREE.Quaternion(q[1], q[2], q[3], q[0]); } // MuJoCo (w x y z)
 
@@ -85,6 +89,10 @@ export class SceneView {
     o.commanded = new THREE.Mesh(new THREE.SphereGeometry(0.008, 12, 8),
                                  new THREE.MeshBasicMaterial({ color: 0xffcc33 }));
     o.wrench = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.01, 0xff4444, 0.02, 0.012);
+    // Near a singularity: the direction the arm can hardly follow, a double arrow through the tool
+    // (orange: a translation; violet: the axis of a rotation), longer as the margin falls.
+    o.weakPlus = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.01, 0xff9900, 0.02, 0.012);
+    o.weakMinus = new THREE.ArrowHelper(new THREE.Vector3(0, 0, -1), new THREE.Vector3(), 0.01, 0xff9900, 0.02, 0.012);
     for (const k of Object.keys(o)) { o[k].visible = false; this.scene.add(o[k]); }
     return o;
   }
@@ -129,6 +137,27 @@ export class SceneView {
       o.wrench.position.fromArray(f.tcp_p);
       o.wrench.setDirection(force.clone().normalize());
       o.wrench.setLength(Math.max(0.03, n * kNewtonToMetre), 0.02, 0.012);
+    }
+    this.showWeakDirection(f);
+  }
+
+  showWeakDirection(f) {
+    const o = this.overlays;
+    const lag = f.tracking_lag_s ?? 0;
+    const d = f.weak_direction || [0, 0, 0, 0, 0, 0];
+    const move = new THREE.Vector3(d[0], d[1], d[2]), turn = new THREE.Vector3(d[3], d[4], d[5]);
+    const show = lag > kSingularFrom_s && move.length() + turn.length() > 0;
+    o.weakPlus.visible = o.weakMinus.visible = show;
+    if (!show) return;
+    const axis = (move.length() >= turn.length() ? move : turn).normalize();
+    const colour = move.length() >= turn.length() ? 0xff9900 : 0xaa44ff;
+    const s = Math.min(1, Math.log(lag / kSingularFrom_s) / Math.log(kSingularFull_s / kSingularFrom_s));
+    const len = 0.03 + kSingularLength * s;
+    for (const [arrow, sign] of [[o.weakPlus, 1], [o.weakMinus, -1]]) {
+      arrow.position.fromArray(f.tcp_p);
+      arrow.setDirection(axis.clone().multiplyScalar(sign));
+      arrow.setLength(len, 0.02, 0.012);
+      arrow.setColor(colour);
     }
   }
 

@@ -41,6 +41,11 @@ struct ConsoleFrame {
   /// Each joint's residual range: the distance to its nearer limit over half its range (1 at
   /// mid-range, 0 at a limit), from the replica's measured q.
   std::array<float, 7> joint_margin{};
+  /// The singularity margin (replica/tracking_margin.h): the time constant with which the MA
+  /// follows in its weakest direction [s] (≈ 1 ms ordinarily, growing into a singularity), and
+  /// that direction as a unit twist in W [translation; rotation].
+  float tracking_lag_s = 0.0f;
+  std::array<float, 6> weak_direction{};
 
   std::uint8_t operator_state = 0;  ///< link::OperatorState
   std::uint8_t hold_reason = 0;     ///< replica::HoldReason of the gate

@@ -44,8 +44,14 @@ inline constexpr double kMaxForceTarget_N = 60.0;
 /// Longest one-way delay a page may ask for [s] (the loop refuses more than its link is sized for).
 inline constexpr double kMaxConsoleDelay_s = 30.0;
 
+/// Where an input came from: the hand's drives and clutches of each are kept apart and summed.
+inline constexpr std::uint8_t kSourcePage = 0;
+inline constexpr std::uint8_t kSourceSpaceMouse = 1;  ///< console/space_mouse.h
+inline constexpr std::size_t kInputSources = 2;
+
 struct ConsoleInput {
   InputKind kind = InputKind::kDrive;
+  std::uint8_t source = kSourcePage;
   std::array<double, 3> v{};  ///< kDrive: linear, each in [-1, 1]
   std::array<double, 3> w{};  ///< kDrive: angular, each in [-1, 1]
   ConsoleButton button = ConsoleButton::kEngage;

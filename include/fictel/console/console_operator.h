@@ -7,6 +7,7 @@
 // Everything here is fixed-size: apply() and intent() never allocate and never throw.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -41,16 +42,18 @@ class ConsoleOperator {
 
   const math::Pose& intendedPose() const { return pose_; }
   double grasp() const { return grasp_; }
-  bool clutchHeld() const { return clutch_; }
+  bool clutchHeld() const;
   bool engaging(double now_s) const { return now_s < engage_end_s_; }
   const ConsoleOperatorParams& params() const { return params_; }
 
  private:
   ConsoleOperatorParams params_;
   math::Pose pose_;                           // intended handle pose in D
-  Vec3 v_ = Vec3::Zero(), w_ = Vec3::Zero();  // drive, each component in [-1, 1]
+  // The drive and clutch of each input source (the page, a space mouse): the drive is their sum,
+  // each component clamped to [-1, 1]; the clutch is held while any source holds it.
+  std::array<Vec3, kInputSources> v_{Vec3::Zero(), Vec3::Zero()}, w_{Vec3::Zero(), Vec3::Zero()};
   double grasp_ = 0.5;
-  bool clutch_ = false;
+  std::array<bool, kInputSources> clutch_{};
   double engage_start_s_ = -1.0, engage_end_s_ = -1.0;
 };
 

@@ -16,6 +16,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <fictel/console/console_server.h>
+#include <fictel/console/space_mouse.h>
 
 namespace fictel::console {
 
@@ -30,6 +31,9 @@ struct ConsoleRunOptions {
   /// Non-empty: the operator's hand is recorded there (session_recorder.h), for
   /// `fictel run SCENARIO --operator-from FILE`.
   std::string record_path;
+  /// A 3Dconnexion space mouse drives the hand too (space_mouse.h), summed with the page.
+  bool space_mouse = false;
+  SpaceMouseParams space_mouse_params;
   bool quiet = false;
   /// Called once the server listens, with its URL (the CLI prints it; tests read it).
   void (*on_listening)(const std::string& url) = nullptr;

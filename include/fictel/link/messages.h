@@ -138,8 +138,11 @@ enum ArmStatus : std::uint32_t {
   kArmForceControlActive = 1u << 2,  ///< the FC is tracking a wrench
   kArmTorqueSaturated = 1u << 3,     ///< a joint torque or torque rate limit clipped the command
   kArmJointLimitNear = 1u << 4,      ///< a joint is within the MA margin of its limit
+  /// The MA's weakest task direction lags the target by more than 50 ms
+  /// (replica/tracking_margin.h): a singularity is near.
+  kArmSingularityNear = 1u << 5,
 };
-inline constexpr std::uint32_t kKnownArmStatus = 0x1F;
+inline constexpr std::uint32_t kKnownArmStatus = 0x3F;
 
 /// What one arm measures.
 struct ArmFeedback {

@@ -59,7 +59,8 @@ struct MasterParams {
   double history_s = 2.0;
   /// link::ArmStatus bits meaning "the replica is at its limits" (h_limit is rendered only then);
   /// 0 = always (the deadzone alone decides).
-  std::uint32_t limit_status_mask = link::kArmMaInfeasible | link::kArmJointLimitNear;
+  std::uint32_t limit_status_mask =
+      link::kArmMaInfeasible | link::kArmJointLimitNear | link::kArmSingularityNear;
 
   /// Empty when valid for a device with these limits, else a message naming the field.
   std::string validate(const HapticDeviceLimits& limits, std::string_view prefix = "master") const;

@@ -10,6 +10,7 @@
 #include <fictel/link/channel.h>
 #include <fictel/replica/command_gate.h>
 #include <fictel/replica/force_control.h>
+#include <fictel/replica/tracking_margin.h>
 #include <fictel/replica/two_port_tdpa.h>
 #include <fictel/replica/wave_command.h>
 #include <fictel/scenarios/link_config.h>
@@ -41,6 +42,8 @@ class ReplicaNode {
   const ReplicaLinkEnd& linkEnd() const { return end_; }
   /// The state the controller saw this tick (before the plant step).
   const robot::ArmState& stateBefore() const { return before_; }
+  /// The singularity margin of the measured posture (replica/tracking_margin.h), every 10 ticks.
+  const replica::TrackingMargin& trackingMargin() const { return margin_; }
   /// Measured pose of the control site (from the last controller update).
   const math::Pose& pose() const { return x_measured_; }
   /// The feedback message built this tick (whether or not the wire kept it).
@@ -66,6 +69,9 @@ class ReplicaNode {
   bool wave_active_ = false;
   std::uint64_t last_command_sequence_ = 0;
   link::Feedback feedback_{};
+  static constexpr int kTrackingMarginEvery = 10;  ///< ticks between two singularity margins
+  int margin_countdown_ = 0;
+  replica::TrackingMargin margin_{};
   robot::ArmState before_;
   math::Pose x_measured_;
   bool ok_ = true;
