@@ -369,7 +369,8 @@ int main(int argc, char** argv) {
   }
 
   auto* console = app.add_subcommand(
-      "console", "Teleoperate the simulation by hand from a web page (keyboard, mouse, gamepad, space "
+      "console",
+      "Teleoperate the simulation by hand from a web page (keyboard, mouse, gamepad, space "
       "mouse)");
   fictel::console::ConsoleRunOptions console_opts;
   console->add_option("scenario", console_opts.scenario,

@@ -1,14 +1,13 @@
-#include <poll.h>
-#include <spnav.h>
-#include <sys/socket.h>
-#include <sys/un.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <poll.h>
+#include <spnav.h>
 #include <stdexcept>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
 
 #include <fictel/console/space_mouse.h>
 

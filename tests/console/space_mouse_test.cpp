@@ -2,17 +2,16 @@
 // protocol v0: 8 int32 per event): motion becomes the console's drive in the device frame, the
 // buttons the clutch and the engage gesture, a silent or vanished daemon stops the hand, and the
 // page's drive and the space mouse's add up in the operator.
-#include <sys/socket.h>
-#include <sys/un.h>
-#include <unistd.h>
-
 #include <array>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <thread>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -111,9 +110,9 @@ TEST(SpaceMouse, TheCapsAxesMapOntoTheDeviceFrameWithADeadZone) {
   EXPECT_DOUBLE_EQ(in.v[1], -1.0);
   EXPECT_DOUBLE_EQ(in.v[2], 1.0);  // beyond full scale: clamped
   in = spaceMouseDrive({0, 0, 0, -350, 350, 175}, p);
-  EXPECT_DOUBLE_EQ(in.w[1], 1.0);   // rx → −ω_y
-  EXPECT_DOUBLE_EQ(in.w[2], 1.0);   // ry → ω_z
-  EXPECT_NEAR(in.w[0], half, 1e-12);  // rz → ω_x
+  EXPECT_DOUBLE_EQ(in.w[1], 1.0);                    // rx → −ω_y
+  EXPECT_DOUBLE_EQ(in.w[2], 1.0);                    // ry → ω_z
+  EXPECT_NEAR(in.w[0], half, 1e-12);                 // rz → ω_x
   in = spaceMouseDrive({10, -10, 15, 5, -5, 0}, p);  // inside the dead zone (17.5 counts)
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(in.v[static_cast<std::size_t>(i)], 0.0);
@@ -149,7 +148,8 @@ TEST(SpaceMouse, ItsEventsReachTheLoopAndASilentOrLostDaemonStopsTheHand) {
   // No further motion event: after release_s the drive is zero.
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_TRUE(next(sm, in));
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(in.v[0], 0.0);
   EXPECT_GT(waited, 0.05);
   EXPECT_EQ(sm.counters().releases.load(), 1u);

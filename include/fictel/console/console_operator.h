@@ -48,7 +48,7 @@ class ConsoleOperator {
 
  private:
   ConsoleOperatorParams params_;
-  math::Pose pose_;                           // intended handle pose in D
+  math::Pose pose_;  // intended handle pose in D
   // The drive and clutch of each input source (the page, a space mouse): the drive is their sum,
   // each component clamped to [-1, 1]; the clutch is held while any source holds it.
   std::array<Vec3, kInputSources> v_{Vec3::Zero(), Vec3::Zero()}, w_{Vec3::Zero(), Vec3::Zero()};
