@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -119,6 +121,23 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
   for (int i = 0; i < 6; ++i) {
     f.weak_direction[static_cast<std::size_t>(i)] = static_cast<float>(margin.direction[i]);
   }
+  const replica::WorkspaceEnvelope& env = rig.replica().controller().params().ma.envelope;
+  f.envelope_nearest = -2;
+  f.envelope_clearance_m = 0.0;
+  double nearest = std::numeric_limits<double>::infinity();
+  const Vec3& tool = rig.replicaPose().p;
+  if (env.box) {
+    nearest = std::min((tool - env.box_min).minCoeff(), (env.box_max - tool).minCoeff());
+    f.envelope_nearest = -1;
+  }
+  for (std::size_t k = 0; k < env.forbidden.size(); ++k) {
+    const double d = (tool - env.forbidden[k].center).norm() - env.forbidden[k].radius;
+    if (d < nearest) {
+      nearest = d;
+      f.envelope_nearest = static_cast<int>(k);
+    }
+  }
+  if (f.envelope_nearest != -2) f.envelope_clearance_m = nearest;
   f.deadline_misses = loop.deadlineMisses();
   f.cycle_work_max_us = loop.maxWork() * 1e6;
   f.inputs = inputs;
@@ -132,6 +151,18 @@ std::vector<int> jointBodies(const scenarios::TeleopRig& rig) {
   std::vector<int> bodies;
   for (const int j : plant.joints(0).joint_id) bodies.push_back(plant.model().jnt_bodyid[j]);
   return bodies;
+}
+
+// The safety envelope for the page to draw: {box: {min, max} or null, spheres: [{c, r}]}.
+nlohmann::json envelopeJson(const replica::WorkspaceEnvelope& env) {
+  const auto vec = [](const Vec3& v) { return std::array<double, 3>{v.x(), v.y(), v.z()}; };
+  nlohmann::json spheres = nlohmann::json::array();
+  for (const replica::ForbiddenSphere& s : env.forbidden) {
+    spheres.push_back({{"c", vec(s.center)}, {"r", s.radius}});
+  }
+  return {{"box", env.box ? nlohmann::json{{"min", vec(env.box_min)}, {"max", vec(env.box_max)}}
+                          : nlohmann::json(nullptr)},
+          {"spheres", spheres}};
 }
 
 }  // namespace
@@ -157,6 +188,7 @@ std::string sceneInfo(const scenarios::TeleopRig& rig, const std::string& scenar
       {"max_delay_s", scenarios::sizingDelay(rig.linkConfig()) - rig.linkConfig().jitter_s},
       {"switches", kSwitchNames},
       {"joint_bodies", jointBodies(rig)},
+      {"envelope", envelopeJson(rig.replica().controller().params().ma.envelope)},
       {"force_target_max_N", kMaxForceTarget_N}}
       .dump();
 }

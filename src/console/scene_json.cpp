@@ -150,6 +150,8 @@ std::string frameJson(const ConsoleFrame& f) {
             {"joint_margin", f.joint_margin},
             {"tracking_lag_s", f.tracking_lag_s},
             {"weak_direction", f.weak_direction},
+            {"envelope_clearance_m", f.envelope_clearance_m},
+            {"envelope_nearest", f.envelope_nearest},
             {"deadline_misses", f.deadline_misses},
             {"cycle_work_max_us", f.cycle_work_max_us},
             {"inputs", f.inputs}};

@@ -78,6 +78,7 @@ Status MotionAdaptation::reset(const robot::ArmModel& model, robot::ArmData& dat
   last_target_ = x_a_;
   q_posture_ = params_.posture_from_reset ? q_measured : params_.q_posture;
   allowance_set_ = false;  // the first update() sets it, with that tick's payload
+  sphere_hold_.fill(false);
   solver_.resetWarmStart();
   out_ = MotionAdaptationOutput{};
   out_.q_adapted = q_a_;
@@ -136,6 +137,11 @@ const MotionAdaptationOutput& MotionAdaptation::update(const robot::ArmModel& mo
       active.envelope |=
           static_cast<std::uint16_t>(1u << (r - kArmDof + (params_.envelope.box ? 0 : 3)));
   }
+  // A sphere that holds the target out limits the command as its row does (the operator's
+  // residual range of motion is rendered from this).
+  for (std::size_t k = 0; k < params_.envelope.forbidden.size(); ++k) {
+    if (sphere_hold_[k]) active.envelope |= static_cast<std::uint16_t>(1u << (3 + k));
+  }
   q_a_ += dq;
   const JointVec qd = dq / params_.dt;
   model.compute(q_a_, qd, data);
@@ -152,7 +158,9 @@ const MotionAdaptationOutput& MotionAdaptation::update(const robot::ArmModel& mo
 }
 
 void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& target) {
-  const Vec6 e = clampedPoseError(params_, target, x_a, out_.x_reference, out_.target_error);
+  // Before the error: a target pressed into a forbidden sphere stays on its near side.
+  const math::Pose held = heldOutsideSpheres(x_a, target);
+  const Vec6 e = clampedPoseError(params_, held, x_a, out_.x_reference, out_.target_error);
   JointMat h;
   JointVec g;
   armCost(params_, jac_, e, q_a_, q_posture_, static_, h, g);
@@ -175,6 +183,35 @@ void MotionAdaptation::buildProblem(const math::Pose& x_a, const math::Pose& tar
   upper_from_limit_ = bounds.upper_from_limit;
   problem_.lb = bounds.lb;
   problem_.ub = bounds.ub;
+}
+
+math::Pose MotionAdaptation::heldOutsideSpheres(const math::Pose& x_a, const math::Pose& target) {
+  // A target inside a forbidden sphere is held on the side the pose met it from: moved out along
+  // the normal at the pose where the target went in (frozen until the target leaves the sphere)
+  // to the tangent plane there, which then acts as a wall. Left as it is, a target pressed in
+  // past the centre has its closest allowed point on the far side: the adapted pose raced around
+  // the surface at the joints' speed and the tool, lagging it, cut through the sphere (1 cm,
+  // tests/console/rig_view_test.cpp). With the normal of the present pose instead of a frozen
+  // one, the held target moves sideways as the pose does, and it still ran around.
+  math::Pose held = target;
+  const auto& spheres = params_.envelope.forbidden;
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    const ForbiddenSphere& s = spheres[k];
+    const Vec3 to_target = target.p - s.center;
+    if (!(to_target.squaredNorm() < s.radius * s.radius)) {
+      sphere_hold_[k] = false;
+      continue;
+    }
+    if (!sphere_hold_[k]) {
+      const Vec3 d = x_a.p - s.center;
+      const double dist = d.norm();
+      sphere_normal_[k] = dist > 1e-12 ? Vec3(d / dist) : Vec3::UnitZ();
+      sphere_hold_[k] = true;
+    }
+    const Vec3& n = sphere_normal_[k];
+    held.p += std::max(0.0, s.radius - n.dot(to_target)) * n;
+  }
+  return held;
 }
 
 void MotionAdaptation::buildEnvelopeRows(const Vec3& p) {

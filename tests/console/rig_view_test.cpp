@@ -1,11 +1,15 @@
 // What the console reads from the rig: the frame (poses, the residual range of each joint), the
 // scene's info, without allocating in the loop.
+#include <algorithm>
 #include <alloc_counter.h>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fictel/console/console_operator.h>
 #include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
 #include <fictel/link/messages.h>
@@ -77,6 +81,65 @@ TEST(ConsoleRigView, NearASingularityTheFrameShowsTheLagAndTheFeedbackSaysSo) {
     EXPECT_EQ(j["weak_direction"].size(), 6u);
     EXPECT_NEAR(j["tracking_lag_s"].get<double>(), f.tracking_lag_s, 1e-6);
   }
+}
+
+// The safety envelope is the replica's map of obstacles: a forbidden sphere 3 cm under the tool.
+// The page gets its geometry and the tool's clearance to it; an operator who pushes down into it
+// is stopped at its surface and feels C_M resist (the MA's rows bind: the lag is rendered).
+TEST(ConsoleRigView, AnOperatorPushingIntoAForbiddenSphereSeesItAndFeelsIt) {
+  const config::Config plain = scenarios::loadScenarioConfig("free-space", {});
+  const Vec3 tool0 = scenarios::TeleopRig(plain).replicaPose().p;
+  const double r = 0.02;
+  const Vec3 c = tool0 - Vec3(0.0, 0.0, 0.03 + r);
+  char sphere[160];
+  std::snprintf(sphere, sizeof sphere, "safety.forbidden_spheres=[[%.17g, %.17g, %.17g, %.17g]]",
+                c.x(), c.y(), c.z(), r);
+  const config::Config cfg = scenarios::loadScenarioConfig("free-space", {sphere});
+  scenarios::TeleopRig rig(cfg);
+  const nlohmann::json info =
+      nlohmann::json::parse(sceneInfo(rig, "free-space", 0.04, 0.5, 0.07, true));
+  ASSERT_EQ(info["envelope"]["spheres"].size(), 1u);
+  EXPECT_NEAR(info["envelope"]["spheres"][0]["r"].get<double>(), r, 1e-12);
+  EXPECT_TRUE(info["envelope"]["box"].is_null());
+
+  ConsoleOperatorParams op_params;
+  op_params.workspace_radius_m = 0.9 * rig.device().limits().workspace_radius_m;
+  ConsoleOperator op(op_params);
+  ConsoleInput engage;
+  engage.kind = InputKind::kButton;
+  engage.button = ConsoleButton::kEngage;
+  engage.on = true;
+  ConsoleInput down;
+  down.v = {0.0, 0.0, -1.0};  // 4 cm/s: 6 cm in 1.5 s, twice the way to the sphere
+  ConsoleInput still;
+  scenarios::RealtimeLoop loop(net::NodeClock{}, kConsolePeriod_s);
+  ConsoleFrame f;
+  double least = 1.0, most_resisting = 0.0;
+  bool flagged = false;
+  for (int k = 0; k < 5000; ++k) {
+    const double t = rig.time();
+    if (k == 200) op.apply(engage, t);
+    if (k == 1500) op.apply(down, t);
+    if (k == 3000) op.apply(still, t);
+    ASSERT_TRUE(rig.tick(op.intent(t, kConsolePeriod_s)));
+    if (k % 50 == 0) {
+      fillFrame(rig, op.intendedPose().p, loop, 10.0, 0, f);
+      EXPECT_EQ(f.envelope_nearest, 0);
+      least = std::min(least, f.envelope_clearance_m);
+    }
+    flagged |= (rig.lastFeedback().arms[0].status & link::kArmMaInfeasible) != 0;
+    // C_M's residual range of motion on the handle: up, against the push (R_WD = I here).
+    most_resisting =
+        std::max(most_resisting, rig.master().diagnostics().feedback.replica_limit_D.z());
+  }
+  ASSERT_EQ(rig.master().state(), link::OperatorState::kEnabled);
+  EXPECT_LT(op.intendedPose().p.z(), -0.05) << "the hand went 6 cm down";
+  EXPECT_LT(least, 0.005) << "the tool came to the sphere";
+  EXPECT_GT(least, -0.001) << "and stayed out of it";
+  EXPECT_TRUE(flagged) << "the MA's rows bound";
+  EXPECT_GT(most_resisting, 1.0) << "the operator felt it [N]";
+  const nlohmann::json j = nlohmann::json::parse(frameJson(f));
+  EXPECT_EQ(j["envelope_nearest"], 0);
 }
 
 TEST(ConsoleRigView, TheLinkDelayChangesOnlineUpToWhatTheRigWasSizedFor) {

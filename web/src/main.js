@@ -101,6 +101,10 @@ function warnings(f) {
     w.push(`near a singularity: the arm follows ${move ? 'along' : 'about'} [${v}] ` +
            `with a ${(1000 * f.tracking_lag_s).toFixed(0)} ms lag`);
   }
+  if (f.envelope_nearest > -2 && f.envelope_clearance_m < 0.02) {
+    const which = f.envelope_nearest === -1 ? "the workspace box's boundary" : `forbidden sphere ${f.envelope_nearest + 1}`;
+    w.push(`the tool is ${(100 * Math.max(0, f.envelope_clearance_m)).toFixed(1)} cm from ${which}`);
+  }
   if (f.link_refused > 0) w.push(`${f.link_refused} link settings refused (beyond --max-delay)`);
   if (f.deadline_misses > 0) w.push(`${f.deadline_misses} cycles missed their 1 ms deadline`);
   return w;

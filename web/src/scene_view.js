@@ -2,13 +2,15 @@
 // drawing four viewports (the orbit view and three fixed ones), and the overlays: the replica's
 // target pose, the FIC saturation box about it, the master's commanded point (before the link's
 // delay) and the measured wrench as an arrow at the tool; near a singularity, the direction the
-// arm can hardly follow.
+// arm can hardly follow; the safety envelope (its box and forbidden spheres), lit as the tool nears.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 const kNewtonToMetre = 0.004; // arrow length per newton
 const kTintFrom = 0.2;        // a joint's body turns red as its residual range goes below this
 const kLimitRed = new THREE.Color(1, 0.1, 0.05);
+const kEnvelopeCue = 0.03;      // [m] a boundary of the safety envelope lights up closer than this
+const kEnvelopeRed = new THREE.Color(1, 0.15, 0.1);
 const kSingularFrom_s = 0.01;  // the weak-direction cue shows once the MA lags more than this
 const kSingularFull_s = 1.0;   // ... and is longest from this lag on
 const kSingularLength = 0.15;  // [m] its longest half-length
@@ -116,6 +118,45 @@ export class SceneView {
       this.bodies[g.body].add(mesh);
     }
     for (const k of Object.keys(this.overlays)) this.overlays[k].visible = true;
+    this.buildEnvelope(scene.info && scene.info.envelope);
+  }
+
+  // The safety envelope (the replica's known obstacles): the workspace box as amber edges, each
+  // forbidden sphere translucent red; the nearest boundary brightens as the tool comes close.
+  buildEnvelope(env) {
+    for (const o of this.envelope || []) this.scene.remove(o);
+    this.envelope = [];
+    this.envelopeBox = null;
+    if (!env) return;
+    if (env.box) {
+      const size = env.box.max.map((v, i) => v - env.box.min[i]);
+      const box = new THREE.LineSegments(new THREE.EdgesGeometry(new THREE.BoxGeometry(...size)),
+                                         new THREE.LineBasicMaterial({ color: 0xffaa33, transparent: true, opacity: 0.5 }));
+      box.position.fromArray(env.box.max.map((v, i) => 0.5 * (v + env.box.min[i])));
+      this.envelopeBox = box;
+      this.envelope.push(box);
+    }
+    this.envelopeSpheres = (env.spheres || []).map((s) => {
+      const m = new THREE.Mesh(new THREE.SphereGeometry(s.r, 24, 16),
+                               new THREE.MeshBasicMaterial({ color: 0xcc3322, transparent: true, opacity: 0.2, depthWrite: false }));
+      m.position.fromArray(s.c);
+      this.envelope.push(m);
+      return m;
+    });
+    for (const o of this.envelope) this.scene.add(o);
+  }
+
+  showEnvelope(f) {
+    if (!this.envelope || this.envelope.length === 0) return;
+    const near = Math.min(1, Math.max(0, 1 - (f.envelope_clearance_m ?? 1) / kEnvelopeCue));
+    if (this.envelopeBox) {
+      const on = f.envelope_nearest === -1 ? near : 0;
+      this.envelopeBox.material.opacity = 0.5 + 0.5 * on;
+      this.envelopeBox.material.color.set(0xffaa33).lerp(kEnvelopeRed, on);
+    }
+    (this.envelopeSpheres || []).forEach((m, k) => {
+      m.material.opacity = 0.2 + 0.5 * (f.envelope_nearest === k ? near : 0);
+    });
   }
 
   update(f) {
@@ -139,6 +180,7 @@ export class SceneView {
       o.wrench.setLength(Math.max(0.03, n * kNewtonToMetre), 0.02, 0.012);
     }
     this.showWeakDirection(f);
+    this.showEnvelope(f);
   }
 
   showWeakDirection(f) {

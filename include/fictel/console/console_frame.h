@@ -46,6 +46,11 @@ struct ConsoleFrame {
   /// that direction as a unit twist in W [translation; rotation].
   float tracking_lag_s = 0.0f;
   std::array<float, 6> weak_direction{};
+  /// The safety envelope (replica/workspace_envelope.h, the replica's known obstacles): the
+  /// measured tool's clearance to its nearest boundary [m] (> 0 inside the allowed set), and
+  /// which boundary that is (−1 the box, k ≥ 0 forbidden sphere k; −2 no envelope).
+  double envelope_clearance_m = 0.0;
+  int envelope_nearest = -2;
 
   std::uint8_t operator_state = 0;  ///< link::OperatorState
   std::uint8_t hold_reason = 0;     ///< replica::HoldReason of the gate

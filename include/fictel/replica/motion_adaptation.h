@@ -34,6 +34,7 @@
 // what the next update() reads, so one model evaluation serves each tick.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include <fictel/math/se3.h>
@@ -113,6 +114,7 @@ class MotionAdaptation {
  private:
   void buildProblem(const math::Pose& x_a, const math::Pose& target);
   void buildEnvelopeRows(const Vec3& p);
+  math::Pose heldOutsideSpheres(const math::Pose& x_a, const math::Pose& target);
   void failTick();
 
   MotionAdaptationParams params_;
@@ -128,6 +130,9 @@ class MotionAdaptation {
   JointVec tau_limit_ = JointVec::Zero();      // τ_max·torque_factor [Nm]
   JointVec tau_allowance_ = JointVec::Zero();  // current bound on |τ_static| [Nm], ≥ tau_limit_
   bool allowance_set_ = false;
+  // Per forbidden sphere: the target is inside it, held on the tangent plane of this normal.
+  std::array<bool, WorkspaceEnvelope::kMaxForbidden> sphere_hold_{};
+  std::array<Vec3, WorkspaceEnvelope::kMaxForbidden> sphere_normal_{};
 
   Jacobian jac_ = Jacobian::Zero();
   Jacobian jac_flange_ = Jacobian::Zero();
