@@ -138,7 +138,15 @@ void TwoArmTeleopRig::buildFeedback(const link::Command* cmd, const TwoArmReplic
     feedback_.status |= link::kReplicaWatchdogHolding;
   }
   if (replica_.output().coordinated) feedback_.status |= link::kReplicaCoordinationActive;
+  const bool fresh_margins = margin_countdown_-- == 0;
+  if (fresh_margins) margin_countdown_ = 9;
   for (int h = 0; h < 2; ++h) {
+    const replica::ArmController& ac = replica_.controller().arm(h);
+    if (fresh_margins) {
+      Jacobian J;
+      ac.icData().siteJacobian(ac.ic().controlSite(), J);
+      margin_[static_cast<std::size_t>(h)] = replica::trackingMargin(J, ac.params().ma);
+    }
     link::ArmFeedback& arm = feedback_.arms[static_cast<std::size_t>(h)];
     arm.h_e_W = link::toArray(wrench(h, in));
     link::setMeasuredPose(arm, replica_.tcp(h));
@@ -148,6 +156,9 @@ void TwoArmTeleopRig::buildFeedback(const link::Command* cmd, const TwoArmReplic
             ? replica_.output().coordination.status != replica::MotionAdaptationStatus::ok
             : o.ma.active.any() || o.ma.status != replica::MotionAdaptationStatus::ok;
     if (ma_short) arm.status |= link::kArmMaInfeasible;
+    if (ac.params().ma_enabled && margin_[static_cast<std::size_t>(h)].singularityNear()) {
+      arm.status |= link::kArmSingularityNear;
+    }
     if (replica_.plant().faulted(h)) arm.status |= link::kArmPlantFault;
     if (fc_[h].output().active()) arm.status |= link::kArmForceControlActive;
   }

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fictel/link/messages.h>
 #include <fictel/scenarios/scenario.h>
+#include <fictel/scenarios/two_arm_teleop_rig.h>
 
 namespace fictel::scenarios {
 namespace {
@@ -89,6 +91,22 @@ TEST(BimanualTeleop, ARunTooShortToSeeTheSetDownSettleIsRefusedNamingTheKey) {
     FAIL() << "accepted a run that ends before the delayed set-down";
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("teleop.duration"), std::string::npos) << e.what();
+  }
+}
+
+// Each arm's feedback carries its singularity flag (replica/tracking_margin.h) as the one-arm
+// node's does: the hands facing each other across the box are ordinary postures, so neither is
+// flagged; a Jacobian made singular for one arm would be (the margin itself: test_tracking_margin).
+TEST(BimanualTeleop, NeitherArmIsFlaggedNearASingularityInTheGraspPosture) {
+  TwoArmTeleopRig rig(loadScenarioConfig("bimanual-teleop", {}));
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_TRUE(rig.tick(sim::OperatorIntent{}, TwoArmReplicaInputs{}));
+    for (int h = 0; h < 2; ++h) {
+      EXPECT_EQ(
+          rig.lastFeedback().arms[static_cast<std::size_t>(h)].status & link::kArmSingularityNear,
+          0u)
+          << "arm " << h << " tick " << k;
+    }
   }
 }
 

@@ -25,6 +25,7 @@
 #include <fictel/master/master_controller.h>
 #include <fictel/replica/command_gate.h>
 #include <fictel/replica/force_control.h>
+#include <fictel/replica/tracking_margin.h>
 #include <fictel/scenarios/simulated_link.h>
 #include <fictel/scenarios/teleop_rig.h>
 #include <fictel/scenarios/two_arm_rig.h>
@@ -104,6 +105,9 @@ class TwoArmTeleopRig {
   math::Pose object_target_;                    // the device's part of the object's target
   std::array<robot::ArmState, 2> before_;
   link::Feedback feedback_{};
+  // Each arm's singularity margin (replica/tracking_margin.h), every 10 ticks as the one-arm node.
+  std::array<replica::TrackingMargin, 2> margin_{};
+  int margin_countdown_ = 0;
   bool ok_ = true;
 };
 
