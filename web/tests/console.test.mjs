@@ -223,3 +223,33 @@ describe('a recorded console session, replayed', () => {
     assert.equal(direct.summary.completed, true);
   });
 });
+
+describe('the residual range of motion as cues', () => {
+  test('near a singularity the page draws the weak direction and warns; the envelope is drawn', async () => {
+    // Joint 4 opened to −0.5 rad from the home posture: the wrist over joint 1's axis.
+    const s = await startConsole(['free-space', '--set', 'plant.initial_q=[0, 0, 0, -0.5, 0, 1.5707963, 0.7853982]',
+                                  '--set', 'safety.forbidden_spheres=[[0.3, 0.3, 0.3, 0.05]]']);
+    const b = await chromium.launch({ executablePath: browserPath, args: ['--enable-unsafe-swiftshader'] });
+    try {
+      const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
+      p.on('pageerror', (e) => console.log('page error:', e.message));
+      await p.goto(s.url);
+      await p.waitForFunction(() => window.fictel.scene && window.fictel.frame && window.fictel.frame.tracking_lag_s > 0.3,
+                              null, { timeout: 30000 });
+      const lag = await p.evaluate(() => window.fictel.frame.tracking_lag_s);
+      await p.waitForFunction(() => [...document.querySelectorAll('#warnings li')].some((li) => li.textContent.includes('near a singularity')),
+                              null, { timeout: 10000 });
+      const cue = await p.evaluate(() => ({ arrow: window.fictel.view.overlays.weakPlus.visible,
+                                            spheres: (window.fictel.view.envelopeSpheres || []).length,
+                                            flagged: (window.fictel.frame.arm_status & 0x20) !== 0 }));
+      console.log(`singularity: lag ${(1000 * lag).toFixed(0)} ms, ${JSON.stringify(cue)}`);
+      assert.deepEqual(cue, { arrow: true, spheres: 1, flagged: true });
+      await p.screenshot({ path: join(artifacts, 'console-singularity.png'), timeout: 60000 });
+    } finally {
+      await b.close();
+      const exited = new Promise((resolve) => s.child.on('exit', resolve));
+      s.child.kill('SIGINT');
+      await exited;
+    }
+  });
+});
