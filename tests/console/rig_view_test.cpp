@@ -122,7 +122,7 @@ TEST(ConsoleRigView, AnOperatorPushingIntoAForbiddenSphereSeesItAndFeelsIt) {
     if (k == 1500) op.apply(down, t);
     if (k == 3000) op.apply(still, t);
     ASSERT_TRUE(rig.tick(op.intent(t, kConsolePeriod_s)));
-    if (k % 50 == 0) {
+    if (k % 10 == 0) {
       fillFrame(rig, op.intendedPose().p, loop, 10.0, 0, f);
       EXPECT_EQ(f.envelope_nearest, 0);
       least = std::min(least, f.envelope_clearance_m);
@@ -132,6 +132,8 @@ TEST(ConsoleRigView, AnOperatorPushingIntoAForbiddenSphereSeesItAndFeelsIt) {
     most_resisting =
         std::max(most_resisting, rig.master().diagnostics().feedback.replica_limit_D.z());
   }
+  std::printf("forbidden sphere: least clearance %.2f mm, C_M's push back up to %.1f N\n",
+              1e3 * least, most_resisting);
   ASSERT_EQ(rig.master().state(), link::OperatorState::kEnabled);
   EXPECT_LT(op.intendedPose().p.z(), -0.05) << "the hand went 6 cm down";
   EXPECT_LT(least, 0.005) << "the tool came to the sphere";
