@@ -15,6 +15,8 @@
 #include <fictel/link/messages.h>
 #include <fictel/scenarios/scenario.h>
 
+#include "console_test_inputs.h"
+
 namespace fictel::console {
 namespace {
 
@@ -102,13 +104,8 @@ TEST(ConsoleRigView, AnOperatorPushingIntoAForbiddenSphereSeesItAndFeelsIt) {
   EXPECT_NEAR(info["envelope"]["spheres"][0]["r"].get<double>(), r, 1e-12);
   EXPECT_TRUE(info["envelope"]["box"].is_null());
 
-  ConsoleOperatorParams op_params;
-  op_params.workspace_radius_m = 0.9 * rig.device().limits().workspace_radius_m;
-  ConsoleOperator op(op_params);
-  ConsoleInput engage;
-  engage.kind = InputKind::kButton;
-  engage.button = ConsoleButton::kEngage;
-  engage.on = true;
+  ConsoleOperator op = test::operatorFor(rig.device());
+  const ConsoleInput engage = test::pressed(ConsoleButton::kEngage);
   ConsoleInput down;
   down.v = {0.0, 0.0, -1.0};  // 4 cm/s: 6 cm in 1.5 s, twice the way to the sphere
   ConsoleInput still;

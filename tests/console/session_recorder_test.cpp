@@ -23,6 +23,8 @@
 #include <fictel/scenarios/teleop_operator.h>
 #include <fictel/scenarios/teleop_rig.h>
 
+#include "console_test_inputs.h"
+
 namespace fictel::console {
 namespace {
 
@@ -119,9 +121,7 @@ TEST(ConsoleSessionRecorder, ARecordedConsoleSessionReplaysThroughTheClosedLoop)
                                .string();
   const config::Config c = scenarios::loadScenarioConfig("contact", {});
   scenarios::TeleopRig live(c);
-  ConsoleOperatorParams p;
-  p.workspace_radius_m = 0.9 * live.device().limits().workspace_radius_m;
-  ConsoleOperator op(p);
+  ConsoleOperator op = test::operatorFor(live.device());
   // The session: engage, move over the table, press down on it, a grasp change, lift, a heading.
   struct Step {
     double t;
@@ -133,10 +133,7 @@ TEST(ConsoleSessionRecorder, ARecordedConsoleSessionReplaysThroughTheClosedLoop)
     in.w = {0.0, 0.0, wz};
     return in;
   };
-  ConsoleInput engage;
-  engage.kind = InputKind::kButton;
-  engage.button = ConsoleButton::kEngage;
-  engage.on = true;
+  const ConsoleInput engage = test::pressed(ConsoleButton::kEngage);
   ConsoleInput grasp;
   grasp.kind = InputKind::kGrasp;
   grasp.value = 0.8;
@@ -197,13 +194,8 @@ TEST(ConsoleSessionRecorder, TheSwitchesStopAndLinkChangesOfASessionReplayInThei
                                .string();
   const config::Config c = scenarios::loadScenarioConfig("contact", {});
   scenarios::TeleopRig live(c, 0.3);  // the console sizes its link for the slider
-  ConsoleOperatorParams p;
-  p.workspace_radius_m = 0.9 * live.device().limits().workspace_radius_m;
-  ConsoleOperator op(p);
-  ConsoleInput engage;
-  engage.kind = InputKind::kButton;
-  engage.button = ConsoleButton::kEngage;
-  engage.on = true;
+  ConsoleOperator op = test::operatorFor(live.device());
+  const ConsoleInput engage = test::pressed(ConsoleButton::kEngage);
   const auto toggle = [](ConsoleSwitch which, bool on) {
     ConsoleInput in;
     in.kind = InputKind::kSwitch;
