@@ -8,7 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${FUZZ_BUILD_DIR:-build-fuzz}
 out=fuzz/corpus
-rm -rf "$out" && mkdir -p "$out"/link_codec "$out"/config_load "$out"/config_set
+# Inputs that once found a bug (regression-*) are kept; everything else is rewritten.
+mkdir -p "$out"/link_codec "$out"/config_load "$out"/config_set
+find "$out" -type f ! -name 'regression-*' -delete
 cmake --build "$BUILD_DIR" --target make_link_seeds >/dev/null
 "$BUILD_DIR"/fuzz/make_link_seeds "$out"/link_codec
 
@@ -24,4 +26,4 @@ seed config_set delay 0 $'link.delay_s=0.3\nlink.jitter_s=0.02'
 seed config_set gains 1 $'interaction.switch_ramp_s=0.2\nplant.friction=false'
 seed config_set list 2 $'plant.initial_q=[0, 0, 0, -1.5, 0, 1.5, 0.7]'
 seed config_set reach 3 $'reach.duration=5\nreach.push.force=[1, 2, 3]'
-echo "fuzz_seeds: wrote $(find "$out" -type f | wc -l) files into $out"
+echo "fuzz_seeds: $(find "$out" -type f | wc -l) files in $out ($(find "$out" -name 'regression-*' | wc -l) regression inputs kept)"

@@ -18,7 +18,7 @@
 namespace fictel::link {
 
 /// Version of the message layout and its wire encoding. Bump on any change of either.
-inline constexpr std::uint16_t kProtocolVersion = 2;
+inline constexpr std::uint16_t kProtocolVersion = 3;  // v3: ArmStatus bit 5, singularity near
 /// Arms one message can address (bimanual set-up of the paper).
 inline constexpr int kMaxArms = 2;
 
@@ -139,7 +139,7 @@ enum ArmStatus : std::uint32_t {
   kArmTorqueSaturated = 1u << 3,     ///< a joint torque or torque rate limit clipped the command
   kArmJointLimitNear = 1u << 4,      ///< a joint is within the MA margin of its limit
   /// The MA's weakest task direction lags the target by more than 50 ms
-  /// (replica/tracking_margin.h): a singularity is near.
+  /// (replica/tracking_margin.h): a singularity is near. Since protocol v3.
   kArmSingularityNear = 1u << 5,
 };
 inline constexpr std::uint32_t kKnownArmStatus = 0x3F;
