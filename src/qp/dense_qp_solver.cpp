@@ -149,6 +149,8 @@ Status DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings
   kkt_scratch_.setZero(n_);
   g_.setZero(n_);
   centre_.setZero(n_);
+  envelope_first_.assign(static_cast<std::size_t>(n_), 0);
+  envelope_end_.assign(static_cast<std::size_t>(n_), n_);
   restart_id_.assign(static_cast<std::size_t>(n_), -1);
   restart_side_.assign(static_cast<std::size_t>(n_), 0);
   cx_.setZero(n_ineq_);

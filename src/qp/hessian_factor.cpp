@@ -16,27 +16,47 @@ constexpr double kDefinitePivotRel = 1e-12;
 // eigenvalue (the MM set's semidefinite Hessians leave pivots of ~1e-13 relative).
 constexpr double kSemidefiniteTolRel = 1e-9;
 
+// The envelope of H's lower triangle, which its Cholesky factor keeps (no fill outside it):
+// first[i], the first column of row i's nonzeros (the diagonal at the latest), and end[j], one
+// past the last row whose envelope reaches column j. L(i, j) = 0 for j < first[i] and for
+// i ≥ end[j]. A dense H gives first = 0, end = n: the loops below then run as over a dense
+// matrix; a block-diagonal one (the two-arm MA's) never touches the zero blocks.
+void envelope(const Eigen::MatrixXd& h, int* first, int* end) {
+  const auto n = static_cast<int>(h.rows());
+  for (int i = 0; i < n; ++i) {
+    int f = 0;
+    while (f < i && h(i, f) == 0.0) ++f;
+    first[i] = f;
+    end[i] = i + 1;
+  }
+  for (int i = 0; i < n; ++i) end[first[i]] = std::max(end[first[i]], i + 1);
+  for (int j = 1; j < n; ++j) end[j] = std::max(end[j], end[j - 1]);
+}
+
 // Left-looking column Cholesky of H + δI into the lower triangle of L (column-major, contiguous
-// axpys), with inv_pivot[j] = 1/L(j, j). False when a pivot is not above min_pivot (NaN included).
-bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, Eigen::MatrixXd& L,
-              double* inv_pivot) {
+// axpys) within H's envelope (rows of column j past end[j] are left as they were), with
+// inv_pivot[j] = 1/L(j, j). False when a pivot is not above min_pivot (NaN included).
+bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, const int* first,
+              const int* end, Eigen::MatrixXd& L, double* inv_pivot) {
   const auto n = static_cast<int>(h.rows());
   for (int j = 0; j < n; ++j) {
     double* lj = &L(0, j);
-    for (int i = j; i < n; ++i) lj[i] = h(i, j);
+    const int e = end[j];
+    for (int i = j; i < e; ++i) lj[i] = h(i, j);
     lj[j] += delta;
-    for (int k = 0; k < j; ++k) {
+    for (int k = first[j]; k < j; ++k) {  // L(j, k) = 0 left of row j's envelope
       const double* lk = &L(0, k);
       const double f = lk[j];
-      if (f == 0.0) continue;  // a block-diagonal H (the two-arm MA's) leaves whole blocks zero
-      for (int i = j; i < n; ++i) lj[i] -= f * lk[i];
+      if (f == 0.0) continue;
+      const int ek = end[k];  // ≤ e; column k is zero below it
+      for (int i = j; i < ek; ++i) lj[i] -= f * lk[i];
     }
     if (!(lj[j] > min_pivot)) return false;
     const double piv = std::sqrt(lj[j]);
     lj[j] = piv;
     const double inv = 1.0 / piv;
     inv_pivot[j] = inv;
-    for (int i = j + 1; i < n; ++i) lj[i] *= inv;
+    for (int i = j + 1; i < e; ++i) lj[i] *= inv;
   }
   return true;
 }
@@ -73,8 +93,8 @@ bool semidefinite(const Eigen::MatrixXd& h, double tol, Eigen::MatrixXd& S) {
 
 // J = L⁻ᵀ: column k of L⁻¹ by forward substitution in axpy form (contiguous columns of L, no
 // reductions, so it vectorises), stored as row k of J. J is upper triangular. inv_diag[j] =
-// 1/L(j, j), as cholesky() left it.
-void invertTransposed(const Eigen::MatrixXd& L, Eigen::MatrixXd& J, double* x,
+// 1/L(j, j) and end[] as cholesky() left and used them.
+void invertTransposed(const Eigen::MatrixXd& L, const int* end, Eigen::MatrixXd& J, double* x,
                       const double* inv_diag) {
   const auto n = static_cast<int>(L.rows());
   for (int i = 0; i < n; ++i) {  // the strict lower triangle, contiguous per column
@@ -89,7 +109,8 @@ void invertTransposed(const Eigen::MatrixXd& L, Eigen::MatrixXd& J, double* x,
       const double v = x[j] * inv_diag[j];
       x[j] = v;
       if (v == 0.0) continue;  // outside k's block of a block-diagonal L: nothing to subtract
-      for (int i = j + 1; i < n; ++i) x[i] -= v * lj[i];
+      const int e = end[j];
+      for (int i = j + 1; i < e; ++i) x[i] -= v * lj[i];
     }
     for (int i = k; i < n; ++i) J(k, i) = x[i];
   }
@@ -104,9 +125,12 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
   rho_ = 0.0;
   const double floor =
       std::max(kDefinitePivotRel, n * std::numeric_limits<double>::epsilon()) * max_diag_;
+  envelope(p.H, envelope_first_.data(), envelope_end_.data());
   // R_ is free until a constraint is added: it holds L.
-  if (max_diag_ > 0.0 && cholesky(p.H, 0.0, floor, R_, d_.data())) {
-    invertTransposed(R_, J_, tmp_.data(), d_.data());  // d_ is free scratch before the first step
+  if (max_diag_ > 0.0 && cholesky(p.H, 0.0, floor, envelope_first_.data(),
+                                  envelope_end_.data(), R_, d_.data())) {
+    // d_ is free scratch before the first step
+    invertTransposed(R_, envelope_end_.data(), J_, tmp_.data(), d_.data());
     return true;
   }
   if (!(settings_.proximal_rho > 0.0) || !(max_diag_ > 0.0)) return false;
@@ -116,9 +140,13 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
 
 bool DenseQpSolver::factorShifted(const QpProblem& p, double rho) {
   rho_ = rho;
+  envelope(p.H, envelope_first_.data(), envelope_end_.data());  // also called from refactor()
   // For H ⪰ 0 every pivot of H + ρI is ≥ ρ; ρ/2 leaves room for rounding.
-  if (!cholesky(p.H, rho, 0.5 * rho, R_, d_.data())) return false;
-  invertTransposed(R_, J_, tmp_.data(), d_.data());
+  if (!cholesky(p.H, rho, 0.5 * rho, envelope_first_.data(), envelope_end_.data(), R_,
+                d_.data())) {
+    return false;
+  }
+  invertTransposed(R_, envelope_end_.data(), J_, tmp_.data(), d_.data());
   return true;
 }
 

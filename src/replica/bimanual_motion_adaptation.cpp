@@ -385,20 +385,36 @@ bool BimanualMotionAdaptation::closureBasis() {
   const Mat67 a_l = problem_.A.block<6, kArmDof>(6, dqIndex(kLeft));
   const Mat67 a_r = problem_.A.block<6, kArmDof>(6, dqIndex(kRight));
   const Vec6 b_c = problem_.b.segment<6>(6);
-  const Eigen::LLT<Mat6> llt(a_r * a_r.transpose());
+  const Eigen::LLT<Mat6> llt(a_r.lazyProduct(a_r.transpose()));
   const Vec6 l_diag = llt.matrixLLT().diagonal();
   if (params_.closed_form_basis && llt.info() == Eigen::Success &&
       l_diag.minCoeff() > 1e-3 * l_diag.maxCoeff()) {
-    const Eigen::Matrix<double, kArmDof, 6> pinv = llt.solve(a_r).transpose();
-    const JointMat proj = JointMat::Identity() - pinv * a_r;  // onto J_R's null space (rank 1)
+    // With J_R J_Rᵀ = LLᵀ and M = L⁻¹J_R (orthonormal rows): J_R⁺ = Mᵀ L⁻¹, so J_R⁺A_L = Mᵀ(L⁻¹A_L),
+    // J_R⁺b_c = Mᵀ(L⁻¹b_c) and the null-space projector is I − MᵀM. One forward substitution
+    // for the three right-hand sides, column by column of their transpose (contiguous), and
+    // products small enough for Eigen's coefficient-wise kernels (its GEMM path costs more here).
+    constexpr int kRhs = 2 * kArmDof + 1;
+    Eigen::Matrix<double, kRhs, 6> xt;  // [J_R | A_L | b_c]ᵀ, then (L⁻¹[J_R | A_L | b_c])ᵀ
+    xt.topRows<kArmDof>() = a_r.transpose();
+    xt.middleRows<kArmDof>(kArmDof) = a_l.transpose();
+    xt.row(2 * kArmDof) = b_c.transpose();
+    const Mat6& l = llt.matrixLLT();
+    for (int j = 0; j < 6; ++j) {
+      for (int k = 0; k < j; ++k) xt.col(j) -= l(j, k) * xt.col(k);
+      xt.col(j) *= 1.0 / l(j, j);
+    }
+    const auto mt = xt.topRows<kArmDof>();  // Mᵀ
+    JointMat proj = JointMat::Identity();   // onto J_R's null space (rank 1)
+    proj.noalias() -= mt.lazyProduct(mt.transpose());
     int k = 0;
     proj.colwise().squaredNorm().maxCoeff(&k);
     zq_.setZero();
     zq_.topLeftCorner<kArmDof, kArmDof>().setIdentity();
-    zq_.bottomLeftCorner<kArmDof, kArmDof>().noalias() = -pinv * a_l;
+    zq_.bottomLeftCorner<kArmDof, kArmDof>().noalias() =
+        -mt.lazyProduct(xt.middleRows<kArmDof>(kArmDof).transpose());
     zq_.bottomRightCorner<kArmDof, 1>() = proj.col(k).normalized();
     xq0_.head<kArmDof>().setZero();
-    xq0_.tail<kArmDof>().noalias() = pinv * b_c;
+    xq0_.tail<kArmDof>().noalias() = mt.lazyProduct(xt.row(2 * kArmDof).transpose());
     closed_form_ = true;
     return true;
   }
