@@ -127,8 +127,8 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
       std::max(kDefinitePivotRel, n * std::numeric_limits<double>::epsilon()) * max_diag_;
   envelope(p.H, envelope_first_.data(), envelope_end_.data());
   // R_ is free until a constraint is added: it holds L.
-  if (max_diag_ > 0.0 && cholesky(p.H, 0.0, floor, envelope_first_.data(),
-                                  envelope_end_.data(), R_, d_.data())) {
+  if (max_diag_ > 0.0 &&
+      cholesky(p.H, 0.0, floor, envelope_first_.data(), envelope_end_.data(), R_, d_.data())) {
     // d_ is free scratch before the first step
     invertTransposed(R_, envelope_end_.data(), J_, tmp_.data(), d_.data());
     return true;
@@ -142,8 +142,7 @@ bool DenseQpSolver::factorShifted(const QpProblem& p, double rho) {
   rho_ = rho;
   envelope(p.H, envelope_first_.data(), envelope_end_.data());  // also called from refactor()
   // For H ⪰ 0 every pivot of H + ρI is ≥ ρ; ρ/2 leaves room for rounding.
-  if (!cholesky(p.H, rho, 0.5 * rho, envelope_first_.data(), envelope_end_.data(), R_,
-                d_.data())) {
+  if (!cholesky(p.H, rho, 0.5 * rho, envelope_first_.data(), envelope_end_.data(), R_, d_.data())) {
     return false;
   }
   invertTransposed(R_, envelope_end_.data(), J_, tmp_.data(), d_.data());

@@ -32,6 +32,26 @@ Mat6 graspMatrix(const Vec3& p, const Vec3& c) {
   return g;
 }
 
+Eigen::Matrix<double, BimanualMotionAdaptation::kContactRows, 6> contactRowsLocal(
+    const GraspContactParams& cp) {
+  // Over the hand's local wrench [f; m] (z the approach axis): the normal force, four friction
+  // pyramid faces, four CoP edges of the pad, two torsion bounds.
+  const double mu = cp.friction;
+  Eigen::Matrix<double, BimanualMotionAdaptation::kContactRows, 6> a;
+  a << 0, 0, 1, 0, 0, 0,                    //
+      1, 0, -mu, 0, 0, 0,                   //
+      -1, 0, -mu, 0, 0, 0,                  //
+      0, 1, -mu, 0, 0, 0,                   //
+      0, -1, -mu, 0, 0, 0,                  //
+      0, 0, -cp.cop_y, 1, 0, 0,             //
+      0, 0, -cp.cop_y, -1, 0, 0,            //
+      0, 0, -cp.cop_x, 0, 1, 0,             //
+      0, 0, -cp.cop_x, 0, -1, 0,            //
+      0, 0, -cp.torsion_friction, 0, 0, 1,  //
+      0, 0, -cp.torsion_friction, 0, 0, -1;
+  return a;
+}
+
 }  // namespace
 
 JointMat momentTorqueJacobian(const Jacobian& jac, const Vec3& moment) {
@@ -95,6 +115,7 @@ Status BimanualMotionAdaptation::configure(const BimanualParams& params, const A
   y_ = Eigen::VectorXd::Zero(kReducedVars);
   params_ = params;
   arm_ = arm;
+  contact_local_ = contactRowsLocal(params.contact);
   configured_ = true;
   engaged_ = false;
   out_ = BimanualOutput{};
@@ -389,10 +410,11 @@ bool BimanualMotionAdaptation::closureBasis() {
   const Vec6 l_diag = llt.matrixLLT().diagonal();
   if (params_.closed_form_basis && llt.info() == Eigen::Success &&
       l_diag.minCoeff() > 1e-3 * l_diag.maxCoeff()) {
-    // With J_R J_Rᵀ = LLᵀ and M = L⁻¹J_R (orthonormal rows): J_R⁺ = Mᵀ L⁻¹, so J_R⁺A_L = Mᵀ(L⁻¹A_L),
-    // J_R⁺b_c = Mᵀ(L⁻¹b_c) and the null-space projector is I − MᵀM. One forward substitution
-    // for the three right-hand sides, column by column of their transpose (contiguous), and
-    // products small enough for Eigen's coefficient-wise kernels (its GEMM path costs more here).
+    // With J_R J_Rᵀ = LLᵀ and M = L⁻¹J_R (orthonormal rows): J_R⁺ = Mᵀ L⁻¹, so J_R⁺A_L =
+    // Mᵀ(L⁻¹A_L), J_R⁺b_c = Mᵀ(L⁻¹b_c) and the null-space projector is I − MᵀM. One forward
+    // substitution for the three right-hand sides, column by column of their transpose
+    // (contiguous), and products small enough for Eigen's coefficient-wise kernels (its GEMM path
+    // costs more here).
     constexpr int kRhs = 2 * kArmDof + 1;
     Eigen::Matrix<double, kRhs, 6> xt;  // [J_R | A_L | b_c]ᵀ, then (L⁻¹[J_R | A_L | b_c])ᵀ
     xt.topRows<kArmDof>() = a_r.transpose();
@@ -577,45 +599,32 @@ int BimanualMotionAdaptation::boundSide(int v) const {
 
 void BimanualMotionAdaptation::buildContactRows(int h, int row) {
   // Each row is a·(local wrench) with the local wrench [Rᵀf; Rᵀm]: over the world wrench that is
-  // [R a_f; R a_m]. Rows of the form a·w ≤ 0 become a·Δw ≤ max(−a·w_a, 0): never worse.
+  // a·diag(Rᵀ, Rᵀ). Row 0 bounds the normal force; the others are of the form a·w ≤ 0 and become
+  // a·Δw ≤ max(−a·w_a, 0): never worse.
   const Arm& a = arm_[h];
   const GraspContactParams& cp = params_.contact;
-  const Mat3 r = a.x_a.q.toRotationMatrix();
-  auto setRow = [&](int k, const Vec3& af, const Vec3& am) {
-    problem_.C.block<1, 3>(row + k, wIndex(h)) = (r * af).transpose();
-    problem_.C.block<1, 3>(row + k, wIndex(h) + 3) = (r * am).transpose();
-    return (r * af).dot(a.w_a.head<3>()) + (r * am).dot(a.w_a.tail<3>());
-  };
-  // A violated row (v > 0: the least-norm wrenches of engage(), before any squeeze) is also
-  // pulled back by a cost that outweighs every other wrench term, at the rate bounds' pace, to a
-  // point just inside, so that the hard row takes over once it is reached.
-  auto conicRow = [&](int k, const Vec3& af, const Vec3& am) {
-    const double v = setRow(k, af, am);
+  const Mat3 rt = a.x_a.q.toRotationMatrix().transpose();
+  Eigen::Matrix<double, kContactRows, 6> c;
+  c.leftCols<3>().noalias() = contact_local_.leftCols<3>() * rt;
+  c.rightCols<3>().noalias() = contact_local_.rightCols<3>() * rt;
+  problem_.C.block<kContactRows, 6>(row, wIndex(h)) = c;
+  const Eigen::Matrix<double, kContactRows, 1> v = c * a.w_a;
+  problem_.l[row] = std::min(cp.min_normal_force - v[0], 0.0);
+  problem_.u[row] = cp.max_normal_force > 0.0 ? std::max(cp.max_normal_force - v[0], 0.0) : kInf;
+  for (int k = 1; k < kContactRows; ++k) {
     problem_.l[row + k] = -kInf;
-    problem_.u[row + k] = std::max(-v, 0.0);
-    if (v > 0.0) {
-      const auto c = problem_.C.block<1, 6>(row + k, wIndex(h));
+    problem_.u[row + k] = std::max(-v[k], 0.0);
+    // A violated row (v > 0: the least-norm wrenches of engage(), before any squeeze) is also
+    // pulled back by a cost that outweighs every other wrench term, at the rate bounds' pace, to
+    // a point just inside, so that the hard row takes over once it is reached.
+    if (v[k] > 0.0) {
+      const Vec6 ck = c.row(k).transpose();
       problem_.H.block<6, 6>(wIndex(h), wIndex(h)).noalias() +=
-          kConeRecoveryWeight * (c.transpose() * c);
+          kConeRecoveryWeight * (ck * ck.transpose());
       problem_.g.segment<6>(wIndex(h)).noalias() +=
-          kConeRecoveryWeight * (v + kConeRecoveryMargin) * c.transpose();
+          kConeRecoveryWeight * (v[k] + kConeRecoveryMargin) * ck;
     }
-  };
-  const Vec3 z = Vec3::Zero();
-  const double fz = setRow(0, Vec3::UnitZ(), z);
-  problem_.l[row] = std::min(cp.min_normal_force - fz, 0.0);
-  problem_.u[row] = cp.max_normal_force > 0.0 ? std::max(cp.max_normal_force - fz, 0.0) : kInf;
-  const double mu = cp.friction;
-  conicRow(1, Vec3(1.0, 0.0, -mu), z);
-  conicRow(2, Vec3(-1.0, 0.0, -mu), z);
-  conicRow(3, Vec3(0.0, 1.0, -mu), z);
-  conicRow(4, Vec3(0.0, -1.0, -mu), z);
-  conicRow(5, Vec3(0.0, 0.0, -cp.cop_y), Vec3(1.0, 0.0, 0.0));
-  conicRow(6, Vec3(0.0, 0.0, -cp.cop_y), Vec3(-1.0, 0.0, 0.0));
-  conicRow(7, Vec3(0.0, 0.0, -cp.cop_x), Vec3(0.0, 1.0, 0.0));
-  conicRow(8, Vec3(0.0, 0.0, -cp.cop_x), Vec3(0.0, -1.0, 0.0));
-  conicRow(9, Vec3(0.0, 0.0, -cp.torsion_friction), Vec3(0.0, 0.0, 1.0));
-  conicRow(10, Vec3(0.0, 0.0, -cp.torsion_friction), Vec3(0.0, 0.0, -1.0));
+  }
 }
 
 void BimanualMotionAdaptation::failTick() {

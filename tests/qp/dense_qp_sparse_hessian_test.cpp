@@ -128,8 +128,8 @@ TEST(DenseQpSparseHessian, ConstrainedProblemsMeetKktAndAgreeWithAlglib) {
   for (const Named& pat : patterns()) {
     for (int seed = 0; seed < 60; ++seed) {
       std::mt19937 rng(9000 + seed);
-      GeneratedQp gq = randomQp(rng, seed % 3 == 0 ? Family::degenerate : Family::generic, 2, 24,
-                                48);
+      GeneratedQp gq =
+          randomQp(rng, seed % 3 == 0 ? Family::degenerate : Family::generic, 2, 24, 48);
       QpProblem& p = gq.problem;
       p.H = pat.make(rng, p.numVars());
       const std::string ctx = std::string(pat.name) + " seed " + std::to_string(seed) + " (" +

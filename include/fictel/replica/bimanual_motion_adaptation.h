@@ -265,6 +265,8 @@ class BimanualMotionAdaptation {
   Eigen::Matrix<double, 2 * kArmDof, 1> xq0_;
   Eigen::Matrix<double, 12, 1> w0_;
   Eigen::Matrix<double, kRows, 1> cx0_;
+  // The contact rows over a hand's local wrench [f; m] (fixed by the params; configure()).
+  Eigen::Matrix<double, kContactRows, 6> contact_local_;
   BimanualOutput out_;
 };
 
