@@ -140,7 +140,7 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
 
 bool DenseQpSolver::factorShifted(const QpProblem& p, double rho) {
   rho_ = rho;
-  envelope(p.H, envelope_first_.data(), envelope_end_.data());  // also called from refactor()
+  // The envelope is this solve's H's: factorHessian() found it before any refactor().
   // For H ⪰ 0 every pivot of H + ρI is ≥ ρ; ρ/2 leaves room for rounding.
   if (!cholesky(p.H, rho, 0.5 * rho, envelope_first_.data(), envelope_end_.data(), R_, d_.data())) {
     return false;
