@@ -374,8 +374,8 @@ int main(int argc, char** argv) {
       "mouse)");
   fictel::console::ConsoleRunOptions console_opts;
   console->add_option("scenario", console_opts.scenario,
-                      "Scenario: free-space, contact (default), contact-hold, or a YAML file over "
-                      "one");
+                      "Scenario: free-space, contact (default), contact-hold, bimanual-teleop (one "
+                      "device, two arms), or a YAML file over one");
   console->add_option("--port", console_opts.server.port, "TCP port of the page (0: any free one)")
       ->capture_default_str();
   console

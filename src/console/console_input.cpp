@@ -129,9 +129,18 @@ ParsedInput parseConsoleInput(std::string_view text) {
          readNumber(*l, "loss", 0.0, 1.0, in.value, error);
     if (d == msg.end()) error = "'delay_s' must be a number";
     if (d != msg.end() && l == msg.end()) error = "'loss' must be a number";
+  } else if (type == "arms") {
+    in.kind = InputKind::kArms;
+    bool left = false, right = false;
+    ok = readFlag(msg, "left", left, error) && readFlag(msg, "right", right, error);
+    if (ok && !left && !right) {
+      ok = false;
+      error = "'left' and 'right' are both false: the handle must move at least one arm";
+    }
+    in.arms = static_cast<std::uint8_t>((left ? 1u : 0u) | (right ? 2u : 0u));
   } else {
     return failure("'type' is " + json(type).dump() +
-                   ": not one of drive, button, grasp, switch, force, link");
+                   ": not one of drive, button, grasp, switch, force, link, arms");
   }
   if (!ok) return failure(error);
   p.ok = true;

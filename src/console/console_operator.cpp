@@ -61,6 +61,7 @@ void ConsoleOperator::apply(const ConsoleInput& in, double now_s) {
     case InputKind::kSwitch:
     case InputKind::kForceTarget:
     case InputKind::kLink:
+    case InputKind::kArms:
       break;
   }
 }

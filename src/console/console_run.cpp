@@ -20,6 +20,8 @@
 #include <fictel/scenarios/scenario_source.h>
 #include <fictel/scenarios/teleop_rig.h>
 
+#include "console_run_parts.h"
+
 namespace fictel::console {
 namespace {
 
@@ -29,8 +31,46 @@ constexpr double kPeriod_s = kConsolePeriod_s;
 
 }  // namespace
 
+namespace detail {
+
+int publishEvery(double frame_hz, double period_s) {
+  return std::max(1, static_cast<int>(1.0 / (frame_hz * period_s) / 2.0));
+}
+
+nlohmann::json consoleSummary(const std::string& scenario, double sim_seconds, bool faulted,
+                              std::uint64_t inputs, const ConsoleServer& server,
+                              const scenarios::RealtimeLoop& loop) {
+  const ConsoleServerCounters& k = server.counters();
+  nlohmann::json summary = {{"completed", true},
+                            {"ended_by", scenarios::stopRequested() ? "signal" : "duration"},
+                            {"scenario", scenario},
+                            {"sim_seconds", sim_seconds},
+                            {"plant_fault", faulted},
+                            {"inputs_applied", inputs},
+                            {"server",
+                             {{"clients_total", k.clients_total.load()},
+                              {"clients_dropped", k.clients_dropped.load()},
+                              {"frames_sent", k.frames_sent.load()},
+                              {"frames_skipped", k.frames_skipped.load()},
+                              {"inputs", k.inputs.load()},
+                              {"inputs_refused", k.inputs_refused.load()},
+                              {"inputs_overflow", k.inputs_overflow.load()},
+                              {"http_requests", k.http_requests.load()},
+                              {"http_refused", k.http_refused.load()}}}};
+  nlohmann::json rt;
+  loop.writeTo(rt);
+  summary["realtime"] = rt;
+  return summary;
+}
+
+}  // namespace detail
+
 std::vector<std::string> consoleScenarios() {
-  return {"free-space", "contact", "contact-hold"};
+  return {"free-space", "contact", "contact-hold", "bimanual-teleop"};
+}
+
+std::vector<std::string> twoArmConsoleScenarios() {
+  return {"bimanual-teleop"};
 }
 
 fs::path consoleWebRoot() {
@@ -63,8 +103,12 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
   const auto known = consoleScenarios();
   if (std::find(known.begin(), known.end(), source.base) == known.end()) {
     throw config::ConfigError("console: scenario '" + o.scenario +
-                              "' is not a one-arm teleoperation; the console runs free-space, "
-                              "contact, contact-hold or a file over one");
+                              "' is not a teleoperation the console runs: free-space, contact, "
+                              "contact-hold, bimanual-teleop or a file over one");
+  }
+  const auto two_arm = twoArmConsoleScenarios();
+  if (std::find(two_arm.begin(), two_arm.end(), source.base) != two_arm.end()) {
+    return detail::runTwoArmConsole(o, source);
   }
   const config::Config c = scenarios::loadScenarioConfig(o.scenario, o.overrides, o.config_files);
   const double configured = c.number("link.delay_s") + c.number("link.jitter_s");
@@ -109,8 +153,7 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
   double force_target_N = 10.0;
   std::uint64_t inputs = 0, link_refused = 0;
   bool faulted = false;
-  const int publish_every =
-      std::max(1, static_cast<int>(1.0 / (server_options.frame_hz * kPeriod_s) / 2.0));
+  const int publish_every = detail::publishEvery(server_options.frame_hz, kPeriod_s);
   scenarios::clearStopRequest();
   while (!scenarios::stopRequested() && (o.duration_s <= 0.0 || rig.time() < o.duration_s)) {
     (void)loop.waitNext();
@@ -154,7 +197,6 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
       recorder->record(now, intent, controls);
     }
     faulted |= !rig.tick(intent);
-    // Twice the page's frame rate, so each frame it sends is at most half a frame old.
     if (loop.cycles() % static_cast<std::uint64_t>(publish_every) == 0) {
       fillFrame(rig, op.intendedPose().p, loop, force_target_N, inputs, frame);
       frame.link_refused = link_refused;
@@ -164,27 +206,9 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
   }
 
   if (recorder) recorder->finish(rig.time());
-  const ConsoleServerCounters& k = server.counters();
   // Ctrl-C is how a console session normally ends: it completes either way.
-  nlohmann::json summary = {{"completed", true},
-                            {"ended_by", scenarios::stopRequested() ? "signal" : "duration"},
-                            {"scenario", source.label},
-                            {"sim_seconds", rig.time()},
-                            {"plant_fault", faulted},
-                            {"inputs_applied", inputs},
-                            {"server",
-                             {{"clients_total", k.clients_total.load()},
-                              {"clients_dropped", k.clients_dropped.load()},
-                              {"frames_sent", k.frames_sent.load()},
-                              {"frames_skipped", k.frames_skipped.load()},
-                              {"inputs", k.inputs.load()},
-                              {"inputs_refused", k.inputs_refused.load()},
-                              {"inputs_overflow", k.inputs_overflow.load()},
-                              {"http_requests", k.http_requests.load()},
-                              {"http_refused", k.http_refused.load()}}}};
-  nlohmann::json rt;
-  loop.writeTo(rt);
-  summary["realtime"] = rt;
+  nlohmann::json summary =
+      detail::consoleSummary(source.label, rig.time(), faulted, inputs, server, loop);
   if (space_mouse) {
     const SpaceMouseCounters& m = space_mouse->counters();
     summary["space_mouse"] = {{"socket", space_mouse->socketPath()},

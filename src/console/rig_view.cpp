@@ -10,11 +10,14 @@
 #include <fictel/link/messages.h>
 #include <fictel/scenarios/operator_controls.h>
 
+#include "rig_view_parts.h"
+
 namespace fictel::console {
 
 namespace {
 
-scenarios::OperatorControlBit switchBit(ConsoleSwitch which) {
+// 0: a switch a one-arm rig does not have (the two-arm coordination).
+std::uint32_t switchBit(ConsoleSwitch which) {
   switch (which) {
     case ConsoleSwitch::kForceControl:
       return scenarios::kControlForce;
@@ -30,8 +33,11 @@ scenarios::OperatorControlBit switchBit(ConsoleSwitch which) {
       return scenarios::kControlLimitFeedback;
     case ConsoleSwitch::kVelocityMode:
       return scenarios::kControlVelocityMode;
+    case ConsoleSwitch::kCoordination:
+    case ConsoleSwitch::kRelativeCartesian:
+      return 0;
   }
-  return scenarios::kControlForce;  // unreachable: the page's names are checked on parsing
+  return 0;
 }
 
 }  // namespace
@@ -42,23 +48,14 @@ bool applySwitch(scenarios::TeleopRig& rig, const ConsoleInput& in, double force
   const scenarios::OperatorControls from = scenarios::controlsOf(rig);
   scenarios::OperatorControls to = from;
   const std::uint32_t bit = switchBit(in.which);
+  if (bit == 0) return false;
   to.bits = in.on ? (to.bits | bit) : (to.bits & ~bit);
   if (in.which == ConsoleSwitch::kForceControl) to.force_target_N = force_target_N;
   return applyControls(rig, from, to).empty();
 }
 
-namespace {
-
-template <std::size_t N>
-void copy3(const Vec3& v, std::array<double, N>& out) {
-  for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = v[i];
-}
-
-void copyQuat(const Quat& q, std::array<double, 4>& out) {
-  out = {q.w(), q.x(), q.y(), q.z()};
-}
-
-}  // namespace
+using detail::copy3;
+using detail::copyQuat;
 
 void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
                const scenarios::RealtimeLoop& loop, double force_target_N, std::uint64_t inputs,
@@ -74,8 +71,7 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
   copy3(gate.x_d.p, f.target_p);
   copyQuat(gate.x_d.q, f.target_q);
   f.commanded_p = rig.master().command().arms[0].p_W_ee_d;
-  const Vec6& h = rig.replica().wrench();
-  for (int i = 0; i < 6; ++i) f.wrench[static_cast<std::size_t>(i)] = h[i];
+  detail::copyWrench(rig.replica().wrench(), f.wrench);
   copy3(Vec3(rig.device().renderedWrench().head<3>()), f.felt_force);
   copy3(rig.device().pose().p, f.handle_p);
   copy3(intent_p, f.intent_p);
@@ -109,63 +105,15 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
   f.limit_feedback = s.replica_limit_feedback;
   f.velocity_mode = s.mode == link::TeleopMode::kVelocity;
   f.fc_enabled = s.force[0].enabled;
-  const robot::JointLimits& lim = rig.replica().model().limits();
-  const JointVec& q = rig.replicaStateBefore().q;
-  for (int i = 0; i < 7; ++i) {
-    const double half = 0.5 * (lim.q_max[i] - lim.q_min[i]);
-    const double margin = std::min(q[i] - lim.q_min[i], lim.q_max[i] - q[i]) / half;
-    f.joint_margin[static_cast<std::size_t>(i)] = static_cast<float>(std::clamp(margin, 0.0, 1.0));
-  }
-  const replica::TrackingMargin& margin = rig.replicaNode().trackingMargin();
-  f.tracking_lag_s = static_cast<float>(margin.lag_s);
-  for (int i = 0; i < 6; ++i) {
-    f.weak_direction[static_cast<std::size_t>(i)] = static_cast<float>(margin.direction[i]);
-  }
-  const replica::WorkspaceEnvelope& env = rig.replica().controller().params().ma.envelope;
-  f.envelope_nearest = -2;
-  f.envelope_clearance_m = 0.0;
-  double nearest = std::numeric_limits<double>::infinity();
-  const Vec3& tool = rig.replicaPose().p;
-  if (env.box) {
-    nearest = std::min((tool - env.box_min).minCoeff(), (env.box_max - tool).minCoeff());
-    f.envelope_nearest = -1;
-  }
-  for (std::size_t k = 0; k < env.forbidden.size(); ++k) {
-    const double d = (tool - env.forbidden[k].center).norm() - env.forbidden[k].radius;
-    if (d < nearest) {
-      nearest = d;
-      f.envelope_nearest = static_cast<int>(k);
-    }
-  }
-  if (f.envelope_nearest != -2) f.envelope_clearance_m = nearest;
+  detail::jointMargins(rig.replica().model().limits(), rig.replicaStateBefore().q, f.joint_margin);
+  detail::trackingLag(rig.replicaNode().trackingMargin(), f.tracking_lag_s, f.weak_direction);
+  detail::envelopeClearance(rig.replica().controller().params().ma.envelope, tcp.p,
+                            f.envelope_clearance_m, f.envelope_nearest);
+  f.arm_count = 1;
   f.deadline_misses = loop.deadlineMisses();
   f.cycle_work_max_us = loop.maxWork() * 1e6;
   f.inputs = inputs;
 }
-
-namespace {
-
-// The MuJoCo body each of the replica's joints moves (the page tints it near a limit).
-std::vector<int> jointBodies(const scenarios::TeleopRig& rig) {
-  const auto& plant = rig.replica().plant();
-  std::vector<int> bodies;
-  for (const int j : plant.joints(0).joint_id) bodies.push_back(plant.model().jnt_bodyid[j]);
-  return bodies;
-}
-
-// The safety envelope for the page to draw: {box: {min, max} or null, spheres: [{c, r}]}.
-nlohmann::json envelopeJson(const replica::WorkspaceEnvelope& env) {
-  const auto vec = [](const Vec3& v) { return std::array<double, 3>{v.x(), v.y(), v.z()}; };
-  nlohmann::json spheres = nlohmann::json::array();
-  for (const replica::ForbiddenSphere& s : env.forbidden) {
-    spheres.push_back({{"c", vec(s.center)}, {"r", s.radius}});
-  }
-  return {{"box", env.box ? nlohmann::json{{"min", vec(env.box_min)}, {"max", vec(env.box_max)}}
-                          : nlohmann::json(nullptr)},
-          {"spheres", spheres}};
-}
-
-}  // namespace
 
 std::string sceneInfo(const scenarios::TeleopRig& rig, const std::string& scenario,
                       double drive_speed_m_s, double drive_rate_rad_s, double workspace_radius_m,
@@ -186,9 +134,13 @@ std::string sceneInfo(const scenarios::TeleopRig& rig, const std::string& scenar
       {"loss", rig.linkConfig().loss},
       {"feedback_hz", rig.linkConfig().feedback_hz},
       {"max_delay_s", scenarios::sizingDelay(rig.linkConfig()) - rig.linkConfig().jitter_s},
-      {"switches", kSwitchNames},
-      {"joint_bodies", jointBodies(rig)},
-      {"envelope", envelopeJson(rig.replica().controller().params().ma.envelope)},
+      {"switches",
+       std::vector<std::string_view>(kSwitchNames.begin(), kSwitchNames.begin() + kOneArmSwitches)},
+      {"arm_count", 1},
+      {"arms",
+       nlohmann::json::array(
+           {{{"name", "arm"}, {"joint_bodies", detail::jointBodies(rig.replica().plant(), 0)}}})},
+      {"envelope", detail::envelopeJson(rig.replica().controller().params().ma.envelope)},
       {"force_target_max_N", kMaxForceTarget_N}}
       .dump();
 }

@@ -154,7 +154,35 @@ std::string frameJson(const ConsoleFrame& f) {
             {"envelope_nearest", f.envelope_nearest},
             {"deadline_misses", f.deadline_misses},
             {"cycle_work_max_us", f.cycle_work_max_us},
-            {"inputs", f.inputs}};
+            {"inputs", f.inputs},
+            {"arm_count", f.arm_count}};
+  if (f.arm_count == 2) {
+    const ConsoleArmView& a = f.arm1;
+    j["arm1"] = {{"tcp_p", numbers(a.tcp_p)},
+                 {"tcp_q", numbers(a.tcp_q)},
+                 {"target_p", numbers(a.target_p)},
+                 {"target_q", numbers(a.target_q)},
+                 {"commanded_p", numbers(a.commanded_p)},
+                 {"wrench", numbers(a.wrench)},
+                 {"tracking_error_m", a.tracking_error_m},
+                 {"joint_margin", a.joint_margin},
+                 {"tracking_lag_s", a.tracking_lag_s},
+                 {"weak_direction", a.weak_direction},
+                 {"envelope_clearance_m", a.envelope_clearance_m},
+                 {"envelope_nearest", a.envelope_nearest},
+                 {"hold_reason", a.hold_reason},
+                 {"holding", a.holding},
+                 {"arm_status", a.arm_status},
+                 {"fc_active", a.fc_active}};
+    const ConsoleTwoArmView& t = f.two_arm;
+    j["two_arm"] = {{"coordinated", t.coordinated},
+                    {"selected_arms", t.selected_arms},
+                    {"object_target_p", numbers(t.object_target_p)},
+                    {"relative_error_m", t.relative_error_m},
+                    {"selection_refused", t.selection_refused}};
+    j["master_switches"]["coordination"] = t.coordination;
+    j["master_switches"]["relative_cartesian"] = t.relative_cartesian;
+  }
   return j.dump();
 }
 

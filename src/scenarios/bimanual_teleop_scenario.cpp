@@ -62,14 +62,9 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
     }
   }
   TwoArmReplicaInputs in;
-  in.object.mass = c.nonNegative("teleop.object_mass");
-  const std::string box_name = c.text("teleop.object_body");
+  in.object = readCarriedObject(c, rig.replica());
   const mjModel& m = rig.replica().plant().model();
-  const int box = mj_name2id(&m, mjOBJ_BODY, box_name.c_str());
-  if (box < 0) {
-    throw config::ConfigError("config field 'teleop.object_body': the scene has no body '" +
-                              box_name + "'");
-  }
+  const int box = mj_name2id(&m, mjOBJ_BODY, c.text("teleop.object_body").c_str());
   auto boxPose = [&] {
     const mjData& d = rig.replica().plant().data();
     return math::Pose{
@@ -77,7 +72,6 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
         Quat(d.xquat[4 * box], d.xquat[4 * box + 1], d.xquat[4 * box + 2], d.xquat[4 * box + 3])};
   };
   const math::Pose box0 = boxPose();
-  in.object.com = box0.p;
 
   const sim::ArmPlant& plant = rig.replica().plant();
   TwoArmRun run(c, ctx, rig.replica(), logColumns(), duration);

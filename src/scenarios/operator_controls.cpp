@@ -12,7 +12,8 @@ bool on(std::uint32_t bits, std::uint32_t bit) {
   return (bits & bit) != 0;
 }
 
-// The console's FC: along −z of the world with the push as its target.
+}  // namespace
+
 link::ForceControlCommand forceCommand(bool enabled, double push_N) {
   link::ForceControlCommand fc;
   fc.enabled = enabled;
@@ -20,8 +21,6 @@ link::ForceControlCommand forceCommand(bool enabled, double push_N) {
   fc.h_d_W = {0.0, 0.0, -push_N, 0.0, 0.0, 0.0};
   return fc;
 }
-
-}  // namespace
 
 OperatorControls controlsOf(const TeleopRig& rig) {
   const master::MasterSwitches& s = rig.master().switches();

@@ -55,6 +55,32 @@ SimulatedWires::SimulatedWires(const LinkConfig& l) {
   }
 }
 
+std::string SimulatedWires::retune(LinkConfig& l, double delay_s, double loss) {
+  if (!(delay_s >= 0.0 && delay_s + std::min(l.jitter_s, delay_s) <= sizingDelay(l))) {
+    return "link.delay_s " + std::to_string(delay_s) + " s: the link is sized for up to " +
+           std::to_string(sizingDelay(l)) + " s one way";
+  }
+  if (!(loss >= 0.0 && loss <= 1.0)) return "link.loss must be in [0, 1]";
+  link::SimulatedChannelParams p[2] = {command.params(), feedback.params()};
+  for (auto& w : p) {
+    w.delay_s = delay_s;
+    w.jitter_bound_s = std::min(l.jitter_s, delay_s);
+    w.jitter = w.jitter_bound_s > 0.0 ? link::JitterModel::kUniform : link::JitterModel::kNone;
+    w.loss_probability = loss;
+    w.delay_sine_amplitude_s = std::min(w.delay_sine_amplitude_s, delay_s);
+  }
+  // Both directions or neither.
+  const link::SimulatedChannelParams command_before = command.params();
+  if (Status s = command.retune(p[0]); !s.ok()) return "link: " + s.message();
+  if (Status s = feedback.retune(p[1]); !s.ok()) {
+    (void)command.retune(command_before);
+    return "link: " + s.message();
+  }
+  l.delay_s = delay_s;
+  l.loss = loss;
+  return {};
+}
+
 SimulatedLink::SimulatedLink(const LinkConfig& l)
     : wires_(l),
       master_(wires_.command, wires_.feedback, l),

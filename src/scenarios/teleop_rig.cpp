@@ -27,29 +27,7 @@ TeleopRig::TeleopRig(const config::Config& c, double sized_for_delay_s)
 }
 
 std::string TeleopRig::setLinkImpairment(double delay_s, double loss) {
-  if (!(delay_s >= 0.0 && delay_s + std::min(link_.jitter_s, delay_s) <= sizingDelay(link_))) {
-    return "link.delay_s " + std::to_string(delay_s) + " s: the link is sized for up to " +
-           std::to_string(sizingDelay(link_)) + " s one way";
-  }
-  if (!(loss >= 0.0 && loss <= 1.0)) return "link.loss must be in [0, 1]";
-  link::SimulatedChannelParams p[2] = {wires_.command.params(), wires_.feedback.params()};
-  for (auto& w : p) {
-    w.delay_s = delay_s;
-    w.jitter_bound_s = std::min(link_.jitter_s, delay_s);
-    w.jitter = w.jitter_bound_s > 0.0 ? link::JitterModel::kUniform : link::JitterModel::kNone;
-    w.loss_probability = loss;
-    w.delay_sine_amplitude_s = std::min(w.delay_sine_amplitude_s, delay_s);
-  }
-  // Both directions or neither.
-  const link::SimulatedChannelParams command_before = wires_.command.params();
-  if (Status s = wires_.command.retune(p[0]); !s.ok()) return "link: " + s.message();
-  if (Status s = wires_.feedback.retune(p[1]); !s.ok()) {
-    (void)wires_.command.retune(command_before);
-    return "link: " + s.message();
-  }
-  link_.delay_s = delay_s;
-  link_.loss = loss;
-  return {};
+  return wires_.retune(link_, delay_s, loss);
 }
 
 bool TeleopRig::tick(const sim::OperatorIntent& intent) {

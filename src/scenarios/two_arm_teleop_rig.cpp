@@ -10,10 +10,32 @@ namespace {
 
 constexpr double kTick_s = 1e-3;
 
+LinkConfig sizedLink(const config::Config& c, double sized_for_delay_s) {
+  LinkConfig l = readLinkConfig(c);
+  l.sized_for_delay_s = sized_for_delay_s;
+  return l;
+}
+
 }  // namespace
 
-TwoArmTeleopRig::TwoArmTeleopRig(const config::Config& c)
-    : link_(readLinkConfig(c)), replica_(c), wire_(link_) {
+replica::GraspedObject readCarriedObject(const config::Config& c, const TwoArmRig& rig) {
+  replica::GraspedObject object;
+  object.mass = c.nonNegative("teleop.object_mass");
+  const std::string name = c.text("teleop.object_body");
+  const mjModel& m = rig.plant().model();
+  const int body = mj_name2id(&m, mjOBJ_BODY, name.c_str());
+  if (body < 0) {
+    throw config::ConfigError("config field 'teleop.object_body': the scene has no body '" + name +
+                              "'");
+  }
+  object.com = Eigen::Map<const Vec3>(rig.plant().data().xpos + 3 * body);
+  return object;
+}
+
+TwoArmTeleopRig::TwoArmTeleopRig(const config::Config& c) : TwoArmTeleopRig(c, 0.0) {}
+
+TwoArmTeleopRig::TwoArmTeleopRig(const config::Config& c, double sized_for_delay_s)
+    : link_(sizedLink(c, sized_for_delay_s)), replica_(c), wire_(link_) {
   const replica::BimanualController& ctl = replica_.controller();
   const std::array<math::Pose, 2> start{ctl.arm(0).startPose(), ctl.arm(1).startPose()};
   master::MasterParams mp =
@@ -136,6 +158,9 @@ void TwoArmTeleopRig::buildFeedback(const link::Command* cmd, const TwoArmReplic
   }
   if (gate_out_[0].reason == replica::HoldReason::kStale) {
     feedback_.status |= link::kReplicaWatchdogHolding;
+  }
+  if (gate_[0].stopLatched() || gate_[1].stopLatched()) {
+    feedback_.status |= link::kReplicaStopLatched;
   }
   if (replica_.output().coordinated) feedback_.status |= link::kReplicaCoordinationActive;
   const bool fresh_margins = margin_countdown_-- == 0;

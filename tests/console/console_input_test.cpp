@@ -40,6 +40,14 @@ TEST(ConsoleInput, ParsesEachKind) {
   ASSERT_TRUE(p.ok) << p.error;
   EXPECT_EQ(p.input.kind, InputKind::kForceTarget);
   EXPECT_DOUBLE_EQ(p.input.value, 40.0);
+
+  p = parseConsoleInput(R"({"type":"arms","left":false,"right":true})");
+  ASSERT_TRUE(p.ok) << p.error;
+  EXPECT_EQ(p.input.kind, InputKind::kArms);
+  EXPECT_EQ(p.input.arms, 2);
+  p = parseConsoleInput(R"({"type":"arms","left":true,"right":true})");
+  ASSERT_TRUE(p.ok) << p.error;
+  EXPECT_EQ(p.input.arms, 3);
 }
 
 TEST(ConsoleInput, EverySwitchAndButtonNameParses) {
@@ -78,6 +86,9 @@ TEST(ConsoleInput, AMalformedMessageIsRefusedNamingItsField) {
       {R"({"type":"switch","name":"postural_pd","on":"yes"})", "'on'"},
       {R"({"type":"grasp","value":1.5})", "'value'"},
       {R"({"type":"grasp"})", "'value'"},
+      {R"({"type":"arms","left":true})", "'right'"},
+      {R"({"type":"arms","left":1,"right":true})", "'left'"},
+      {R"({"type":"arms","left":false,"right":false})", "at least one arm"},
       {R"({"type":"force","value":-1})", "'value'"},
       {R"({"type":"force","value":1000})", "'value'"},
       {R"({"type":"link","loss":0.1})", "'delay_s'"},

@@ -47,7 +47,7 @@ TEST(ConsoleRigView, TheFrameGivesEachJointsResidualRangeAndAllocatesNothing) {
 
   const nlohmann::json info =
       nlohmann::json::parse(sceneInfo(rig, "contact", 0.04, 0.5, 0.07, true));
-  const auto bodies = info["joint_bodies"].get<std::vector<int>>();
+  const auto bodies = info["arms"][0]["joint_bodies"].get<std::vector<int>>();
   ASSERT_EQ(bodies.size(), 7u);
   EXPECT_EQ(std::set<int>(bodies.begin(), bodies.end()).size(), 7u);  // one body per joint
   EXPECT_TRUE(std::is_sorted(bodies.begin(), bodies.end()));          // the chain, base to hand

@@ -12,8 +12,10 @@ const kSwitchLabels = {
   force_control: 'FC (push along −z)', load_compensation: 'load compensation',
   postural_pd: 'postural PD', dynamics_compensation: 'dynamics compensation',
   haptic_feedback: 'haptic feedback (K_H)', limit_feedback: 'limit feedback (C_M)',
-  velocity_mode: 'velocity mode',
+  velocity_mode: 'velocity mode', coordination: 'coordination (the handle moves the object)',
+  relative_cartesian: 'relative Cartesian term',
 };
+const kArmSelections = { 1: 'arms-left', 2: 'arms-right', 3: 'arms-both' };
 
 const $ = (id) => document.getElementById(id);
 const state = { connected: false, scene: null, frame: null, frames: 0, errors: [], sent: 0 };
@@ -30,8 +32,8 @@ const view = new SceneView($('scene-canvas'), {
   main: $('view-main'), front: $('view-front'), side: $('view-side'), top: $('view-top') });
 state.view = view;
 const charts = [
-  new StripChart($('plot-force'), '|F| measured', 'N', '#f66'),
-  new StripChart($('plot-error'), 'tracking error', 'mm', '#6cf'),
+  new StripChart($('plot-force'), '|F| measured', 'N', ['#f66', '#c9f']),
+  new StripChart($('plot-error'), 'tracking error', 'mm', ['#6cf', '#9f9']),
   new StripChart($('plot-delay'), 'round trip', 'ms', '#fc6'),
 ];
 
@@ -65,6 +67,12 @@ function sendLink() {
   send({ type: 'link', delay_s: delay / 1000, loss: loss / 100 });
 }
 $('link-delay').addEventListener('input', sendLink);
+// Two arms: which the handle moves (refused by the replica's side while coordination is on).
+for (const [mask, id] of Object.entries(kArmSelections)) {
+  $(id).addEventListener('change', () => {
+    if ($(id).checked) send({ type: 'arms', left: (mask & 1) !== 0, right: (mask & 2) !== 0 });
+  });
+}
 $('link-loss').addEventListener('input', sendLink);
 
 function buildSwitches(names) {
@@ -82,40 +90,79 @@ function buildSwitches(names) {
   }
 }
 
+// What one arm's view warns of (`who`: '' with one arm, 'left arm: ' with two).
+function armWarnings(a, who) {
+  const w = [];
+  if (a.arm_status & 0x1) w.push(`${who}MA: limits reached (closest feasible step)`);
+  if (a.arm_status & 0x8) w.push(`${who}torque limit clipped the command`);
+  if (a.arm_status & 0x10) w.push(`${who}a joint is near its limit`);
+  (a.joint_margin || []).forEach((m, i) => {
+    if (m < 0.1) w.push(`${who}joint ${i + 1}: ${(100 * m).toFixed(0)} % of its half-range left before its limit`);
+  });
+  if (a.arm_status & 0x20 || a.tracking_lag_s > 0.05) {
+    const d = a.weak_direction || [];
+    const move = Math.hypot(d[0], d[1], d[2]) >= Math.hypot(d[3], d[4], d[5]);
+    const v = (move ? d.slice(0, 3) : d.slice(3, 6)).map((x) => x.toFixed(2)).join(', ');
+    w.push(`${who}near a singularity: the arm follows ${move ? 'along' : 'about'} [${v}] ` +
+           `with a ${(1000 * a.tracking_lag_s).toFixed(0)} ms lag`);
+  }
+  if (a.envelope_nearest > -2 && a.envelope_clearance_m < 0.02) {
+    const which = a.envelope_nearest === -1 ? "the workspace box's boundary" : `forbidden sphere ${a.envelope_nearest + 1}`;
+    w.push(`${who}the tool is ${(100 * Math.max(0, a.envelope_clearance_m)).toFixed(1)} cm from ${which}`);
+  }
+  return w;
+}
+
 function warnings(f) {
   const w = [];
   if (f.plant_fault) w.push('plant fault: the arm is braked');
   if (f.replica_status & 0x2) w.push('watchdog: the replica holds (command stream stale)');
   if (f.replica_status & 0x10) w.push('emergency stop latched: reset, then engage');
   if (f.replica_status & 0x8) w.push('the replica refused the last command');
-  if (f.arm_status & 0x1) w.push('MA: limits reached (closest feasible step)');
-  if (f.arm_status & 0x8) w.push('torque limit clipped the command');
-  if (f.arm_status & 0x10) w.push('a joint is near its limit');
-  (f.joint_margin || []).forEach((m, i) => {
-    if (m < 0.1) w.push(`joint ${i + 1}: ${(100 * m).toFixed(0)} % of its half-range left before its limit`);
-  });
-  if (f.arm_status & 0x20 || f.tracking_lag_s > 0.05) {
-    const d = f.weak_direction || [];
-    const move = Math.hypot(d[0], d[1], d[2]) >= Math.hypot(d[3], d[4], d[5]);
-    const v = (move ? d.slice(0, 3) : d.slice(3, 6)).map((x) => x.toFixed(2)).join(', ');
-    w.push(`near a singularity: the arm follows ${move ? 'along' : 'about'} [${v}] ` +
-           `with a ${(1000 * f.tracking_lag_s).toFixed(0)} ms lag`);
+  const arms = f.arm_count === 2 ? [f, f.arm1] : [f];
+  arms.forEach((a, i) => w.push(...armWarnings(a, arms.length === 2 ? `${armName(i)} arm: ` : '')));
+  if (f.two_arm && f.master_switches.coordination && !f.two_arm.coordinated) {
+    w.push('coordination asked: it starts once both arms follow the operator');
   }
-  if (f.envelope_nearest > -2 && f.envelope_clearance_m < 0.02) {
-    const which = f.envelope_nearest === -1 ? "the workspace box's boundary" : `forbidden sphere ${f.envelope_nearest + 1}`;
-    w.push(`the tool is ${(100 * Math.max(0, f.envelope_clearance_m)).toFixed(1)} cm from ${which}`);
+  if (f.two_arm && f.two_arm.selection_refused > 0) {
+    w.push(`${f.two_arm.selection_refused} arm selections refused: coordination moves both arms`);
   }
   if (f.link_refused > 0) w.push(`${f.link_refused} link settings refused (beyond --max-delay)`);
   if (f.deadline_misses > 0) w.push(`${f.deadline_misses} cycles missed their 1 ms deadline`);
   return w;
 }
 
+function armName(i) {
+  const arms = state.scene && state.scene.info.arms;
+  return (arms && arms[i] && arms[i].name) || `arm ${i + 1}`;
+}
+
+const holdText = (a) => (a.holding ? `holding (${kHoldReasons[a.hold_reason] || a.hold_reason})` : 'following');
+
 function showFrame(f) {
   view.update(f);
-  if (state.scene) view.tintJoints(state.scene.info.joint_bodies, f.joint_margin || []);
+  const arms = f.arm_count === 2 ? [f, f.arm1] : [f];
+  if (state.scene) {
+    (state.scene.info.arms || []).forEach((info, i) => {
+      if (arms[i]) view.tintJoints(info.joint_bodies, arms[i].joint_margin || []);
+    });
+  }
   $('time').textContent = f.t.toFixed(1);
   $('operator-state').textContent = kOperatorStates[f.operator_state] || f.operator_state;
-  $('replica-state').textContent = f.holding ? `holding (${kHoldReasons[f.hold_reason] || f.hold_reason})` : 'following';
+  $('replica-state').textContent = arms.length === 2
+    ? arms.map((a, i) => `${armName(i)} ${holdText(a)}`).join(', ')
+    : holdText(f);
+  if (f.two_arm) {
+    const t = f.two_arm;
+    const relative = f.master_switches.relative_cartesian
+      ? `, relative term on (error ${(1000 * t.relative_error_m).toFixed(1)} mm)` : '';
+    $('coordination-state').textContent = (t.coordinated ? 'coordinated' : 'independent') + relative;
+    for (const [mask, id] of Object.entries(kArmSelections)) {
+      const input = $(id);
+      if (document.activeElement !== input) input.checked = Number(mask) === t.selected_arms;
+      input.disabled = !!f.master_switches.coordination; // the handle moves the object
+    }
+  }
   $('delay').textContent = (1000 * f.one_way_delay_s).toFixed(0);
   $('rtt').textContent = (1000 * f.round_trip_s).toFixed(0);
   $('kh').textContent = f.k_h.toFixed(2);
@@ -126,9 +173,8 @@ function showFrame(f) {
     const input = $(`switch-${name}`);
     if (input && document.activeElement !== input) input.checked = on;
   }
-  const force = Math.hypot(f.wrench[0], f.wrench[1], f.wrench[2]);
-  charts[0].push(f.t, force);
-  charts[1].push(f.t, 1000 * f.tracking_error_m);
+  charts[0].push(f.t, ...arms.map((a) => Math.hypot(a.wrench[0], a.wrench[1], a.wrench[2])));
+  charts[1].push(f.t, ...arms.map((a) => 1000 * a.tracking_error_m));
   charts[2].push(f.t, 1000 * f.round_trip_s);
   $('felt').textContent = Math.hypot(...f.felt_force).toFixed(1);
   drawHandle($('handle'), f, state.scene ? state.scene.info.workspace_radius_m : 0.07);
@@ -154,6 +200,7 @@ function connect() {
     if (m.type === 'scene') {
       state.scene = m;
       document.body.classList.toggle('watching', !m.info.interactive);
+      document.body.classList.toggle('two-arm', m.info.arm_count === 2);
       view.build(m);
       $('scenario').textContent = m.info.scenario;
       $('link-delay').max = String(Math.round(1000 * m.info.max_delay_s));

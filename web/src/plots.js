@@ -1,13 +1,16 @@
-// Live strip charts on 2D canvases: the last `span` seconds of one signal, autoscaled.
+// Live strip charts on 2D canvases: the last `span` seconds of one or more signals (one colour
+// each: two arms, say), autoscaled together.
 export class StripChart {
-  constructor(canvas, label, unit, color, span = 10) {
-    this.canvas = canvas; this.label = label; this.unit = unit; this.color = color; this.span = span;
+  constructor(canvas, label, unit, colors, span = 10) {
+    this.canvas = canvas; this.label = label; this.unit = unit; this.span = span;
+    this.colors = Array.isArray(colors) ? colors : [colors];
     this.t = []; this.v = [];
   }
 
-  push(t, v) {
+  // One sample of every series at time t (a series not given is 0).
+  push(t, ...values) {
     if (this.t.length && t < this.t[this.t.length - 1]) { this.t = []; this.v = []; }
-    this.t.push(t); this.v.push(Number.isFinite(v) ? v : 0);
+    this.t.push(t); this.v.push(values.map((v) => (Number.isFinite(v) ? v : 0)));
     while (this.t.length && this.t[0] < t - this.span) { this.t.shift(); this.v.shift(); }
   }
 
@@ -15,20 +18,23 @@ export class StripChart {
     const c = this.canvas.getContext('2d');
     const w = this.canvas.width, h = this.canvas.height;
     c.clearRect(0, 0, w, h);
-    const max = Math.max(1e-9, ...this.v) * 1.1;
+    const max = Math.max(1e-9, ...this.v.map((row) => Math.max(...row))) * 1.1;
     c.strokeStyle = '#333'; c.beginPath(); c.moveTo(0, h - 1); c.lineTo(w, h - 1); c.stroke();
+    const series = this.v.length ? this.v[this.v.length - 1].length : 0;
     if (this.t.length > 1) {
       const t1 = this.t[this.t.length - 1], t0 = t1 - this.span;
-      c.strokeStyle = this.color; c.lineWidth = 1.5; c.beginPath();
-      this.t.forEach((t, i) => {
-        const x = ((t - t0) / this.span) * w, y = h - 2 - (this.v[i] / max) * (h - 14);
-        if (i === 0) c.moveTo(x, y); else c.lineTo(x, y);
-      });
-      c.stroke();
+      for (let k = 0; k < series; ++k) {
+        c.strokeStyle = this.colors[k % this.colors.length]; c.lineWidth = 1.5; c.beginPath();
+        this.t.forEach((t, i) => {
+          const x = ((t - t0) / this.span) * w, y = h - 2 - ((this.v[i][k] || 0) / max) * (h - 14);
+          if (i === 0) c.moveTo(x, y); else c.lineTo(x, y);
+        });
+        c.stroke();
+      }
     }
-    const last = this.v.length ? this.v[this.v.length - 1] : 0;
+    const last = this.v.length ? this.v[this.v.length - 1] : [0];
     c.fillStyle = '#aab'; c.font = '11px system-ui';
-    c.fillText(`${this.label}: ${last.toFixed(1)} ${this.unit} (max ${(max / 1.1).toFixed(1)})`, 4, 12);
+    c.fillText(`${this.label}: ${last.map((v) => v.toFixed(1)).join(' / ')} ${this.unit} (max ${(max / 1.1).toFixed(1)})`, 4, 12);
   }
 }
 

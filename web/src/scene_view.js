@@ -1,8 +1,9 @@
 // The 3D view: the MuJoCo scene as the server describes it (geoms per body, Z up), one renderer
-// drawing four viewports (the orbit view and three fixed ones), and the overlays: the replica's
-// target pose, the FIC saturation box about it, the master's commanded point (before the link's
+// drawing four viewports (the orbit view and three fixed ones), and the overlays, per arm: the
+// replica's target pose, the FIC saturation box about it, the master's commanded point (before the link's
 // delay) and the measured wrench as an arrow at the tool; near a singularity, the direction the
-// arm can hardly follow; the safety envelope (its box and forbidden spheres), lit as the tool nears.
+// arm can hardly follow; the safety envelope (its box and forbidden spheres), lit as the tool nears;
+// with two arms coordinated, the object's target.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
@@ -80,10 +81,15 @@ export class SceneView {
     this.orbit.update();
 
     this.bodies = [];
-    this.overlays = this.makeOverlays();
+    // One set of overlays per arm (arm 0's is `overlays`), and the object's target (two arms).
+    this.armOverlays = [this.makeArmOverlays()];
+    this.overlays = this.armOverlays[0];
+    this.objectTarget = new THREE.AxesHelper(0.06);
+    this.objectTarget.visible = false;
+    this.scene.add(this.objectTarget);
   }
 
-  makeOverlays() {
+  makeArmOverlays() {
     const o = {};
     o.target = new THREE.AxesHelper(0.08);
     o.box = new THREE.LineSegments(new THREE.EdgesGeometry(new THREE.BoxGeometry(1, 1, 1)),
@@ -117,7 +123,11 @@ export class SceneView {
       material.userData.base = material.color.clone();
       this.bodies[g.body].add(mesh);
     }
-    for (const k of Object.keys(this.overlays)) this.overlays[k].visible = true;
+    const arms = (scene.info && scene.info.arm_count) || 1;
+    while (this.armOverlays.length < arms) this.armOverlays.push(this.makeArmOverlays());
+    this.armOverlays.forEach((o, i) => {
+      for (const k of Object.keys(o)) o[k].visible = i < arms;
+    });
     this.buildEnvelope(scene.info && scene.info.envelope);
   }
 
@@ -159,32 +169,43 @@ export class SceneView {
     });
   }
 
+  // Each arm's view in a frame: arm 0's fields are the frame's own, a second arm's in arm1.
+  static arms(f) { return f.arm_count === 2 && f.arm1 ? [f, f.arm1] : [f]; }
+
   update(f) {
     for (let i = 0; i < f.bodies.length && i < this.bodies.length; ++i) {
       const p = f.bodies[i];
       this.bodies[i].position.set(p[0], p[1], p[2]);
       this.bodies[i].quaternion.set(p[4], p[5], p[6], p[3]);
     }
-    const o = this.overlays;
-    o.target.position.fromArray(f.target_p);
-    o.target.quaternion.copy(quat(f.target_q));
-    o.box.position.fromArray(f.target_p);
-    o.box.scale.setScalar(2 * f.fic_saturation_m);
-    o.commanded.position.fromArray(f.commanded_p);
-    const force = new THREE.Vector3(f.wrench[0], f.wrench[1], f.wrench[2]);
+    const arms = SceneView.arms(f);
+    arms.forEach((a, i) => { if (this.armOverlays[i]) this.updateArm(this.armOverlays[i], a, f.fic_saturation_m); });
+    const coordinated = !!(f.two_arm && f.two_arm.coordinated);
+    this.objectTarget.visible = coordinated;
+    if (coordinated) this.objectTarget.position.fromArray(f.two_arm.object_target_p);
+    // The envelope lights for the arm nearest a boundary.
+    const nearest = arms.reduce((a, b) => ((b.envelope_clearance_m ?? 1) < (a.envelope_clearance_m ?? 1) ? b : a));
+    this.showEnvelope(nearest);
+  }
+
+  updateArm(o, a, saturation) {
+    o.target.position.fromArray(a.target_p);
+    o.target.quaternion.copy(quat(a.target_q));
+    o.box.position.fromArray(a.target_p);
+    o.box.scale.setScalar(2 * saturation);
+    o.commanded.position.fromArray(a.commanded_p);
+    const force = new THREE.Vector3(a.wrench[0], a.wrench[1], a.wrench[2]);
     const n = force.length();
     o.wrench.visible = n > 0.5;
     if (o.wrench.visible) {
-      o.wrench.position.fromArray(f.tcp_p);
+      o.wrench.position.fromArray(a.tcp_p);
       o.wrench.setDirection(force.clone().normalize());
       o.wrench.setLength(Math.max(0.03, n * kNewtonToMetre), 0.02, 0.012);
     }
-    this.showWeakDirection(f);
-    this.showEnvelope(f);
+    this.showWeakDirection(o, a);
   }
 
-  showWeakDirection(f) {
-    const o = this.overlays;
+  showWeakDirection(o, f) {
     const lag = f.tracking_lag_s ?? 0;
     const d = f.weak_direction || [0, 0, 0, 0, 0, 0];
     const move = new THREE.Vector3(d[0], d[1], d[2]), turn = new THREE.Vector3(d[3], d[4], d[5]);

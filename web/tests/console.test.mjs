@@ -1,62 +1,23 @@
 // The console in a real browser (Debian's chromium-headless-shell, WebGL in software) against
 // `fictel console`: the 3D view draws the arm, a button and a switch clicked in the page reach the
 // replica, and a keyboard drive moves the replica's tool by the amount it asks for.
-// Env: FICTEL_CLI (the fictel binary), CHROMIUM (default /usr/bin/chromium-headless-shell),
-// FICTEL_CONSOLE_ARTIFACTS (where the screenshots go).
+// Env: as helpers.mjs says.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { chromium } from 'playwright-core';
-
-const cli = process.env.FICTEL_CLI;
-const browserPath = process.env.CHROMIUM || '/usr/bin/chromium-headless-shell';
-const artifacts = process.env.FICTEL_CONSOLE_ARTIFACTS || 'console-artifacts';
-mkdirSync(artifacts, { recursive: true });
+import { artifacts, changedShare, cli, launchBrowser, mainViewPixels, sleep, startConsole, stopConsole } from './helpers.mjs';
 
 let server, browser, page;
 const recording = join(artifacts, 'session.yaml');
 let driven = null; // the keyboard test's tool displacement, for the replay
 const frame = () => page.evaluate(() => window.fictel.frame);
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-// Starts `fictel console` on a free port and resolves its URL from the line it prints.
-function startConsole(args) {
-  return new Promise((resolve, reject) => {
-    const child = spawn(cli, ['console', ...args, '--port', '0', '--duration', '600'],
-                        { stdio: ['ignore', 'pipe', 'inherit'] });
-    let out = '';
-    child.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/console: (http:\/\/\S+)/);
-      if (m) resolve({ child, url: m[1] });
-    });
-    child.on('exit', (code) => reject(new Error(`fictel console exited (${code}) before listening: ${out}`)));
-  });
-}
-
-// The main view's pixels (the renderer keeps its drawing buffer), rendered now.
-async function mainViewPixels() {
-  return page.evaluate(() => {
-    window.fictel.view.render();
-    const canvas = document.getElementById('scene-canvas');
-    const r = document.getElementById('view-main').getBoundingClientRect();
-    const base = canvas.getBoundingClientRect();
-    const k = canvas.width / base.width;
-    const copy = document.createElement('canvas');
-    copy.width = Math.floor(r.width * k); copy.height = Math.floor(r.height * k);
-    copy.getContext('2d').drawImage(canvas, (r.left - base.left) * k, (r.top - base.top) * k,
-                                    copy.width, copy.height, 0, 0, copy.width, copy.height);
-    return Array.from(copy.getContext('2d').getImageData(0, 0, copy.width, copy.height).data);
-  });
-}
 
 describe('fictel console in the browser', () => {
   before(async () => {
     assert.ok(cli, 'FICTEL_CLI names the fictel binary');
     server = await startConsole(['contact', '--record', recording]);
-    browser = await chromium.launch({ executablePath: browserPath, args: ['--enable-unsafe-swiftshader'] });
+    browser = await launchBrowser();
     page = await browser.newPage({ viewport: { width: 1000, height: 640 } });
     page.on('pageerror', (e) => console.log('page error:', e.message));
     await page.goto(server.url);
@@ -65,29 +26,21 @@ describe('fictel console in the browser', () => {
 
   after(async () => {
     if (browser) await browser.close();
-    if (server) {
-      const exited = new Promise((resolve) => server.child.on('exit', resolve));
-      server.child.kill('SIGINT');
-      await exited; // the recording is complete once the console has stopped
-    }
+    if (server) await stopConsole(server); // the recording is complete once it has stopped
   });
 
   test('the 3D view is drawn and shows the arm', async () => {
     await page.screenshot({ path: join(artifacts, 'console.png'), timeout: 60000 });
-    const withArm = await mainViewPixels();
+    const withArm = await mainViewPixels(page);
     // Not blank: many distinct colours, not only the background.
     const colours = new Set();
     for (let i = 0; i < withArm.length; i += 4 * 7) colours.add((withArm[i] << 16) | (withArm[i + 1] << 8) | withArm[i + 2]);
     assert.ok(colours.size > 50, `only ${colours.size} colours in the main view`);
     // The arm: hiding the Panda's bodies (every body but the world's) changes a good part of the view.
     await page.evaluate(() => window.fictel.view.bodies.forEach((b, i) => { if (i > 0) b.visible = false; }));
-    const withoutArm = await mainViewPixels();
+    const withoutArm = await mainViewPixels(page);
     await page.evaluate(() => window.fictel.view.bodies.forEach((b) => { b.visible = true; }));
-    let changed = 0;
-    for (let i = 0; i < withArm.length; i += 4) {
-      if (Math.abs(withArm[i] - withoutArm[i]) + Math.abs(withArm[i + 1] - withoutArm[i + 1]) > 30) ++changed;
-    }
-    const share = changed / (withArm.length / 4);
+    const share = changedShare(withArm, withoutArm);
     console.log(`view: ${colours.size} colours sampled, the arm covers ${(100 * share).toFixed(1)} % of it`);
     assert.ok(share > 0.03, `the arm covers ${(100 * share).toFixed(1)} % of the main view`);
     const scene = await page.evaluate(() => window.fictel.scene);
@@ -161,7 +114,7 @@ describe('fictel run --console: a scripted run shown live', () => {
       child.on('exit', (code) => reject(new Error(`exited ${code} before listening`)));
     });
     const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
-    const b = await chromium.launch({ executablePath: browserPath, args: ['--enable-unsafe-swiftshader'] });
+    const b = await launchBrowser();
     try {
       const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
       await p.goto(url);
@@ -229,7 +182,7 @@ describe('the residual range of motion as cues', () => {
     // Joint 4 opened to −0.5 rad from the home posture: the wrist over joint 1's axis.
     const s = await startConsole(['free-space', '--set', 'plant.initial_q=[0, 0, 0, -0.5, 0, 1.5707963, 0.7853982]',
                                   '--set', 'safety.forbidden_spheres=[[0.3, 0.3, 0.3, 0.05]]']);
-    const b = await chromium.launch({ executablePath: browserPath, args: ['--enable-unsafe-swiftshader'] });
+    const b = await launchBrowser();
     try {
       const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
       p.on('pageerror', (e) => console.log('page error:', e.message));
@@ -247,9 +200,7 @@ describe('the residual range of motion as cues', () => {
       await p.screenshot({ path: join(artifacts, 'console-singularity.png'), timeout: 60000 });
     } finally {
       await b.close();
-      const exited = new Promise((resolve) => s.child.on('exit', resolve));
-      s.child.kill('SIGINT');
-      await exited;
+      await stopConsole(s);
     }
   });
 });

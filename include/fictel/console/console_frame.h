@@ -11,6 +11,38 @@ namespace fictel::console {
 /// Bodies of the MuJoCo scene the page can draw (the Panda has 12; a scene adds a few).
 inline constexpr int kMaxConsoleBodies = 64;
 
+/// What the console shows of one arm beyond the first (two-arm scenarios): the same quantities
+/// as ConsoleFrame's fields of the same names, which are arm 0's (the left arm).
+struct ConsoleArmView {
+  std::array<double, 3> tcp_p{};
+  std::array<double, 4> tcp_q{1.0, 0.0, 0.0, 0.0};
+  std::array<double, 3> target_p{};
+  std::array<double, 4> target_q{1.0, 0.0, 0.0, 0.0};
+  std::array<double, 3> commanded_p{};
+  std::array<double, 6> wrench{};
+  double tracking_error_m = 0.0;
+  std::array<float, 7> joint_margin{};
+  float tracking_lag_s = 0.0f;
+  std::array<float, 6> weak_direction{};
+  double envelope_clearance_m = 0.0;
+  int envelope_nearest = -2;
+  std::uint8_t hold_reason = 0;
+  bool holding = false;
+  std::uint32_t arm_status = 0;
+  bool fc_active = false;
+};
+
+/// Two arms from one device (scenarios/two_arm_teleop_rig.h): the coordination's state.
+struct ConsoleTwoArmView {
+  bool coordination = false;                ///< the master asks for multi-arm coordination
+  bool relative_cartesian = false;          ///< the master asks for the relative term
+  bool coordinated = false;                 ///< the replica's two-arm MA runs (both gates followed)
+  std::uint8_t selected_arms = 0;           ///< the arms the handle moves (bit 0 left, bit 1 right)
+  std::array<double, 3> object_target_p{};  ///< the object's target [m], W
+  double relative_error_m = 0.0;        ///< the relative term's position error [m] (while it acts)
+  std::uint64_t selection_refused = 0;  ///< arm selections refused (coordination was on)
+};
+
 struct ConsoleFrame {
   std::uint64_t cycle = 0;  ///< 1 ms cycles since the start
   double time_s = 0.0;      ///< simulation time [s]
@@ -63,6 +95,11 @@ struct ConsoleFrame {
   bool load_compensation = false, postural_pd = false, dynamics_compensation = false;
   /// The switches as the master sends them.
   bool haptic_feedback = false, limit_feedback = false, velocity_mode = false, fc_enabled = false;
+
+  /// 1, or 2 with the second arm in `arm1` and the coordination in `two_arm`.
+  int arm_count = 1;
+  ConsoleArmView arm1;
+  ConsoleTwoArmView two_arm;
 
   std::uint64_t deadline_misses = 0;  ///< 1 ms cycles that overran
   double cycle_work_max_us = 0.0;     ///< the longest cycle's work so far [µs]

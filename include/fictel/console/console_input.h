@@ -10,6 +10,8 @@
 //   {"type":"force","value":F}                       the FC's target push [N], 0 … 60
 //   {"type":"link","delay_s":d,"loss":p}             the simulated link's one-way delay [s] and
 //                                                    loss probability, both directions
+//   {"type":"arms","left":true|false,"right":true|false}  two arms: which the handle moves (at
+//                                                    least one)
 #pragma once
 
 #include <array>
@@ -19,25 +21,39 @@
 
 namespace fictel::console {
 
-enum class InputKind : std::uint8_t { kDrive, kButton, kGrasp, kSwitch, kForceTarget, kLink };
+enum class InputKind : std::uint8_t {
+  kDrive,
+  kButton,
+  kGrasp,
+  kSwitch,
+  kForceTarget,
+  kLink,
+  kArms
+};
 
 enum class ConsoleButton : std::uint8_t { kEngage, kClutch, kStop, kReset };
 inline constexpr std::array<std::string_view, 4> kButtonNames = {"engage", "clutch", "stop",
                                                                  "reset"};
 
-/// The online switches the console offers (MasterSwitches of arm 0).
+/// The online switches the console offers (the master's MasterSwitches). With two arms the FC
+/// acts on the arms the handle moves, the IC terms on both.
 enum class ConsoleSwitch : std::uint8_t {
-  kForceControl,          ///< FC on arm 0, along −z of W with the force target
+  kForceControl,          ///< FC, along −z of W with the force target
   kLoadCompensation,      ///< IC term
   kPosturalPd,            ///< IC term
   kDynamicsCompensation,  ///< IC term
   kHapticFeedback,        ///< the K_H path (off: K_H = 0)
   kLimitFeedback,         ///< C_M's residual range of motion
   kVelocityMode,          ///< T_M in velocity mode (off: position mode)
+  kCoordination,          ///< two arms: the multi-arm MA (the handle moves the object)
+  kRelativeCartesian,     ///< two arms: the IC's relative Cartesian term
 };
-inline constexpr std::array<std::string_view, 7> kSwitchNames = {
-    "force_control",   "load_compensation", "postural_pd",  "dynamics_compensation",
-    "haptic_feedback", "limit_feedback",    "velocity_mode"};
+inline constexpr std::array<std::string_view, 9> kSwitchNames = {
+    "force_control",         "load_compensation", "postural_pd",
+    "dynamics_compensation", "haptic_feedback",   "limit_feedback",
+    "velocity_mode",         "coordination",      "relative_cartesian"};
+/// The switches of a one-arm rig (the first seven).
+inline constexpr std::size_t kOneArmSwitches = 7;
 
 /// Largest FC target the console sends [N] (the rehabilitation phases need ≈ 40 N).
 inline constexpr double kMaxForceTarget_N = 60.0;
@@ -56,9 +72,10 @@ struct ConsoleInput {
   std::array<double, 3> w{};  ///< kDrive: angular, each in [-1, 1]
   ConsoleButton button = ConsoleButton::kEngage;
   ConsoleSwitch which = ConsoleSwitch::kForceControl;
-  bool on = false;       ///< kButton: pressed (down); kSwitch: on
-  double value = 0.0;    ///< kGrasp [0, 1]; kForceTarget [N]; kLink: the loss [0, 1]
-  double delay_s = 0.0;  ///< kLink: the one-way delay [s], [0, kMaxConsoleDelay_s]
+  bool on = false;        ///< kButton: pressed (down); kSwitch: on
+  double value = 0.0;     ///< kGrasp [0, 1]; kForceTarget [N]; kLink: the loss [0, 1]
+  double delay_s = 0.0;   ///< kLink: the one-way delay [s], [0, kMaxConsoleDelay_s]
+  std::uint8_t arms = 0;  ///< kArms: bit 0 the left arm (arm 0), bit 1 the right; non-zero
 };
 
 struct ParsedInput {

@@ -1,6 +1,7 @@
-// `fictel console [SCENARIO]`: a one-arm teleoperation (free-space, contact, contact-hold, or a
-// file over one) run on the wall clock at 1 kHz, in one process (the in-process rig with its
-// simulated link), driven by the operator in the console page instead of a script:
+// `fictel console [SCENARIO]`: a teleoperation (one arm: free-space, contact, contact-hold; one
+// device and two arms: bimanual-teleop; or a file over one) run on the wall clock at 1 kHz, in one
+// process (the in-process rig with its simulated link), driven by the operator in the console page
+// instead of a script:
 //
 //   page (keys, mouse, gamepad) ─WebSocket→ ConsoleServer ─SpscQueue→ 1 kHz loop:
 //     inputs → ConsoleOperator (the hand's intent) → TeleopRig (device, master, link, replica,
@@ -39,8 +40,10 @@ struct ConsoleRunOptions {
   void (*on_listening)(const std::string& url) = nullptr;
 };
 
-/// The scenarios the console runs (one-arm teleoperation).
+/// The scenarios the console runs (one-arm teleoperation, and one device driving two arms).
 std::vector<std::string> consoleScenarios();
+/// Those of them with two arms.
+std::vector<std::string> twoArmConsoleScenarios();
 
 /// The page's files: $FICTEL_WEB_DIR, else <exe>/../share/fictel/web (installed), else the build
 /// tree's web/ (a binary run where it was built). Throws ConsoleServerError naming where it looked.

@@ -42,6 +42,9 @@ struct OperatorControls {
   bool operator==(const OperatorControls&) const = default;
 };
 
+/// The console's FC: along −z of the world, the push [N] as its target.
+link::ForceControlCommand forceCommand(bool enabled, double push_N);
+
 /// The controls the rig applies now (the master's switches, the link as set; no press bits).
 OperatorControls controlsOf(const TeleopRig& rig);
 

@@ -4,6 +4,8 @@
 // watchdog, the master's feedback age).
 #pragma once
 
+#include <string>
+
 #include <fictel/link/messages.h>
 #include <fictel/link/simulated_channel.h>
 #include <fictel/scenarios/link_config.h>
@@ -19,6 +21,11 @@ link::SimulatedChannelParams wireParams(const LinkConfig& l, double rate_hz, std
 struct SimulatedWires {
   /// Throws config::ConfigError naming the `link` field that does not fit.
   explicit SimulatedWires(const LinkConfig& l);
+  /// Both directions' one-way delay [s] and loss probability changed online (the jitter stays
+  /// as configured, capped at the delay), without allocating; `l` (the link they were built
+  /// from) is updated. Empty when done, else why not (a delay beyond what the link was sized
+  /// for, a loss outside [0, 1]); nothing changed then.
+  std::string retune(LinkConfig& l, double delay_s, double loss);
   link::SimulatedChannel command, feedback;
 };
 
@@ -38,6 +45,11 @@ class SimulatedLink {
 
   const link::SimulatedChannel& commandWire() const { return wires_.command; }
   const link::SimulatedChannel& feedbackWire() const { return wires_.feedback; }
+  /// SimulatedWires::retune on both wires; `l` is the config the link was built from.
+  std::string setImpairment(LinkConfig& l, double delay_s, double loss) {
+    return wires_.retune(l, delay_s, loss);
+  }
+  const MasterLinkEnd& masterEnd() const { return master_; }
 
  private:
   SimulatedWires wires_;

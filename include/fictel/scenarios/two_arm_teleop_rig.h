@@ -20,6 +20,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include <fictel/config/config.h>
 #include <fictel/master/master_controller.h>
@@ -44,11 +45,19 @@ struct TwoArmReplicaInputs {
   const std::array<Vec6, 2>* sensed_wrench = nullptr;
 };
 
+/// The object the hands carry, as the two-arm MA is told it: `teleop.object_mass` [kg], its
+/// centre where the scene's body `teleop.object_body` starts. Throws config::ConfigError naming
+/// the field (a body the scene does not have).
+replica::GraspedObject readCarriedObject(const config::Config& c, const TwoArmRig& rig);
+
 class TwoArmTeleopRig {
  public:
   /// Both sides from the scenario config (TwoArmRig's sections, `link`, `master`). Throws
   /// config::ConfigError naming the bad field.
   explicit TwoArmTeleopRig(const config::Config& c);
+  /// The same, with the link sized for a one-way delay up to `sized_for_delay_s` (its queues and
+  /// the master's history) so that setLinkImpairment() can change it online (a console).
+  TwoArmTeleopRig(const config::Config& c, double sized_for_delay_s);
   TwoArmTeleopRig(const TwoArmTeleopRig&) = delete;
   TwoArmTeleopRig& operator=(const TwoArmTeleopRig&) = delete;
 
@@ -60,6 +69,13 @@ class TwoArmTeleopRig {
   /// The console switching the device between the arms (master::MasterController::selectArms):
   /// the other arm keeps the target the handle left it, and its h_e is no longer felt.
   bool selectArms(link::ArmMask arms) { return master_.selectArms(arms); }
+  /// The operator's emergency stop and its reset (a console's buttons): both arms' gates latch.
+  void requestStop() { master_.requestStop(); }
+  void requestStopReset() { master_.requestStopReset(); }
+  /// Both directions' delay and loss online, as TeleopRig::setLinkImpairment.
+  std::string setLinkImpairment(double delay_s, double loss) {
+    return wire_.setImpairment(link_, delay_s, loss);
+  }
 
   double time() const { return device_.time(); }
   TwoArmRig& replica() { return replica_; }
@@ -71,6 +87,12 @@ class TwoArmTeleopRig {
   const link::SimulatedChannel& commandWire() const { return wire_.commandWire(); }
   const link::SimulatedChannel& feedbackWire() const { return wire_.feedbackWire(); }
   const LinkConfig& linkConfig() const { return link_; }
+  /// The master's end of the link (the feedback's measured delay).
+  const MasterLinkEnd& masterEnd() const { return wire_.masterEnd(); }
+  /// Arm h's singularity margin, as its feedback last flagged it (every 10 ticks).
+  const replica::TrackingMargin& trackingMargin(int h) const {
+    return margin_[static_cast<std::size_t>(h)];
+  }
   /// The object's target as the device sets it (before TwoArmReplicaInputs::object_offset).
   const math::Pose& deviceObjectTarget() const { return object_target_; }
   /// The command the replica's controller was given this tick.

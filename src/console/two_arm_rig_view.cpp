@@ -1,0 +1,201 @@
+#include <algorithm>
+#include <array>
+
+#include <nlohmann/json.hpp>
+
+#include <fictel/console/rig_view.h>
+#include <fictel/console/scene_json.h>
+#include <fictel/console/two_arm_rig_view.h>
+#include <fictel/link/message_conversions.h>
+#include <fictel/link/messages.h>
+#include <fictel/scenarios/operator_controls.h>
+
+#include "rig_view_parts.h"
+
+namespace fictel::console {
+
+using detail::copy3;
+using detail::copyQuat;
+
+bool applySwitch(scenarios::TwoArmTeleopRig& rig, const ConsoleInput& in, double force_target_N) {
+  master::MasterSwitches s = rig.master().switches();
+  const link::ArmMask selected = rig.master().selectedArms();
+  for (std::size_t h = 0; h < 2; ++h) {
+    link::InteractionTerms& terms = s.interaction[h];
+    switch (in.which) {
+      case ConsoleSwitch::kForceControl:
+        if (link::armSelected(selected, static_cast<int>(h))) {
+          s.force[h] = scenarios::forceCommand(in.on, force_target_N);
+        }
+        break;
+      case ConsoleSwitch::kLoadCompensation:
+        terms.load_compensation = in.on;
+        break;
+      case ConsoleSwitch::kPosturalPd:
+        terms.postural_pd = in.on;
+        break;
+      case ConsoleSwitch::kDynamicsCompensation:
+        terms.dynamics_compensation = in.on;
+        break;
+      default:
+        break;
+    }
+  }
+  switch (in.which) {
+    case ConsoleSwitch::kHapticFeedback:
+      s.haptic_feedback = in.on;
+      break;
+    case ConsoleSwitch::kLimitFeedback:
+      s.replica_limit_feedback = in.on;
+      break;
+    case ConsoleSwitch::kVelocityMode:
+      s.mode = in.on ? link::TeleopMode::kVelocity : link::TeleopMode::kPosition;
+      break;
+    case ConsoleSwitch::kCoordination:
+      s.multi_arm_coordination = in.on;
+      break;
+    case ConsoleSwitch::kRelativeCartesian:
+      s.relative_cartesian = in.on;
+      break;
+    default:
+      break;
+  }
+  if (!rig.setSwitches(s)) return false;
+  if (in.which == ConsoleSwitch::kCoordination && in.on) (void)rig.selectArms(link::kAllArms);
+  return true;
+}
+
+bool applyArmSelection(scenarios::TwoArmTeleopRig& rig, std::uint8_t arms) {
+  if (rig.master().switches().multi_arm_coordination) return false;
+  return rig.selectArms(arms);
+}
+
+namespace {
+
+// Arm h as the console shows it.
+void fillArm(const scenarios::TwoArmTeleopRig& rig, int h, ConsoleArmView& a) {
+  const auto k = static_cast<std::size_t>(h);
+  const math::Pose tcp = rig.replica().tcp(h);
+  copy3(tcp.p, a.tcp_p);
+  copyQuat(tcp.q, a.tcp_q);
+  const replica::GateOutput& gate = rig.gate(h);
+  copy3(gate.x_d.p, a.target_p);
+  copyQuat(gate.x_d.q, a.target_q);
+  a.commanded_p = rig.master().command().arms[k].p_W_ee_d;
+  detail::copyWrench(rig.replica().wrenchEstimate(h), a.wrench);
+  a.tracking_error_m = (gate.x_d.p - tcp.p).norm();
+  detail::jointMargins(rig.replica().model(h).limits(), rig.statesBefore()[k].q, a.joint_margin);
+  detail::trackingLag(rig.trackingMargin(h), a.tracking_lag_s, a.weak_direction);
+  detail::envelopeClearance(rig.replica().controller().arm(h).params().ma.envelope, tcp.p,
+                            a.envelope_clearance_m, a.envelope_nearest);
+  a.hold_reason = static_cast<std::uint8_t>(gate.reason);
+  a.holding = gate.state != replica::GateState::kFollowing;
+  a.arm_status = rig.lastFeedback().arms[k].status;
+  a.fc_active = (a.arm_status & link::kArmForceControlActive) != 0;
+}
+
+}  // namespace
+
+void fillFrame(const scenarios::TwoArmTeleopRig& rig, const Vec3& intent_p,
+               const scenarios::RealtimeLoop& loop, double force_target_N, std::uint64_t inputs,
+               ConsoleFrame& f) {
+  const sim::ArmPlant& plant = rig.replica().plant();
+  f.cycle = loop.cycles();
+  f.time_s = rig.time();
+  copyBodyPoses(plant.model(), plant.data(), f);
+
+  // Arm 0 in the frame's own fields, arm 1 in arm1.
+  ConsoleArmView left;
+  fillArm(rig, 0, left);
+  fillArm(rig, 1, f.arm1);
+  f.tcp_p = left.tcp_p;
+  f.tcp_q = left.tcp_q;
+  f.target_p = left.target_p;
+  f.target_q = left.target_q;
+  f.commanded_p = left.commanded_p;
+  f.wrench = left.wrench;
+  f.tracking_error_m = left.tracking_error_m;
+  f.joint_margin = left.joint_margin;
+  f.tracking_lag_s = left.tracking_lag_s;
+  f.weak_direction = left.weak_direction;
+  f.envelope_clearance_m = left.envelope_clearance_m;
+  f.envelope_nearest = left.envelope_nearest;
+  f.hold_reason = left.hold_reason;
+  f.holding = left.holding;
+  f.arm_status = left.arm_status;
+  f.fc_active = left.fc_active;
+
+  copy3(Vec3(rig.device().renderedWrench().head<3>()), f.felt_force);
+  copy3(rig.device().pose().p, f.handle_p);
+  copy3(intent_p, f.intent_p);
+  const auto& nlpd = rig.replica().controller().arm(0).ic().params().nlpd.linear;
+  f.fic_saturation_m = nlpd.saturation;
+  f.fic_max_force_N = nlpd.max_force;
+  const auto& fb_in = rig.masterEnd().feedbackIn();
+  if (fb_in.hasMessage()) {
+    f.one_way_delay_s = fb_in.monitor().lastLatency();
+    f.round_trip_s = fb_in.monitor().lastArrivalTime() - fb_in.latest().last_command_send_time_s;
+  }
+  f.k_h = rig.master().command().k_h;
+  f.grasp = rig.device().grasp();
+  f.force_target_N = force_target_N;
+  f.link_delay_s = rig.linkConfig().delay_s;
+  f.link_loss = rig.linkConfig().loss;
+  f.operator_state = static_cast<std::uint8_t>(rig.master().state());
+  f.replica_status = rig.lastFeedback().status;
+  f.plant_fault = plant.faulted(0) || plant.faulted(1);
+  const replica::InteractionSwitches& ic = rig.gate(0).switches;
+  f.load_compensation = ic.load_compensation;
+  f.postural_pd = ic.postural;
+  f.dynamics_compensation = ic.dynamics_compensation;
+  const master::MasterSwitches& s = rig.master().switches();
+  f.haptic_feedback = s.haptic_feedback;
+  f.limit_feedback = s.replica_limit_feedback;
+  f.velocity_mode = s.mode == link::TeleopMode::kVelocity;
+  const link::ArmMask selected = rig.master().selectedArms();
+  f.fc_enabled = (link::armSelected(selected, 0) && s.force[0].enabled) ||
+                 (link::armSelected(selected, 1) && s.force[1].enabled);
+
+  f.arm_count = 2;
+  ConsoleTwoArmView& t = f.two_arm;
+  t.coordination = s.multi_arm_coordination;
+  t.relative_cartesian = s.relative_cartesian;
+  t.coordinated = rig.replica().output().coordinated;
+  t.selected_arms = selected;
+  copy3(rig.replicaCommand().object_d.p, t.object_target_p);
+  t.relative_error_m = rig.replica().output().relative.pose_error.head<3>().norm();
+
+  f.deadline_misses = loop.deadlineMisses();
+  f.cycle_work_max_us = loop.maxWork() * 1e6;
+  f.inputs = inputs;
+}
+
+std::string sceneInfo(const scenarios::TwoArmTeleopRig& rig, const std::string& scenario,
+                      double drive_speed_m_s, double drive_rate_rad_s, double workspace_radius_m) {
+  const auto& nlpd = rig.replica().controller().arm(0).ic().params().nlpd.linear;
+  const sim::ArmPlant& plant = rig.replica().plant();
+  return nlohmann::json{
+      {"scenario", scenario},
+      {"interactive", true},
+      {"period_s", kConsolePeriod_s},
+      {"drive_speed_m_s", drive_speed_m_s},
+      {"drive_rate_rad_s", drive_rate_rad_s},
+      {"workspace_radius_m", workspace_radius_m},
+      {"translation_scale", rig.master().params().mapping.translation_scale},
+      {"fic_saturation_m", nlpd.saturation},
+      {"fic_max_force_N", nlpd.max_force},
+      {"delay_s", rig.linkConfig().delay_s},
+      {"loss", rig.linkConfig().loss},
+      {"feedback_hz", rig.linkConfig().feedback_hz},
+      {"max_delay_s", scenarios::sizingDelay(rig.linkConfig()) - rig.linkConfig().jitter_s},
+      {"switches", kSwitchNames},
+      {"arm_count", 2},
+      {"arms", nlohmann::json::array(
+                   {{{"name", "left"}, {"joint_bodies", detail::jointBodies(plant, 0)}},
+                    {{"name", "right"}, {"joint_bodies", detail::jointBodies(plant, 1)}}})},
+      {"envelope", detail::envelopeJson(rig.replica().controller().arm(0).params().ma.envelope)},
+      {"force_target_max_N", kMaxForceTarget_N}}
+      .dump();
+}
+
+}  // namespace fictel::console
