@@ -123,13 +123,17 @@ int runCommand(const std::string& name, const std::string& out_dir,
   if (live.on) {
     const auto ok = fictel::console::liveScenarios();
     if (std::find(ok.begin(), ok.end(), source.base) == ok.end()) {
-      throw fictel::config::ConfigError("--console: scenario '" + name +
-                                        "' is not a one-arm teleoperation (free-space, contact, "
-                                        "contact-hold, rehab, ultrasound)");
+      throw fictel::config::ConfigError(
+          "--console: scenario '" + name +
+          "' has no operator to show (the console shows free-space, contact, contact-hold, rehab, "
+          "ultrasound, bimanual-teleop, chip, scalpel)");
     }
     console =
         std::make_unique<fictel::console::LiveConsole>(live.server, source.label, printConsoleUrl);
     ctx.live_tick = [&console](fictel::scenarios::TeleopRig& rig) { console->tick(rig); };
+    ctx.live_tick_two_arm = [&console](fictel::scenarios::TwoArmTeleopRig& rig) {
+      console->tick(rig);
+    };
   }
   ctx.out_dir = out_dir.empty() ? "runs/" + source.label : out_dir;
   ctx.progress = !quiet;

@@ -7,11 +7,13 @@
 #include <fictel/console/live_console.h>
 #include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
+#include <fictel/console/two_arm_rig_view.h>
 
 namespace fictel::console {
 
 std::vector<std::string> liveScenarios() {
-  return {"free-space", "contact", "contact-hold", "rehab", "ultrasound"};
+  return {"free-space", "contact",         "contact-hold", "rehab",
+          "ultrasound", "bimanual-teleop", "chip",         "scalpel"};
 }
 
 LiveConsole::LiveConsole(ConsoleServerOptions options, std::string scenario,
@@ -24,7 +26,26 @@ LiveConsole::LiveConsole(ConsoleServerOptions options, std::string scenario,
 
 LiveConsole::~LiveConsole() = default;
 
+namespace {
+
+// The switches the script owns: the page may not change them.
+bool scriptOwns(ConsoleSwitch which) {
+  return which == ConsoleSwitch::kForceControl || which == ConsoleSwitch::kCoordination ||
+         which == ConsoleSwitch::kRelativeCartesian;
+}
+
+}  // namespace
+
 void LiveConsole::tick(scenarios::TeleopRig& rig) noexcept {
+  tickAny(rig);
+}
+
+void LiveConsole::tick(scenarios::TwoArmTeleopRig& rig) noexcept {
+  tickAny(rig);
+}
+
+template <class Rig>
+void LiveConsole::tickAny(Rig& rig) noexcept {
   if (!error_.empty()) return;
   if (!server_) {
     try {
@@ -48,8 +69,8 @@ void LiveConsole::tick(scenarios::TeleopRig& rig) noexcept {
       rig.requestStop();
     } else if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kReset) {
       rig.requestStopReset();
-    } else if (in.kind == InputKind::kSwitch && in.which != ConsoleSwitch::kForceControl) {
-      (void)applySwitch(rig, in, 0.0);  // the script's FC schedule owns the FC
+    } else if (in.kind == InputKind::kSwitch && !scriptOwns(in.which)) {
+      (void)applySwitch(rig, in, 0.0);
     }
   }
   if (loop_->cycles() % static_cast<std::uint64_t>(publish_every_) == 0) {

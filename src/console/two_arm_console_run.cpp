@@ -54,7 +54,7 @@ nlohmann::json runTwoArmConsole(const ConsoleRunOptions& o,
       server_options,
       sceneJson(rig.replica().plant().model(),
                 sceneInfo(rig, source.label, op_params.speed_linear_m_s,
-                          op_params.speed_angular_rad_s, op_params.workspace_radius_m)));
+                          op_params.speed_angular_rad_s, op_params.workspace_radius_m, true)));
   if (o.on_listening) o.on_listening(server.url());
 
   scenarios::RealtimeLoop loop(net::NodeClock{}, kConsolePeriod_s);

@@ -82,7 +82,8 @@ void fillArm(const scenarios::TwoArmTeleopRig& rig, int h, ConsoleArmView& a) {
   copy3(gate.x_d.p, a.target_p);
   copyQuat(gate.x_d.q, a.target_q);
   a.commanded_p = rig.master().command().arms[k].p_W_ee_d;
-  detail::copyWrench(rig.replica().wrenchEstimate(h), a.wrench);
+  // h_e as the feedback carries it (the joint-torque estimate, or a sensor's: the chip's domes).
+  a.wrench = rig.lastFeedback().arms[k].h_e_W;
   a.tracking_error_m = (gate.x_d.p - tcp.p).norm();
   detail::jointMargins(rig.replica().model(h).limits(), rig.statesBefore()[k].q, a.joint_margin);
   detail::trackingLag(rig.trackingMargin(h), a.tracking_lag_s, a.weak_direction);
@@ -171,12 +172,13 @@ void fillFrame(const scenarios::TwoArmTeleopRig& rig, const Vec3& intent_p,
 }
 
 std::string sceneInfo(const scenarios::TwoArmTeleopRig& rig, const std::string& scenario,
-                      double drive_speed_m_s, double drive_rate_rad_s, double workspace_radius_m) {
+                      double drive_speed_m_s, double drive_rate_rad_s, double workspace_radius_m,
+                      bool interactive) {
   const auto& nlpd = rig.replica().controller().arm(0).ic().params().nlpd.linear;
   const sim::ArmPlant& plant = rig.replica().plant();
   return nlohmann::json{
       {"scenario", scenario},
-      {"interactive", true},
+      {"interactive", interactive},
       {"period_s", kConsolePeriod_s},
       {"drive_speed_m_s", drive_speed_m_s},
       {"drive_rate_rad_s", drive_rate_rad_s},

@@ -246,6 +246,25 @@ TEST(Cli, AnUnknownFeedbackMethodIsAUsageErrorNamingTheKnownOnes) {
   EXPECT_NE(r.output.find("tdpa-2port"), std::string::npos) << r.output;
 }
 
+// `--console` shows a run with an operator; one without (reach: no master, no link) is refused
+// before anything runs, naming those it shows. A two-arm console records nothing it cannot replay.
+TEST(Cli, ConsoleUsageErrorsNameWhatIsWrong) {
+  Result r = run("run reach --console --port 0 --quiet --out " + tempDir("reach_console").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("'reach'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bimanual-teleop, chip, scalpel"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(tempDir("reach_console") / "log.csv"));
+
+  r = run("console bimanual-teleop --port 0 --duration 1 --record " +
+          (tempDir("two_arm_record") / "s.yaml").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--record"), std::string::npos) << r.output;
+
+  r = run("console reach --port 0 --duration 1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("bimanual-teleop"), std::string::npos) << r.output;
+}
+
 TEST(Cli, BenchJsonHasTheDocumentedShape) {
   const Result r = run("bench ic_update_1arm --json --min-time 0.02");
   ASSERT_EQ(r.code, 0) << r.output;

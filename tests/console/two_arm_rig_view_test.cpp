@@ -96,7 +96,7 @@ TEST(TwoArmConsole, TheFrameShowsBothArmsAndAllocatesNothing) {
   EXPECT_EQ(j["master_switches"]["coordination"], false);
 
   const nlohmann::json info =
-      nlohmann::json::parse(sceneInfo(s.rig, "bimanual-teleop", 0.04, 0.5, 0.07));
+      nlohmann::json::parse(sceneInfo(s.rig, "bimanual-teleop", 0.04, 0.5, 0.07, true));
   ASSERT_EQ(info["arms"].size(), 2u);
   std::set<int> all;
   for (const auto& arm : info["arms"]) {

@@ -1,9 +1,11 @@
 // The two-arm console in a real browser against `fictel console bimanual-teleop` (one device, two
 // Pandas): both arms are drawn, the arm selected in the page is the one the keyboard moves, the
 // coordination switch clicked in the page starts the two-arm MA (and locks the selection to both
-// arms), and STOP latches both arms. Env: as helpers.mjs says.
+// arms), and STOP latches both arms; a scripted two-arm run is shown live. Env: as helpers.mjs
+// says.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
 import { join } from 'node:path';
 import { artifacts, changedShare, cli, launchBrowser, mainViewPixels, sleep, startConsole, stopConsole } from './helpers.mjs';
 
@@ -112,5 +114,43 @@ describe('fictel console with two arms', () => {
     await page.click('#btn-reset');
     await page.waitForFunction(() => (window.fictel.frame.replica_status & 0x10) === 0, null, { timeout: 10000 });
     assert.equal((await frame()).operator_state, 0); // Disabled: engage again
+  });
+});
+
+describe('fictel run bimanual-teleop --console: a scripted two-arm run shown live', () => {
+  test('the page shows both arms and the script switching coordination on; the run ends by itself', async () => {
+    assert.ok(cli, 'FICTEL_CLI names the fictel binary');
+    const out = join(artifacts, 'live-two-arm-run');
+    const child = spawn(cli, ['run', 'bimanual-teleop', '--console', '--port', '0', '--quiet', '--force', '--out', out],
+                        { stdio: ['ignore', 'pipe', 'inherit'] });
+    let stdout = '';
+    const url = await new Promise((resolve, reject) => {
+      child.stdout.on('data', (d) => { stdout += d; const m = stdout.match(/console: (http:\/\/\S+)/); if (m) resolve(m[1]); });
+      child.on('exit', (code) => reject(new Error(`exited ${code} before listening`)));
+    });
+    const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+    const b = await launchBrowser();
+    try {
+      const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
+      await p.goto(url);
+      await p.waitForFunction(() => window.fictel.frame, null, { timeout: 30000 });
+      const info = await p.evaluate(() => window.fictel.scene.info);
+      assert.equal(info.interactive, false);
+      assert.equal(info.arm_count, 2);
+      // The script switches coordination on at 1 s and lifts the box from 2.5 s.
+      await p.waitForFunction(() => window.fictel.frame.two_arm.coordinated && window.fictel.frame.t > 4,
+                              null, { timeout: 60000 });
+      const f = await p.evaluate(() => window.fictel.frame);
+      console.log(`live two-arm run: t ${f.t.toFixed(1)} s, coordinated, object target z ${(1000 * f.two_arm.object_target_p[2]).toFixed(0)} mm`);
+      assert.ok(f.arm1 && f.arm1.tcp_p.length === 3);
+      await p.screenshot({ path: join(artifacts, 'console-live-two-arm.png'), timeout: 60000 });
+    } finally {
+      await b.close();
+    }
+    assert.equal(await exited, 0);
+    const summary = JSON.parse(stdout.slice(stdout.indexOf('{')));
+    assert.equal(summary.completed, true);
+    assert.equal(summary.held, true, 'the box was carried as without the console');
+    assert.ok(summary.console.server.frames_sent > 10, JSON.stringify(summary.console));
   });
 });

@@ -1,7 +1,9 @@
-// `fictel run SCENARIO --console`: a scripted one-arm teleoperation (free-space, contact,
-// contact-hold, rehab, ultrasound) paced to the wall clock and shown live in the console page.
-// The script drives the operator; the page watches, and may stop the run's replica (STOP, Reset)
-// or change the master's switches. Install tick() as ScenarioContext::live_tick.
+// `fictel run SCENARIO --console`: a scripted teleoperation (one arm: free-space, contact,
+// contact-hold, rehab, ultrasound; two arms: bimanual-teleop, chip, scalpel) paced to the wall
+// clock and shown live in the console page. The script drives the operator; the page watches, and
+// may stop the run's replica (STOP, Reset) or change the master's switches — not those the
+// script owns (the FC; with two arms also coordination, the relative term and which arm the
+// handle moves). Install tick() as ScenarioContext::live_tick and live_tick_two_arm.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include <fictel/console/console_server.h>
 #include <fictel/scenarios/realtime_loop.h>
 #include <fictel/scenarios/teleop_rig.h>
+#include <fictel/scenarios/two_arm_teleop_rig.h>
 
 namespace fictel::console {
 
@@ -34,12 +37,16 @@ class LiveConsole {
   /// publishes a frame. Never throws: a server that cannot start is reported by error() and the
   /// run goes on unpaced.
   void tick(scenarios::TeleopRig& rig) noexcept;
+  void tick(scenarios::TwoArmTeleopRig& rig) noexcept;
 
   const std::string& error() const { return error_; }
   /// {"url", "cycles", "deadline_misses", "inputs_applied", "server": {...}}.
   void writeTo(nlohmann::json& s) const;
 
  private:
+  template <class Rig>
+  void tickAny(Rig& rig) noexcept;
+
   ConsoleServerOptions options_;
   std::string scenario_;
   void (*on_listening_)(const std::string& url);

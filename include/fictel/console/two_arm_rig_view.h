@@ -31,8 +31,10 @@ void fillFrame(const scenarios::TwoArmTeleopRig& rig, const Vec3& intent_p,
                ConsoleFrame& f);
 
 /// The scene message's `info` for two arms (as the one-arm sceneInfo, with `arm_count` 2, the
-/// arms' names and joint bodies, and the coordination switches).
+/// arms' names and joint bodies, and the coordination switches). `interactive`: the page drives
+/// the operator.
 std::string sceneInfo(const scenarios::TwoArmTeleopRig& rig, const std::string& scenario,
-                      double drive_speed_m_s, double drive_rate_rad_s, double workspace_radius_m);
+                      double drive_speed_m_s, double drive_rate_rad_s, double workspace_radius_m,
+                      bool interactive);
 
 }  // namespace fictel::console

@@ -16,6 +16,7 @@
 namespace fictel::scenarios {
 
 class TeleopRig;
+class TwoArmTeleopRig;
 
 /// What to do with an output directory that already holds files.
 enum class OutDirPolicy {
@@ -40,6 +41,8 @@ struct ScenarioContext {
   /// wall clock there and shows it in a web page (console/live_console.h). It may request the
   /// emergency stop or change the master's switches; it must not throw.
   std::function<void(TeleopRig& rig)> live_tick{};
+  /// The same after every cycle of a two-arm teleoperation run (bimanual-teleop, chip, scalpel).
+  std::function<void(TwoArmTeleopRig& rig)> live_tick_two_arm{};
   /// Set by runScenario: prepares out_dir and writes config.yaml. A scenario calls ready() once
   /// its configuration is fully checked (its rig built), before it writes anything, so a config
   /// error is reported as such whatever the directory holds.
