@@ -123,17 +123,14 @@ int runCommand(const std::string& name, const std::string& out_dir,
   if (live.on) {
     const auto ok = fictel::console::liveScenarios();
     if (std::find(ok.begin(), ok.end(), source.base) == ok.end()) {
-      throw fictel::config::ConfigError(
-          "--console: scenario '" + name +
-          "' has no operator to show (the console shows free-space, contact, contact-hold, rehab, "
-          "ultrasound, bimanual-teleop, chip, scalpel)");
+      std::string known;
+      for (const std::string& k : ok) known += (known.empty() ? "" : ", ") + k;
+      throw fictel::config::ConfigError("--console: scenario '" + name +
+                                        "' is not one the console shows (" + known + ")");
     }
     console =
         std::make_unique<fictel::console::LiveConsole>(live.server, source.label, printConsoleUrl);
-    ctx.live_tick = [&console](fictel::scenarios::TeleopRig& rig) { console->tick(rig); };
-    ctx.live_tick_two_arm = [&console](fictel::scenarios::TwoArmTeleopRig& rig) {
-      console->tick(rig);
-    };
+    ctx.live = console.get();
   }
   ctx.out_dir = out_dir.empty() ? "runs/" + source.label : out_dir;
   ctx.progress = !quiet;

@@ -9,7 +9,7 @@ find_path(SPNAV_INCLUDE_DIR spnav.h REQUIRED)
 find_library(SPNAV_LIBRARY spnav REQUIRED)
 fictel_add_module(console
   SOURCES console_input.cpp console_operator.cpp scene_json.cpp console_server.cpp rig_view.cpp
-          two_arm_rig_view.cpp console_run.cpp two_arm_console_run.cpp live_console.cpp
+          two_arm_rig_view.cpp replica_view.cpp console_run.cpp two_arm_console_run.cpp live_console.cpp
           session_recorder.cpp space_mouse.cpp
   DEPS fictel_scenarios Boost::headers mujoco::mujoco nlohmann_json::nlohmann_json
        Threads::Threads ${SPNAV_LIBRARY})

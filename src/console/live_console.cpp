@@ -5,6 +5,7 @@
 
 #include <fictel/console/console_run.h>
 #include <fictel/console/live_console.h>
+#include <fictel/console/replica_view.h>
 #include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
 #include <fictel/console/two_arm_rig_view.h>
@@ -12,8 +13,8 @@
 namespace fictel::console {
 
 std::vector<std::string> liveScenarios() {
-  return {"free-space", "contact",         "contact-hold", "rehab",
-          "ultrasound", "bimanual-teleop", "chip",         "scalpel"};
+  return {"free-space", "contact",         "contact-hold", "rehab",   "ultrasound",
+          "reach",      "bimanual-teleop", "chip",         "scalpel", "bimanual-lift"};
 }
 
 LiveConsole::LiveConsole(ConsoleServerOptions options, std::string scenario,
@@ -44,21 +45,32 @@ void LiveConsole::tick(scenarios::TwoArmTeleopRig& rig) noexcept {
   tickAny(rig);
 }
 
+bool LiveConsole::start(const mjModel& model, const std::string& info) noexcept {
+  if (!error_.empty()) return false;
+  try {
+    server_ = std::make_unique<ConsoleServer>(options_, sceneJson(model, info));
+    loop_.emplace(net::NodeClock{}, kConsolePeriod_s);
+    if (on_listening_) on_listening_(server_->url());
+    return true;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    return false;
+  }
+}
+
 template <class Rig>
 void LiveConsole::tickAny(Rig& rig) noexcept {
-  if (!error_.empty()) return;
+  if (!error_.empty()) return;  // no server: the run goes on unpaced
   if (!server_) {
+    // Built once, at the first tick (the info's text allocates: never in a later cycle).
+    std::string info;
     try {
-      const double ws = rig.device().limits().workspace_radius_m;
-      server_ = std::make_unique<ConsoleServer>(
-          options_, sceneJson(rig.replica().plant().model(),
-                              sceneInfo(rig, scenario_, 0.0, 0.0, ws, /*interactive=*/false)));
-      loop_.emplace(net::NodeClock{}, kConsolePeriod_s);
-      if (on_listening_) on_listening_(server_->url());
+      info = sceneInfo(rig, scenario_, 0.0, 0.0, rig.device().limits().workspace_radius_m,
+                       /*interactive=*/false);
     } catch (const std::exception& e) {
       error_ = e.what();
-      return;
     }
+    if (!start(rig.replica().plant().model(), info)) return;
   }
   (void)loop_->waitNext();
   ConsoleInput in;
@@ -78,6 +90,45 @@ void LiveConsole::tickAny(Rig& rig) noexcept {
     server_->publish(frame_);
   }
   loop_->endCycle();
+}
+
+template <class Rig, class Command>
+void LiveConsole::tickWatched(const Rig& rig, const Command& command) noexcept {
+  if (!error_.empty()) return;
+  if (!server_) {
+    std::string info;
+    try {
+      info = sceneInfo(rig, scenario_);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+    if (!start(rig.plant().model(), info)) return;
+  }
+  (void)loop_->waitNext();
+  ConsoleInput in;
+  while (server_->pollInput(in)) {
+    ++inputs_;
+    // No operator, nothing to hold: STOP ends the run (its summary says it was interrupted).
+    if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kStop) {
+      scenarios::requestStop();
+    }
+  }
+  if (loop_->cycles() % static_cast<std::uint64_t>(publish_every_) == 0) {
+    fillFrame(rig, command, *loop_, frame_);
+    frame_.inputs = inputs_;
+    server_->publish(frame_);
+  }
+  loop_->endCycle();
+}
+
+void LiveConsole::tick(const scenarios::ReplicaRig& rig,
+                       const replica::ArmCommand& command) noexcept {
+  tickWatched(rig, command);
+}
+
+void LiveConsole::tick(const scenarios::TwoArmRig& rig,
+                       const replica::BimanualCommand& command) noexcept {
+  tickWatched(rig, command);
 }
 
 void LiveConsole::writeTo(nlohmann::json& s) const {

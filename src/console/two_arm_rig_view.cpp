@@ -79,12 +79,17 @@ void fillArm(const scenarios::TwoArmTeleopRig& rig, int h, ConsoleArmView& a) {
   copy3(tcp.p, a.tcp_p);
   copyQuat(tcp.q, a.tcp_q);
   const replica::GateOutput& gate = rig.gate(h);
-  copy3(gate.x_d.p, a.target_p);
-  copyQuat(gate.x_d.q, a.target_q);
+  // Coordinated, each hand's target is where the object's target puts it, not its own command.
+  const math::Pose& target =
+      rig.replica().output().coordinated
+          ? rig.replica().controller().coordination().output().arm[k].x_target
+          : gate.x_d;
+  copy3(target.p, a.target_p);
+  copyQuat(target.q, a.target_q);
   a.commanded_p = rig.master().command().arms[k].p_W_ee_d;
   // h_e as the feedback carries it (the joint-torque estimate, or a sensor's: the chip's domes).
   a.wrench = rig.lastFeedback().arms[k].h_e_W;
-  a.tracking_error_m = (gate.x_d.p - tcp.p).norm();
+  a.tracking_error_m = (target.p - tcp.p).norm();
   detail::jointMargins(rig.replica().model(h).limits(), rig.statesBefore()[k].q, a.joint_margin);
   detail::trackingLag(rig.trackingMargin(h), a.tracking_lag_s, a.weak_direction);
   detail::envelopeClearance(rig.replica().controller().arm(h).params().ma.envelope, tcp.p,

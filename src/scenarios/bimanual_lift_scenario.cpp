@@ -136,6 +136,7 @@ nlohmann::json runBimanualLift(const config::Config& c, const ScenarioContext& c
     }
     const std::array<robot::ArmState, 2> before = rig.states();
     ok = rig.step(cmd) && ok;
+    if (ctx.live) ctx.live->tick(rig, cmd);
     const replica::BimanualControllerOutput& o = rig.output();
 
     const math::Pose b = boxPose();

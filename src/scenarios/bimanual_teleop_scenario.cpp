@@ -98,7 +98,7 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
     }
     const sim::OperatorIntent intent = script.at(t);
     ok = rig.tick(intent, in) && ok;
-    if (ctx.live_tick_two_arm) ctx.live_tick_two_arm(rig);
+    if (ctx.live) ctx.live->tick(rig);
     const replica::BimanualControllerOutput& o = rig.replica().output();
     const replica::BimanualCommand& cmd = rig.replicaCommand();
 

@@ -248,7 +248,7 @@ nlohmann::json runChip(const config::Config& c, const ScenarioContext& ctx) {
         squeeze.update(task.squeeze_control && coordinated, task.squeeze_n, seen).closing;
 
     ok = teleop.tick(script.at(t), in) && ok;
-    if (ctx.live_tick_two_arm) ctx.live_tick_two_arm(teleop);
+    if (ctx.live) ctx.live->tick(teleop);
     const std::array<robot::ArmState, 2>& before = teleop.statesBefore();
     const replica::BimanualCommand& cmd = teleop.replicaCommand();
     const replica::BimanualControllerOutput& o = rig.output();

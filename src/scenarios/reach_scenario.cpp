@@ -92,6 +92,7 @@ nlohmann::json runReach(const config::Config& c, const ScenarioContext& ctx) {
 
     const robot::ArmState before = rig.state();
     ok = rig.step(cmd) && ok;
+    if (ctx.live) ctx.live->tick(rig, cmd);
     snapshots.update(rig.plant(), t);
     const replica::InteractionOutput& o = rig.output().ic;
     const Vec6 error = math::poseError(cmd.x_d, o.x);  // to the operator's command, not MA's

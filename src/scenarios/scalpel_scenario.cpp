@@ -292,7 +292,7 @@ nlohmann::json runScalpel(const config::Config& c, const ScenarioContext& ctx) {
       selected = 1;
     }
     ok = teleop.tick(script.at(t), {}) && ok;
-    if (ctx.live_tick_two_arm) ctx.live_tick_two_arm(teleop);
+    if (ctx.live) ctx.live->tick(teleop);
     const std::array<robot::ArmState, 2>& before = teleop.statesBefore();
     const replica::BimanualControllerOutput& o = rig.output();
 

@@ -258,7 +258,7 @@ nlohmann::json runTeleop(const config::Config& c, const ScenarioContext& ctx, co
     p_prev = row.x;
     observers.observe(rig, row, t);
     if (extras.after_tick) extras.after_tick(rig, t);
-    if (ctx.live_tick) ctx.live_tick(rig);
+    if (ctx.live) ctx.live->tick(rig);
     if (k % log_every == 0) row.writeTo(rec);
     if (ctx.progress && k % 1000 == 0) {
       std::fprintf(stderr, "\r[%s] t = %5.1f / %.1f s  error %.1f mm  |F contact| %.1f N", name, t,

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fictel/console/console_operator.h>
+#include <fictel/console/replica_view.h>
 #include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
 #include <fictel/console/two_arm_rig_view.h>
@@ -154,6 +155,20 @@ TEST(TwoArmConsole, CoordinationTakesBothArmsAndRefusesASingleOne) {
   EXPECT_TRUE(s.rig.replicaCommand().relative_cartesian);
   EXPECT_FALSE(applyArmSelection(s.rig, 1)) << "the handle moves the object: both arms";
   EXPECT_EQ(s.rig.master().selectedArms(), link::kAllArms);
+  // Coordinated, the hands' targets are where the object's target puts them; the handle lifts the
+  // box 2 cm and the hands follow them.
+  ConsoleInput up;
+  up.v = {0.0, 0.0, 1.0};
+  s.apply(up);
+  s.run(0.5);
+  s.apply(ConsoleInput{});
+  s.run(1.5);
+  scenarios::RealtimeLoop loop(net::NodeClock{}, kConsolePeriod_s);
+  ConsoleFrame f;
+  fillFrame(s.rig, Vec3::Zero(), loop, 10.0, 0, f);
+  EXPECT_TRUE(f.two_arm.coordinated);
+  EXPECT_LT(f.tracking_error_m, 0.005);
+  EXPECT_LT(f.arm1.tracking_error_m, 0.005);
 
   ASSERT_TRUE(applySwitch(s.rig, toggle(ConsoleSwitch::kCoordination, false), 10.0));
   s.run(0.5);
@@ -204,6 +219,50 @@ TEST(TwoArmConsole, TheLinkDelayChangesOnlineUpToWhatTheRigWasSizedFor) {
   EXPECT_NE(s.rig.setLinkImpairment(1.5, 0.0), "");
   EXPECT_DOUBLE_EQ(s.rig.linkConfig().delay_s, 0.8) << "refused: nothing changed";
   EXPECT_NE(s.rig.setLinkImpairment(0.1, 1.5), "");
+}
+
+// A run without an operator (reach, bimanual-lift) watched: the replica alone in the frame.
+TEST(WatchedRunView, TheFrameShowsTheReplicaAloneAndAllocatesNothing) {
+  scenarios::ReplicaRig one(scenarios::loadScenarioConfig("reach", {}));
+  const replica::ArmCommand hold = one.holdCommand();
+  ASSERT_TRUE(one.step(hold));
+  scenarios::TwoArmRig two(scenarios::loadScenarioConfig("bimanual-lift", {}));
+  const replica::BimanualCommand hold2 = two.holdCommand();
+  ASSERT_TRUE(two.step(hold2));
+  scenarios::RealtimeLoop loop(net::NodeClock{}, kConsolePeriod_s);
+  ConsoleFrame f1, f2;
+  {
+    fictel::testing::AllocationGuard guard;
+    fillFrame(one, hold, loop, f1);
+    fillFrame(two, hold2, loop, f2);
+    EXPECT_EQ(guard.count(), 0u);
+  }
+  EXPECT_EQ(f1.arm_count, 1);
+  EXPECT_EQ(f2.arm_count, 2);
+  EXPECT_LT(f1.tracking_error_m, 0.002);  // holding where it started
+  EXPECT_LT(f2.arm1.tracking_error_m, 0.002);
+  EXPECT_NEAR(f2.arm1.tcp_p[1], two.tcp(1).p.y(), 1e-12);
+  // Coordinated (as bimanual-lift runs it), each hand's target is where the object's target puts
+  // it, not the arm's own command, which stays where it started: the box lifted 2 cm.
+  replica::BimanualCommand lift = hold2;
+  lift.coordination = lift.relative_cartesian = true;
+  lift.object = {0.2, 0.5 * (two.tcp(0).p + two.tcp(1).p)};
+  lift.object_d = {lift.object.com, Quat::Identity()};         // the object's frame, where it is
+  for (int k = 0; k < 1200; ++k) ASSERT_TRUE(two.step(lift));  // the squeeze fades in
+  lift.object_d.p.z() += 0.02;
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(two.step(lift));
+  fillFrame(two, lift, loop, f2);
+  ASSERT_TRUE(f2.two_arm.coordinated);
+  EXPECT_GT(f2.arm1.tcp_p[2] - hold2.arm[1].x_d.p.z(), 0.015) << "the right hand rose";
+  EXPECT_LT(f2.tracking_error_m, 0.005);
+  EXPECT_LT(f2.arm1.tracking_error_m, 0.005);
+  EXPECT_NEAR(f2.two_arm.object_target_p[2], lift.object_d.p.z(), 1e-12);
+
+  for (const std::string& info : {sceneInfo(one, "reach"), sceneInfo(two, "bimanual-lift")}) {
+    const nlohmann::json j = nlohmann::json::parse(info);
+    EXPECT_EQ(j["operator"], false);
+    EXPECT_TRUE(j["switches"].empty()) << "no operator: nothing to switch";
+  }
 }
 
 }  // namespace

@@ -201,6 +201,7 @@ function connect() {
       state.scene = m;
       document.body.classList.toggle('watching', !m.info.interactive);
       document.body.classList.toggle('two-arm', m.info.arm_count === 2);
+      document.body.classList.toggle('no-operator', m.info.operator === false);
       view.build(m);
       $('scenario').textContent = m.info.scenario;
       $('link-delay').max = String(Math.round(1000 * m.info.max_delay_s));

@@ -154,3 +154,44 @@ describe('fictel run bimanual-teleop --console: a scripted two-arm run shown liv
     assert.ok(summary.console.server.frames_sent > 10, JSON.stringify(summary.console));
   });
 });
+
+describe('fictel run bimanual-lift --console: a run without an operator, watched', () => {
+  test('the page shows both arms and no operator; STOP in the page ends the run', async () => {
+    assert.ok(cli, 'FICTEL_CLI names the fictel binary');
+    const out = join(artifacts, 'live-lift');
+    // Long enough that the page's STOP, not the end, ends it (a screenshot in software is slow).
+    const child = spawn(cli, ['run', 'bimanual-lift', '--console', '--port', '0', '--quiet', '--force', '--out', out,
+                              '--set', 'lift.duration=120'],
+                        { stdio: ['ignore', 'pipe', 'inherit'] });
+    let stdout = '';
+    const url = await new Promise((resolve, reject) => {
+      child.stdout.on('data', (d) => { stdout += d; const m = stdout.match(/console: (http:\/\/\S+)/); if (m) resolve(m[1]); });
+      child.on('exit', (code) => reject(new Error(`exited ${code} before listening`)));
+    });
+    const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+    const b = await launchBrowser();
+    try {
+      const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
+      await p.goto(url);
+      // The lift coordinates the arms on its own schedule.
+      await p.waitForFunction(() => window.fictel.frame && window.fictel.frame.two_arm.coordinated, null, { timeout: 60000 });
+      const seen = await p.evaluate(() => ({
+        operator: window.fictel.scene.info.operator,
+        arms: window.fictel.frame.arm_count,
+        handShown: getComputedStyle(document.getElementById('hand')).display !== 'none',
+        note: getComputedStyle(document.getElementById('no-operator')).display !== 'none',
+        switches: document.querySelectorAll('#switches input').length }));
+      console.log(`watched lift: ${JSON.stringify(seen)}`);
+      assert.deepEqual(seen, { operator: false, arms: 2, handShown: false, note: true, switches: 0 });
+      await p.screenshot({ path: join(artifacts, 'console-watched-lift.png'), timeout: 60000 });
+      await p.click('#btn-stop');
+      assert.equal(await exited, 3); // interrupted: not completed
+    } finally {
+      await b.close();
+    }
+    const summary = JSON.parse(stdout.slice(stdout.indexOf('{')));
+    assert.equal(summary.completed, false);
+    assert.equal(summary.interrupted, true);
+    assert.ok(summary.sim_seconds < 120, `stopped at ${summary.sim_seconds} s of 120`);
+  });
+});

@@ -13,10 +13,30 @@
 
 #include <fictel/config/config.h>
 
+namespace fictel::replica {
+struct ArmCommand;
+struct BimanualCommand;
+}  // namespace fictel::replica
+
 namespace fictel::scenarios {
 
 class TeleopRig;
 class TwoArmTeleopRig;
+class ReplicaRig;
+class TwoArmRig;
+
+/// Called after every 1 ms cycle of a run with its rig: `fictel run --console` paces the run to
+/// the wall clock there and shows it in a web page (console/live_console.h). A teleoperation's
+/// view may request the emergency stop or change the master's switches; a run without an
+/// operator (reach, bimanual-lift) is only watched. Never throws.
+class LiveView {
+ public:
+  virtual ~LiveView() = default;
+  virtual void tick(TeleopRig& rig) noexcept = 0;        ///< one-arm teleoperation
+  virtual void tick(TwoArmTeleopRig& rig) noexcept = 0;  ///< bimanual-teleop, chip, scalpel
+  virtual void tick(const ReplicaRig& rig, const replica::ArmCommand& command) noexcept = 0;
+  virtual void tick(const TwoArmRig& rig, const replica::BimanualCommand& command) noexcept = 0;
+};
 
 /// What to do with an output directory that already holds files.
 enum class OutDirPolicy {
@@ -36,13 +56,8 @@ struct ScenarioContext {
   /// Write the scene's snapshots at the config's `snapshots.times_s` (MuJoCo offscreen, EGL):
   /// `fictel run` does; sweeps opt in (--snapshots); off for the library's other callers (tests).
   bool snapshots = false;
-  /// Called after every 1 ms cycle of a one-arm teleoperation run (free-space, contact,
-  /// contact-hold, rehab, ultrasound) with its rig: `fictel run --console` paces the run to the
-  /// wall clock there and shows it in a web page (console/live_console.h). It may request the
-  /// emergency stop or change the master's switches; it must not throw.
-  std::function<void(TeleopRig& rig)> live_tick{};
-  /// The same after every cycle of a two-arm teleoperation run (bimanual-teleop, chip, scalpel).
-  std::function<void(TwoArmTeleopRig& rig)> live_tick_two_arm{};
+  /// The live view of the run (`fictel run --console`), or none.
+  LiveView* live = nullptr;
   /// Set by runScenario: prepares out_dir and writes config.yaml. A scenario calls ready() once
   /// its configuration is fully checked (its rig built), before it writes anything, so a config
   /// error is reported as such whatever the directory holds.
