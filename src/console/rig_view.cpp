@@ -14,41 +14,13 @@
 
 namespace fictel::console {
 
-namespace {
-
-// 0: a switch a one-arm rig does not have (the two-arm coordination).
-std::uint32_t switchBit(ConsoleSwitch which) {
-  switch (which) {
-    case ConsoleSwitch::kForceControl:
-      return scenarios::kControlForce;
-    case ConsoleSwitch::kLoadCompensation:
-      return scenarios::kControlLoadCompensation;
-    case ConsoleSwitch::kPosturalPd:
-      return scenarios::kControlPosturalPd;
-    case ConsoleSwitch::kDynamicsCompensation:
-      return scenarios::kControlDynamicsCompensation;
-    case ConsoleSwitch::kHapticFeedback:
-      return scenarios::kControlHapticFeedback;
-    case ConsoleSwitch::kLimitFeedback:
-      return scenarios::kControlLimitFeedback;
-    case ConsoleSwitch::kVelocityMode:
-      return scenarios::kControlVelocityMode;
-    case ConsoleSwitch::kCoordination:
-    case ConsoleSwitch::kRelativeCartesian:
-      return 0;
-  }
-  return 0;
-}
-
-}  // namespace
-
 // The console's switches through the controls a recording replays (operator_controls.h), so the
 // page and a replay change the rig the same way.
 bool applySwitch(scenarios::TeleopRig& rig, const ConsoleInput& in, double force_target_N) {
   const scenarios::OperatorControls from = scenarios::controlsOf(rig);
   scenarios::OperatorControls to = from;
-  const std::uint32_t bit = switchBit(in.which);
-  if (bit == 0) return false;
+  const std::uint32_t bit = detail::controlBit(in.which);
+  if ((bit & scenarios::kTwoArmControlBits) != 0) return false;  // a one-arm rig has no pair
   to.bits = in.on ? (to.bits | bit) : (to.bits & ~bit);
   if (in.which == ConsoleSwitch::kForceControl) to.force_target_N = force_target_N;
   return applyControls(rig, from, to).empty();

@@ -5,18 +5,46 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include <fictel/console/console_input.h>
 #include <fictel/math/types.h>
 #include <fictel/replica/tracking_margin.h>
 #include <fictel/replica/workspace_envelope.h>
 #include <fictel/robot/arm_state.h>
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/sim/arm_plant.h>
 
 namespace fictel::console::detail {
+
+/// The control bit (scenarios/operator_controls.h) a switch of the page sets.
+inline std::uint32_t controlBit(ConsoleSwitch which) {
+  switch (which) {
+    case ConsoleSwitch::kForceControl:
+      return scenarios::kControlForce;
+    case ConsoleSwitch::kLoadCompensation:
+      return scenarios::kControlLoadCompensation;
+    case ConsoleSwitch::kPosturalPd:
+      return scenarios::kControlPosturalPd;
+    case ConsoleSwitch::kDynamicsCompensation:
+      return scenarios::kControlDynamicsCompensation;
+    case ConsoleSwitch::kHapticFeedback:
+      return scenarios::kControlHapticFeedback;
+    case ConsoleSwitch::kLimitFeedback:
+      return scenarios::kControlLimitFeedback;
+    case ConsoleSwitch::kVelocityMode:
+      return scenarios::kControlVelocityMode;
+    case ConsoleSwitch::kCoordination:
+      return scenarios::kControlCoordination;
+    case ConsoleSwitch::kRelativeCartesian:
+      return scenarios::kControlRelativeCartesian;
+  }
+  return 0;
+}
 
 template <std::size_t N>
 void copy3(const Vec3& v, std::array<double, N>& out) {

@@ -3,6 +3,7 @@
 // selects, or the object they hold once coordination is on.
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -10,7 +11,9 @@
 #include <fictel/console/console_operator.h>
 #include <fictel/console/rig_view.h>
 #include <fictel/console/scene_json.h>
+#include <fictel/console/session_recorder.h>
 #include <fictel/console/two_arm_rig_view.h>
+#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/realtime_loop.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/two_arm_teleop_rig.h>
@@ -21,19 +24,21 @@ namespace fictel::console::detail {
 
 nlohmann::json runTwoArmConsole(const ConsoleRunOptions& o,
                                 const scenarios::ScenarioSource& source) {
-  // A recording replays through `fictel run --operator-from`, which replays one-arm sessions
-  // only: the two-arm scenarios refuse a file with the console's switches in it.
-  if (!o.record_path.empty()) {
-    throw config::ConfigError(
-        "console: --record records one-arm sessions (free-space, contact, "
-        "contact-hold); '" +
-        source.label + "' cannot replay a console's switches");
-  }
   const config::Config c = scenarios::loadScenarioConfig(o.scenario, o.overrides, o.config_files);
   const double configured = c.number("link.delay_s") + c.number("link.jitter_s");
   scenarios::TwoArmTeleopRig rig(c, std::max(o.max_delay_s, configured));
   scenarios::TwoArmReplicaInputs replica_inputs;
   replica_inputs.object = scenarios::readCarriedObject(c, rig.replica());
+
+  // The recording's file before the server: a path that cannot be written is a usage error.
+  std::unique_ptr<SessionRecorder> recorder;
+  if (!o.record_path.empty()) {
+    try {
+      recorder = std::make_unique<SessionRecorder>(o.record_path, source.label);
+    } catch (const std::runtime_error& e) {
+      throw config::ConfigError(e.what());
+    }
+  }
 
   ConsoleOperatorParams op_params;
   op_params.workspace_radius_m = 0.9 * rig.device().limits().workspace_radius_m;
@@ -68,12 +73,15 @@ nlohmann::json runTwoArmConsole(const ConsoleRunOptions& o,
     (void)loop.waitNext();
     const double now = rig.time();
     ConsoleInput in;
+    std::uint32_t presses = 0;  // STOP and Reset this cycle, for the recording
     while (server.pollInput(in)) {
       ++inputs;
       if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kStop) {
         rig.requestStop();
+        presses |= scenarios::kControlStop;
       } else if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kReset) {
         rig.requestStopReset();
+        presses |= scenarios::kControlStopReset;
       } else if (in.kind == InputKind::kSwitch) {
         applySwitch(rig, in, force_target_N);
       } else if (in.kind == InputKind::kArms) {
@@ -98,7 +106,13 @@ nlohmann::json runTwoArmConsole(const ConsoleRunOptions& o,
       ++inputs;
       op.apply(in, now);
     }
-    faulted |= !rig.tick(op.intent(now, kConsolePeriod_s), replica_inputs);
+    const sim::OperatorIntent intent = op.intent(now, kConsolePeriod_s);
+    if (recorder) {
+      scenarios::OperatorControls controls = scenarios::controlsOf(rig);
+      controls.bits |= presses;
+      recorder->record(now, intent, controls);
+    }
+    faulted |= !rig.tick(intent, replica_inputs);
     if (loop.cycles() % static_cast<std::uint64_t>(publish_every) == 0) {
       fillFrame(rig, op.intendedPose().p, loop, force_target_N, inputs, frame);
       frame.link_refused = link_refused;
@@ -108,7 +122,14 @@ nlohmann::json runTwoArmConsole(const ConsoleRunOptions& o,
     loop.endCycle();
   }
 
+  if (recorder) recorder->finish(rig.time());
   nlohmann::json summary = consoleSummary(source.label, rig.time(), faulted, inputs, server, loop);
+  if (recorder) {
+    summary["recording"] = {{"file", recorder->path()},
+                            {"keyframes", recorder->keyframes()},
+                            {"lost", recorder->lost()},
+                            {"tilt_not_recorded", recorder->tiltSeen()}};
+  }
   summary["arms"] = 2;
   summary["selection_refused"] = selection_refused;
   return summary;

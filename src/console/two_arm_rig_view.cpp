@@ -17,57 +17,27 @@ namespace fictel::console {
 using detail::copy3;
 using detail::copyQuat;
 
+// Through the controls a recording replays (operator_controls.h), so the page and a replay
+// change the rig the same way.
 bool applySwitch(scenarios::TwoArmTeleopRig& rig, const ConsoleInput& in, double force_target_N) {
-  master::MasterSwitches s = rig.master().switches();
-  const link::ArmMask selected = rig.master().selectedArms();
-  for (std::size_t h = 0; h < 2; ++h) {
-    link::InteractionTerms& terms = s.interaction[h];
-    switch (in.which) {
-      case ConsoleSwitch::kForceControl:
-        if (link::armSelected(selected, static_cast<int>(h))) {
-          s.force[h] = scenarios::forceCommand(in.on, force_target_N);
-        }
-        break;
-      case ConsoleSwitch::kLoadCompensation:
-        terms.load_compensation = in.on;
-        break;
-      case ConsoleSwitch::kPosturalPd:
-        terms.postural_pd = in.on;
-        break;
-      case ConsoleSwitch::kDynamicsCompensation:
-        terms.dynamics_compensation = in.on;
-        break;
-      default:
-        break;
-    }
+  const scenarios::OperatorControls from = scenarios::controlsOf(rig);
+  scenarios::OperatorControls to = from;
+  const std::uint32_t bit = detail::controlBit(in.which);
+  to.bits = in.on ? (to.bits | bit) : (to.bits & ~bit);
+  if (in.which == ConsoleSwitch::kForceControl) to.force_target_N = force_target_N;
+  if (in.which == ConsoleSwitch::kCoordination && in.on) {
+    to.bits |= scenarios::kControlArmLeft | scenarios::kControlArmRight;
   }
-  switch (in.which) {
-    case ConsoleSwitch::kHapticFeedback:
-      s.haptic_feedback = in.on;
-      break;
-    case ConsoleSwitch::kLimitFeedback:
-      s.replica_limit_feedback = in.on;
-      break;
-    case ConsoleSwitch::kVelocityMode:
-      s.mode = in.on ? link::TeleopMode::kVelocity : link::TeleopMode::kPosition;
-      break;
-    case ConsoleSwitch::kCoordination:
-      s.multi_arm_coordination = in.on;
-      break;
-    case ConsoleSwitch::kRelativeCartesian:
-      s.relative_cartesian = in.on;
-      break;
-    default:
-      break;
-  }
-  if (!rig.setSwitches(s)) return false;
-  if (in.which == ConsoleSwitch::kCoordination && in.on) (void)rig.selectArms(link::kAllArms);
-  return true;
+  return scenarios::applyControls(rig, from, to).empty();
 }
 
 bool applyArmSelection(scenarios::TwoArmTeleopRig& rig, std::uint8_t arms) {
-  if (rig.master().switches().multi_arm_coordination) return false;
-  return rig.selectArms(arms);
+  const scenarios::OperatorControls from = scenarios::controlsOf(rig);
+  scenarios::OperatorControls to = from;
+  to.bits &= ~(scenarios::kControlArmLeft | scenarios::kControlArmRight);
+  if ((arms & 1u) != 0) to.bits |= scenarios::kControlArmLeft;
+  if ((arms & 2u) != 0) to.bits |= scenarios::kControlArmRight;
+  return scenarios::applyControls(rig, from, to).empty();
 }
 
 namespace {

@@ -37,8 +37,10 @@ std::vector<std::string> logColumns() {
 }  // namespace
 
 nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext& ctx) {
-  refuseControls(c, "bimanual-teleop");
-  TwoArmTeleopRig rig(c);
+  // A console session's controls (fictel console bimanual-teleop --record): replayed in the
+  // cycles they were made; they own the switches then (the script's coordinate_s does not act).
+  ControlsTrack controls(c);
+  TwoArmTeleopRig rig(c, controls.maxDelay());
   const sim::KeyframeScript script = readKeyframeScript(c);
   const double duration = c.positive("teleop.duration");
   const double coordinate_s = c.nonNegative("teleop.coordinate_s");
@@ -89,7 +91,8 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   for (std::size_t k = 0; k < run.cycles(); ++k) {
     if (stopRequested()) break;
     const double t = rig.time();
-    if (!switched && t >= coordinate_s) {  // the console
+    controls.apply(rig, t);
+    if (controls.empty() && !switched && t >= coordinate_s) {  // the console
       master::MasterSwitches s = rig.master().switches();
       s.multi_arm_coordination = true;
       s.relative_cartesian = true;
@@ -188,6 +191,9 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   s["max_felt_force_n"] = max_felt;
   s["replica_he_sum_z_n"] = felt_n > 0 ? he_sum / static_cast<double>(felt_n) : 0.0;
   s["coordinated_at_end"] = rig.replica().output().coordinated;
+  if (!controls.empty()) {
+    s["operator_controls"] = {{"rows", controls.rows()}, {"changes", controls.changes()}};
+  }
   const double ripple = settle_hi.x() >= settle_lo.x() ? (settle_hi - settle_lo).norm() : 0.0;
   s["settle_target_ripple_m"] = ripple;
   s["settle_he_ripple_n"] = he_hi >= he_lo ? he_hi - he_lo : 0.0;

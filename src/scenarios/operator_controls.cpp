@@ -44,6 +44,10 @@ OperatorControls controlsOf(const TeleopRig& rig) {
 
 std::string applyControls(TeleopRig& rig, const OperatorControls& from,
                           const OperatorControls& to) {
+  if ((to.bits & kTwoArmControlBits) != 0) {
+    return "a two-arm control (coordination, the relative term, an arm selection) in a one-arm "
+           "run";
+  }
   const std::uint32_t changed = (from.bits ^ to.bits) & ~kPressBits;
   const bool push_changed = on(to.bits, kControlForce) && to.force_target_N != from.force_target_N;
   if (changed != 0 || push_changed) {
@@ -76,6 +80,86 @@ std::string applyControls(TeleopRig& rig, const OperatorControls& from,
   return {};
 }
 
+OperatorControls controlsOf(const TwoArmTeleopRig& rig) {
+  const master::MasterSwitches& s = rig.master().switches();
+  // As asked (applied at the master's next update); coordination moves both arms.
+  const link::ArmMask selected =
+      s.multi_arm_coordination ? link::kAllArms : rig.master().requestedArms();
+  const auto& terms = s.interaction[0];
+  OperatorControls c;
+  const auto set = [&c](bool b, std::uint32_t bit) {
+    if (b) c.bits |= bit;
+  };
+  for (std::size_t h = 0; h < 2; ++h) {
+    if ((selected & (1u << h)) == 0 || !s.force[h].enabled) continue;
+    set(true, kControlForce);
+    c.force_target_N = std::max(0.0, -s.force[h].h_d_W[2]);
+  }
+  set(terms.load_compensation, kControlLoadCompensation);
+  set(terms.postural_pd, kControlPosturalPd);
+  set(terms.dynamics_compensation, kControlDynamicsCompensation);
+  set(s.haptic_feedback, kControlHapticFeedback);
+  set(s.replica_limit_feedback, kControlLimitFeedback);
+  set(s.mode == link::TeleopMode::kVelocity, kControlVelocityMode);
+  set(s.multi_arm_coordination, kControlCoordination);
+  set(s.relative_cartesian, kControlRelativeCartesian);
+  set((selected & 1u) != 0, kControlArmLeft);
+  set((selected & 2u) != 0, kControlArmRight);
+  c.delay_s = rig.linkConfig().delay_s;
+  c.loss = rig.linkConfig().loss;
+  return c;
+}
+
+std::string applyControls(TwoArmTeleopRig& rig, const OperatorControls& from,
+                          const OperatorControls& to) {
+  const auto arms = static_cast<link::ArmMask>((on(to.bits, kControlArmLeft) ? 1u : 0u) |
+                                               (on(to.bits, kControlArmRight) ? 2u : 0u));
+  if (arms == 0) return "no arm selected (kControlArmLeft, kControlArmRight)";
+  const std::uint32_t changed = (from.bits ^ to.bits) & ~kPressBits;
+  // The selection first: the FC below acts on the arms `to` selects. Coordination moves the
+  // object with both hands: switched on, it selects both; a single arm is refused while it is on.
+  if (on(to.bits, kControlCoordination) && arms != link::kAllArms) {
+    return "a single arm selected while coordination is on";
+  }
+  if (on(changed, kControlArmLeft | kControlArmRight | kControlCoordination) &&
+      arms != rig.master().requestedArms() && !rig.selectArms(arms)) {
+    return "the master refused the arm selection";
+  }
+  const bool push_changed = on(to.bits, kControlForce) && to.force_target_N != from.force_target_N;
+  if (changed != 0 || push_changed) {
+    master::MasterSwitches s = rig.master().switches();
+    const auto take = [&](std::uint32_t bit, bool& field) {
+      if (on(changed, bit)) field = on(to.bits, bit);
+    };
+    for (std::size_t h = 0; h < 2; ++h) {
+      if ((on(changed, kControlForce) || push_changed) && (arms & (1u << h)) != 0) {
+        s.force[h] = forceCommand(on(to.bits, kControlForce), to.force_target_N);
+      }
+      auto& terms = s.interaction[h];
+      take(kControlLoadCompensation, terms.load_compensation);
+      take(kControlPosturalPd, terms.postural_pd);
+      take(kControlDynamicsCompensation, terms.dynamics_compensation);
+    }
+    take(kControlHapticFeedback, s.haptic_feedback);
+    take(kControlLimitFeedback, s.replica_limit_feedback);
+    take(kControlCoordination, s.multi_arm_coordination);
+    take(kControlRelativeCartesian, s.relative_cartesian);
+    if (on(changed, kControlVelocityMode)) {
+      s.mode = on(to.bits, kControlVelocityMode) ? link::TeleopMode::kVelocity
+                                                 : link::TeleopMode::kPosition;
+    }
+    if (!rig.setSwitches(s)) return "the master refused the switches";
+  }
+  if (on(to.bits, kControlStop) && !on(from.bits, kControlStop)) rig.requestStop();
+  if (on(to.bits, kControlStopReset) && !on(from.bits, kControlStopReset)) {
+    rig.requestStopReset();
+  }
+  if (to.delay_s != from.delay_s || to.loss != from.loss) {
+    return rig.setLinkImpairment(to.delay_s, to.loss);
+  }
+  return {};
+}
+
 ControlsTrack::ControlsTrack(const config::Config& c) {
   const auto rows = c.rows("teleop.keyframes", 6, 11);
   const bool with_controls = !rows.empty() && rows.front().size() == 11;
@@ -91,7 +175,7 @@ ControlsTrack::ControlsTrack(const config::Config& c) {
       return config::ConfigError(field + "[" + std::to_string(column) + "]' (" + what + ")");
     };
     if (!(r[7] >= 0.0 && r[7] <= kControlBitsMask) || r[7] != std::floor(r[7])) {
-      throw bad(7, "controls must be an integer in [0, 511]");
+      throw bad(7, "controls must be an integer in [0, 8191]");
     }
     if (!(r[8] >= 0.0 && r[8] <= kMaxControlForce_N)) {
       throw bad(8, "fc_N must be in [0, 100] N");
@@ -108,7 +192,7 @@ void refuseControls(const config::Config& c, const std::string& run) {
   throw config::ConfigError(
       "config field 'teleop.keyframes' carries a console's controls "
       "(11 columns), which " +
-      run + " does not replay: fictel run free-space|contact|contact-hold does");
+      run + " does not replay: fictel run free-space|contact|contact-hold|bimanual-teleop does");
 }
 
 double ControlsTrack::maxDelay() const {
@@ -118,6 +202,15 @@ double ControlsTrack::maxDelay() const {
 }
 
 void ControlsTrack::apply(TeleopRig& rig, double t) {
+  applyTo(rig, t);
+}
+
+void ControlsTrack::apply(TwoArmTeleopRig& rig, double t) {
+  applyTo(rig, t);
+}
+
+template <class Rig>
+void ControlsTrack::applyTo(Rig& rig, double t) {
   if (rows_.empty() || rows_.front().time_s > t) return;
   std::size_t now = next_;
   while (now < rows_.size() && rows_[now].time_s <= t) ++now;

@@ -246,19 +246,22 @@ TEST(Cli, AnUnknownFeedbackMethodIsAUsageErrorNamingTheKnownOnes) {
   EXPECT_NE(r.output.find("tdpa-2port"), std::string::npos) << r.output;
 }
 
-// `--console` shows a run with an operator; one without (reach: no master, no link) is refused
-// before anything runs, naming those it shows. A two-arm console records nothing it cannot replay.
-TEST(Cli, ConsoleUsageErrorsNameWhatIsWrong) {
-  Result r = run("run reach --console --port 0 --quiet --out " + tempDir("reach_console").string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("'reach'"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("bimanual-teleop, chip, scalpel"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(tempDir("reach_console") / "log.csv"));
+// `--console` shows every run, one without an operator too (reach: the replica alone), and its
+// summary says where; a console of a scenario it does not run names those it does.
+TEST(Cli, ConsoleOnAnyRunAndItsUsageErrors) {
+  Result r = run("run reach --console --port 0 --quiet --set reach.duration=0.3 --out " +
+                 tempDir("reach_console").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string out = r.output.substr(r.output.find("{\n"));
+  const nlohmann::json s = nlohmann::json::parse(out.substr(0, out.rfind("}") + 1));
+  EXPECT_NE(s["console"]["url"].get<std::string>().find("http://127.0.0.1:"), std::string::npos);
 
-  r = run("console bimanual-teleop --port 0 --duration 1 --record " +
-          (tempDir("two_arm_record") / "s.yaml").string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("--record"), std::string::npos) << r.output;
+  // A two-arm session records (and bimanual-teleop replays it: test_console_two_arm_replay).
+  const fs::path rec = tempDir("two_arm_record") / "s.yaml";
+  fs::create_directories(rec.parent_path());
+  r = run("console bimanual-teleop --port 0 --duration 0.5 --record " + rec.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(slurp(rec).find("keyframes"), std::string::npos);
 
   r = run("console reach --port 0 --duration 1");
   EXPECT_EQ(r.code, 2) << r.output;

@@ -36,3 +36,6 @@ fictel_add_test(test_console_space_mouse SOURCES space_mouse_test.cpp LABELS uni
 # The console on the two-arm rig: both arms in the frame, the arm selection, coordination, stop.
 fictel_add_test(test_console_two_arm SOURCES two_arm_rig_view_test.cpp
                 LIBS fictel_test_alloc_counter LABELS integration TIMEOUT 300)
+# A two-arm console session recorded and replayed (selections, coordination, STOP) on the rig.
+fictel_add_test(test_console_two_arm_replay SOURCES two_arm_replay_test.cpp LABELS integration
+                TIMEOUT 300)

@@ -138,6 +138,9 @@ class MasterController {
   bool selectArms(link::ArmMask arms);
   /// The arms the handle moves (params().driven_arms until selectArms()).
   link::ArmMask selectedArms() const { return selected_; }
+  /// The arms the handle will move from the next update (a selectArms() not yet applied, else
+  /// selectedArms()).
+  link::ArmMask requestedArms() const { return pending_select_ != 0 ? pending_select_ : selected_; }
   /// Stops teleoperation at the next update.
   void requestDisable() { states_.requestDisable(); }
   /// The emergency stop (a console's, an application's): latched from the next update; the
