@@ -104,6 +104,7 @@ void fillFrame(const scenarios::ReplicaRig& rig, const replica::ArmCommand& comm
   putArm0(a, f);
   f.plant_fault = rig.plant().faulted(0);
   f.arm_count = 1;
+  f.qp_failures = static_cast<std::uint64_t>(rig.output().ma.failures);
 }
 
 void fillFrame(const scenarios::TwoArmRig& rig, const replica::BimanualCommand& command,
@@ -124,6 +125,9 @@ void fillFrame(const scenarios::TwoArmRig& rig, const replica::BimanualCommand& 
   putArm0(left, f);
   f.plant_fault = rig.plant().faulted(0) || rig.plant().faulted(1);
   f.arm_count = 2;
+  f.qp_failures =
+      static_cast<std::uint64_t>(rig.output().arm[0].ma.failures + rig.output().arm[1].ma.failures +
+                                 bc.coordination().output().failures);
   ConsoleTwoArmView& t = f.two_arm;
   t.coordination = command.coordination;
   t.relative_cartesian = command.relative_cartesian;

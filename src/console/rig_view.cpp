@@ -82,6 +82,7 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
   detail::envelopeClearance(rig.replica().controller().params().ma.envelope, tcp.p,
                             f.envelope_clearance_m, f.envelope_nearest);
   f.arm_count = 1;
+  f.qp_failures = static_cast<std::uint64_t>(rig.replica().output().ma.failures);
   f.deadline_misses = loop.deadlineMisses();
   f.cycle_work_max_us = loop.maxWork() * 1e6;
   f.inputs = inputs;

@@ -152,6 +152,7 @@ std::string frameJson(const ConsoleFrame& f) {
             {"weak_direction", f.weak_direction},
             {"envelope_clearance_m", f.envelope_clearance_m},
             {"envelope_nearest", f.envelope_nearest},
+            {"qp_failures", f.qp_failures},
             {"deadline_misses", f.deadline_misses},
             {"cycle_work_max_us", f.cycle_work_max_us},
             {"inputs", f.inputs},

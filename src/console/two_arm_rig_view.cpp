@@ -133,6 +133,10 @@ void fillFrame(const scenarios::TwoArmTeleopRig& rig, const Vec3& intent_p,
                  (link::armSelected(selected, 1) && s.force[1].enabled);
 
   f.arm_count = 2;
+  const replica::BimanualControllerOutput& out = rig.replica().output();
+  f.qp_failures =
+      static_cast<std::uint64_t>(out.arm[0].ma.failures + out.arm[1].ma.failures +
+                                 rig.replica().controller().coordination().output().failures);
   ConsoleTwoArmView& t = f.two_arm;
   t.coordination = s.multi_arm_coordination;
   t.relative_cartesian = s.relative_cartesian;

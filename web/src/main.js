@@ -127,6 +127,7 @@ function warnings(f) {
   if (f.two_arm && f.two_arm.selection_refused > 0) {
     w.push(`${f.two_arm.selection_refused} arm selections refused: coordination moves both arms`);
   }
+  if (f.qp_failures > 0) w.push(`MA: ${f.qp_failures} QP failures (each held the last feasible step)`);
   if (f.link_refused > 0) w.push(`${f.link_refused} link settings refused (beyond --max-delay)`);
   if (f.deadline_misses > 0) w.push(`${f.deadline_misses} cycles missed their 1 ms deadline`);
   return w;

@@ -101,6 +101,10 @@ struct ConsoleFrame {
   ConsoleArmView arm1;
   ConsoleTwoArmView two_arm;
 
+  /// The MA's QP failures since the start (every arm's, and the two-arm MA's): each such cycle
+  /// the arm held its last feasible step.
+  std::uint64_t qp_failures = 0;
+
   std::uint64_t deadline_misses = 0;  ///< 1 ms cycles that overran
   double cycle_work_max_us = 0.0;     ///< the longest cycle's work so far [µs]
   std::uint64_t inputs = 0;           ///< page inputs applied
