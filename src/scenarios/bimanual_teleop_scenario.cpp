@@ -40,7 +40,7 @@ nlohmann::json runBimanualTeleop(const config::Config& c, const ScenarioContext&
   // A console session's controls (fictel console bimanual-teleop --record): replayed in the
   // cycles they were made; they own the switches then (the script's coordinate_s does not act).
   ControlsTrack controls(c);
-  TwoArmTeleopRig rig(c, controls.maxDelay());
+  TwoArmTeleopRig rig(c, controls.maxDelay() + c.number("link.jitter_s"));
   const sim::KeyframeScript script = readKeyframeScript(c);
   const double duration = c.positive("teleop.duration");
   const double coordinate_s = c.nonNegative("teleop.coordinate_s");

@@ -57,8 +57,10 @@ SimulatedWires::SimulatedWires(const LinkConfig& l) {
 
 std::string SimulatedWires::retune(LinkConfig& l, double delay_s, double loss) {
   if (!(delay_s >= 0.0 && delay_s + std::min(l.jitter_s, delay_s) <= sizingDelay(l))) {
-    return "link.delay_s " + std::to_string(delay_s) + " s: the link is sized for up to " +
-           std::to_string(sizingDelay(l)) + " s one way";
+    return "link.delay_s " + std::to_string(delay_s) + " s (+ " +
+           std::to_string(std::min(l.jitter_s, delay_s)) +
+           " s of jitter): the link is sized for up to " + std::to_string(sizingDelay(l)) +
+           " s one way";
   }
   if (!(loss >= 0.0 && loss <= 1.0)) return "link.loss must be in [0, 1]";
   link::SimulatedChannelParams p[2] = {command.params(), feedback.params()};

@@ -1,5 +1,6 @@
 // A two-arm console session (fictel console bimanual-teleop --record) replayed: the hand, the
-// arm selections, coordination and the relative term, STOP and Reset ride in the keyframes, and
+// arm selections, coordination and the relative term, the link, STOP and Reset ride in the
+// keyframes, and
 // the replayed rig applies each in the cycle the console did — both arms follow the session's
 // paths.
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fictel/config/config.h>
 #include <fictel/console/console_operator.h>
@@ -30,7 +32,7 @@ TEST(TwoArmConsoleReplay, TheSelectionsCoordinationAndStopOfASessionReplayInThei
                             ("fictel_two_arm_" + std::to_string(::getpid()) + ".yaml"))
                                .string();
   const config::Config c = scenarios::loadScenarioConfig("bimanual-teleop", {});
-  scenarios::TwoArmTeleopRig live(c, 0.2);
+  scenarios::TwoArmTeleopRig live(c, 0.2);  // the console sizes its link for the slider
   scenarios::TwoArmReplicaInputs in;
   in.object = scenarios::readCarriedObject(c, live.replica());
   ConsoleOperator op = test::operatorFor(live.device());
@@ -78,6 +80,9 @@ TEST(TwoArmConsoleReplay, TheSelectionsCoordinationAndStopOfASessionReplayInThei
         drive(0.0, 0.0, t);
         break;
       case 9:
+        ASSERT_EQ(live.setLinkImpairment(0.12, 0.05), "");
+        break;
+      case 10:
         live.requestStop();
         presses |= scenarios::kControlStop;
         break;
@@ -87,7 +92,7 @@ TEST(TwoArmConsoleReplay, TheSelectionsCoordinationAndStopOfASessionReplayInThei
         break;
     }
   };
-  const double step_times[] = {0.1, 1.0, 1.2, 1.7, 2.2, 2.5, 2.6, 3.4, 3.9, 4.6, 5.0};
+  const double step_times[] = {0.1, 1.0, 1.2, 1.7, 2.2, 2.5, 2.6, 3.4, 3.9, 4.2, 4.6, 5.0};
   const int cycles = 5500;
   std::vector<std::array<Vec3, 2>> tools;
   std::vector<scenarios::OperatorControls> applied;
@@ -128,7 +133,9 @@ TEST(TwoArmConsoleReplay, TheSelectionsCoordinationAndStopOfASessionReplayInThei
   const config::Config r = scenarios::loadScenarioConfig("bimanual-teleop", {}, {path});
   scenarios::ControlsTrack track(r);
   ASSERT_FALSE(track.empty());
-  scenarios::TwoArmTeleopRig replay(r, track.maxDelay());
+  EXPECT_DOUBLE_EQ(track.maxDelay(), 0.12);
+  // As bimanual_teleop_scenario.cpp sizes it.
+  scenarios::TwoArmTeleopRig replay(r, track.maxDelay() + r.number("link.jitter_s"));
   const sim::KeyframeScript script = scenarios::readKeyframeScript(r);
   double worst = 0.0;
   for (int k = 0; k < cycles; ++k) {
@@ -147,8 +154,22 @@ TEST(TwoArmConsoleReplay, TheSelectionsCoordinationAndStopOfASessionReplayInThei
   std::printf("two-arm replay: both tools within %.3f mm of the session's, %zu control changes\n",
               1e3 * worst, track.changes());
   EXPECT_LT(worst, 5e-4);
-  // Right arm, coordination (both arms), relative term, STOP, Reset.
-  EXPECT_EQ(track.changes(), 5u);
+  // Right arm, coordination (both arms), relative term, the link, STOP, Reset.
+  EXPECT_EQ(track.changes(), 6u);
+
+  // The same file through the scenario, as `fictel run bimanual-teleop --operator-from` runs it
+  // (its link sized for the recorded delay and jitter; its duration long enough for the verdict).
+  scenarios::ScenarioContext ctx;
+  ctx.out_dir = (std::filesystem::temp_directory_path() /
+                 ("fictel_two_arm_run_" + std::to_string(::getpid())))
+                    .string();
+  ctx.progress = false;
+  ctx.plot = false;
+  const nlohmann::json summary =
+      scenarios::runScenario("bimanual-teleop", {"teleop.duration=9"}, ctx, {path});
+  EXPECT_EQ(summary["completed"], true) << summary.dump();
+  EXPECT_EQ(summary["operator_controls"]["changes"], 6) << summary.dump();
+  std::filesystem::remove_all(ctx.out_dir);
   std::filesystem::remove(path);
 }
 
