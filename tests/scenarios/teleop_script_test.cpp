@@ -6,6 +6,7 @@
 
 #include <fictel/config/config.h>
 #include <fictel/scenarios/operator_controls.h>
+#include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/teleop_script.h>
 
 namespace fictel::scenarios {
@@ -61,7 +62,7 @@ TEST(OperatorControls, EveryBadControlsColumnIsNamed) {
             "config field 'teleop.keyframes[1]' has 7 numbers: with the controls columns (11) "
             "every row has them");
   const std::pair<const char*, const char*> bad[] = {
-      {"[0, 0, 0, 0, 1, 0, 0, 512, 10, 0.1, 0]", "[7]' (controls"},
+      {"[0, 0, 0, 0, 1, 0, 0, 8192, 10, 0.1, 0]", "[7]' (controls"},
       {"[0, 0, 0, 0, 1, 0, 0, 1.5, 10, 0.1, 0]", "[7]' (controls"},
       {"[0, 0, 0, 0, 1, 0, 0, -1, 10, 0.1, 0]", "[7]' (controls"},
       {"[0, 0, 0, 0, 1, 0, 0, 1, -1, 0.1, 0]", "[8]' (fc_N"},
@@ -76,6 +77,17 @@ TEST(OperatorControls, EveryBadControlsColumnIsNamed) {
     EXPECT_NE(e.find(std::string("'teleop.keyframes[1]") + field), std::string::npos)
         << row << " -> '" << e << "'";
   }
+}
+
+// The two-arm bits (coordination 512, relative term 1024, the arms 2048/4096) parse, and a
+// one-arm rig refuses them rather than replay a session without its coordination.
+TEST(OperatorControls, AOneArmRunRefusesTheTwoArmControls) {
+  EXPECT_EQ(controlsError("[0, 0, 0, 0, 1, 0, 0, 7680, 10, 0.1, 0]"), "");
+  TeleopRig rig(loadScenarioConfig("free-space", {}));
+  OperatorControls to = controlsOf(rig);
+  EXPECT_EQ(applyControls(rig, to, to), "");
+  to.bits |= kControlCoordination;
+  EXPECT_NE(applyControls(rig, controlsOf(rig), to).find("two-arm"), std::string::npos);
 }
 
 TEST(OperatorControls, RunsThatCannotReplayThemRefuseThem) {
