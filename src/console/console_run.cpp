@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
@@ -8,26 +7,20 @@
 #include <nlohmann/json.hpp>
 
 #include <fictel/config/config.h>
-#include <fictel/console/console_operator.h>
 #include <fictel/console/console_run.h>
-#include <fictel/console/rig_view.h>
-#include <fictel/console/scene_json.h>
 #include <fictel/console/session_recorder.h>
-#include <fictel/link/messages.h>
-#include <fictel/scenarios/operator_controls.h>
 #include <fictel/scenarios/realtime_loop.h>
 #include <fictel/scenarios/scenario.h>
 #include <fictel/scenarios/scenario_source.h>
 #include <fictel/scenarios/teleop_rig.h>
 
 #include "console_run_parts.h"
+#include "console_session.h"
 
 namespace fictel::console {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kPeriod_s = kConsolePeriod_s;
 
 }  // namespace
 
@@ -61,6 +54,43 @@ nlohmann::json consoleSummary(const std::string& scenario, double sim_seconds, b
   loop.writeTo(rt);
   summary["realtime"] = rt;
   return summary;
+}
+
+std::unique_ptr<SessionRecorder> openRecorder(const ConsoleRunOptions& o,
+                                              const std::string& label) {
+  if (o.record_path.empty()) return nullptr;
+  try {
+    return std::make_unique<SessionRecorder>(o.record_path, label);
+  } catch (const std::runtime_error& e) {
+    throw config::ConfigError(e.what());
+  }
+}
+
+std::unique_ptr<SpaceMouse> openSpaceMouse(const ConsoleRunOptions& o) {
+  if (!o.space_mouse) return nullptr;
+  try {
+    return std::make_unique<SpaceMouse>(o.space_mouse_params);
+  } catch (const std::exception& e) {
+    throw config::ConfigError(e.what());
+  }
+}
+
+void writeDevices(const SpaceMouse* space_mouse, const SessionRecorder* recorder,
+                  nlohmann::json& summary) {
+  if (space_mouse != nullptr) {
+    const SpaceMouseCounters& m = space_mouse->counters();
+    summary["space_mouse"] = {{"socket", space_mouse->socketPath()},
+                              {"motion_events", m.motion_events.load()},
+                              {"button_events", m.button_events.load()},
+                              {"releases", m.releases.load()},
+                              {"dropped", m.dropped.load()}};
+  }
+  if (recorder != nullptr) {
+    summary["recording"] = {{"file", recorder->path()},
+                            {"keyframes", recorder->keyframes()},
+                            {"lost", recorder->lost()},
+                            {"tilt_not_recorded", recorder->tiltSeen()}};
+  }
 }
 
 }  // namespace detail
@@ -114,116 +144,8 @@ nlohmann::json runConsole(const ConsoleRunOptions& o) {
   const double configured = c.number("link.delay_s") + c.number("link.jitter_s");
   scenarios::TeleopRig rig(c, std::max(o.max_delay_s, configured));
 
-  ConsoleOperatorParams op_params;
-  op_params.workspace_radius_m = 0.9 * rig.device().limits().workspace_radius_m;
-  ConsoleOperator op(op_params);
-
-  // The recording's file before the server: a path that cannot be written is a usage error, and
-  // nothing has been served yet.
-  std::unique_ptr<SessionRecorder> recorder;
-  if (!o.record_path.empty()) {
-    try {
-      recorder = std::make_unique<SessionRecorder>(o.record_path, source.label);
-    } catch (const std::runtime_error& e) {
-      throw config::ConfigError(e.what());
-    }
-  }
-
-  // The space mouse before the server too: no daemon is a usage error, said before serving.
-  std::unique_ptr<SpaceMouse> space_mouse;
-  if (o.space_mouse) {
-    try {
-      space_mouse = std::make_unique<SpaceMouse>(o.space_mouse_params);
-    } catch (const std::exception& e) {
-      throw config::ConfigError(e.what());
-    }
-  }
-
-  ConsoleServerOptions server_options = o.server;
-  if (server_options.web_root.empty()) server_options.web_root = consoleWebRoot();
-  ConsoleServer server(
-      server_options,
-      sceneJson(rig.replica().plant().model(),
-                sceneInfo(rig, source.label, op_params.speed_linear_m_s,
-                          op_params.speed_angular_rad_s, op_params.workspace_radius_m, true)));
-  if (o.on_listening) o.on_listening(server.url());
-
-  scenarios::RealtimeLoop loop(net::NodeClock{}, kPeriod_s);
-  ConsoleFrame frame;
-  double force_target_N = 10.0;
-  std::uint64_t inputs = 0, link_refused = 0;
-  bool faulted = false;
-  const int publish_every = detail::publishEvery(server_options.frame_hz, kPeriod_s);
-  scenarios::clearStopRequest();
-  while (!scenarios::stopRequested() && (o.duration_s <= 0.0 || rig.time() < o.duration_s)) {
-    (void)loop.waitNext();
-    const double now = rig.time();
-    ConsoleInput in;
-    std::uint32_t presses = 0;  // STOP and Reset this cycle, for the recording
-    while (server.pollInput(in)) {
-      ++inputs;
-      if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kStop) {
-        rig.requestStop();
-        presses |= scenarios::kControlStop;
-      } else if (in.kind == InputKind::kButton && in.on && in.button == ConsoleButton::kReset) {
-        rig.requestStopReset();
-        presses |= scenarios::kControlStopReset;
-      } else if (in.kind == InputKind::kSwitch) {
-        applySwitch(rig, in, force_target_N);
-      } else if (in.kind == InputKind::kLink) {
-        if (!rig.setLinkImpairment(in.delay_s, in.value).empty()) ++link_refused;
-      } else if (in.kind == InputKind::kForceTarget) {
-        force_target_N = in.value;
-        if (rig.master().switches().force[0].enabled) {
-          ConsoleInput fc;
-          fc.kind = InputKind::kSwitch;
-          fc.which = ConsoleSwitch::kForceControl;
-          fc.on = true;
-          applySwitch(rig, fc, force_target_N);
-        }
-      } else {
-        op.apply(in, now);
-      }
-    }
-    // The space mouse moves the hand only (its buttons: clutch, engage).
-    while (space_mouse && space_mouse->pop(in)) {
-      ++inputs;
-      op.apply(in, now);
-    }
-    const sim::OperatorIntent intent = op.intent(now, kPeriod_s);
-    if (recorder) {
-      scenarios::OperatorControls controls = scenarios::controlsOf(rig);
-      controls.bits |= presses;
-      recorder->record(now, intent, controls);
-    }
-    faulted |= !rig.tick(intent);
-    if (loop.cycles() % static_cast<std::uint64_t>(publish_every) == 0) {
-      fillFrame(rig, op.intendedPose().p, loop, force_target_N, inputs, frame);
-      frame.link_refused = link_refused;
-      server.publish(frame);
-    }
-    loop.endCycle();
-  }
-
-  if (recorder) recorder->finish(rig.time());
-  // Ctrl-C is how a console session normally ends: it completes either way.
-  nlohmann::json summary =
-      detail::consoleSummary(source.label, rig.time(), faulted, inputs, server, loop);
-  if (space_mouse) {
-    const SpaceMouseCounters& m = space_mouse->counters();
-    summary["space_mouse"] = {{"socket", space_mouse->socketPath()},
-                              {"motion_events", m.motion_events.load()},
-                              {"button_events", m.button_events.load()},
-                              {"releases", m.releases.load()},
-                              {"dropped", m.dropped.load()}};
-  }
-  if (recorder) {
-    summary["recording"] = {{"file", recorder->path()},
-                            {"keyframes", recorder->keyframes()},
-                            {"lost", recorder->lost()},
-                            {"tilt_not_recorded", recorder->tiltSeen()}};
-  }
-  return summary;
+  return detail::runSession(o, source.label, rig,
+                            [&rig](const sim::OperatorIntent& intent) { return rig.tick(intent); });
 }
 
 }  // namespace fictel::console

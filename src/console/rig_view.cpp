@@ -44,24 +44,11 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
   copyQuat(gate.x_d.q, f.target_q);
   f.commanded_p = rig.master().command().arms[0].p_W_ee_d;
   detail::copyWrench(rig.replica().wrench(), f.wrench);
-  copy3(Vec3(rig.device().renderedWrench().head<3>()), f.felt_force);
-  copy3(rig.device().pose().p, f.handle_p);
-  copy3(intent_p, f.intent_p);
+  detail::fillMasterSide(rig, rig.masterNode().linkEnd().feedbackIn(), intent_p, force_target_N, f);
   const auto& nlpd = rig.replica().controller().ic().params().nlpd.linear;
   f.fic_saturation_m = nlpd.saturation;
   f.fic_max_force_N = nlpd.max_force;
   f.tracking_error_m = (gate.x_d.p - tcp.p).norm();
-  const auto& fb_in = rig.masterNode().linkEnd().feedbackIn();
-  if (fb_in.hasMessage()) {
-    f.one_way_delay_s = fb_in.monitor().lastLatency();
-    f.round_trip_s = fb_in.monitor().lastArrivalTime() - fb_in.latest().last_command_send_time_s;
-  }
-  f.k_h = rig.master().command().k_h;
-  f.grasp = rig.device().grasp();
-  f.force_target_N = force_target_N;
-  f.link_delay_s = rig.linkConfig().delay_s;
-  f.link_loss = rig.linkConfig().loss;
-  f.operator_state = static_cast<std::uint8_t>(rig.master().state());
   f.hold_reason = static_cast<std::uint8_t>(gate.reason);
   f.holding = gate.state != replica::GateState::kFollowing;
   const link::Feedback& fb = rig.lastFeedback();
@@ -72,11 +59,7 @@ void fillFrame(const scenarios::TeleopRig& rig, const Vec3& intent_p,
   f.load_compensation = gate.switches.load_compensation;
   f.postural_pd = gate.switches.postural;
   f.dynamics_compensation = gate.switches.dynamics_compensation;
-  const master::MasterSwitches& s = rig.master().switches();
-  f.haptic_feedback = s.haptic_feedback;
-  f.limit_feedback = s.replica_limit_feedback;
-  f.velocity_mode = s.mode == link::TeleopMode::kVelocity;
-  f.fc_enabled = s.force[0].enabled;
+  f.fc_enabled = rig.master().switches().force[0].enabled;
   detail::jointMargins(rig.replica().model().limits(), rig.replicaStateBefore().q, f.joint_margin);
   detail::trackingLag(rig.replicaNode().trackingMargin(), f.tracking_lag_s, f.weak_direction);
   detail::envelopeClearance(rig.replica().controller().params().ma.envelope, tcp.p,

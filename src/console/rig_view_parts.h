@@ -11,7 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fictel/console/console_frame.h>
 #include <fictel/console/console_input.h>
+#include <fictel/master/master_controller.h>
 #include <fictel/math/types.h>
 #include <fictel/replica/tracking_margin.h>
 #include <fictel/replica/workspace_envelope.h>
@@ -96,6 +98,32 @@ inline void envelopeClearance(const replica::WorkspaceEnvelope& env, const Vec3&
     }
   }
   if (nearest_index != -2) clearance_m = nearest;
+}
+
+/// What the master's side shows, of a one- or two-arm teleoperation rig: the device (the force
+/// it renders, the handle, the grasp), where the hand wants the handle, the link's measured delay
+/// and round trip (from the master's feedback receiver `fb_in`), K_H, the link as set, the
+/// operator state and the master's switches.
+template <class Rig, class FeedbackIn>
+void fillMasterSide(const Rig& rig, const FeedbackIn& fb_in, const Vec3& intent_p,
+                    double force_target_N, ConsoleFrame& f) {
+  copy3(Vec3(rig.device().renderedWrench().template head<3>()), f.felt_force);
+  copy3(rig.device().pose().p, f.handle_p);
+  copy3(intent_p, f.intent_p);
+  if (fb_in.hasMessage()) {
+    f.one_way_delay_s = fb_in.monitor().lastLatency();
+    f.round_trip_s = fb_in.monitor().lastArrivalTime() - fb_in.latest().last_command_send_time_s;
+  }
+  f.k_h = rig.master().command().k_h;
+  f.grasp = rig.device().grasp();
+  f.force_target_N = force_target_N;
+  f.link_delay_s = rig.linkConfig().delay_s;
+  f.link_loss = rig.linkConfig().loss;
+  f.operator_state = static_cast<std::uint8_t>(rig.master().state());
+  const master::MasterSwitches& s = rig.master().switches();
+  f.haptic_feedback = s.haptic_feedback;
+  f.limit_feedback = s.replica_limit_feedback;
+  f.velocity_mode = s.mode == link::TeleopMode::kVelocity;
 }
 
 /// The MuJoCo body each of arm `arm`'s joints moves (the page tints it near a limit).

@@ -101,23 +101,10 @@ void fillFrame(const scenarios::TwoArmTeleopRig& rig, const Vec3& intent_p,
   f.arm_status = left.arm_status;
   f.fc_active = left.fc_active;
 
-  copy3(Vec3(rig.device().renderedWrench().head<3>()), f.felt_force);
-  copy3(rig.device().pose().p, f.handle_p);
-  copy3(intent_p, f.intent_p);
+  detail::fillMasterSide(rig, rig.masterEnd().feedbackIn(), intent_p, force_target_N, f);
   const auto& nlpd = rig.replica().controller().arm(0).ic().params().nlpd.linear;
   f.fic_saturation_m = nlpd.saturation;
   f.fic_max_force_N = nlpd.max_force;
-  const auto& fb_in = rig.masterEnd().feedbackIn();
-  if (fb_in.hasMessage()) {
-    f.one_way_delay_s = fb_in.monitor().lastLatency();
-    f.round_trip_s = fb_in.monitor().lastArrivalTime() - fb_in.latest().last_command_send_time_s;
-  }
-  f.k_h = rig.master().command().k_h;
-  f.grasp = rig.device().grasp();
-  f.force_target_N = force_target_N;
-  f.link_delay_s = rig.linkConfig().delay_s;
-  f.link_loss = rig.linkConfig().loss;
-  f.operator_state = static_cast<std::uint8_t>(rig.master().state());
   f.replica_status = rig.lastFeedback().status;
   f.plant_fault = plant.faulted(0) || plant.faulted(1);
   const replica::InteractionSwitches& ic = rig.gate(0).switches;
@@ -125,9 +112,6 @@ void fillFrame(const scenarios::TwoArmTeleopRig& rig, const Vec3& intent_p,
   f.postural_pd = ic.postural;
   f.dynamics_compensation = ic.dynamics_compensation;
   const master::MasterSwitches& s = rig.master().switches();
-  f.haptic_feedback = s.haptic_feedback;
-  f.limit_feedback = s.replica_limit_feedback;
-  f.velocity_mode = s.mode == link::TeleopMode::kVelocity;
   const link::ArmMask selected = rig.master().selectedArms();
   f.fc_enabled = (link::armSelected(selected, 0) && s.force[0].enabled) ||
                  (link::armSelected(selected, 1) && s.force[1].enabled);

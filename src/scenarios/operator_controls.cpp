@@ -12,6 +12,19 @@ bool on(std::uint32_t bits, std::uint32_t bit) {
   return (bits & bit) != 0;
 }
 
+// STOP or Reset where its bit rises, then the link where delay or loss differ (either rig).
+template <class Rig>
+std::string pressesAndLink(Rig& rig, const OperatorControls& from, const OperatorControls& to) {
+  if (on(to.bits, kControlStop) && !on(from.bits, kControlStop)) rig.requestStop();
+  if (on(to.bits, kControlStopReset) && !on(from.bits, kControlStopReset)) {
+    rig.requestStopReset();
+  }
+  if (to.delay_s != from.delay_s || to.loss != from.loss) {
+    return rig.setLinkImpairment(to.delay_s, to.loss);
+  }
+  return {};
+}
+
 }  // namespace
 
 link::ForceControlCommand forceCommand(bool enabled, double push_N) {
@@ -70,14 +83,7 @@ std::string applyControls(TeleopRig& rig, const OperatorControls& from,
     }
     if (!rig.setSwitches(s)) return "the master refused the switches";
   }
-  if (on(to.bits, kControlStop) && !on(from.bits, kControlStop)) rig.requestStop();
-  if (on(to.bits, kControlStopReset) && !on(from.bits, kControlStopReset)) {
-    rig.requestStopReset();
-  }
-  if (to.delay_s != from.delay_s || to.loss != from.loss) {
-    return rig.setLinkImpairment(to.delay_s, to.loss);
-  }
-  return {};
+  return pressesAndLink(rig, from, to);
 }
 
 OperatorControls controlsOf(const TwoArmTeleopRig& rig) {
@@ -150,14 +156,7 @@ std::string applyControls(TwoArmTeleopRig& rig, const OperatorControls& from,
     }
     if (!rig.setSwitches(s)) return "the master refused the switches";
   }
-  if (on(to.bits, kControlStop) && !on(from.bits, kControlStop)) rig.requestStop();
-  if (on(to.bits, kControlStopReset) && !on(from.bits, kControlStopReset)) {
-    rig.requestStopReset();
-  }
-  if (to.delay_s != from.delay_s || to.loss != from.loss) {
-    return rig.setLinkImpairment(to.delay_s, to.loss);
-  }
-  return {};
+  return pressesAndLink(rig, from, to);
 }
 
 ControlsTrack::ControlsTrack(const config::Config& c) {

@@ -6,7 +6,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { join } from 'node:path';
-import { artifacts, changedShare, cli, launchBrowser, mainViewPixels, sleep, startConsole, stopConsole } from './helpers.mjs';
+import { artifacts, changedShare, cli, launchBrowser, mainViewPixels, sleep, startConsole, startRun, stopConsole } from './helpers.mjs';
 
 let server, browser, page;
 const recording = join(artifacts, 'session.yaml');
@@ -104,16 +104,8 @@ describe('fictel console in the browser', () => {
 describe('fictel run --console: a scripted run shown live', () => {
   test('the page shows the run as it goes, paced to the wall clock, and the run ends by itself', async () => {
     assert.ok(cli, 'FICTEL_CLI names the fictel binary');
-    const out = join(artifacts, 'live-run');
-    const child = spawn(cli, ['run', 'free-space', '--console', '--port', '0', '--quiet', '--force',
-                              '--out', out, '--set', 'teleop.duration=8'],
-                        { stdio: ['ignore', 'pipe', 'inherit'] });
-    let stdout = '';
-    const url = await new Promise((resolve, reject) => {
-      child.stdout.on('data', (d) => { stdout += d; const m = stdout.match(/console: (http:\/\/\S+)/); if (m) resolve(m[1]); });
-      child.on('exit', (code) => reject(new Error(`exited ${code} before listening`)));
-    });
-    const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+    const run = await startRun(['free-space', '--out', join(artifacts, 'live-run'), '--set', 'teleop.duration=8']);
+    const url = run.url;
     const b = await launchBrowser();
     try {
       const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
@@ -133,8 +125,8 @@ describe('fictel run --console: a scripted run shown live', () => {
     } finally {
       await b.close();
     }
-    assert.equal(await exited, 0);
-    const summary = JSON.parse(stdout.slice(stdout.indexOf('{')));
+    assert.equal(await run.exited, 0);
+    const summary = run.summary();
     assert.equal(summary.completed, true);
     assert.ok(summary.console.server.frames_sent > 10, JSON.stringify(summary.console));
   });

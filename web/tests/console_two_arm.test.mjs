@@ -5,9 +5,8 @@
 // says.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import { join } from 'node:path';
-import { artifacts, changedShare, cli, launchBrowser, mainViewPixels, sleep, startConsole, stopConsole } from './helpers.mjs';
+import { artifacts, changedShare, cli, launchBrowser, mainViewPixels, sleep, startConsole, startRun, stopConsole } from './helpers.mjs';
 
 let server, browser, page;
 const frame = () => page.evaluate(() => window.fictel.frame);
@@ -120,15 +119,8 @@ describe('fictel console with two arms', () => {
 describe('fictel run bimanual-teleop --console: a scripted two-arm run shown live', () => {
   test('the page shows both arms and the script switching coordination on; the run ends by itself', async () => {
     assert.ok(cli, 'FICTEL_CLI names the fictel binary');
-    const out = join(artifacts, 'live-two-arm-run');
-    const child = spawn(cli, ['run', 'bimanual-teleop', '--console', '--port', '0', '--quiet', '--force', '--out', out],
-                        { stdio: ['ignore', 'pipe', 'inherit'] });
-    let stdout = '';
-    const url = await new Promise((resolve, reject) => {
-      child.stdout.on('data', (d) => { stdout += d; const m = stdout.match(/console: (http:\/\/\S+)/); if (m) resolve(m[1]); });
-      child.on('exit', (code) => reject(new Error(`exited ${code} before listening`)));
-    });
-    const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+    const run = await startRun(['bimanual-teleop', '--out', join(artifacts, 'live-two-arm-run')]);
+    const url = run.url;
     const b = await launchBrowser();
     try {
       const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
@@ -147,8 +139,8 @@ describe('fictel run bimanual-teleop --console: a scripted two-arm run shown liv
     } finally {
       await b.close();
     }
-    assert.equal(await exited, 0);
-    const summary = JSON.parse(stdout.slice(stdout.indexOf('{')));
+    assert.equal(await run.exited, 0);
+    const summary = run.summary();
     assert.equal(summary.completed, true);
     assert.equal(summary.held, true, 'the box was carried as without the console');
     assert.ok(summary.console.server.frames_sent > 10, JSON.stringify(summary.console));
@@ -158,17 +150,9 @@ describe('fictel run bimanual-teleop --console: a scripted two-arm run shown liv
 describe('fictel run bimanual-lift --console: a run without an operator, watched', () => {
   test('the page shows both arms and no operator; STOP in the page ends the run', async () => {
     assert.ok(cli, 'FICTEL_CLI names the fictel binary');
-    const out = join(artifacts, 'live-lift');
     // Long enough that the page's STOP, not the end, ends it (a screenshot in software is slow).
-    const child = spawn(cli, ['run', 'bimanual-lift', '--console', '--port', '0', '--quiet', '--force', '--out', out,
-                              '--set', 'lift.duration=120'],
-                        { stdio: ['ignore', 'pipe', 'inherit'] });
-    let stdout = '';
-    const url = await new Promise((resolve, reject) => {
-      child.stdout.on('data', (d) => { stdout += d; const m = stdout.match(/console: (http:\/\/\S+)/); if (m) resolve(m[1]); });
-      child.on('exit', (code) => reject(new Error(`exited ${code} before listening`)));
-    });
-    const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+    const run = await startRun(['bimanual-lift', '--out', join(artifacts, 'live-lift'), '--set', 'lift.duration=120']);
+    const url = run.url;
     const b = await launchBrowser();
     try {
       const p = await b.newPage({ viewport: { width: 1000, height: 640 } });
@@ -185,11 +169,11 @@ describe('fictel run bimanual-lift --console: a run without an operator, watched
       assert.deepEqual(seen, { operator: false, arms: 2, handShown: false, note: true, switches: 0 });
       await p.screenshot({ path: join(artifacts, 'console-watched-lift.png'), timeout: 60000 });
       await p.click('#btn-stop');
-      assert.equal(await exited, 3); // interrupted: not completed
+      assert.equal(await run.exited, 3); // interrupted: not completed
     } finally {
       await b.close();
     }
-    const summary = JSON.parse(stdout.slice(stdout.indexOf('{')));
+    const summary = run.summary();
     assert.equal(summary.completed, false);
     assert.equal(summary.interrupted, true);
     assert.ok(summary.sim_seconds < 120, `stopped at ${summary.sim_seconds} s of 120`);

@@ -31,6 +31,23 @@ export function startConsole(args) {
   });
 }
 
+// Starts `fictel run ARGS --console --port 0 --quiet --force` and resolves, once it listens, to
+// {url, exited: a promise of the exit code, summary(): the JSON summary it printed}.
+export function startRun(args) {
+  const child = spawn(cli, ['run', ...args, '--console', '--port', '0', '--quiet', '--force'],
+                      { stdio: ['ignore', 'pipe', 'inherit'] });
+  let stdout = '';
+  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+  return new Promise((resolve, reject) => {
+    child.stdout.on('data', (d) => {
+      stdout += d;
+      const m = stdout.match(/console: (http:\/\/\S+)/);
+      if (m) resolve({ url: m[1], exited, summary: () => JSON.parse(stdout.slice(stdout.indexOf('{'))) });
+    });
+    child.on('exit', (code) => reject(new Error(`fictel run exited (${code}) before listening: ${stdout}`)));
+  });
+}
+
 // Stops a console started above (SIGINT, as Ctrl-C) and waits for it to exit.
 export async function stopConsole(server) {
   const exited = new Promise((resolve) => server.child.on('exit', resolve));
