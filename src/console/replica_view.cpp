@@ -38,25 +38,6 @@ void fillArm(const replica::ArmController& ac, const robot::JointLimits& limits,
   a.fc_active = false;
 }
 
-void putArm0(const ConsoleArmView& a, ConsoleFrame& f) {
-  f.tcp_p = a.tcp_p;
-  f.tcp_q = a.tcp_q;
-  f.target_p = a.target_p;
-  f.target_q = a.target_q;
-  f.commanded_p = a.commanded_p;
-  f.wrench = a.wrench;
-  f.tracking_error_m = a.tracking_error_m;
-  f.joint_margin = a.joint_margin;
-  f.tracking_lag_s = a.tracking_lag_s;
-  f.weak_direction = a.weak_direction;
-  f.envelope_clearance_m = a.envelope_clearance_m;
-  f.envelope_nearest = a.envelope_nearest;
-  f.hold_reason = a.hold_reason;
-  f.holding = a.holding;
-  f.arm_status = a.arm_status;
-  f.fc_active = a.fc_active;
-}
-
 void fillCommon(const sim::ArmPlant& plant, const replica::InteractionController& ic,
                 const replica::InteractionSwitches& switches, const scenarios::RealtimeLoop& loop,
                 ConsoleFrame& f) {
@@ -101,7 +82,7 @@ void fillFrame(const scenarios::ReplicaRig& rig, const replica::ArmCommand& comm
   f.time_s = rig.state().time;
   ConsoleArmView a;
   fillArm(ac, rig.model().limits(), rig.state(), rig.output().ic.x, rig.wrench(), command.x_d, a);
-  putArm0(a, f);
+  detail::putArm0(a, f);
   f.plant_fault = rig.plant().faulted(0);
   f.arm_count = 1;
   f.qp_failures = static_cast<std::uint64_t>(rig.output().ma.failures);
@@ -122,7 +103,7 @@ void fillFrame(const scenarios::TwoArmRig& rig, const replica::BimanualCommand& 
     fillArm(bc.arm(h), rig.model(h).limits(), states[k], rig.tcp(h), rig.wrenchEstimate(h), target,
             h == 0 ? left : f.arm1);
   }
-  putArm0(left, f);
+  detail::putArm0(left, f);
   f.plant_fault = rig.plant().faulted(0) || rig.plant().faulted(1);
   f.arm_count = 2;
   f.qp_failures =

@@ -100,6 +100,26 @@ inline void envelopeClearance(const replica::WorkspaceEnvelope& env, const Vec3&
   if (nearest_index != -2) clearance_m = nearest;
 }
 
+/// An arm's view into the frame's own fields (arm 0's; a second arm stays in ConsoleFrame::arm1).
+inline void putArm0(const ConsoleArmView& a, ConsoleFrame& f) {
+  f.tcp_p = a.tcp_p;
+  f.tcp_q = a.tcp_q;
+  f.target_p = a.target_p;
+  f.target_q = a.target_q;
+  f.commanded_p = a.commanded_p;
+  f.wrench = a.wrench;
+  f.tracking_error_m = a.tracking_error_m;
+  f.joint_margin = a.joint_margin;
+  f.tracking_lag_s = a.tracking_lag_s;
+  f.weak_direction = a.weak_direction;
+  f.envelope_clearance_m = a.envelope_clearance_m;
+  f.envelope_nearest = a.envelope_nearest;
+  f.hold_reason = a.hold_reason;
+  f.holding = a.holding;
+  f.arm_status = a.arm_status;
+  f.fc_active = a.fc_active;
+}
+
 /// What the master's side shows, of a one- or two-arm teleoperation rig: the device (the force
 /// it renders, the handle, the grasp), where the hand wants the handle, the link's measured delay
 /// and round trip (from the master's feedback receiver `fb_in`), K_H, the link as set, the

@@ -84,22 +84,7 @@ void fillFrame(const scenarios::TwoArmTeleopRig& rig, const Vec3& intent_p,
   ConsoleArmView left;
   fillArm(rig, 0, left);
   fillArm(rig, 1, f.arm1);
-  f.tcp_p = left.tcp_p;
-  f.tcp_q = left.tcp_q;
-  f.target_p = left.target_p;
-  f.target_q = left.target_q;
-  f.commanded_p = left.commanded_p;
-  f.wrench = left.wrench;
-  f.tracking_error_m = left.tracking_error_m;
-  f.joint_margin = left.joint_margin;
-  f.tracking_lag_s = left.tracking_lag_s;
-  f.weak_direction = left.weak_direction;
-  f.envelope_clearance_m = left.envelope_clearance_m;
-  f.envelope_nearest = left.envelope_nearest;
-  f.hold_reason = left.hold_reason;
-  f.holding = left.holding;
-  f.arm_status = left.arm_status;
-  f.fc_active = left.fc_active;
+  detail::putArm0(left, f);
 
   detail::fillMasterSide(rig, rig.masterEnd().feedbackIn(), intent_p, force_target_N, f);
   const auto& nlpd = rig.replica().controller().arm(0).ic().params().nlpd.linear;

@@ -25,6 +25,21 @@ std::string pressesAndLink(Rig& rig, const OperatorControls& from, const Operato
   return {};
 }
 
+// The master's own switches (not per arm) that differ between the two, taken from `to`.
+void takeMasterSwitches(std::uint32_t changed, std::uint32_t to, master::MasterSwitches& s) {
+  const auto take = [&](std::uint32_t bit, bool& field) {
+    if (on(changed, bit)) field = on(to, bit);
+  };
+  take(kControlHapticFeedback, s.haptic_feedback);
+  take(kControlLimitFeedback, s.replica_limit_feedback);
+  take(kControlCoordination, s.multi_arm_coordination);
+  take(kControlRelativeCartesian, s.relative_cartesian);
+  if (on(changed, kControlVelocityMode)) {
+    s.mode =
+        on(to, kControlVelocityMode) ? link::TeleopMode::kVelocity : link::TeleopMode::kPosition;
+  }
+}
+
 }  // namespace
 
 link::ForceControlCommand forceCommand(bool enabled, double push_N) {
@@ -75,12 +90,7 @@ std::string applyControls(TeleopRig& rig, const OperatorControls& from,
     take(kControlLoadCompensation, terms.load_compensation);
     take(kControlPosturalPd, terms.postural_pd);
     take(kControlDynamicsCompensation, terms.dynamics_compensation);
-    take(kControlHapticFeedback, s.haptic_feedback);
-    take(kControlLimitFeedback, s.replica_limit_feedback);
-    if (on(changed, kControlVelocityMode)) {
-      s.mode = on(to.bits, kControlVelocityMode) ? link::TeleopMode::kVelocity
-                                                 : link::TeleopMode::kPosition;
-    }
+    takeMasterSwitches(changed, to.bits, s);
     if (!rig.setSwitches(s)) return "the master refused the switches";
   }
   return pressesAndLink(rig, from, to);
@@ -146,14 +156,7 @@ std::string applyControls(TwoArmTeleopRig& rig, const OperatorControls& from,
       take(kControlPosturalPd, terms.postural_pd);
       take(kControlDynamicsCompensation, terms.dynamics_compensation);
     }
-    take(kControlHapticFeedback, s.haptic_feedback);
-    take(kControlLimitFeedback, s.replica_limit_feedback);
-    take(kControlCoordination, s.multi_arm_coordination);
-    take(kControlRelativeCartesian, s.relative_cartesian);
-    if (on(changed, kControlVelocityMode)) {
-      s.mode = on(to.bits, kControlVelocityMode) ? link::TeleopMode::kVelocity
-                                                 : link::TeleopMode::kPosition;
-    }
+    takeMasterSwitches(changed, to.bits, s);
     if (!rig.setSwitches(s)) return "the master refused the switches";
   }
   return pressesAndLink(rig, from, to);
