@@ -102,17 +102,23 @@ void invertTransposed(const Eigen::MatrixXd& L, const int* end, Eigen::MatrixXd&
     for (int r = i + 1; r < n; ++r) ji[r] = 0.0;
   }
   for (int k = 0; k < n; ++k) {
-    for (int i = k; i < n; ++i) x[i] = 0.0;
+    // Column k of L⁻¹ is zero from `reach` on: the rows the envelopes of the columns it has
+    // touched end before (past a block of a block-diagonal L, nothing is left to substitute).
+    int reach = end[k];
+    for (int i = k; i < reach; ++i) x[i] = 0.0;
     x[k] = 1.0;
-    for (int j = k; j < n; ++j) {
+    for (int j = k; j < reach; ++j) {
       const double* lj = &L(0, j);
       const double v = x[j] * inv_diag[j];
       x[j] = v;
-      if (v == 0.0) continue;  // outside k's block of a block-diagonal L: nothing to subtract
+      if (v == 0.0) continue;
       const int e = end[j];
+      for (int i = reach; i < e; ++i) x[i] = 0.0;  // rows newly reached start at zero
+      reach = std::max(reach, e);
       for (int i = j + 1; i < e; ++i) x[i] -= v * lj[i];
     }
-    for (int i = k; i < n; ++i) J(k, i) = x[i];
+    for (int i = k; i < reach; ++i) J(k, i) = x[i];
+    for (int i = reach; i < n; ++i) J(k, i) = 0.0;
   }
 }
 

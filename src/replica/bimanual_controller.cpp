@@ -38,6 +38,7 @@ Status BimanualController::configure(const BimanualControllerParams& params) {
     control_site_[h] = arm_[h].model().siteId(params.arm.ic.control_site);
   }
   if (Status s = ma_.configure(coordination, pair_); !s.ok()) return s;
+  ma_.setPayload(params.arm.ic.load);
   if (Status s = relative_.configure(params.relative, params.arm.ic.dt); !s.ok()) return s;
   wrench_fade_.configure(params.wrench_ramp_s, params.arm.ic.dt);
   params_ = params;

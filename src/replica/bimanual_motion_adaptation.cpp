@@ -54,12 +54,26 @@ Eigen::Matrix<double, BimanualMotionAdaptation::kContactRows, 6> contactRowsLoca
 
 }  // namespace
 
-JointMat momentTorqueJacobian(const Jacobian& jac, const Vec3& moment) {
-  // τ_k = z_k·m; turning an inboard joint j < k turns z_k by z_j × z_k.
-  JointMat d = JointMat::Zero();
-  for (int k = 1; k < kArmDof; ++k) {
-    const Vec3 z_k = jac.block<3, 1>(3, k);
-    for (int j = 0; j < k; ++j) d(k, j) = moment.dot(Vec3(jac.block<3, 1>(3, j)).cross(z_k));
+JointMat wrenchTorqueJacobian(const Jacobian& jac, const Vec6& wrench) {
+  // With v_j, z_j the linear and angular columns: the force's part f·(z_min(j,k) × v_max(j,k))
+  // (pointForceTorqueJacobian) and the moment's m·(z_j × z_k) for j < k, both as triple products
+  // (f × z_j)·v_k and (m × z_j)·z_k: 14 cross products, then a 3-term dot product per entry.
+  const Vec3 f = wrench.head<3>(), m = wrench.tail<3>();
+  Eigen::Matrix<double, 3, kArmDof> fz, mz;
+  for (int j = 0; j < kArmDof; ++j) {
+    const Vec3 z_j = jac.block<3, 1>(3, j);
+    fz.col(j) = f.cross(z_j);
+    mz.col(j) = m.cross(z_j);
+  }
+  JointMat d;
+  for (int k = 0; k < kArmDof; ++k) {
+    const Vec3 v_k = jac.block<3, 1>(0, k), z_k = jac.block<3, 1>(3, k);
+    for (int j = 0; j < k; ++j) {
+      const double by_force = fz.col(j).dot(v_k);
+      d(j, k) = by_force;
+      d(k, j) = by_force + mz.col(j).dot(z_k);
+    }
+    d(k, k) = fz.col(k).dot(v_k);
   }
   return d;
 }
@@ -197,10 +211,9 @@ void BimanualMotionAdaptation::evaluate(const ArmPair& arms, int h) {
   robot::ArmData& data = *arms.data[h];
   if (data.q() != a.q_a) arms.model[h]->compute(a.q_a, JointVec::Zero(), data);
   data.siteJacobian(a.control_site, a.jac);
-  computeStaticTorque(data, a.flange_site, nullptr, a.jac_flange, a.st);
-  const Vec3 f = a.w_a.head<3>(), m = a.w_a.tail<3>();
+  computeStaticTorque(data, a.flange_site, &payload_, a.jac_flange, a.st);
   a.st.tau.noalias() += a.jac.transpose() * a.w_a;
-  a.st.dtau += pointForceTorqueJacobian(a.jac, f) + momentTorqueJacobian(a.jac, m);
+  a.st.dtau += wrenchTorqueJacobian(a.jac, a.w_a);
 }
 
 math::Pose BimanualMotionAdaptation::objectPose() const {
@@ -230,14 +243,15 @@ void BimanualMotionAdaptation::close(double closing) {
     grasp_lr_ = grasp_lr0_;
     for (int h = 0; h < 2; ++h) arm_[h].object_in_hand = object_in_hand0_[h];
     com_in_left_ = com_in_left0_;
-    return;
+  } else {
+    grasp_lr_ = closedGrasp(grasp_lr0_, closing);
+    math::Pose in_left = object_in_hand0_[kLeft];
+    in_left.p = closedInLeft(in_left.p, grasp_lr0_, closing);
+    arm_[kLeft].object_in_hand = in_left;
+    arm_[kRight].object_in_hand = grasp_lr_.inverse() * in_left;
+    com_in_left_ = closedInLeft(com_in_left0_, grasp_lr0_, closing);
   }
-  grasp_lr_ = closedGrasp(grasp_lr0_, closing);
-  math::Pose in_left = object_in_hand0_[kLeft];
-  in_left.p = closedInLeft(in_left.p, grasp_lr0_, closing);
-  arm_[kLeft].object_in_hand = in_left;
-  arm_[kRight].object_in_hand = grasp_lr_.inverse() * in_left;
-  com_in_left_ = closedInLeft(com_in_left0_, grasp_lr0_, closing);
+  out_.closure_error = closureError();  // kept current: buildProblem() starts from it
 }
 
 const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
@@ -339,8 +353,10 @@ void BimanualMotionAdaptation::buildProblem(const math::Pose& object_target) {
   problem_.b.head<6>() = eq_rhs;
 
   // Closure: the right hand moves as a point rigidly attached to the left hand would.
+  // out_.closure_error is the closure's error at these x_a and this grasp (engage(), close() and
+  // the end of each update() keep it so).
   const math::Pose right_goal = left.x_a * grasp_lr_;
-  const Vec6 e_rel = math::poseError(right_goal, right.x_a);
+  const Vec6& e_rel = out_.closure_error;
   Jacobian carried = left.jac;
   carried.topRows<3>().noalias() -=
       math::skew(right_goal.p - left.x_a.p) * left.jac.bottomRows<3>();
@@ -426,15 +442,17 @@ bool BimanualMotionAdaptation::closureBasis() {
       xt.col(j) *= 1.0 / l(j, j);
     }
     const auto mt = xt.topRows<kArmDof>();  // Mᵀ
-    JointMat proj = JointMat::Identity();   // onto J_R's null space (rank 1)
-    proj.noalias() -= mt.lazyProduct(mt.transpose());
+    // The projector onto J_R's null space, P = I − MᵀM, has rank 1 (P = n·nᵀ): of its columns
+    // the longest, the one with the largest P_kk = 1 − ‖row k of Mᵀ‖², is the only one formed.
     int k = 0;
-    proj.colwise().squaredNorm().maxCoeff(&k);
+    mt.rowwise().squaredNorm().minCoeff(&k);
+    JointVec null_dir = -mt.lazyProduct(mt.row(k).transpose());
+    null_dir[k] += 1.0;
     zq_.setZero();
     zq_.topLeftCorner<kArmDof, kArmDof>().setIdentity();
     zq_.bottomLeftCorner<kArmDof, kArmDof>().noalias() =
         -mt.lazyProduct(xt.middleRows<kArmDof>(kArmDof).transpose());
-    zq_.bottomRightCorner<kArmDof, 1>() = proj.col(k).normalized();
+    zq_.bottomRightCorner<kArmDof, 1>() = null_dir.normalized();
     xq0_.head<kArmDof>().setZero();
     xq0_.tail<kArmDof>().noalias() = mt.lazyProduct(xt.row(2 * kArmDof).transpose());
     closed_form_ = true;

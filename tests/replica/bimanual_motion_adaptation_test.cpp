@@ -123,6 +123,30 @@ TEST_F(BimanualTest, EngageHoldsTheObjectWithTheLeastNormWrenches) {
   EXPECT_NEAR((out.object_pose.p - Vec3(0.5, 0.0, 0.4)).norm(), 0.0, 1e-12);
 }
 
+TEST_F(BimanualTest, TheTorqueRowsCarryTheDeclaredToolPayload) {
+  // A 1.5 kg tool on each flange weighs on the motors: the static torque the torque rows bound
+  // is g + τ_payload + Jᵀw, the payload's part as the IC's load compensation computes it.
+  LoadParams payload;
+  payload.payload_mass = 1.5;
+  payload.payload_com_flange = Vec3(0.02, -0.01, 0.08);
+  ASSERT_TRUE(ma_.configure(params_, arms_).ok());
+  ma_.setPayload(payload);
+  ASSERT_TRUE(ma_.engage(arms_, q_grasp_[0], q_grasp_[1], {0.05, Vec3(0.5, 0.0, 0.4)}).ok());
+  for (int h = 0; h < 2; ++h) {
+    robot::ArmData data = model_[h]->makeData();
+    model_[h]->compute(q_grasp_[h], JointVec::Zero(), data);
+    Jacobian jac, jac_flange;
+    data.siteJacobian(model_[h]->siteId(params_.arm.control_site), jac);
+    const int flange = model_[h]->siteId(params_.arm.flange_site);
+    data.siteJacobian(flange, jac_flange);
+    const JointVec by_payload = loadCompensationTorque(payload, data, flange, jac_flange);
+    ASSERT_GT(by_payload.norm(), 1.0);
+    const JointVec expected =
+        data.gravity() + by_payload + jac.transpose() * ma_.output().arm[h].wrench;
+    EXPECT_LT((ma_.output().arm[h].tau_static - expected).norm(), 1e-9) << "arm " << h;
+  }
+}
+
 TEST_F(BimanualTest, HoldingStillBuildsTheSqueezeIntoTheFrictionCones) {
   ASSERT_TRUE(engage(0.01).ok());
   const math::Pose start = ma_.output().object_pose;
@@ -312,7 +336,7 @@ TEST_F(BimanualTest, ConfigureAndEngageNameWhatIsWrong) {
   EXPECT_EQ(ma_.update(arms_, math::Pose{}).status, MotionAdaptationStatus::not_reset);
 }
 
-TEST(MomentTorqueJacobian, MatchesFiniteDifferences) {
+TEST(WrenchTorqueJacobian, MatchesFiniteDifferencesAndThePointForcePart) {
   robot::MujocoArmModel model(kTwoPandas, "left_");
   robot::ArmData data = model.makeData();
   const int site = model.siteId("ee");
@@ -323,9 +347,13 @@ TEST(MomentTorqueJacobian, MatchesFiniteDifferences) {
   Jacobian jac;
   model.compute(q, JointVec::Zero(), data);
   data.siteJacobian(site, jac);
-  const JointMat analytic = momentTorqueJacobian(jac, m) + pointForceTorqueJacobian(jac, f);
   Vec6 w;
   w << f, m;
+  const JointMat analytic = wrenchTorqueJacobian(jac, w);
+  Vec6 force_only;
+  force_only << f, Vec3::Zero();
+  EXPECT_LT((wrenchTorqueJacobian(jac, force_only) - pointForceTorqueJacobian(jac, f)).norm(),
+            1e-12 * (1.0 + analytic.norm()));
   const double h = 1e-6;
   for (int j = 0; j < kArmDof; ++j) {
     JointVec qp = q, qm = q;

@@ -42,6 +42,7 @@
 #include <fictel/math/se3.h>
 #include <fictel/math/status.h>
 #include <fictel/qp/dense_qp_solver.h>
+#include <fictel/replica/load_compensation.h>
 #include <fictel/replica/motion_adaptation.h>
 #include <fictel/replica/motion_adaptation_terms.h>
 #include <fictel/robot/arm_model.h>
@@ -190,6 +191,10 @@ class BimanualMotionAdaptation {
 
   /// Changes arm h's posture reference (finite values only; others are ignored).
   void setPosture(int h, const JointVec& q_posture);
+  /// The tool payload each hand carries besides the object (the IC's declared load): it weighs
+  /// on the motors whether or not the IC compensates it, so the torque rows include it, as the
+  /// one-arm MA's do. Applies from the next evaluation; none until set.
+  void setPayload(const LoadParams& payload) { payload_ = payload; }
 
   const BimanualOutput& output() const { return out_; }
   const BimanualParams& params() const { return params_; }
@@ -244,6 +249,7 @@ class BimanualMotionAdaptation {
   bool configured_ = false, engaged_ = false, allowance_set_ = false;
   std::array<Arm, 2> arm_;
   double mass_ = 0.0;
+  LoadParams payload_;
   Vec3 com_in_left_ = Vec3::Zero();  // the CoM in the left hand's frame
   math::Pose grasp_lr_;              // T_L⁻¹·T_R at engage(), closed by closing_
   // At engage(): the grasp, the object's frame in each hand and the CoM in the left, unclosed.
@@ -270,8 +276,9 @@ class BimanualMotionAdaptation {
   BimanualOutput out_;
 };
 
-/// ∂τ/∂q of τ = J_rᵀ·m for a constant moment m applied to the last link (J_r the angular rows
-/// of any of its sites' Jacobian): ∂τ_k/∂q_j = m·(z_j × z_k) for j < k, else 0.
-JointMat momentTorqueJacobian(const Jacobian& jac, const Vec3& moment);
+/// ∂τ/∂q of τ = Jᵀ·w for a constant world wrench w = [f; m] applied at a site of the last link
+/// (J its Jacobian): the force's part as pointForceTorqueJacobian(J, f), plus the moment's,
+/// ∂τ_k/∂q_j = m·(z_j × z_k) for j < k (else 0). Exact, allocation-free.
+JointMat wrenchTorqueJacobian(const Jacobian& jac, const Vec6& wrench);
 
 }  // namespace fictel::replica
