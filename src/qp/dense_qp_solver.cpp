@@ -370,15 +370,22 @@ void DenseQpSolver::writeCertificate(int violated_id, int violated_side) {
   }
 }
 
-bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report, const int* ids,
-                                        const std::int8_t* sides, int count) {
-  // Unconstrained minimum x = −JJᵀg.
+void DenseQpSolver::unconstrainedMinimum() {
   detail::transposedTimes(J_, g_, tmp_);
   if (n_ <= detail::kSmallProduct) {  // −J·tmp as Eigen forms it: 0 + (−1)·sum
     for (int i = 0; i < n_; ++i) x_(i) = 0.0 - detail::colSum(J_.data(), n_, i, n_, tmp_.data());
   } else {
     x_.noalias() = -J_ * tmp_;
   }
+}
+
+bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report, const int* ids,
+                                        const std::int8_t* sides, int count) {
+  // The equalities' steps start from the unconstrained minimum. A remembered active set alone
+  // does not: it is added without moving x and its closed-form point taken, so there the minimum
+  // is needed only if none of it is added.
+  const bool from_minimum = n_eq_ > 0 || count == 0;
+  if (from_minimum) unconstrainedMinimum();
 
   // Equalities first, each with the full step that puts x on it; a dependent one must already
   // hold, or the equalities contradict each other.
@@ -419,7 +426,10 @@ bool DenseQpSolver::initialiseActiveSet(const QpProblem& p, SolveReport& report,
       ++report.factor_updates;
     }
   }
-  if (!added) return true;
+  if (!added) {
+    if (!from_minimum) unconstrainedMinimum();  // J as factored: no add rotated it
+    return true;
+  }
   closedFormPrimalDual(p);
   dropNegativeMultipliers(p, report);
   return true;

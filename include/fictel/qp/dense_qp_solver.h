@@ -122,6 +122,7 @@ class DenseQpSolver {
   // proximal_rho > 0, H + ρI (rho_ = ρ). False when H is not positive semidefinite.
   bool factorHessian(const QpProblem& p);
   bool factorShifted(const QpProblem& p, double rho);  // H + ρI, ρ > 0
+  void unconstrainedMinimum();                         // x = −JJᵀg
   void storeWarmStart();
 
   Settings settings_;
