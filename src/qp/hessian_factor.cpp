@@ -91,16 +91,12 @@ bool semidefinite(const Eigen::MatrixXd& h, double tol, Eigen::MatrixXd& S) {
   return true;
 }
 
-// J = L⁻ᵀ: column k of L⁻¹ by forward substitution in axpy form (contiguous columns of L, no
-// reductions, so it vectorises), stored as row k of J. J is upper triangular. inv_diag[j] =
-// 1/L(j, j) and end[] as cholesky() left and used them.
-void invertTransposed(const Eigen::MatrixXd& L, const int* end, Eigen::MatrixXd& J, double* x,
-                      const double* inv_diag) {
+// J = L⁻ᵀ, column k of L⁻¹ by forward substitution in axpy form (contiguous columns of L, no
+// reductions, so it vectorises), stored as row k of J. For large n. J is upper triangular.
+// inv_diag[j] = 1/L(j, j) and end[] as cholesky() left and used them.
+void invertTransposedByColumns(const Eigen::MatrixXd& L, const int* end, Eigen::MatrixXd& J,
+                               double* x, const double* inv_diag) {
   const auto n = static_cast<int>(L.rows());
-  for (int i = 0; i < n; ++i) {  // the strict lower triangle, contiguous per column
-    double* ji = &J(0, i);
-    for (int r = i + 1; r < n; ++r) ji[r] = 0.0;
-  }
   for (int k = 0; k < n; ++k) {
     // Column k of L⁻¹ is zero from `reach` on: the rows the envelopes of the columns it has
     // touched end before (past a block of a block-diagonal L, nothing is left to substitute).
@@ -122,6 +118,43 @@ void invertTransposed(const Eigen::MatrixXd& L, const int* end, Eigen::MatrixXd&
   }
 }
 
+// The same J by columns of J, each entry a dot product: J(r, i) = −(1/L(i, i))·Σ_j L(i, j)·J(r, j)
+// over first[i] ≤ j < i (L(i, j) = 0 left of row i's envelope). The axpy form above keeps its
+// running column in memory, so every step waits for the store of the step before; these sums
+// stay in registers and are independent of each other: 3.5× faster at n = 7, 2.6× at n = 14,
+// 2× on the two-arm MA's block-diagonal 14 × 14 (timed alone); slower above ~50 (strided rows).
+void invertTransposedByDots(const Eigen::MatrixXd& L, const int* first, Eigen::MatrixXd& J,
+                            const double* inv_diag) {
+  const auto n = static_cast<int>(L.rows());
+  for (int i = 0; i < n; ++i) {
+    const double inv_i = inv_diag[i];
+    const int f = first[i];
+    double* ji = &J(0, i);
+    for (int r = 0; r < i; ++r) {
+      double s = 0.0;
+      for (int j = std::max(r, f); j < i; ++j) s += L(i, j) * J(r, j);
+      ji[r] = -inv_i * s;
+    }
+    ji[i] = inv_i;
+  }
+}
+
+constexpr int kDotFormMaxVars = 32;  // measured faster up to n = 30, slower at n = 85
+
+void invertTransposed(const Eigen::MatrixXd& L, const int* first, const int* end,
+                      Eigen::MatrixXd& J, double* x, const double* inv_diag) {
+  const auto n = static_cast<int>(L.rows());
+  for (int i = 0; i < n; ++i) {  // the strict lower triangle, contiguous per column
+    double* ji = &J(0, i);
+    for (int r = i + 1; r < n; ++r) ji[r] = 0.0;
+  }
+  if (n <= kDotFormMaxVars) {
+    invertTransposedByDots(L, first, J, inv_diag);
+  } else {
+    invertTransposedByColumns(L, end, J, x, inv_diag);
+  }
+}
+
 }  // namespace
 
 bool DenseQpSolver::factorHessian(const QpProblem& p) {
@@ -136,7 +169,7 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
   if (max_diag_ > 0.0 &&
       cholesky(p.H, 0.0, floor, envelope_first_.data(), envelope_end_.data(), R_, d_.data())) {
     // d_ is free scratch before the first step
-    invertTransposed(R_, envelope_end_.data(), J_, tmp_.data(), d_.data());
+    invertTransposed(R_, envelope_first_.data(), envelope_end_.data(), J_, tmp_.data(), d_.data());
     return true;
   }
   if (!(settings_.proximal_rho > 0.0) || !(max_diag_ > 0.0)) return false;
@@ -151,7 +184,7 @@ bool DenseQpSolver::factorShifted(const QpProblem& p, double rho) {
   if (!cholesky(p.H, rho, 0.5 * rho, envelope_first_.data(), envelope_end_.data(), R_, d_.data())) {
     return false;
   }
-  invertTransposed(R_, envelope_end_.data(), J_, tmp_.data(), d_.data());
+  invertTransposed(R_, envelope_first_.data(), envelope_end_.data(), J_, tmp_.data(), d_.data());
   return true;
 }
 
