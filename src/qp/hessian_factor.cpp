@@ -34,10 +34,10 @@ void envelope(const Eigen::MatrixXd& h, int* first, int* end) {
 }
 
 // Left-looking column Cholesky of H + δI into the lower triangle of L (column-major, contiguous
-// axpys) within H's envelope (rows of column j past end[j] are left as they were), with
-// inv_pivot[j] = 1/L(j, j). False when a pivot is not above min_pivot (NaN included).
-bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, const int* first,
-              const int* end, Eigen::MatrixXd& L, double* inv_pivot) {
+// axpys; for large n) within H's envelope (rows of column j past end[j] are left as they were),
+// with inv_pivot[j] = 1/L(j, j). False when a pivot is not above min_pivot (NaN included).
+bool choleskyByColumns(const Eigen::MatrixXd& h, double delta, double min_pivot, const int* first,
+                       const int* end, Eigen::MatrixXd& L, double* inv_pivot) {
   const auto n = static_cast<int>(h.rows());
   for (int j = 0; j < n; ++j) {
     double* lj = &L(0, j);
@@ -59,6 +59,45 @@ bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, const in
     for (int i = j + 1; i < e; ++i) lj[i] *= inv;
   }
   return true;
+}
+
+// The same factor with each entry a dot product of two rows of L (Crout): L(i, j) = (H(i, j) −
+// Σ_k L(i, k)·L(j, k))/L(j, j) over max(first[i], first[j]) ≤ k < j — the same terms in the same
+// order, so the same bits (zeros outside the envelope are exact). The axpy form keeps column j in
+// memory across k, so each update waits for the store of the one before; here the sums stay in
+// registers and a column's entries are independent: 2.3× faster at n = 7, 2.1× at n = 14, 2.4×
+// on the two-arm MA's block-diagonal 14 × 14 (timed alone); even at n = 30, slower above.
+bool choleskyByDots(const Eigen::MatrixXd& h, double delta, double min_pivot, const int* first,
+                    const int* end, Eigen::MatrixXd& L, double* inv_pivot) {
+  const auto n = static_cast<int>(h.rows());
+  for (int j = 0; j < n; ++j) {
+    const int fj = first[j];
+    double d = h(j, j) + delta;
+    for (int k = fj; k < j; ++k) d -= L(j, k) * L(j, k);
+    if (!(d > min_pivot)) return false;
+    const double piv = std::sqrt(d);
+    L(j, j) = piv;
+    const double inv = 1.0 / piv;
+    inv_pivot[j] = inv;
+    const int e = end[j];
+    for (int i = j + 1; i < e; ++i) {
+      double s = h(i, j);
+      for (int k = std::max(first[i], fj); k < j; ++k) s -= L(i, k) * L(j, k);
+      L(i, j) = s * inv;
+    }
+  }
+  return true;
+}
+
+// Up to this many variables the dot-product forms of the factor and of L⁻ᵀ (measured faster up
+// to n = 30; at n = 50–85 the strided rows make them slower).
+constexpr int kDotFormMaxVars = 32;
+
+bool cholesky(const Eigen::MatrixXd& h, double delta, double min_pivot, const int* first,
+              const int* end, Eigen::MatrixXd& L, double* inv_pivot) {
+  return h.rows() <= kDotFormMaxVars
+             ? choleskyByDots(h, delta, min_pivot, first, end, L, inv_pivot)
+             : choleskyByColumns(h, delta, min_pivot, first, end, L, inv_pivot);
 }
 
 // Right-looking elimination on the lower triangle of H (in S) that treats a pivot within ±tol as
@@ -138,8 +177,6 @@ void invertTransposedByDots(const Eigen::MatrixXd& L, const int* first, Eigen::M
     ji[i] = inv_i;
   }
 }
-
-constexpr int kDotFormMaxVars = 32;  // measured faster up to n = 30, slower at n = 85
 
 void invertTransposed(const Eigen::MatrixXd& L, const int* first, const int* end,
                       Eigen::MatrixXd& J, double* x, const double* inv_diag) {
