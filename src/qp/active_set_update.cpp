@@ -1,6 +1,7 @@
 // The J = L⁻ᵀQ, JᵀN = [R; 0] factorisation of the active set: step vectors, Givens updates when a
 // constraint enters or leaves, and the closed-form primal-dual point of an active set.
 #include <cmath>
+#include <utility>
 
 #include <fictel/qp/dense_qp_solver.h>
 
@@ -102,15 +103,29 @@ bool DenseQpSolver::addToFactor(int id, int side) {
     tau[i] = acc;
   }
   for (int i = q; i < n_; ++i) tau[i] = std::sqrt(tau[i]);
+  // An exact zero d[i−1] (a block-diagonal H's other block: J = L⁻ᵀ keeps the blocks apart until
+  // a constraint couples them) has nothing to gather: its column stays as it is and the tail
+  // stays in column `at`, and a column swap instead of a chain of rotations puts it at q. (Any
+  // orthogonal map of J's columns q.. that sends d[q:n) to ‖d[q:n)‖·e_q will do.)
   double b = d_(n_ - 1);
+  int at = n_ - 1;  // the column holding b
   for (int i = n_ - 1; i > q; --i) {
+    const double di = d_(i - 1);
     if (b == 0.0) {  // nothing gathered yet: d[i−1] becomes the tail as it is
-      b = d_(i - 1);
+      b = di;
+      at = i - 1;
       continue;
     }
+    if (di == 0.0) continue;
     const double inv_h = 1.0 / tau[i - 1];
-    rotateColumns(&J_(0, i - 1), &J_(0, i), n_, d_(i - 1) * inv_h, b * inv_h);
+    rotateColumns(&J_(0, i - 1), &J_(0, at), n_, di * inv_h, b * inv_h);
     b = tau[i - 1];
+    at = i - 1;
+  }
+  if (at != q) {
+    double* jq = &J_(0, q);
+    double* ja = &J_(0, at);
+    for (int k = 0; k < n_; ++k) std::swap(jq[k], ja[k]);
   }
   d_(q) = b;
   for (int i = q + 1; i < n_; ++i) d_(i) = 0.0;

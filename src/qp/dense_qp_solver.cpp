@@ -23,11 +23,29 @@ bool nonNegativeFinite(double v) {
   return std::isfinite(v) && v >= 0.0;
 }
 
-// True when no entry is NaN or ±∞: x·0 is 0 for finite x and NaN otherwise, and Eigen vectorises
-// the sum (its allFinite() evaluates x − x == x − x per element and is slower).
+// True when no entry of the plain (contiguous) matrix or vector m is NaN or ±∞. A NaN or ±∞
+// entry makes the entries' sum NaN or ±∞, so a finite sum proves them all finite; a sum that
+// overflowed from finite entries is told apart by the exact test (cold path). Eight running sums
+// so that the loop runs as four independent packet chains (timed alone on a 49 × 14 matrix: 52 ns,
+// Eigen's vectorised sum of x·0 103 ns; its allFinite() is slower still).
 template <typename Dense>
 bool allFinite(const Dense& m) {
-  return m.size() == 0 || !std::isnan((m.array() * 0.0).sum());
+  constexpr int kSums = 8;
+  const double* a = m.data();
+  const auto n = static_cast<std::ptrdiff_t>(m.size());
+  double sums[kSums] = {};
+  std::ptrdiff_t i = 0;
+  for (; i + kSums <= n; i += kSums) {
+    for (int k = 0; k < kSums; ++k) sums[k] += a[i + k];
+  }
+  double total = 0.0;
+  for (; i < n; ++i) total += a[i];
+  for (int k = 0; k < kSums; ++k) total += sums[k];
+  if (std::isfinite(total)) return true;
+  for (i = 0; i < n; ++i) {
+    if (!std::isfinite(a[i])) return false;
+  }
+  return true;
 }
 
 // Squared norms of the rows of m (column-major: column by column, so the loop is contiguous; each
@@ -191,9 +209,9 @@ bool DenseQpSolver::validate(const QpProblem& p, SolveReport& report) {
   if (!rowSquaredNormsFinite(p.A, row_sq_.data()) || !allFinite(p.b)) {
     return fail("A or b is not finite");
   }
-  // With bounds-first selection most rows' norms are never needed and the column pass would cost
-  // more than the plain check (it stores a running sum per row): those stay lazy (rowInvNorm).
-  if (bounds_first_ ? !allFinite(p.C) : !rowSquaredNormsFinite(p.C, row_sq_.data() + n_eq_)) {
+  // Where most rows' norms are never needed (lazy_row_norms_) the column pass would cost more
+  // than the plain check (it stores a running sum per row): those are computed when first needed.
+  if (lazy_row_norms_ ? !allFinite(p.C) : !rowSquaredNormsFinite(p.C, row_sq_.data() + n_eq_)) {
     return fail("C is not finite");
   }
   if (!sidesValid(p.l, p.u)) {
@@ -221,9 +239,8 @@ void DenseQpSolver::computeRowNorms() {
     inv_norm_.segment(first, count) = (sq > 0.0).select(sq.sqrt().inverse(), 1.0);
   };
   invNorms(0, n_eq_);
-  if (bounds_first_) {
-    // With many more rows than variables most rows are never violated: theirs are computed when
-    // first needed (rowInvNorm), from the row itself (validate() did not sum them).
+  if (lazy_row_norms_) {
+    // Computed when first needed (rowInvNorm), from the row itself (validate() did not sum them).
     inv_norm_.tail(n_ineq_).setConstant(-1.0);
     return;
   }
@@ -283,7 +300,7 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
     const double* hi = p.u.data();
     const std::int8_t* row_active = active + n_eq_;
     int best_row = -1;
-    if (!bounds_first_) {
+    if (!lazy_row_norms_) {
       // Every row's 1/‖row‖ is known (computeRowNorms): scaled violations without branches; a
       // satisfied row (v ≤ 0) or an active one never beats worst ≥ 0.
       const double* w = inv_norm_.data() + n_eq_;
@@ -569,6 +586,13 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
     fillQuality(p, report, false);
     return finish(status);
   };
+  const int warm = settings_.warm_start ? warm_count_ : 0;
+  // Few rows are violated where most are far from binding (bounds first) or after a warm start
+  // (the last tick's active set is taken as it stands): there a row's norm is computed when the
+  // row is first violated. From the unconstrained minimum many rows are: there all are computed
+  // at once, vectorised, and the scan has no branch. Measured: the two-arm MA's warm-started
+  // 49-row QP 2.20 → 2.06 µs with lazy norms, the SEIKO-like cold solves 7.3 → 8.2 µs.
+  lazy_row_norms_ = bounds_first_ || warm > 0;
   if (!validate(p, report) || x.size() != n_) {
     if (report.message[0] == '\0') report.message = "x has the wrong size";
     report.status = SolveStatus::invalid_input;
@@ -586,7 +610,6 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
   g_ = p.g;  // proximal mode starts centred at x_c = 0
   if (rho_ > 0.0) centre_.setZero();
 
-  const int warm = settings_.warm_start ? warm_count_ : 0;
   bool consistent = initialiseActiveSet(p, report, warm_id_.data(), warm_side_.data(), warm);
   for (;;) {
     const Inner inner = consistent ? runDualIterations(p, report) : Inner::infeasible;

@@ -52,6 +52,24 @@ Eigen::Matrix<double, BimanualMotionAdaptation::kContactRows, 6> contactRowsLoca
   return a;
 }
 
+// M·P for P = [I 0; D I] acting on a hand's wrench change [Δf; Δm]: [M_f + M_m·D | M_m].
+template <typename Derived>
+Eigen::Matrix<double, Derived::RowsAtCompileTime, 6> timesShear(const Eigen::MatrixBase<Derived>& m,
+                                                                const Mat3& d) {
+  Eigen::Matrix<double, Derived::RowsAtCompileTime, 6> out;
+  out.template leftCols<3>() = m.template leftCols<3>();
+  out.template leftCols<3>().noalias() += m.template rightCols<3>().lazyProduct(d);
+  out.template rightCols<3>() = m.template rightCols<3>();
+  return out;
+}
+
+// Pᵀ·v = [v_f + Dᵀ·v_m; v_m].
+Vec6 shearTransposedTimes(const Mat3& d, const Vec6& v) {
+  Vec6 out = v;
+  out.head<3>().noalias() += d.transpose() * v.tail<3>();
+  return out;
+}
+
 }  // namespace
 
 JointMat wrenchTorqueJacobian(const Jacobian& jac, const Vec6& wrench) {
@@ -487,7 +505,8 @@ bool BimanualMotionAdaptation::reduce() {
   zw_.setZero();
   zw_.topRows<6>().setIdentity();
   zw_.bottomRows<6>().diagonal().setConstant(-1.0);
-  zw_.block<3, 3>(9, 0) = -(s_l - s_r);
+  shear_ = s_l - s_r;
+  zw_.block<3, 3>(9, 0) = -shear_;
   const Vec6 bw = problem_.b.head<6>();
   w0_.setZero();
   w0_.segment<3>(6) = bw.head<3>();
@@ -557,23 +576,23 @@ void BimanualMotionAdaptation::reduceClosedForm() {
   qp::QpProblem& r = reduced_closed_;
   const auto zr = zq_.bottomRows<kArmDof>();
   const auto xr = xq0_.tail<kArmDof>();
-  const auto zw_r = zw_.bottomRows<kW>();
   const auto w0_r = w0_.tail<kW>();
   const auto h_l = problem_.H.block<kArmDof, kArmDof>(0, 0);
   const auto h_r = problem_.H.block<kArmDof, kArmDof>(kArmDof, kArmDof);
   const auto hw_l = problem_.H.block<kW, kW>(wIndex(kLeft), wIndex(kLeft));
-  const auto hw_r = problem_.H.block<kW, kW>(wIndex(kRight), wIndex(kRight));
+  const Mat6 hw_r = problem_.H.block<kW, kW>(wIndex(kRight), wIndex(kRight));
   auto hq = r.H.block<kNullQ, kNullQ>(0, 0);
   hq.noalias() = zr.transpose().lazyProduct(h_r.lazyProduct(zr));
   hq.topLeftCorner<kArmDof, kArmDof>() += h_l;
-  r.H.block<kW, kW>(kNullQ, kNullQ).noalias() =
-      hw_l + zw_r.transpose().lazyProduct(hw_r.lazyProduct(zw_r));
+  // Z_w,R = −P with P = [I 0; D I] (D = S_L − S_R): Z_w,Rᵀ·H_w,R·Z_w,R = Pᵀ·H_w,R·P, and every
+  // product with P is a 3 × 3 one (a sixth of the general 6 × 6 product's multiplications).
+  const Mat6 hp = timesShear(hw_r, shear_);
+  r.H.block<kW, kW>(kNullQ, kNullQ).noalias() = hw_l + timesShear(hp.transpose(), shear_);
   r.g.head<kNullQ>().noalias() =
       zr.transpose().lazyProduct(problem_.g.segment<kArmDof>(kArmDof) + h_r.lazyProduct(xr));
   r.g.head<kArmDof>() += problem_.g.head<kArmDof>();
-  r.g.tail<kW>().noalias() =
-      problem_.g.segment<kW>(wIndex(kLeft)) +
-      zw_r.transpose().lazyProduct(problem_.g.segment<kW>(wIndex(kRight)) + hw_r.lazyProduct(w0_r));
+  const Vec6 gw_r = problem_.g.segment<kW>(wIndex(kRight)) + hw_r * w0_r;
+  r.g.tail<kW>() = problem_.g.segment<kW>(wIndex(kLeft)) - shearTransposedTimes(shear_, gw_r);
   // Torque rows [T_h·Z_h | J_hᵀ·Z_w,h], contact rows [0 | c_h·Z_w,h], then the right arm's
   // bound rows.
   const auto tr = problem_.C.block<kArmDof, kArmDof>(kArmDof, kArmDof);
@@ -582,11 +601,11 @@ void BimanualMotionAdaptation::reduceClosedForm() {
   r.C.block<kArmDof, kArmDof>(0, 0) = problem_.C.block<kArmDof, kArmDof>(0, 0);
   r.C.block<kArmDof, kW>(0, kNullQ) = problem_.C.block<kArmDof, kW>(0, kQ);
   r.C.block<kArmDof, kNullQ>(kArmDof, 0).noalias() = tr.lazyProduct(zr);
-  r.C.block<kArmDof, kW>(kArmDof, kNullQ).noalias() = jr.lazyProduct(zw_r);
+  r.C.block<kArmDof, kW>(kArmDof, kNullQ) = -timesShear(jr, shear_);
   r.C.block<kC, kW>(kQ, kNullQ) = problem_.C.block<kC, kW>(kQ, kQ);
-  r.C.block<kC, kW>(kQ + kC, kNullQ).noalias() = cr.lazyProduct(zw_r);
+  r.C.block<kC, kW>(kQ + kC, kNullQ) = -timesShear(cr, shear_);
   r.C.block<kArmDof, kNullQ>(kRows, 0) = zr;
-  r.C.block<kW, kW>(kRows + kArmDof, kNullQ) = zw_r;
+  r.C.block<kW, kW>(kRows + kArmDof, kNullQ) = zw_.bottomRows<kW>();
   // The sides moved by C·x₀, which only the right arm's rows see.
   r.l.head<kRows>() = problem_.l;
   r.u.head<kRows>() = problem_.u;

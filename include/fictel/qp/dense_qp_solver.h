@@ -95,7 +95,7 @@ class DenseQpSolver {
   void solveR(int q);  // r_ ← R⁻¹ d_[0:q)
   void closedFormPrimalDual(const QpProblem& p);
   int selectViolated(const QpProblem& p, int& side, double& slack);
-  void computeRowNorms();  // inv_norm_ from row_sq_ (C's rows: all, or lazily if bounds_first_)
+  void computeRowNorms();  // inv_norm_ from row_sq_ (C's rows: all, or lazily; see solve())
   double rowInvNorm(const QpProblem& p, int id);  // 1/‖C row‖ of constraint id, cached
   // Equalities with full steps, then the `count` listed inequalities into the factorisation and
   // the closed-form point of that active set. False (certificate written) if the equalities
@@ -117,7 +117,7 @@ class DenseQpSolver {
   // Objective and KKT residuals; `checked`: reuse what a passed checkOptimality() measured.
   void fillQuality(const QpProblem& p, SolveReport& report, bool checked);
   bool validate(const QpProblem& p,
-                SolveReport& report);  // also fills row_sq_ (A; C unless bounds_first_)
+                SolveReport& report);  // also fills row_sq_ (A; C unless lazy_row_norms_)
   // Factors H (definite: rho_ = 0) or, when H is numerically singular but semidefinite and
   // proximal_rho > 0, H + ρI (rho_ = ρ). False when H is not positive semidefinite.
   bool factorHessian(const QpProblem& p);
@@ -142,6 +142,7 @@ class DenseQpSolver {
   double max_diag_ = 0.0;   // max_i |H_ii| of the problem being solved
   int max_prox_ = 0;
   bool bounds_first_ = false;       // see selectViolated()
+  bool lazy_row_norms_ = false;     // C's row norms when first needed; see solve()
   double checked_objective_ = 0.0;  // measured by the last checkOptimality()
   double checked_stationarity_ = 0.0;
   double checked_active_residual_ = 0.0;  // largest |nᵀx − β| over the active set

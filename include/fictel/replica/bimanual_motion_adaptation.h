@@ -268,6 +268,7 @@ class BimanualMotionAdaptation {
   Eigen::HouseholderQR<Eigen::Matrix<double, 2 * kArmDof, 6>> qr_;
   Eigen::Matrix<double, 2 * kArmDof, kNullQ> zq_;
   Eigen::Matrix<double, 12, 6> zw_;
+  Mat3 shear_ = Mat3::Zero();  // S_L − S_R of the equilibrium rows (Z_w's one non-trivial block)
   Eigen::Matrix<double, 2 * kArmDof, 1> xq0_;
   Eigen::Matrix<double, 12, 1> w0_;
   Eigen::Matrix<double, kRows, 1> cx0_;
