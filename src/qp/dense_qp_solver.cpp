@@ -262,18 +262,22 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
   // rows than variables the product C·x costs more than the rest of an iteration (O(n·m) against
   // O(n²)), so there a violated bound is taken first, without the product, even if a row is worse
   // (more, cheaper iterations); otherwise the choice over all constraints saves iterations.
-  const double tol = settings_.primal_tol * (1.0 + x_.lpNorm<Eigen::Infinity>());
+  // The tolerance scales with ‖x‖∞, found in the same pass as the worst bound: the bound wins
+  // only if it is worse than the tolerance (the same choice as scanning from it).
   const int bound0 = n_eq_ + n_ineq_;
-  double worst = tol;
+  double worst = 0.0;
   int best = -1, best_side = 0;
   const std::int8_t* active = side_.data();
+  double tol = 0.0;
   {
     const double* xv = x_.data();
     const double* lo = p.lb.data();
     const double* hi = p.ub.data();
     const std::int8_t* bound_active = active + bound0;
     int best_bound = -1;
+    double x_max = 0.0;
     for (int k = 0; k < n_; ++k) {  // no branch but the comparison (active bounds never win)
+      x_max = std::max(x_max, std::abs(xv[k]));
       const double v = std::max(lo[k] - xv[k], xv[k] - hi[k]);
       const double gated = bound_active[k] != 0 ? -kInf : v;
       if (gated > worst) {
@@ -281,9 +285,12 @@ int DenseQpSolver::selectViolated(const QpProblem& p, int& side, double& slack) 
         best_bound = k;
       }
     }
-    if (best_bound >= 0) {
+    tol = settings_.primal_tol * (1.0 + x_max);
+    if (best_bound >= 0 && worst > tol) {
       best = bound0 + best_bound;
       best_side = lo[best_bound] - xv[best_bound] >= xv[best_bound] - hi[best_bound] ? 1 : -1;
+    } else {
+      worst = tol;
     }
   }
   if ((best < 0 || !bounds_first_) && n_ineq_ > 0) {
