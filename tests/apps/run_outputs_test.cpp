@@ -111,11 +111,21 @@ bool waitForLines(const fs::path& file, std::size_t min_lines, std::chrono::seco
   return false;
 }
 
+// Linux checks for a fatal signal between the pages a write(2) copies into the page cache, so a
+// SIGKILL that lands during a flush can cut it short there — and only there: at a multiple of the
+// page size (4 KiB, or of a larger folio) of the file.
+constexpr std::size_t kPage = 4096;
+
 // Every line complete (the file ends with a newline), as many fields as the header, all numbers;
-// returns the data rows.
-std::size_t checkWholeNumericRows(const std::string& text) {
+// returns the data rows. With `killed`, a last line cut at a page boundary is dropped (as
+// docs/logs.md tells readers to); a cut anywhere else fails.
+std::size_t checkWholeNumericRows(std::string text, bool killed = false) {
   EXPECT_FALSE(text.empty());
   if (text.empty()) return 0;
+  if (killed && text.back() != '\n') {
+    EXPECT_EQ(text.size() % kPage, 0u) << "a row torn off a page boundary (" << text.size() << " B)";
+    text.erase(text.rfind('\n') + 1);
+  }
   EXPECT_EQ(text.back(), '\n') << "a torn last row";
   const std::vector<std::string> ls = lines(text);
   const std::size_t n = cells(ls[0]).size();
@@ -144,7 +154,7 @@ TEST(RunOutputs, ASigkilledRunLeavesALogOfWholeParseableRows) {
   kill(c.pid(), SIGKILL);
   const int st = c.wait();
   ASSERT_TRUE(WIFSIGNALED(st));
-  const std::size_t rows = checkWholeNumericRows(slurp(d / "log.csv"));
+  const std::size_t rows = checkWholeNumericRows(slurp(d / "log.csv"), /*killed=*/true);
   EXPECT_GE(rows, 3000u) << "rows from before the kill";
   EXPECT_LT(rows, 200000u);
   EXPECT_TRUE(fs::exists(d / "config.yaml"));

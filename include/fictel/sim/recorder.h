@@ -2,8 +2,9 @@
 // bounded and reserved at construction (recording never allocates): finished rows are formatted
 // into a fixed buffer and written to the file with one write per flush, whole rows only, when the
 // buffer is full, when `flush_interval_s` of wall time has passed since the last flush, and at
-// close(). A process killed (even with SIGKILL) loses at most the rows since the last flush and
-// never leaves a partial row, short of a failing disk (docs/logs.md).
+// close(). A process killed (even with SIGKILL) loses at most the rows since the last flush; a
+// SIGKILL during a flush can cut that write at a page boundary, leaving a torn last line that
+// readers drop (docs/logs.md).
 #pragma once
 
 #include <chrono>
