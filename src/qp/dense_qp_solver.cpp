@@ -169,7 +169,6 @@ Status DenseQpSolver::configure(int n_vars, int n_eq, int n_ineq, const Settings
   centre_.setZero(n_);
   envelope_first_.assign(static_cast<std::size_t>(n_), 0);
   envelope_end_.assign(static_cast<std::size_t>(n_), n_);
-  block_start_.assign(static_cast<std::size_t>(n_), 0);
   restart_id_.assign(static_cast<std::size_t>(n_), -1);
   restart_side_.assign(static_cast<std::size_t>(n_), 0);
   cx_.setZero(n_ineq_);

@@ -162,20 +162,15 @@ void invertTransposedByColumns(const Eigen::MatrixXd& L, const int* end, Eigen::
 // running column in memory, so every step waits for the store of the step before; these sums
 // stay in registers and are independent of each other: 3.5× faster at n = 7, 2.6× at n = 14,
 // 2× on the two-arm MA's block-diagonal 14 × 14 (timed alone); slower above ~50 (strided rows).
-// Rows above the start of i's block (L block diagonal along H's envelope: a block starts at b when
-// no later row reaches left of b) are zero: written as such, not summed (the two-arm MA's
-// 8 + 6 blocks). `start` is scratch for n entries.
-void invertTransposedByDots(const Eigen::MatrixXd& L, const int* first, Eigen::MatrixXd& J,
-                            const double* inv_diag, int* start) {
+// Rows above the start of i's block are zero (L is block diagonal along H's envelope; a block
+// starts at b when no row reaches column b − 1 from b on: end[b − 1] = b): written as such, not
+// summed (the two-arm MA's 8 + 6 blocks).
+void invertTransposedByDots(const Eigen::MatrixXd& L, const int* first, const int* end,
+                            Eigen::MatrixXd& J, const double* inv_diag) {
   const auto n = static_cast<int>(L.rows());
-  int reach = n;  // min of first[k] over k ≥ b
-  for (int b = n - 1; b >= 0; --b) {
-    reach = std::min(reach, first[b]);
-    start[b] = reach;  // == b where a block starts
-  }
   int block = 0;
   for (int i = 0; i < n; ++i) {
-    if (start[i] == i) block = i;
+    if (i > 0 && end[i - 1] == i) block = i;
     const double inv_i = inv_diag[i];
     const int f = first[i];
     double* ji = &J(0, i);
@@ -190,14 +185,14 @@ void invertTransposedByDots(const Eigen::MatrixXd& L, const int* first, Eigen::M
 }
 
 void invertTransposed(const Eigen::MatrixXd& L, const int* first, const int* end,
-                      Eigen::MatrixXd& J, double* x, const double* inv_diag, int* scratch) {
+                      Eigen::MatrixXd& J, double* x, const double* inv_diag) {
   const auto n = static_cast<int>(L.rows());
   for (int i = 0; i < n; ++i) {  // the strict lower triangle, contiguous per column
     double* ji = &J(0, i);
     for (int r = i + 1; r < n; ++r) ji[r] = 0.0;
   }
   if (n <= kDotFormMaxVars) {
-    invertTransposedByDots(L, first, J, inv_diag, scratch);
+    invertTransposedByDots(L, first, end, J, inv_diag);
   } else {
     invertTransposedByColumns(L, end, J, x, inv_diag);
   }
@@ -217,8 +212,7 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
   if (max_diag_ > 0.0 &&
       cholesky(p.H, 0.0, floor, envelope_first_.data(), envelope_end_.data(), R_, d_.data())) {
     // d_ is free scratch before the first step
-    invertTransposed(R_, envelope_first_.data(), envelope_end_.data(), J_, tmp_.data(), d_.data(),
-                     block_start_.data());
+    invertTransposed(R_, envelope_first_.data(), envelope_end_.data(), J_, tmp_.data(), d_.data());
     return true;
   }
   if (!(settings_.proximal_rho > 0.0) || !(max_diag_ > 0.0)) return false;
@@ -233,8 +227,7 @@ bool DenseQpSolver::factorShifted(const QpProblem& p, double rho) {
   if (!cholesky(p.H, rho, 0.5 * rho, envelope_first_.data(), envelope_end_.data(), R_, d_.data())) {
     return false;
   }
-  invertTransposed(R_, envelope_first_.data(), envelope_end_.data(), J_, tmp_.data(), d_.data(),
-                     block_start_.data());
+  invertTransposed(R_, envelope_first_.data(), envelope_end_.data(), J_, tmp_.data(), d_.data());
   return true;
 }
 

@@ -157,7 +157,6 @@ class DenseQpSolver {
   std::vector<std::int8_t> warm_side_;
   int warm_count_ = 0;
   std::vector<int> envelope_first_, envelope_end_;  // H's envelope (hessian_factor.cpp)
-  std::vector<int> block_start_;                    // scratch of invertTransposed()
   std::vector<int> restart_id_;                     // the active set kept across a refactor()
   std::vector<std::int8_t> restart_side_;
 };
