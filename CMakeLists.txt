@@ -11,6 +11,8 @@ endif()
 
 option(FICTEL_WERROR "Treat compiler warnings as errors" ON)
 option(FICTEL_BUILD_TESTS "Build the GoogleTest suite" ON)
+set(FICTEL_TEST_LABELS ".*" CACHE STRING
+    "Regular expression: build and register only the test executables with a matching label")
 option(FICTEL_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(FICTEL_FUZZ "Build the libFuzzer targets in fuzz/ (Clang; instruments every module)" OFF)
 # The long campaigns of the config targets also run on an `undefined`-only build: ASan's allocator

@@ -21,10 +21,13 @@ fi
 # build does not show): a warning there, not an error. The sanitizers make GCC 12 report
 # -Wmaybe-uninitialized inside libstdc++'s <regex> (std::function copies in tests/layers): the
 # same.
+# Only the executables of the labels run are built, with -g1 (line tables: a report's stack still
+# names file and line): with full debug info and every executable the tree took 11 GB, more than
+# CI's disk had free.
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_CXX_FLAGS_DEBUG="-g -O1 $SAN -Wno-error=null-dereference -Wno-error=maybe-uninitialized" \
+  -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1 $SAN -Wno-error=null-dereference -Wno-error=maybe-uninitialized" \
   -DCMAKE_EXE_LINKER_FLAGS="$SAN" -DCMAKE_SHARED_LINKER_FLAGS="$SAN" \
-  -DFICTEL_WERROR=ON -DFICTEL_BUILD_BENCH=OFF
+  -DFICTEL_WERROR=ON -DFICTEL_BUILD_BENCH=OFF -DFICTEL_TEST_LABELS="$LABELS"
 cmake --build "$BUILD_DIR" --parallel "$(nproc)"
 # Every report aborts the test that caused it, with a stack trace.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1}
