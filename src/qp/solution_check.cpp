@@ -75,22 +75,27 @@ DenseQpSolver::Check DenseQpSolver::checkOptimality(const QpProblem& p) {
     if (!(residual * inv_norm <= primal_tol)) return Check::active_drift;
   }
   // Stationarity of the original problem (in proximal mode it includes ρ(x_c − x)). Hx from the
-  // lower triangle by columns (contiguous), which also gives the objective.
+  // lower triangle by columns (contiguous).
   lowerSymmetricTimes(p.H, x_, kkt_scratch_);
-  checked_objective_ = 0.5 * x_.dot(kkt_scratch_) + p.g.dot(x_);
-  // One pass for the scale max(‖Hx‖∞, ‖g‖∞, ‖Nᵀy‖∞) and the residual ‖Hx + (g + Nᵀy)‖∞; a NaN
-  // residual entry (overflow in Hx) makes the residual NaN, so the check fails.
-  double scale_max = 0.0, residual_max = 0.0;
+  // One pass for the scale max(‖Hx‖∞, ‖g‖∞, ‖Nᵀy‖∞), the residual ‖Hx + (g + Nᵀy)‖∞ and the
+  // objective; a NaN residual entry (overflow in Hx) makes the residual NaN, so the check fails.
+  // Hx is read entry by entry: a vectorised dot product's wide loads of entries just stored one by
+  // one wait for the stores to retire (HS21: the check was a seventh of the solve).
+  double scale_max = 0.0, residual_max = 0.0, xhx = 0.0, gx = 0.0;
   bool residual_nan = false;
   const double* hx = kkt_scratch_.data();
   const double* gv = p.g.data();
   const double* ny = tmp_.data();
+  const double* xv = x_.data();
   for (int i = 0; i < n_; ++i) {
     scale_max = std::max({scale_max, std::abs(hx[i]), std::abs(gv[i]), std::abs(ny[i])});
     const double res = hx[i] + (gv[i] + ny[i]);
     residual_nan |= std::isnan(res);
     residual_max = std::max(residual_max, std::abs(res));
+    xhx += xv[i] * hx[i];
+    gx += gv[i] * xv[i];
   }
+  checked_objective_ = 0.5 * xhx + gx;
   const double scale = 1.0 + scale_max;
   checked_stationarity_ = residual_nan ? std::numeric_limits<double>::quiet_NaN() : residual_max;
   if (!(checked_stationarity_ <= tol * scale)) return Check::stationarity;
