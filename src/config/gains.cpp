@@ -67,6 +67,12 @@ replica::WorkspaceEnvelope readWorkspaceEnvelope(const Config& c) {
   for (const auto& row : c.rows("safety.forbidden_spheres", 4)) {
     env.forbidden.push_back({Vec3(row[0], row[1], row[2]), row[3]});
   }
+  if (c.has("safety.max_tool_speed_m_s")) {
+    env.max_speed = c.nonNegative("safety.max_tool_speed_m_s");
+  }
+  if (c.has("safety.max_tool_angular_speed_rad_s")) {
+    env.max_angular_speed = c.nonNegative("safety.max_tool_angular_speed_rad_s");
+  }
   if (auto err = env.validate("safety"); !err.empty()) throw ConfigError("config: " + err);
   return env;
 }

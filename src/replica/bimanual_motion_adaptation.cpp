@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -304,14 +305,27 @@ const BimanualOutput& BimanualMotionAdaptation::update(const ArmPair& arms,
     failTick();
     return out_;
   }
+  // The tools' speed bound shortens both arms' steps by one factor, so that the hands keep moving
+  // as one grasp (the closure correction slows by the same factor; workspace_envelope.h).
+  std::array<JointVec, 2> steps;
+  double scale = 1.0;
+  for (int h = 0; h < 2; ++h) {
+    for (int i = 0; i < kArmDof; ++i) {
+      const int v = dqIndex(h) + i;
+      steps[h][i] = std::clamp(x_[v], problem_.lb[v], problem_.ub[v]);  // exact bounds
+    }
+    scale = std::min(
+        scale, toolSpeedScale(arm_[h].jac, steps[h], params_.arm.dt, params_.arm.envelope.max_speed,
+                              params_.arm.envelope.max_angular_speed));
+  }
   for (int h = 0; h < 2; ++h) {
     Arm& a = arm_[h];
     BimanualArmOutput& o = out_.arm[h];
-    JointVec dq;
+    const JointVec dq = scale * steps[h];
     o.active = {};
+    o.active.tool_speed = scale < 1.0;
     for (int i = 0; i < kArmDof; ++i) {
       const int v = dqIndex(h) + i;
-      dq[i] = std::clamp(x_[v], problem_.lb[v], problem_.ub[v]);  // exact bounds
       const auto bit = static_cast<std::uint8_t>(1u << i);
       const int side = boundSide(v);
       const bool from_limit = (side > 0 && (a.bounds.lower_from_limit & bit)) ||

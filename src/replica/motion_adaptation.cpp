@@ -142,6 +142,13 @@ const MotionAdaptationOutput& MotionAdaptation::update(const robot::ArmModel& mo
   for (std::size_t k = 0; k < params_.envelope.forbidden.size(); ++k) {
     if (sphere_hold_[k]) active.envelope |= static_cast<std::uint16_t>(1u << (3 + k));
   }
+  // The tool's speed bound: the same step, shorter (every row still holds; workspace_envelope.h).
+  const double s = toolSpeedScale(jac_, dq, params_.dt, params_.envelope.max_speed,
+                                  params_.envelope.max_angular_speed);
+  if (s < 1.0) {
+    dq *= s;
+    active.tool_speed = true;
+  }
   q_a_ += dq;
   const JointVec qd = dq / params_.dt;
   model.compute(q_a_, qd, data);

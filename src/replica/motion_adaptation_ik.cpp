@@ -10,8 +10,11 @@ namespace fictel::replica {
 Status solvePoseByAdaptation(const MotionAdaptationParams& params, const robot::ArmModel& model,
                              const JointVec& q_start, const math::Pose& target, JointVec& q,
                              const PoseSolveTolerance& tol) {
+  // A solver of poses, not a motion: the tool's speed bound would only take it more ticks.
+  MotionAdaptationParams solver_params = params;
+  solver_params.envelope.max_speed = solver_params.envelope.max_angular_speed = 0.0;
   MotionAdaptation ma;
-  if (Status s = ma.configure(params, model.limits(), model); !s.ok()) return s;
+  if (Status s = ma.configure(solver_params, model.limits(), model); !s.ok()) return s;
   robot::ArmData data = model.makeData();
   if (Status s = ma.reset(model, data, q_start); !s.ok()) return s;
   Vec6 e = math::poseError(target, ma.output().x_adapted);

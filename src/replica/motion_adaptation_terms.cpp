@@ -73,6 +73,20 @@ void jointStepBounds(const MotionAdaptationParams& p, const robot::JointLimits& 
   }
 }
 
+double toolSpeedScale(const Jacobian& jac, const JointVec& dq, double dt, double max_speed,
+                      double max_angular_speed) {
+  double s = 1.0;
+  if (!(max_speed > 0.0) && !(max_angular_speed > 0.0)) return s;
+  const auto bound = [&](double step, double limit) {
+    // step·s ≤ limit·dt; an unbounded axis (0) or a step already within it leaves s.
+    if (limit > 0.0 && step * s > limit * dt) s = limit * dt / step;
+  };
+  const Vec6 dx = jac * dq;
+  bound(dx.head<3>().norm(), max_speed);
+  bound(dx.tail<3>().norm(), max_angular_speed);
+  return s;
+}
+
 void updateTorqueAllowance(const JointVec& tau_limit, const JointVec& tau, bool set,
                            JointVec& allowance) {
   for (int i = 0; i < kArmDof; ++i) {

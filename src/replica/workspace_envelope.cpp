@@ -29,6 +29,12 @@ std::string WorkspaceEnvelope::validate(std::string_view prefix) const {
       return row + " radius must be finite and > 0";
     }
   }
+  if (!(std::isfinite(max_speed) && max_speed >= 0.0)) {
+    return p + ".max_tool_speed_m_s must be finite and >= 0 (0: none)";
+  }
+  if (!(std::isfinite(max_angular_speed) && max_angular_speed >= 0.0)) {
+    return p + ".max_tool_angular_speed_rad_s must be finite and >= 0 (0: none)";
+  }
   return {};
 }
 

@@ -1,8 +1,8 @@
 // The safety envelope in closed-loop teleoperation (contact-hold: 0.25 s one way, 10 Hz feedback,
 // realistic sensing). A workspace floor set 8 mm above the table keeps the tool off it although
 // the operator presses 5 cm down; a forbidden sphere round the soft block's press point keeps the
-// tool out of it; a ceiling on the contact force caps the IC and the FC; bad safety values are
-// refused by name.
+// tool out of it; a ceiling on the contact force caps the IC and the FC; a bound on the tool's
+// speed slows the real tool; bad safety values are refused by name.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -125,6 +125,30 @@ TEST(SafetyEnvelopeLoop, AContactForceCeilingCapsTheIcAndTheFc) {
   EXPECT_NEAR(fc_peak, 20.0, 1.5);
 }
 
+// The largest value of a column of a run's log.
+double columnMax(const std::string& dir, const std::string& column) {
+  const auto cols =
+      readColumns(std::filesystem::path(::testing::TempDir()) / dir / "log.csv", {column});
+  return *std::max_element(cols[0].values.begin(), cols[0].values.end());
+}
+
+TEST(SafetyEnvelopeLoop, AToolSpeedBoundSlowsTheRealToolAndTheHoldStays) {
+  // The adapted pose's steps follow the commands' irregular arrival (jitter, a 10 Hz feedback):
+  // up to 0.9 m/s for a tick without a bound. The real tool (measured TCP, the IC's tracking
+  // behind the adapted pose) moves at 0.08 m/s at most here; 0.03 m/s holds it there (the IC's
+  // lag overshoots a little), and the presses are still made and held.
+  const nlohmann::json s = run("envelope_speed", {"safety.max_tool_speed_m_s=0.03"});
+  SCOPED_TRACE(s.dump());
+  EXPECT_EQ(s["plant_fault"], "");
+  EXPECT_TRUE(s["stable"].get<bool>());
+  EXPECT_EQ(s["contact_episodes"], 2);
+  EXPECT_EQ(s["hold_min_within_band"].get<double>(), 1.0);
+  const double v = columnMax("envelope_speed", "tcp_speed");
+  std::printf("tool speed bound 0.03 m/s: fastest measured TCP %.4f m/s\n", v);
+  EXPECT_LE(v, 0.03 * 1.3);
+  EXPECT_GE(v, 0.03 * 0.8);  // the bound, not the script, set the pace
+}
+
 TEST(SafetyEnvelopeLoop, BadSafetyValuesAreRefusedByName) {
   auto error = [](const std::vector<std::string>& sets) {
     try {
@@ -141,6 +165,11 @@ TEST(SafetyEnvelopeLoop, BadSafetyValuesAreRefusedByName) {
             std::string::npos);
   EXPECT_NE(error({"safety.forbidden_spheres=[[0.5, 0, 0.5, -1]]"})
                 .find("safety.forbidden_spheres[0] radius"),
+            std::string::npos);
+  EXPECT_NE(error({"safety.max_tool_speed_m_s=-0.1"}).find("safety.max_tool_speed_m_s"),
+            std::string::npos);
+  EXPECT_NE(error({"safety.max_tool_angular_speed_rad_s=nan"})
+                .find("safety.max_tool_angular_speed_rad_s"),
             std::string::npos);
 }
 

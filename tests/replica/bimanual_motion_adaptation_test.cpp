@@ -3,6 +3,7 @@
 // QP's answer is the optimum (KKT residuals), while the hands carry the object to its target.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -178,6 +179,38 @@ TEST_F(BimanualTest, CarriesTheObjectToItsTargetWithTheGraspClosed) {
   EXPECT_LT(e.head<3>().norm(), 1e-3);
   EXPECT_LT(e.tail<3>().norm(), 1e-2);
   // The hands kept their grasp while the object moved 7 cm and turned 14°.
+  EXPECT_LT(max_closure_, 5e-4);
+}
+
+// The tools' speed bound (safety.max_tool_speed_m_s) shortens both arms' steps by one factor: no
+// hand moves faster than it, the grasp stays closed as tightly as unbounded, the object gets there.
+TEST_F(BimanualTest, TheToolSpeedBoundSlowsBothHandsAlikeAndKeepsTheGrasp) {
+  params_.arm.envelope.max_speed = 0.03;
+  ASSERT_TRUE(engage(0.01).ok());
+  const math::Pose start = ma_.output().object_pose;
+  run(start, 300);
+  squeezed_ = true;
+  math::Pose target = start;
+  target.p += Vec3(0.04, 0.02, 0.05);
+  target.q = Quat(Eigen::AngleAxisd(0.25, Vec3::UnitZ()));
+  double v_max = 0.0;
+  int bound = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const std::array<Vec3, 2> p{ma_.output().arm[0].x_adapted.p, ma_.output().arm[1].x_adapted.p};
+    run(target, 1);
+    ASSERT_FALSE(HasFailure()) << "tick " << k;
+    for (int h = 0; h < 2; ++h) {
+      v_max = std::max(v_max, (ma_.output().arm[h].x_adapted.p - p[h]).norm() / params_.arm.dt);
+      EXPECT_EQ(ma_.output().arm[h].active.tool_speed, ma_.output().arm[0].active.tool_speed);
+    }
+    bound += ma_.output().arm[0].active.tool_speed;
+  }
+  std::printf("fastest hand %.5f m/s, the bound on %d ticks\n", v_max, bound);
+  EXPECT_LE(v_max, params_.arm.envelope.max_speed * 1.002);
+  EXPECT_GT(bound, 1000);  // 7 cm at 3 cm/s: more than 2 s of bound ticks
+  const Vec6 e = math::poseError(target, ma_.output().object_pose);
+  EXPECT_LT(e.head<3>().norm(), 1e-3);
+  EXPECT_LT(e.tail<3>().norm(), 1e-2);
   EXPECT_LT(max_closure_, 5e-4);
 }
 

@@ -9,10 +9,12 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
 #include <fictel/replica/motion_adaptation.h>
+#include <fictel/replica/motion_adaptation_terms.h>
 
 #include "alloc_counter.h"
 #include "motion_adaptation_test_support.h"
@@ -192,9 +194,110 @@ TEST(WorkspaceEnvelope, APoseResetOutsideIsNeverMovedFurtherOutAndComesBack) {
   EXPECT_LT((rig.p() - back.p).norm(), 1e-4);
 }
 
+// Angle [rad] between two orientations.
+double angleBetween(const Quat& a, const Quat& b) {
+  return 2.0 * std::acos(std::min(1.0, std::abs(a.dot(b))));
+}
+
+TEST(WorkspaceEnvelope, TheToolSpeedScaleIsTheLargestWithinBothBounds) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double dt = 1e-3, v = 0.1, w = 0.5;
+  int scaled = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    Jacobian jac;
+    JointVec dq;
+    for (int i = 0; i < 6 * kArmDof; ++i) jac.data()[i] = n(rng);
+    for (int i = 0; i < kArmDof; ++i) dq[i] = 4e-5 * n(rng);
+    const double s = toolSpeedScale(jac, dq, dt, v, w);
+    const Vec6 dx = jac * (s * dq);
+    ASSERT_GT(s, 0.0);
+    ASSERT_LE(s, 1.0);
+    EXPECT_LE(dx.head<3>().norm(), v * dt * (1.0 + 1e-12));
+    EXPECT_LE(dx.tail<3>().norm(), w * dt * (1.0 + 1e-12));
+    if (s < 1.0) {  // the largest: one of the bounds is met with equality
+      ++scaled;
+      EXPECT_NEAR(std::max(dx.head<3>().norm() / v, dx.tail<3>().norm() / w), dt, 1e-15);
+    }
+    EXPECT_EQ(toolSpeedScale(jac, dq, dt, 0.0, 0.0), 1.0);  // no bound
+  }
+  EXPECT_GT(scaled, 100);
+  EXPECT_LT(scaled, 900);
+}
+
+// A clinician's tool speed bound holds whatever the target (far jumps, across the forbidden
+// sphere, whose surface the pose would otherwise race around at the joints' speed), and the
+// targets are still reached, later.
+TEST(WorkspaceEnvelope, TheAdaptedToolNeverMovesFasterThanTheSpeedBound) {
+  const math::Pose home = homePose();
+  WorkspaceEnvelope env = envelopeAround(home.p);
+  const double dt = MotionAdaptationParams{}.dt;
+  // The fastest the same targets move the tool without a bound.
+  const auto fastest = [&](const WorkspaceEnvelope& e, int& bound_ticks, double& miss) {
+    Rig rig(e);
+    std::mt19937 rng(11);
+    double v_max = 0.0, w_max = 0.0;
+    bound_ticks = 0;
+    miss = 0.0;
+    for (int trial = 0; trial < 12; ++trial) {
+      math::Pose target = test::randomNearbyPose(rng, home, 0.15, 0.5);
+      if (trial % 3 == 0) {  // straight across the sphere, to its far side
+        const ForbiddenSphere& s = e.forbidden[0];
+        target.p = s.center + (s.center - rig.p()).normalized() * (s.radius + 0.01);
+      }
+      for (int k = 0; k < 4000; ++k) {
+        const math::Pose before = rig.ma.output().x_adapted;
+        const MotionAdaptationOutput& o = rig.ma.update(rig.model, rig.data, target);
+        EXPECT_EQ(o.status, MotionAdaptationStatus::ok);
+        v_max = std::max(v_max, (o.x_adapted.p - before.p).norm() / dt);
+        w_max = std::max(w_max, angleBetween(o.x_adapted.q, before.q) / dt);
+        bound_ticks += o.active.tool_speed;
+      }
+      if (trial % 3 != 0 && e.clearance(target.p) > 0.0) {
+        miss = std::max(miss, math::poseError(target, rig.ma.output().x_adapted).norm());
+      }
+    }
+    return std::make_pair(v_max, w_max);
+  };
+  int bound_ticks = 0;
+  double miss = 0.0;
+  const auto [v_free, w_free] = fastest(env, bound_ticks, miss);
+  EXPECT_EQ(bound_ticks, 0);
+  env.max_speed = 0.1;
+  env.max_angular_speed = 0.5;
+  ASSERT_EQ(env.validate("safety"), "");
+  const auto [v, w] = fastest(env, bound_ticks, miss);
+  std::printf(
+      "tool speed %.3f m/s, %.3f rad/s without the bound; %.6f m/s, %.6f rad/s with it "
+      "(bound on %d ticks); the farthest reachable target missed by %.2g\n",
+      v_free, w_free, v, w, bound_ticks, miss);
+  EXPECT_GT(v_free, 3.0 * env.max_speed);  // the same targets, unbounded: much faster
+  EXPECT_GT(w_free, 1.5 * env.max_angular_speed);
+  // The bound is on the linearised step; the pose itself moves by it up to second order (the
+  // Jacobian's change over a step of ~0.1 mrad: 0.05 % measured).
+  EXPECT_LE(v, env.max_speed * 1.002);
+  EXPECT_LE(w, env.max_angular_speed * 1.002);
+  EXPECT_GT(bound_ticks, 1000);
+  EXPECT_LT(miss, 1e-3);  // 4 s is enough to get there at the bounded speed
+}
+
+TEST(WorkspaceEnvelope, ABadToolSpeedBoundIsRefusedByName) {
+  WorkspaceEnvelope env;
+  env.max_speed = -0.1;
+  EXPECT_NE(env.validate("safety").find("safety.max_tool_speed_m_s"), std::string::npos);
+  env.max_speed = std::numeric_limits<double>::infinity();
+  EXPECT_NE(env.validate("safety").find("safety.max_tool_speed_m_s"), std::string::npos);
+  env.max_speed = 0.25;
+  env.max_angular_speed = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(env.validate("safety").find("safety.max_tool_angular_speed_rad_s"), std::string::npos);
+  env.max_angular_speed = 0.0;
+  EXPECT_EQ(env.validate("safety"), "");
+}
+
 TEST(WorkspaceEnvelope, TheUpdateWithAnEnvelopeAllocatesNothing) {
   const math::Pose home = homePose();
-  const WorkspaceEnvelope env = envelopeAround(home.p);
+  WorkspaceEnvelope env = envelopeAround(home.p);
+  env.max_speed = 0.1;  // the speed bound's step scaling too
   Rig rig(env);
   std::mt19937 rng(9);
   fictel::testing::AllocationGuard guard;

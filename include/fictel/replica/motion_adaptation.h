@@ -27,7 +27,9 @@
 // back to τ_lim as the overload is worked off. So for any q_a within [q_min, q_max], Δq = 0 is
 // feasible (up to the last step's O(Δq²) linearisation excess, which the rows pull back) and
 // the QP has a solution; a q_a outside [q_min, q_max] makes the bounds inconsistent and the QP
-// fails (the MA never plans from a state the robot cannot be in).
+// fails (the MA never plans from a state the robot cannot be in). The envelope's tool speed bound
+// then shortens the QP's step (workspace_envelope.h), which keeps every row since Δq = 0 is
+// feasible.
 //
 // The ArmData passed in is dedicated to the MA: it is computed at q_a, never at the measured q
 // (the IC has its own). reset() and every successful update() leave it at the new q_a, which is
@@ -62,7 +64,8 @@ struct MotionAdaptationActiveSet {
   std::uint8_t torque = 0;       ///< static torque on its limit
   /// Envelope rows on their bound: bits 0–2 the box's x, y, z faces, bit 3 + k sphere k.
   std::uint16_t envelope = 0;
-  bool any() const { return (joint_limit | velocity | torque) != 0 || envelope != 0; }
+  bool tool_speed = false;  ///< the step was shortened to the envelope's tool speed bound
+  bool any() const { return (joint_limit | velocity | torque) != 0 || envelope != 0 || tool_speed; }
 };
 
 struct MotionAdaptationOutput {

@@ -44,4 +44,9 @@ void jointStepBounds(const MotionAdaptationParams& p, const robot::JointLimits& 
 void updateTorqueAllowance(const JointVec& tau_limit, const JointVec& tau, bool set,
                            JointVec& allowance);
 
+/// The factor s ∈ (0, 1] that brings the step's linearised tool speed, ‖J_p·Δq‖/dt and
+/// ‖J_r·Δq‖/dt, within `max_speed` and `max_angular_speed` (0: unbounded); 1 when it is.
+double toolSpeedScale(const Jacobian& jac, const JointVec& dq, double dt, double max_speed,
+                      double max_angular_speed);
+
 }  // namespace fictel::replica

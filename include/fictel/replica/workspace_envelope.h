@@ -8,6 +8,9 @@
 // further out but is free to come back: each side is relaxed to 0 when it excludes Δq = 0, so the
 // QP stays feasible. The IC tracks the adapted pose, so the tool itself may overshoot a boundary
 // by its tracking lag — or be pushed across by the patient; the IC then pulls it back.
+// Speed: the step the QP returns is shortened (Δq scaled by one factor ≤ 1, its direction kept)
+// until the adapted pose's linearised speed, J_p·Δq/dt and J_r·Δq/dt, is within the bounds. The
+// feasible set is convex and holds Δq = 0, so the shorter step meets every row the QP's did.
 #pragma once
 
 #include <string>
@@ -30,6 +33,8 @@ struct WorkspaceEnvelope {
   Vec3 box_min = Vec3::Zero();  ///< [m] world, < box_max per axis
   Vec3 box_max = Vec3::Zero();
   std::vector<ForbiddenSphere> forbidden;  ///< at most kMaxForbidden
+  double max_speed = 0.0;                  ///< [m/s] of the adapted tool (control site); 0: none
+  double max_angular_speed = 0.0;          ///< [rad/s] of its orientation; 0: none
 
   /// Empty when usable; otherwise a message naming "<prefix>.<field>".
   std::string validate(std::string_view prefix) const;
