@@ -7,8 +7,8 @@ safety:
     min: [0.25, -0.45, 0.25]  # [m] world
     max: [0.85, 0.45, 0.95]   # [m] world
   forbidden_spheres: []     # rows [cx, cy, cz, r] [m] world: the tool never enters them (≤ 8)
-  max_tool_speed_m_s: 0.25  # [m/s] the adapted tool's speed (0: none; the joints' own bounds
-                            # allow > 3 m/s): ISO/TS 15066's reduced speed
+  max_tool_speed_m_s: 0.0   # [m/s] the adapted tool's speed; 0: none (the joints' own bounds
+                            # allow > 3 m/s; ISO/TS 15066's reduced speed is 0.25)
   max_tool_angular_speed_rad_s: 0.0  # [rad/s] its turning rate; 0: none (the scalpel's operator
                             # turns the blade at 4 rad/s between cuts)
   force_control_reach_m: 0.05  # [m] how far the FC may hold the target from the operator's
