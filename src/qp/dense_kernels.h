@@ -25,6 +25,17 @@ inline double laneDot(const double* a, const double* b, int n) {
   return s;
 }
 
+/// Multipliers r_j at or below this fraction of max|r| are taken as rounding noise, not as a
+/// constraint that could give way; an exact zero would turn rounding into huge dual steps.
+inline constexpr double kRatioTestRelTol = 1e-12;
+
+/// H is factored as is when every Cholesky pivot exceeds this fraction of max_i H_ii.
+inline constexpr double kDefinitePivotRel = 1e-12;
+
+/// Up to this many variables a problem solved cold takes the small-problem path
+/// (small_problem_path.cpp; Settings::small_problem_path).
+inline constexpr int kSmallPathMaxVars = 6;
+
 /// Up to this many variables the solver's matrix-vector products run as the plain loops below:
 /// Eigen's gemv costs more in per-call set-up than the product of a few entries (HS21, n = 2).
 inline constexpr int kSmallProduct = 6;

@@ -88,10 +88,6 @@ void zeroFill(T* a, int n) {
   }
 }
 
-// Multipliers r_j at or below this fraction of max|r| are taken as rounding noise, not as a
-// constraint that could give way; an exact zero would turn rounding into huge dual steps.
-constexpr double kRatioTestRelTol = 1e-12;
-
 // Rows per variable from which a violated bound is chosen before the rows are scanned (see
 // selectViolated): measured on the Maros–Meszaros set, the DUALC family (25–60 rows per
 // variable) gains 2×, problems with about one row per variable lose 30–50 % in extra iterations.
@@ -521,7 +517,7 @@ DenseQpSolver::Inner DenseQpSolver::runDualIterations(const QpProblem& p, SolveR
       // Dual step length: the first active inequality whose multiplier reaches zero.
       double r_max = 0.0;
       for (int j = 0; j < q; ++j) r_max = std::max(r_max, std::abs(r_(j)));
-      const double r_tol = kRatioTestRelTol * r_max;
+      const double r_tol = detail::kRatioTestRelTol * r_max;
       double t1 = kInf;
       int block = -1;
       for (int j = q_eq_; j < q; ++j) {
@@ -593,6 +589,11 @@ SolveStatus DenseQpSolver::solve(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
     fillQuality(p, report, false);
     return finish(status);
   };
+  if (settings_.small_problem_path && configured_ && n_ <= detail::kSmallPathMaxVars &&
+      !settings_.warm_start && !bounds_first_ && solveSmall(p, x, report)) {
+    return SolveStatus::optimal;
+  }
+  report = SolveReport{};  // nothing of a small-path attempt counts
   const int warm = settings_.warm_start ? warm_count_ : 0;
   // Few rows are violated where most are far from binding (bounds first) or after a warm start
   // (the last tick's active set is taken as it stands): there a row's norm is computed when the

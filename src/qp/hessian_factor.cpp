@@ -6,12 +6,12 @@
 
 #include <fictel/qp/dense_qp_solver.h>
 
+#include "dense_kernels.h"
+
 namespace fictel::qp {
 
 namespace {
 
-// H is factored as is when every pivot exceeds this fraction of max_i H_ii.
-constexpr double kDefinitePivotRel = 1e-12;
 // Schur-complement pivots down to −kSemidefiniteTolRel·max_i H_ii count as rounding of a zero
 // eigenvalue (the MM set's semidefinite Hessians leave pivots of ~1e-13 relative).
 constexpr double kSemidefiniteTolRel = 1e-9;
@@ -206,7 +206,7 @@ bool DenseQpSolver::factorHessian(const QpProblem& p) {
   for (int i = 0; i < n; ++i) max_diag_ = std::max(max_diag_, std::abs(p.H(i, i)));
   rho_ = 0.0;
   const double floor =
-      std::max(kDefinitePivotRel, n * std::numeric_limits<double>::epsilon()) * max_diag_;
+      std::max(detail::kDefinitePivotRel, n * std::numeric_limits<double>::epsilon()) * max_diag_;
   envelope(p.H, envelope_first_.data(), envelope_end_.data());
   // R_ is free until a constraint is added: it holds L.
   if (max_diag_ > 0.0 &&

@@ -88,7 +88,9 @@ DenseQpSolver::Check DenseQpSolver::checkOptimality(const QpProblem& p) {
   const double* ny = tmp_.data();
   const double* xv = x_.data();
   for (int i = 0; i < n_; ++i) {
-    scale_max = std::max({scale_max, std::abs(hx[i]), std::abs(gv[i]), std::abs(ny[i])});
+    // (pairwise: std::max of a list goes through the stack, a store-forwarding stall per entry)
+    scale_max =
+        std::max(std::max(scale_max, std::abs(hx[i])), std::max(std::abs(gv[i]), std::abs(ny[i])));
     const double res = hx[i] + (gv[i] + ny[i]);
     residual_nan |= std::isnan(res);
     residual_max = std::max(residual_max, std::abs(res));

@@ -68,11 +68,7 @@ TEST(DdsChannel, CommandsArriveIntactInOrderWithTheirTopicName) {
   int received = 0, out_of_order = 0, different = 0;
   std::uint64_t last_seq = 0;
   link::Command sent{};
-  for (int i = 0; i < kN; ++i) {
-    sent.k_h = 0.001 * i;
-    sent.arms[0].p_W_ee_d = {0.4 + 1e-4 * i, -0.1, 0.3};
-    ASSERT_EQ(tx.publish(sent, clock.now()), link::SendResult::kQueued);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const auto take = [&] {
     link::Command got{};
     double arrival = 0.0;
     while (rx.poll(clock.now(), got, &arrival)) {
@@ -87,10 +83,26 @@ TEST(DdsChannel, CommandsArriveIntactInOrderWithTheirTopicName) {
       if (!link::testing::firstDifference(expect, got).empty()) ++different;
       EXPECT_GE(arrival, got.header.send_time_s) << "same clock: it cannot arrive before it left";
     }
+  };
+  for (int i = 0; i < kN; ++i) {
+    sent.k_h = 0.001 * i;
+    sent.arms[0].p_W_ee_d = {0.4 + 1e-4 * i, -0.1, 0.3};
+    ASSERT_EQ(tx.publish(sent, clock.now()), link::SendResult::kQueued);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    take();
   }
-  // Keep-last 1: a sample not yet taken when the next one arrives is replaced (the I/O thread
-  // may wait for a core when the machine is busy); on an idle loopback nearly all arrive.
-  EXPECT_GE(received, kN / 2);
+  // Keep-last 1: a sample not yet taken when the next one arrives is replaced, so how many arrive
+  // depends on how often the I/O thread gets a core (on an idle loopback nearly all; 144 of 300
+  // were seen with a build on both cores). What keep-last promises is that the newest one is
+  // never lost: it arrives.
+  EXPECT_TRUE(waitFor(
+      [&] {
+        take();
+        return last_seq == static_cast<std::uint64_t>(kN - 1);
+      },
+      5.0))
+      << "the last command never arrived (newest: " << last_seq << ")";
+  EXPECT_GE(received, kN / 10);
   EXPECT_EQ(out_of_order, 0);
   EXPECT_EQ(different, 0);
   EXPECT_EQ(rx.counters().rejected_malformed, 0u);

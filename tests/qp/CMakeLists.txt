@@ -12,3 +12,5 @@ endif()
 fictel_add_test(test_qp_maros SOURCES maros_meszaros_test.cpp maros_meszaros.cpp CORE LABELS maros)
 fictel_add_test(test_qp_truthful_status SOURCES dense_qp_truthful_status_test.cpp random_qp.cpp CORE
                 LABELS property)
+fictel_add_test(test_qp_small_path SOURCES dense_qp_small_path_test.cpp random_qp.cpp CORE
+                LABELS property)

@@ -1,7 +1,7 @@
 // solve() must not touch the heap: tests/support/alloc_counter.h counts operator new and the C
 // allocator (Eigen allocates with std::malloc) while a solve runs, over all code paths (optimal,
 // degenerate, infeasible, warm start, iteration limit, semidefinite H (proximal iterations),
-// inaccurate, non-convex and invalid input).
+// inaccurate, non-convex and invalid input), on the general and the small-problem path.
 #include <atomic>
 #include <cmath>
 #include <cstddef>
@@ -56,7 +56,8 @@ TEST(DenseQpNoAlloc, SolveNeverAllocates) {
   for (int i = 0; i < 600; ++i) {
     std::mt19937 rng(77 + i);
     const auto fam = static_cast<Family>(i % 3);
-    GeneratedQp gq = randomQp(rng, fam);
+    // Every fourth problem small and solved cold: the small-problem path (and its fallbacks).
+    GeneratedQp gq = i % 4 == 1 ? randomQp(rng, fam, 1, 6, 12) : randomQp(rng, fam);
     QpProblem& p = gq.problem;
     Settings s;
     s.warm_start = i % 2 == 0;

@@ -201,7 +201,7 @@ void injectInfeasibility(std::mt19937& rng, GeneratedQp& gq) {
     gq.what = "infeasible: row sum above the box";
     return;
   }
-  if (kind == 4 && me >= 1) {
+  if (kind == 4 && me >= 1 && n >= 2) {
     // x₀ + x₁ = 2 + gap with x₀, x₁ ≤ 1.
     p.A.row(0).setZero();
     p.A(0, 0) = p.A(0, 1) = 1.0;

@@ -124,6 +124,12 @@ class DenseQpSolver {
   bool factorShifted(const QpProblem& p, double rho);  // H + ρI, ρ > 0
   void unconstrainedMinimum();                         // x = −JJᵀg
   void storeWarmStart();
+  // A problem of at most 6 variables solved cold, on the small-problem path
+  // (small_problem_path.cpp): true when it solved it (optimal, checked, report filled); false
+  // when the general path is needed (anything but a clean solve), having claimed nothing.
+  bool solveSmall(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x, SolveReport& report);
+  template <int N>  // N = n_vars: every loop over the variables has a known length
+  bool solveSmallOf(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x, SolveReport& report);
 
   Settings settings_;
   int n_ = 0, n_eq_ = 0, n_ineq_ = 0, max_iter_ = 0;

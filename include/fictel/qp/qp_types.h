@@ -48,6 +48,11 @@ struct Settings {
   /// solve (O(n² + n·m)) instead of reusing what the check before `optimal` measured: the
   /// stationarity and active-set residuals exactly, the inactive rows from the final scan.
   bool compute_kkt_residuals = false;
+  /// Problems of at most 6 variables solved without warm start take a compact path: the same
+  /// method, tolerances and check before `optimal` in one body (a solve there is 0.1–0.3 µs and the
+  /// general path's fixed costs were a third of it); any problem it does not solve cleanly is
+  /// solved again on the general path. false: always the general path (the tests compare them).
+  bool small_problem_path = true;
 };
 
 /// What one solve did and how good its answer is. Objective and residuals are filled whenever a
@@ -60,8 +65,9 @@ struct SolveReport {
   int active_set_size = 0;      ///< Active constraints at the end (equalities included).
   int proximal_iterations = 0;  ///< Re-centrings of the proximal term (0: H was definite).
   int refinements = 0;          ///< Re-factorisations after a failed check (0 on a clean solve).
-  double objective = 0.0;       ///< ½xᵀHx + gᵀx at the returned x (original H).
-  double stationarity = 0.0;    ///< ‖Hx + g + Aᵀy_eq + Cᵀy_in + y_bd‖∞
+  bool small_problem_path = false;  ///< Solved on the small-problem path (Settings).
+  double objective = 0.0;           ///< ½xᵀHx + gᵀx at the returned x (original H).
+  double stationarity = 0.0;        ///< ‖Hx + g + Aᵀy_eq + Cᵀy_in + y_bd‖∞
   double primal_feasibility = 0.0;  ///< largest violation of A x = b, l ≤ Cx ≤ u, lb ≤ x ≤ ub
   double dual_feasibility = 0.0;    ///< largest dual on a side that is infinite (wrong sign)
   double complementarity = 0.0;     ///< largest |y_j|·(distance of row j to the side y_j pushes)
