@@ -8,7 +8,10 @@ fictel_add_module(qp SOURCES qp_problem.cpp kkt_residuals.cpp hessian_factor.cpp
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(fictel_qp PRIVATE -fno-tree-loop-distribute-patterns)
 endif()
-# The solver never reads errno; without this GCC calls libm's sqrt (through the PLT) wherever it
-# cannot prove the argument non-negative, e.g. every Cholesky pivot, instead of one sqrtsd.
-# sqrt is correctly rounded either way, so the results are the same bits.
-target_compile_options(fictel_qp PRIVATE -fno-math-errno)
+# The solver never reads errno; without -fno-math-errno GCC calls libm's sqrt (through the PLT)
+# wherever it cannot prove the argument non-negative — every Cholesky pivot, every Givens
+# rotation — instead of one sqrtsd (sqrt is correctly rounded either way: the same bits).
+# Measured: DUAL1–4 −10 to −21 %, QPCBLEND and QPCBOEI2 −9 to −14 % (docs/qp.md, session 21).
+# Nothing interposes the solver's functions, so with -fno-semantic-interposition the compiler may
+# inline them within a file although the module is built position-independent (HS118 −1 %).
+target_compile_options(fictel_qp PRIVATE -fno-math-errno -fno-semantic-interposition)

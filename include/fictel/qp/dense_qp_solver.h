@@ -22,6 +22,10 @@
 // Semidefinite H: proximal-point iterations on H + ρI (see Settings::proximal_rho), each inner
 // problem warm-started from the previous active set and factorisation (only g changes).
 //
+// Small problems: at most 6 variables solved cold take a second body of the same method and check
+// (small_problem_path.cpp; Settings::small_problem_path), which hands back to the general path
+// anything but a clean solve.
+//
 // Real time: configure() allocates everything; solve() performs no heap allocation, throws nothing
 // and does no I/O.
 #pragma once
