@@ -8,19 +8,7 @@
 #include "dense_kernels.h"
 
 namespace fictel::qp {
-namespace {
-
-// Rotates the column pair (a, b) of length n: a ← c·a + s·b, b ← −s·a + c·b.
-inline void rotateColumns(double* a, double* b, int n, double c, double s) {
-  for (int i = 0; i < n; ++i) {
-    const double ai = a[i];
-    const double bi = b[i];
-    a[i] = c * ai + s * bi;
-    b[i] = c * bi - s * ai;
-  }
-}
-
-}  // namespace
+using detail::rotateColumns;
 
 double DenseQpSolver::sideBound(const QpProblem& p, int id, int side) const {
   switch (kindOf(id)) {

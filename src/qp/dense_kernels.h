@@ -49,6 +49,17 @@ inline double colSum(const double* a, int ld, int i, int cols, const double* x) 
   return c;
 }
 
+/// Rotates the column pair (a, b) of length n: a ← c·a + s·b, b ← −s·a + c·b (a Givens rotation
+/// of two columns of J).
+inline void rotateColumns(double* a, double* b, int n, double c, double s) {
+  for (int i = 0; i < n; ++i) {
+    const double ai = a[i];
+    const double bi = b[i];
+    a[i] = c * ai + s * bi;
+    b[i] = c * bi - s * ai;
+  }
+}
+
 /// out = Jᵀv for the n×n matrix J: laneDot per column for small n, Eigen's gemv otherwise (for
 /// n = 1 Eigen takes a dot product instead).
 inline void transposedTimes(const Eigen::MatrixXd& J, const Eigen::VectorXd& v,

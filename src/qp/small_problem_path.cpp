@@ -80,16 +80,9 @@ FICTEL_INLINE inline double sumOf(const double* a, int count) {
   return (s0 + s1) + (s2 + s3);
 }
 
-inline void rotateColumns(double* a, double* b, int n, double c, double s) {
-  for (int i = 0; i < n; ++i) {
-    const double ai = a[i];
-    const double bi = b[i];
-    a[i] = c * ai + s * bi;
-    b[i] = c * bi - s * ai;
-  }
-}
-
 }  // namespace
+
+using detail::rotateColumns;
 
 bool DenseQpSolver::solveSmall(const QpProblem& p, Eigen::Ref<Eigen::VectorXd> x,
                                SolveReport& report) {
