@@ -4,6 +4,7 @@
 // 14 two-sided torque-limit rows + 30 one-sided rows (contact/cone-like). ALGLIB's dense QP
 // solves the same seeded set as the reference.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -201,6 +202,82 @@ void BM_QpOursWarm(benchmark::State& state) {
   state.counters["failures"] = static_cast<double>(failures);
 }
 BENCHMARK(BM_QpOursWarm)->Name("qp_ours_warm");
+
+// Small problems (2–6 variables: a Cartesian or joint sub-problem, a force allocation): seeded
+// random definite H, box bounds, a few two-sided rows, the unconstrained minimum outside the box
+// for about half of them. A solve takes 0.1–0.3 µs, close to the clock's own cost, so each sample
+// times a batch of consecutive problems and reports the mean per solve. `qp_small` takes the
+// small-problem path (docs/qp.md), `qp_small_general` the general path on the same problems.
+constexpr int kSmallProblems = 1024, kSmallBatch = 64;
+
+const std::vector<qp::QpProblem>& smallProblemSet() {
+  static const std::vector<qp::QpProblem> set = [] {
+    std::mt19937 rng(2026);
+    std::uniform_int_distribution<int> vars(2, 6);
+    std::uniform_real_distribution<double> side(0.2, 1.0);
+    std::vector<qp::QpProblem> s;
+    s.reserve(kSmallProblems);
+    for (int k = 0; k < kSmallProblems; ++k) {
+      const int n = vars(rng), rows = n / 2;
+      qp::QpProblem p(n, 0, rows);
+      const Eigen::MatrixXd m = gaussian(rng, n, n, 1.0);
+      p.H = m.transpose() * m / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
+      p.g = gaussian(rng, n, 1, 1.0);
+      p.C = gaussian(rng, rows, n, 1.0);
+      for (int j = 0; j < rows; ++j) {
+        p.l(j) = -side(rng);
+        p.u(j) = side(rng);
+      }
+      for (int i = 0; i < n; ++i) {
+        p.lb(i) = -side(rng);
+        p.ub(i) = side(rng);
+      }
+      s.push_back(std::move(p));
+    }
+    return s;
+  }();
+  return set;
+}
+
+void runSmall(benchmark::State& state, bool small_path) {
+  const auto& set = smallProblemSet();
+  std::array<qp::DenseQpSolver, 5> solvers;  // one per n = 2..6, configured once
+  qp::Settings settings;
+  settings.small_problem_path = small_path;
+  for (int n = 2; n <= 6; ++n) mustSucceed(solvers[n - 2].configure(n, 0, n / 2, settings));
+  Eigen::VectorXd xs[5];
+  for (int n = 2; n <= 6; ++n) xs[n - 2].resize(n);
+  qp::SolveReport rep;
+  LatencyStats stats;
+  std::size_t i = 0;
+  long solves = 0, failures = 0, on_path = 0;
+  for (auto _ : state) {
+    const std::size_t first = i;
+    const double us = timeUs([&] {
+      for (int b = 0; b < kSmallBatch; ++b) {
+        const qp::QpProblem& p = set[(first + b) % set.size()];
+        const int k = p.numVars() - 2;
+        failures += solvers[k].solve(p, xs[k], rep) != qp::SolveStatus::optimal;
+        on_path += rep.small_problem_path;
+      }
+    });
+    stats.add(us / kSmallBatch);
+    benchmark::DoNotOptimize(xs[0].data());
+    i = (first + kSmallBatch) % set.size();
+    solves += kSmallBatch;
+  }
+  stats.report(state);
+  state.counters["failures"] = static_cast<double>(failures);
+  state.counters["small_path_share"] = static_cast<double>(on_path) / static_cast<double>(solves);
+}
+void BM_QpSmall(benchmark::State& state) {
+  runSmall(state, true);
+}
+void BM_QpSmallGeneral(benchmark::State& state) {
+  runSmall(state, false);
+}
+BENCHMARK(BM_QpSmall)->Name("qp_small");
+BENCHMARK(BM_QpSmallGeneral)->Name("qp_small_general");
 
 #ifdef FICTEL_HAVE_ALGLIB
 // ALGLIB's dense QP (DENSE-IPM: on this set it is faster than BLEIC and as accurate) with its

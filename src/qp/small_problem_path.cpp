@@ -127,7 +127,7 @@ bool DenseQpSolver::solveSmallOf(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
 
   // Validation: a finite sum of the entries proves them all finite; anything else goes to the
   // general path, which names the field (or, for a finite sum that overflowed, solves). The rows'
-  // norms are computed when a row is first violated (rowInvNorm()).
+  // norms are computed when a row is first violated (rowInvNormOf()).
   const double probe = (sumOf(H, n * n) + sumOf(g, n)) +
                        (sumOf(A, ne * n) + sumOf(p.b.data(), ne) + sumOf(C, ni * n));
   if (!std::isfinite(probe) || !sidesValid(lo, hi, ni) || !sidesValid(lb, ub, n)) return false;
@@ -259,12 +259,15 @@ bool DenseQpSolver::solveSmallOf(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
     const int k = id - ne - ni;
     return side > 0 ? lb[k] : -ub[k];
   };
-  // x += t·J[:, q:n)·d[q:n), as J·d with d[0:q) read as zeros: a loop of known length (the
-  // zero terms add exact zeros).
+  // x += t·J[:, q:n)·d[q:n), column by column: the inner loops have a known length (and each
+  // entry sums its terms in the general path's order).
   auto primalStep = [&](double t) FICTEL_INLINE {
-    double dt[n];
-    for (int i = 0; i < n; ++i) dt[i] = i < q ? 0.0 : d[i];
-    for (int i = 0; i < n; ++i) z[i] = detail::colSum(J, n, i, n, dt);
+    for (int i = 0; i < n; ++i) z[i] = 0.0;
+    for (int j = q; j < n; ++j) {
+      const double* jj = J + j * n;
+      const double dj = d[j];
+      for (int i = 0; i < n; ++i) z[i] += jj[i] * dj;
+    }
     for (int i = 0; i < n; ++i) xv[i] += t * z[i];
     for (int i = 0; i < q; ++i) u[i] -= t * r[i];
   };
@@ -381,8 +384,9 @@ bool DenseQpSolver::solveSmallOf(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
 
   // The dual iterations (runDualIterations()), selecting as selectViolated() does.
   double* cx = cx_.data();
-  double x_norm = 0.0;    // ‖x‖∞ at the last scan
-  double inactive = 0.0;  // the largest violation of an inactive constraint at the last scan
+  bool row_norms = false;  // every row's 1/‖row‖ in inv_norm
+  double x_norm = 0.0;     // ‖x‖∞ at the last scan
+  double inactive = 0.0;   // the largest violation of an inactive constraint at the last scan
   for (;;) {
     const int bound0 = ne + ni;
     double worst = 0.0, x_max = 0.0, violation = 0.0;
@@ -405,16 +409,32 @@ bool DenseQpSolver::solveSmallOf(const QpProblem& p, Eigen::Ref<Eigen::VectorXd>
       worst = tol;
     }
     if (ni > 0) {
+      // Two passes without branches but the comparisons (a branch per row on whether it is
+      // violated was mispredicted on random problems: n = 6 took 13 % longer than the general
+      // path): the rows' violations, then, only if one is violated, their scaled choice — with
+      // the row norms, computed the first time (a problem whose rows all hold never needs them).
       int best_row = -1;
+      double* gated_row = row_sq_.data();  // free scratch on this path
+      double row_max = 0.0;
       for (int j = 0; j < ni; ++j) {
         cx[j] = detail::colSum(C, ni, j, n, xv);
         const double v = std::max(lo[j] - cx[j], cx[j] - hi[j]);
-        if (!(v > 0.0) || active[ne + j] != 0) continue;  // the common case: satisfied
-        violation = std::max(violation, v);
-        const double scaled = v * rowInvNormOf(ne + j);
-        if (scaled > worst) {
-          worst = scaled;
-          best_row = j;
+        const double gated = active[ne + j] != 0 ? -kInf : v;
+        gated_row[j] = gated;
+        row_max = std::max(row_max, gated);
+      }
+      violation = std::max(violation, row_max);
+      if (row_max > 0.0) {
+        if (!row_norms) {
+          for (int j = 0; j < ni; ++j) rowInvNormOf(ne + j);
+          row_norms = true;
+        }
+        for (int j = 0; j < ni; ++j) {
+          const double scaled = gated_row[j] * inv_norm[ne + j];
+          if (scaled > worst) {
+            worst = scaled;
+            best_row = j;
+          }
         }
       }
       if (best_row >= 0) {
